@@ -1,0 +1,128 @@
+/* qtmesh: provably good quadtree mesh generation (Bern, Eppstein, Gilbert 1994).
+ *
+ * One public header. Conventions:
+ *  - Every call that can fail returns a qtm_status; the human-readable message of the
+ *    last failure is kept in the qtm_context passed to the call (never in a global).
+ *  - Objects come in _new/_free pairs; every _free(NULL) does nothing.
+ *  - Pointers returned by accessors are borrowed: they stay valid until the owning
+ *    object is freed.
+ *  - The library never prints, never exits and keeps no file-scope state, so two
+ *    meshes can be generated in two threads at once with two contexts.
+ * MIT licence, see LICENSE. */
+#ifndef QTMESH_H
+#define QTMESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define QTM_VERSION "0.1.0"
+
+#if defined(__GNUC__)
+#define QTM_API __attribute__((visibility("default")))
+#else
+#define QTM_API
+#endif
+
+typedef enum qtm_status {
+    QTM_OK = 0,
+    QTM_ERR_INPUT = 1,     /* bad input: NaN, empty, collinear-only, too close, ... */
+    QTM_ERR_USAGE = 2,     /* bad argument or option value */
+    QTM_ERR_NOMEM = 3,     /* out of memory */
+    QTM_ERR_LIMIT = 4,     /* a user limit (max_vertices, ...) or internal limit hit */
+    QTM_ERR_INTERNAL = 5   /* a self-check failed: a bug, please report */
+} qtm_status;
+
+/* What the mesh must guarantee (paper theorem in brackets). */
+typedef enum qtm_guarantee {
+    QTM_GUARANTEE_ASPECT = 0,   /* aspect ratio <= 4 [Thm 1] */
+    QTM_GUARANTEE_NONOBTUSE = 1,/* max angle <= 90, aspect ratio <= 2 [Thm 2] */
+    QTM_GUARANTEE_ACUTE = 2     /* angles in [36.87, 80], aspect <= 5/3 [Thm 4] */
+} qtm_guarantee;
+
+/* Per-thread state: error message, allocation counters. */
+typedef struct qtm_context qtm_context;
+/* The input: points (and, later, segments and holes). */
+typedef struct qtm_input qtm_input;
+/* A generated (or read) mesh. */
+typedef struct qtm_mesh qtm_mesh;
+
+/* ---- context ---------------------------------------------------------------- */
+/* Returns NULL only when out of memory. */
+QTM_API qtm_context *qtm_context_new(void);
+QTM_API void qtm_context_free(qtm_context *ctx);
+/* Message of the last failed call on this context ("" if none). Borrowed. */
+QTM_API const char *qtm_context_message(const qtm_context *ctx);
+/* Warnings of the last successful generate (e.g. merged duplicates); "" if none. */
+QTM_API const char *qtm_context_warnings(const qtm_context *ctx);
+/* Optional progress callback, called from generate with a fraction in [0,1].
+ * Returning non-zero cancels generate (status QTM_ERR_LIMIT). */
+typedef int (*qtm_progress_fn)(void *user, const char *stage, double fraction);
+QTM_API void qtm_context_set_progress(qtm_context *ctx, qtm_progress_fn fn, void *user);
+
+/* ---- input ------------------------------------------------------------------ */
+/* dim must be 2 (3 and more are reserved for Theorems 9-10). */
+QTM_API qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out);
+QTM_API void qtm_input_free(qtm_input *in);
+/* Appends n points; coords holds n*dim doubles. Values are copied. */
+QTM_API qtm_status qtm_input_add_points(qtm_context *ctx, qtm_input *in, size_t n,
+                                const double *coords);
+QTM_API size_t qtm_input_num_points(const qtm_input *in);
+QTM_API int qtm_input_dim(const qtm_input *in);
+QTM_API const double *qtm_input_points(const qtm_input *in);
+
+/* ---- options ---------------------------------------------------------------- */
+typedef struct qtm_options {
+    qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
+    size_t max_vertices;      /* 0 = no limit (default); generate fails with
+                                 QTM_ERR_LIMIT and a message when exceeded */
+    int strict;               /* 1: duplicate points are an error; 0 (default): merge
+                                 them and record a warning */
+    double max_size;          /* user size field, constant part: no element edge longer
+                                 than this (0 = off, default) */
+} qtm_options;
+/* Fills in the documented defaults. */
+QTM_API void qtm_options_init(qtm_options *opt);
+
+/* ---- generation ------------------------------------------------------------- */
+/* Meshes the input. On success *out owns a new mesh; on failure *out is NULL and the
+ * context holds the message. The input vertices are the first vertices of the mesh,
+ * in input order (after merging duplicates), with bit-identical coordinates. */
+QTM_API qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt,
+                        qtm_mesh **out);
+
+/* ---- mesh access ------------------------------------------------------------ */
+QTM_API void qtm_mesh_free(qtm_mesh *m);
+QTM_API int qtm_mesh_dim(const qtm_mesh *m);
+QTM_API size_t qtm_mesh_num_vertices(const qtm_mesh *m);
+QTM_API const double *qtm_mesh_vertices(const qtm_mesh *m);        /* nv*dim doubles */
+QTM_API size_t qtm_mesh_num_elements(const qtm_mesh *m);
+QTM_API int qtm_mesh_nodes_per_element(const qtm_mesh *m);         /* 3 for triangles */
+QTM_API const uint32_t *qtm_mesh_elements(const qtm_mesh *m);      /* 0-based, CCW in 2D */
+/* Number of input points the mesh was made from (they are vertices 0..n-1). */
+QTM_API size_t qtm_mesh_num_input_vertices(const qtm_mesh *m);
+/* Which input point each of them came from, or NULL for identity. For merged
+ * duplicates several input indices map to one vertex: input_to_vertex[i]. */
+QTM_API const uint32_t *qtm_mesh_input_map(const qtm_mesh *m);
+QTM_API size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m);
+
+/* ---- quality report --------------------------------------------------------- */
+typedef struct qtm_quality {
+    size_t num_vertices, num_elements;
+    double min_angle_deg, max_angle_deg;
+    double max_aspect;          /* paper: longest side / altitude onto it */
+    double mean_aspect;
+    size_t num_obtuse, num_right; /* angles > 90 (+1e-9 deg) and within 1e-9 of 90 */
+    size_t angle_hist[18];      /* 10-degree bins: [0,10) ... [170,180] */
+    double area;                /* total signed area (positive for CCW) */
+    size_t num_degenerate;      /* zero or negative area */
+} qtm_quality;
+QTM_API qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

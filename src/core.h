@@ -1,0 +1,67 @@
+/* Internal definitions shared by the library's modules. Not installed.
+ * Internal symbols use the prefix qtm__ (double underscore) or a module prefix
+ * (qtm_tree_, qtm_io_, qtm_check_, ...); they are hidden from the shared library. */
+#ifndef QTM_CORE_H
+#define QTM_CORE_H
+
+#include "qtmesh.h"
+#include <stdarg.h>
+
+#define QTM_MSG_LEN 1024
+
+struct qtm_context {
+    char msg[QTM_MSG_LEN];      /* last error */
+    char warn[QTM_MSG_LEN];     /* warnings of the last generate */
+    qtm_progress_fn progress;
+    void *progress_user;
+};
+
+/* Records the message (printf-style) in ctx and returns st. ctx may be NULL. */
+qtm_status qtm__fail(qtm_context *ctx, qtm_status st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* Appends a warning line to ctx->warn (truncated silently when full). */
+void qtm__warn(qtm_context *ctx, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* Calls the progress callback if any; returns non-zero if the user cancelled. */
+int qtm__progress(qtm_context *ctx, const char *stage, double fraction);
+
+struct qtm_input {
+    int dim;
+    size_t n, cap;
+    double *pts;                /* n*dim */
+};
+
+/* A mesh: plain arrays, all owned by the struct (free with qtm_mesh_free).
+ * Optional arrays are NULL when absent. */
+struct qtm_mesh {
+    int dim;                    /* 2 (3 for tetrahedral meshes read by check) */
+    int npe;                    /* nodes per element: 3 triangles, 4 tetrahedra */
+    size_t nv, nv_cap;
+    double *coords;             /* nv*dim */
+    size_t ne, ne_cap;
+    uint32_t *elems;            /* ne*npe, 0-based; triangles counterclockwise */
+    int32_t *elem_attr;         /* ne region attributes, or NULL */
+    int32_t *vert_marker;       /* nv boundary markers, or NULL */
+    size_t nedges;
+    uint32_t *edges;            /* nedges*2 boundary/segment edges, or NULL */
+    int32_t *edge_marker;       /* nedges markers, or NULL */
+    size_t n_input;             /* vertices 0..n_input-1 are the (merged) input points */
+    uint32_t *input_map;        /* n_input_raw entries: input index -> vertex, or NULL */
+    size_t n_input_raw;         /* number of points the user gave */
+    size_t n_dup;               /* duplicates merged */
+};
+
+/* Allocates an empty mesh with room for nv vertices and ne elements (both may be 0).
+ * Returns NULL when out of memory. */
+qtm_mesh *qtm__mesh_new(int dim, int npe, size_t nv, size_t ne);
+/* Grow helpers: return 0 on success, -1 out of memory. */
+int qtm__mesh_reserve_vertices(qtm_mesh *m, size_t nv);
+int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne);
+
+#endif

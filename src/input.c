@@ -1,0 +1,51 @@
+/* The qtm_input object: a growable copy of the user's points. */
+#include "core.h"
+#include <stdlib.h>
+#include <string.h>
+
+qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out)
+{
+    *out = NULL;
+    if (dim != 2)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "dimension %d is not supported (only 2)", dim);
+    qtm_input *in = calloc(1, sizeof *in);
+    if (!in)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory creating the input");
+    in->dim = dim;
+    *out = in;
+    return QTM_OK;
+}
+
+void qtm_input_free(qtm_input *in)
+{
+    if (!in)
+        return;
+    free(in->pts);
+    free(in);
+}
+
+qtm_status qtm_input_add_points(qtm_context *ctx, qtm_input *in, size_t n, const double *coords)
+{
+    if (n == 0)
+        return QTM_OK;
+    if (n > (SIZE_MAX / sizeof(double)) / (size_t)in->dim - in->n)
+        return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu)", n);
+    size_t need = in->n + n;
+    if (need > in->cap) {
+        size_t cap = in->cap ? in->cap : 64;
+        while (cap < need)
+            cap = cap * 2;
+        double *p = realloc(in->pts, cap * (size_t)in->dim * sizeof *p);
+        if (!p)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory storing %zu points", need);
+        in->pts = p;
+        in->cap = cap;
+    }
+    memcpy(in->pts + in->n * (size_t)in->dim, coords, n * (size_t)in->dim * sizeof *coords);
+    in->n = need;
+    return QTM_OK;
+}
+
+size_t qtm_input_num_points(const qtm_input *in) { return in->n; }
+int qtm_input_dim(const qtm_input *in) { return in->dim; }
+const double *qtm_input_points(const qtm_input *in) { return in->pts; }

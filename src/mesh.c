@@ -1,0 +1,71 @@
+/* The qtm_mesh object: allocation, growth and read access. */
+#include "core.h"
+#include <stdlib.h>
+
+qtm_mesh *qtm__mesh_new(int dim, int npe, size_t nv, size_t ne)
+{
+    qtm_mesh *m = calloc(1, sizeof *m);
+    if (!m)
+        return NULL;
+    m->dim = dim;
+    m->npe = npe;
+    if (qtm__mesh_reserve_vertices(m, nv) || qtm__mesh_reserve_elements(m, ne)) {
+        qtm_mesh_free(m);
+        return NULL;
+    }
+    return m;
+}
+
+int qtm__mesh_reserve_vertices(qtm_mesh *m, size_t nv)
+{
+    if (nv <= m->nv_cap)
+        return 0;
+    size_t cap = m->nv_cap ? m->nv_cap : 16;
+    while (cap < nv)
+        cap += cap / 2 + 16;
+    double *c = realloc(m->coords, cap * (size_t)m->dim * sizeof *c);
+    if (!c)
+        return -1;
+    m->coords = c;
+    m->nv_cap = cap;
+    return 0;
+}
+
+int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne)
+{
+    if (ne <= m->ne_cap)
+        return 0;
+    size_t cap = m->ne_cap ? m->ne_cap : 16;
+    while (cap < ne)
+        cap += cap / 2 + 16;
+    uint32_t *e = realloc(m->elems, cap * (size_t)m->npe * sizeof *e);
+    if (!e)
+        return -1;
+    m->elems = e;
+    m->ne_cap = cap;
+    return 0;
+}
+
+void qtm_mesh_free(qtm_mesh *m)
+{
+    if (!m)
+        return;
+    free(m->coords);
+    free(m->elems);
+    free(m->elem_attr);
+    free(m->vert_marker);
+    free(m->edges);
+    free(m->edge_marker);
+    free(m->input_map);
+    free(m);
+}
+
+int qtm_mesh_dim(const qtm_mesh *m) { return m->dim; }
+size_t qtm_mesh_num_vertices(const qtm_mesh *m) { return m->nv; }
+const double *qtm_mesh_vertices(const qtm_mesh *m) { return m->coords; }
+size_t qtm_mesh_num_elements(const qtm_mesh *m) { return m->ne; }
+int qtm_mesh_nodes_per_element(const qtm_mesh *m) { return m->npe; }
+const uint32_t *qtm_mesh_elements(const qtm_mesh *m) { return m->elems; }
+size_t qtm_mesh_num_input_vertices(const qtm_mesh *m) { return m->n_input; }
+const uint32_t *qtm_mesh_input_map(const qtm_mesh *m) { return m->input_map; }
+size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m) { return m->n_dup; }
