@@ -1,0 +1,206 @@
+/* bench_lib: times qtm_generate in memory (no file I/O inside the timing).
+ *
+ *   bench_lib IN.node [--guarantee aspect|nonobtuse|acute] [--repeat R] [--json]
+ *
+ * Reads the points of a Triangle .node file with its own small reader (the library's
+ * readers are internal), then runs qtm_generate R times (default 3) and reports the
+ * median wall time and CPU time of the generation alone, triangles per second, the
+ * process's peak RSS (getrusage) and the growth of the peak during generation, and
+ * bytes of peak memory per output triangle. Quality (qtm_mesh_quality) is computed
+ * once, outside the timing. MIT licence, see LICENSE. */
+#include <qtmesh.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+static double wall_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double cpu_s(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
+static long maxrss_kib(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Reads the point section of a .node (or .poly) file. Returns the number of points,
+ * or 0 on error; *xy is malloc'ed. */
+static size_t read_node(const char *path, double **xy)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        perror(path);
+        return 0;
+    }
+    char line[4096];
+    long n = -1, got = 0;
+    double *p = NULL;
+    while (fgets(line, sizeof line, f)) {
+        char *h = strchr(line, '#');
+        if (h) *h = 0;
+        char *s = line;
+        while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
+        if (!*s) continue;
+        if (n < 0) {
+            n = strtol(s, NULL, 10);
+            if (n <= 0 || !(p = malloc((size_t)n * 2 * sizeof *p))) {
+                fprintf(stderr, "bench_lib: bad header in %s\n", path);
+                fclose(f);
+                return 0;
+            }
+            continue;
+        }
+        if (got >= n) break;
+        char *e;
+        strtol(s, &e, 10);
+        p[2 * got] = strtod(e, &e);
+        p[2 * got + 1] = strtod(e, &e);
+        got++;
+    }
+    fclose(f);
+    if (got != n) {
+        fprintf(stderr, "bench_lib: %s has %ld of %ld points\n", path, got, n);
+        free(p);
+        return 0;
+    }
+    *xy = p;
+    return (size_t)n;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = NULL, *guar = "aspect";
+    int repeat = 3, json = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--guarantee") && i + 1 < argc) guar = argv[++i];
+        else if (!strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--json")) json = 1;
+        else if (argv[i][0] != '-' && !path) path = argv[i];
+        else {
+            fprintf(stderr, "usage: bench_lib IN.node [--guarantee aspect|nonobtuse|acute] "
+                            "[--repeat R] [--json]\n");
+            return 2;
+        }
+    }
+    if (!path || repeat < 1 || repeat > 100) {
+        fprintf(stderr, "bench_lib: need an input file and 1 <= R <= 100\n");
+        return 2;
+    }
+    double *xy = NULL;
+    size_t n = read_node(path, &xy);
+    if (!n) return 2;
+
+    qtm_options opt;
+    qtm_options_init(&opt);
+    if (!strcmp(guar, "aspect")) opt.guarantee = QTM_GUARANTEE_ASPECT;
+    else if (!strcmp(guar, "nonobtuse")) opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
+    else if (!strcmp(guar, "acute")) opt.guarantee = QTM_GUARANTEE_ACUTE;
+    else {
+        fprintf(stderr, "bench_lib: unknown guarantee '%s'\n", guar);
+        return 2;
+    }
+
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    if (!ctx || qtm_input_new(ctx, 2, &in) != QTM_OK ||
+        qtm_input_add_points(ctx, in, n, xy) != QTM_OK) {
+        fprintf(stderr, "bench_lib: input: %s\n", ctx ? qtm_context_message(ctx) : "no memory");
+        return 1;
+    }
+    free(xy); /* the input holds a copy */
+
+    long rss_before = maxrss_kib();
+    double wt[100], ct[100];
+    size_t ntri = 0, nv = 0;
+    qtm_mesh *keep = NULL;
+    for (int r = 0; r < repeat; r++) {
+        qtm_mesh *m = NULL;
+        double c0 = cpu_s(), w0 = wall_s();
+        qtm_status st = qtm_generate(ctx, in, &opt, &m);
+        double w1 = wall_s(), c1 = cpu_s();
+        if (st != QTM_OK) {
+            fprintf(stderr, "bench_lib: qtm_generate failed (status %d): %s\n", (int)st,
+                    qtm_context_message(ctx));
+            return 1;
+        }
+        wt[r] = w1 - w0;
+        ct[r] = c1 - c0;
+        ntri = qtm_mesh_num_elements(m);
+        nv = qtm_mesh_num_vertices(m);
+        if (r == repeat - 1) keep = m;
+        else qtm_mesh_free(m);
+    }
+    long rss_after = maxrss_kib();
+    double wmin = wt[0];
+    for (int r = 1; r < repeat; r++) wmin = wt[r] < wmin ? wt[r] : wmin;
+    qsort(wt, (size_t)repeat, sizeof *wt, cmp_double);
+    qsort(ct, (size_t)repeat, sizeof *ct, cmp_double);
+    double wmed = wt[repeat / 2], cmed = ct[repeat / 2];
+
+    qtm_quality q;
+    int have_q = qtm_mesh_quality(ctx, keep, &q) == QTM_OK;
+    qtm_mesh_free(keep);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+
+    double tps = wmed > 0 ? (double)ntri / wmed : 0.0;
+    double bpt_peak = ntri ? (double)rss_after * 1024.0 / (double)ntri : 0.0;
+    double bpt_gen = ntri ? (double)(rss_after - rss_before) * 1024.0 / (double)ntri : 0.0;
+    if (json) {
+        printf("{\"input_points\": %zu, \"guarantee\": \"%s\", \"vertices\": %zu, "
+               "\"triangles\": %zu, \"triangles_per_point\": %.4f, \"repeat\": %d, "
+               "\"gen_wall_s_median\": %.6f, \"gen_wall_s_min\": %.6f, "
+               "\"gen_cpu_s_median\": %.6f, \"triangles_per_s\": %.1f, "
+               "\"ns_per_triangle\": %.3f, \"maxrss_kib\": %ld, \"maxrss_growth_kib\": %ld, "
+               "\"bytes_per_triangle_peak\": %.2f, \"bytes_per_triangle_gen\": %.2f",
+               n, guar, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
+               ntri ? 1e9 * wmed / (double)ntri : 0.0, rss_after, rss_after - rss_before,
+               bpt_peak, bpt_gen);
+        if (have_q)
+            printf(", \"min_angle_deg\": %.6f, \"max_angle_deg\": %.6f, \"max_aspect\": %.6f, "
+                   "\"num_obtuse\": %zu, \"num_degenerate\": %zu",
+                   q.min_angle_deg, q.max_angle_deg, q.max_aspect, q.num_obtuse,
+                   q.num_degenerate);
+        printf("}\n");
+    } else {
+        printf("input points        %zu\n", n);
+        printf("guarantee           %s\n", guar);
+        printf("vertices            %zu\n", nv);
+        printf("triangles           %zu (%.2f per input point)\n", ntri,
+               (double)ntri / (double)n);
+        printf("generate wall       %.4f s median of %d (min %.4f s), cpu %.4f s\n", wmed,
+               repeat, wmin, cmed);
+        printf("triangles/second    %.3g\n", tps);
+        printf("time per triangle   %.2f ns\n", ntri ? 1e9 * wmed / (double)ntri : 0.0);
+        printf("peak RSS            %.1f MiB (growth during generate %.1f MiB)\n",
+               (double)rss_after / 1024.0, (double)(rss_after - rss_before) / 1024.0);
+        printf("bytes per triangle  %.1f (peak RSS), %.1f (growth)\n", bpt_peak, bpt_gen);
+        if (have_q)
+            printf("quality             min angle %.3f, max angle %.3f, max aspect %.4f, "
+                   "%zu obtuse, %zu degenerate\n",
+                   q.min_angle_deg, q.max_angle_deg, q.max_aspect, q.num_obtuse,
+                   q.num_degenerate);
+    }
+    return 0;
+}
