@@ -1,0 +1,526 @@
+/* qtm_check_mesh: validity checks of a 2D triangle mesh (see mesh_check.h).
+ *
+ * Topology: half-edges are grouped by origin vertex in a CSR array (counting sort,
+ * O(n)) and each vertex's list is sorted by destination, so the multiplicity of every
+ * directed and undirected edge is found by binary search. The boundary chain (edges
+ * whose two directions do not cancel) drives the geometric checks, which use exact
+ * orientation tests and bounding-box hierarchies (bvh.h) instead of O(n^2) scans. */
+#include "mesh_check.h"
+#include "bvh.h"
+#include "predicates.h"
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct chk {
+    const qtm_mesh *m;
+    const double *xy;
+    size_t *off;          /* nv+1 offsets into he */
+    uint32_t *he;         /* half-edge ids h = 3t+i, grouped by origin, sorted by dest */
+    uint32_t *chain;      /* boundary-chain half-edges (repeated by multiplicity) */
+    size_t nchain, chain_cap;
+} chk;
+
+static uint32_t he_org(const chk *c, uint32_t h) { return c->m->elems[h]; }
+static uint32_t he_dst(const chk *c, uint32_t h)
+{
+    return c->m->elems[3 * (h / 3) + (h % 3 + 1) % 3];
+}
+static const double *P(const chk *c, uint32_t v) { return c->xy + 2 * (size_t)v; }
+
+/* Sorts a[0..n) by destination (insertion sort for the usual short lists). */
+static void sort_by_dst(const chk *c, uint32_t *a, size_t n)
+{
+    if (n <= 48) {
+        for (size_t i = 1; i < n; i++) {
+            uint32_t x = a[i], dx = he_dst(c, x);
+            size_t j = i;
+            while (j > 0 && he_dst(c, a[j - 1]) > dx) {
+                a[j] = a[j - 1];
+                j--;
+            }
+            a[j] = x;
+        }
+        return;
+    }
+    /* Long list (high-degree vertex): heap sort, O(n log n) and no recursion. */
+    for (size_t start = n / 2; start-- > 0;) {
+        size_t r = start;
+        for (;;) {
+            size_t ch = 2 * r + 1;
+            if (ch >= n)
+                break;
+            if (ch + 1 < n && he_dst(c, a[ch + 1]) > he_dst(c, a[ch]))
+                ch++;
+            if (he_dst(c, a[ch]) <= he_dst(c, a[r]))
+                break;
+            uint32_t t = a[r];
+            a[r] = a[ch];
+            a[ch] = t;
+            r = ch;
+        }
+    }
+    for (size_t end = n; end-- > 1;) {
+        uint32_t t = a[0];
+        a[0] = a[end];
+        a[end] = t;
+        size_t r = 0;
+        for (;;) {
+            size_t ch = 2 * r + 1;
+            if (ch >= end)
+                break;
+            if (ch + 1 < end && he_dst(c, a[ch + 1]) > he_dst(c, a[ch]))
+                ch++;
+            if (he_dst(c, a[ch]) <= he_dst(c, a[r]))
+                break;
+            uint32_t tt = a[r];
+            a[r] = a[ch];
+            a[ch] = tt;
+            r = ch;
+        }
+    }
+}
+
+/* Range [*lo, *hi) of half-edges v -> w in v's list. */
+static void find_run(const chk *c, uint32_t v, uint32_t w, size_t *lo, size_t *hi)
+{
+    size_t a = c->off[v], b = c->off[v + 1];
+    while (a < b) {
+        size_t mid = a + (b - a) / 2;
+        if (he_dst(c, c->he[mid]) < w)
+            a = mid + 1;
+        else
+            b = mid;
+    }
+    *lo = a;
+    b = c->off[v + 1];
+    while (a < b && he_dst(c, c->he[a]) == w)
+        a++;
+    *hi = a;
+}
+
+static int push_chain(chk *c, uint32_t h)
+{
+    if (c->nchain == c->chain_cap) {
+        size_t cap = c->chain_cap ? 2 * c->chain_cap : 1024;
+        uint32_t *p = realloc(c->chain, cap * sizeof *p);
+        if (!p)
+            return -1;
+        c->chain = p;
+        c->chain_cap = cap;
+    }
+    c->chain[c->nchain++] = h;
+    return 0;
+}
+
+/* ---- geometric queries ---------------------------------------------------------- */
+
+static void vertex_box(const void *user, uint32_t v, double box[4])
+{
+    const chk *c = user;
+    const double *p = P(c, v);
+    box[0] = box[2] = p[0];
+    box[1] = box[3] = p[1];
+}
+
+static void chain_box(const void *user, uint32_t i, double box[4])
+{
+    const chk *c = user;
+    const double *a = P(c, he_org(c, c->chain[i])), *b = P(c, he_dst(c, c->chain[i]));
+    box[0] = a[0] < b[0] ? a[0] : b[0];
+    box[2] = a[0] < b[0] ? b[0] : a[0];
+    box[1] = a[1] < b[1] ? a[1] : b[1];
+    box[3] = a[1] < b[1] ? b[1] : a[1];
+}
+
+typedef struct seg_query {
+    chk *c;
+    const double *a, *b;  /* the query segment */
+    uint32_t va, vb;      /* its endpoints (vertex ids) */
+    size_t self;          /* chain index of the query edge */
+    unsigned char *mark;  /* hanging vertices seen */
+    size_t count;
+    long long first, first_e[2];
+} seg_query;
+
+/* Conservative: 0 only when the whole box is strictly on one side of line ab. */
+static int line_hits_box(const void *user, const double box[4])
+{
+    const seg_query *q = user;
+    const double *a = q->a, *b = q->b;
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    int pos = 0, neg = 0;
+    for (int k = 0; k < 4; k++) {
+        double px = box[(k & 1) ? 2 : 0] - a[0], py = box[(k & 2) ? 3 : 1] - a[1];
+        double l = dx * py, r = dy * px;
+        double d = l - r, err = 8.0 * DBL_EPSILON * (fabs(l) + fabs(r)) + DBL_MIN;
+        if (d > err)
+            pos++;
+        else if (d < -err)
+            neg++;
+        else
+            return 1;
+    }
+    return !(pos == 4 || neg == 4);
+}
+
+static int hanging_item(void *user, uint32_t v)
+{
+    seg_query *q = user;
+    if (v == q->va || v == q->vb)
+        return 0;
+    if (qtm_check_on_open_segment(q->a, q->b, P(q->c, v))) {
+        if (!q->mark[v]) {
+            q->mark[v] = 1;
+            q->count++;
+        }
+        if (q->first < 0) {
+            q->first = v;
+            q->first_e[0] = q->va;
+            q->first_e[1] = q->vb;
+        }
+    }
+    return 0;
+}
+
+static int crossing_item(void *user, uint32_t i)
+{
+    seg_query *q = user;
+    if (i <= q->self)
+        return 0; /* each pair once */
+    chk *c = q->c;
+    uint32_t h = c->chain[i];
+    const double *p = P(c, he_org(c, h)), *r = P(c, he_dst(c, h));
+    int o1 = qtm_check_orient2d(q->a, q->b, p), o2 = qtm_check_orient2d(q->a, q->b, r);
+    if (o1 * o2 >= 0)
+        return 0;
+    int o3 = qtm_check_orient2d(p, r, q->a), o4 = qtm_check_orient2d(p, r, q->b);
+    if (o3 * o4 < 0)
+        q->count++;
+    return 0;
+}
+
+typedef struct ray_query {
+    chk *c;
+    double p[2];
+    long long wind;
+} ray_query;
+
+static int ray_item(void *user, uint32_t i)
+{
+    ray_query *q = user;
+    chk *c = q->c;
+    uint32_t h = c->chain[i];
+    const double *a = P(c, he_org(c, h)), *b = P(c, he_dst(c, h));
+    if (a[1] <= q->p[1]) {
+        if (b[1] > q->p[1] && qtm_check_orient2d(a, b, q->p) > 0)
+            q->wind++;
+    } else if (b[1] <= q->p[1]) {
+        if (qtm_check_orient2d(a, b, q->p) < 0)
+            q->wind--;
+    }
+    return 0;
+}
+
+/* ---- input points ---------------------------------------------------------------- */
+
+typedef struct vkey {
+    double x, y;
+    uint32_t v;
+} vkey;
+
+static int cmp_vkey(const void *pa, const void *pb)
+{
+    const vkey *a = pa, *b = pb;
+    if (a->x != b->x)
+        return a->x < b->x ? -1 : 1;
+    if (a->y != b->y)
+        return a->y < b->y ? -1 : 1;
+    return (a->v > b->v) - (a->v < b->v);
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* ---- main ---------------------------------------------------------------------------- */
+
+static void init_report(qtm_check_report *rep, const qtm_mesh *m)
+{
+    memset(rep, 0, sizeof *rep);
+    rep->num_vertices = m ? m->nv : 0;
+    rep->num_elements = m ? m->ne : 0;
+    rep->first_bad_element = rep->first_inverted = rep->first_zero_area = -1;
+    rep->first_nonmanifold[0] = rep->first_nonmanifold[1] = -1;
+    rep->first_folded[0] = rep->first_folded[1] = -1;
+    rep->first_hanging = rep->first_hanging_edge[0] = rep->first_hanging_edge[1] = -1;
+    rep->first_missing_input = rep->first_duplicate_vertex = -1;
+}
+
+qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
+                          size_t n_input, qtm_check_report *rep)
+{
+    init_report(rep, m);
+    qtm_status st = qtm_mesh_quality(ctx, m, &rep->quality);
+    if (st != QTM_OK)
+        return st;
+    const size_t nv = m->nv, ne = m->ne;
+    if (ne > (size_t)UINT32_MAX / 3 || nv > (size_t)UINT32_MAX)
+        return qtm__fail(ctx, QTM_ERR_LIMIT, "mesh too large to check (%zu elements)", ne);
+
+    chk c;
+    memset(&c, 0, sizeof c);
+    c.m = m;
+    c.xy = m->coords;
+    unsigned char *used = calloc(nv ? nv : 1, 1);
+    c.off = calloc(nv + 1, sizeof *c.off);
+    vkey *keys = NULL;
+    qtm_check_bvh vt = {0}, ct = {0};
+    uint32_t *ids = NULL;
+    unsigned char *mark = NULL;
+    if (!used || !c.off)
+        goto nomem;
+
+    /* 1. elements: indices, orientation. */
+    for (size_t t = 0; t < ne; t++) {
+        const uint32_t *e = m->elems + 3 * t;
+        if (e[0] >= nv || e[1] >= nv || e[2] >= nv || e[0] == e[1] || e[1] == e[2] ||
+            e[0] == e[2]) {
+            if (rep->num_bad_elements++ == 0)
+                rep->first_bad_element = (long long)t;
+            continue;
+        }
+        for (int i = 0; i < 3; i++) {
+            used[e[i]] = 1;
+            c.off[e[i] + 1]++;
+        }
+        int o = qtm_check_orient2d(P(&c, e[0]), P(&c, e[1]), P(&c, e[2]));
+        if (o < 0 && rep->num_inverted++ == 0)
+            rep->first_inverted = (long long)t;
+        if (o == 0 && rep->num_zero_area++ == 0)
+            rep->first_zero_area = (long long)t;
+        rep->area_sum_abs += 0.5 * fabs((P(&c, e[1])[0] - P(&c, e[0])[0]) *
+                                            (P(&c, e[2])[1] - P(&c, e[0])[1]) -
+                                        (P(&c, e[1])[1] - P(&c, e[0])[1]) *
+                                            (P(&c, e[2])[0] - P(&c, e[0])[0]));
+    }
+    size_t nused = 0;
+    for (size_t v = 0; v < nv; v++) {
+        if (!used[v]) {
+            rep->num_unused_vertices++;
+            continue;
+        }
+        nused++;
+        if (!isfinite(c.xy[2 * v]) || !isfinite(c.xy[2 * v + 1]))
+            rep->num_nonfinite++;
+    }
+
+    /* 2. half-edges grouped by origin. */
+    for (size_t v = 0; v < nv; v++)
+        c.off[v + 1] += c.off[v];
+    size_t nhe = c.off[nv];
+    c.he = malloc((nhe ? nhe : 1) * sizeof *c.he);
+    if (!c.he)
+        goto nomem;
+    {
+        size_t *fill = malloc((nv ? nv : 1) * sizeof *fill);
+        if (!fill)
+            goto nomem;
+        memcpy(fill, c.off, nv * sizeof *fill);
+        for (size_t t = 0; t < ne; t++) {
+            const uint32_t *e = m->elems + 3 * t;
+            if (e[0] >= nv || e[1] >= nv || e[2] >= nv || e[0] == e[1] || e[1] == e[2] ||
+                e[0] == e[2])
+                continue;
+            for (int i = 0; i < 3; i++)
+                c.he[fill[e[i]]++] = (uint32_t)(3 * t + (size_t)i);
+        }
+        free(fill);
+    }
+    for (size_t v = 0; v < nv; v++)
+        sort_by_dst(&c, c.he + c.off[v], c.off[v + 1] - c.off[v]);
+
+    /* 3. edges. */
+    for (uint32_t a = 0; a < nv; a++) {
+        size_t i = c.off[a], end = c.off[a + 1];
+        while (i < end) {
+            uint32_t b = he_dst(&c, c.he[i]);
+            size_t j = i;
+            while (j < end && he_dst(&c, c.he[j]) == b)
+                j++;
+            size_t cab = j - i, blo, bhi;
+            find_run(&c, b, a, &blo, &bhi);
+            size_t cba = bhi - blo;
+            if (cba > 0 && b < a) {
+                i = j;
+                continue; /* counted from b */
+            }
+            size_t total = cab + cba;
+            rep->num_edges++;
+            if (total == 1)
+                rep->num_boundary_edges++;
+            if (total > 2 && rep->num_nonmanifold_edges++ == 0) {
+                rep->first_nonmanifold[0] = a;
+                rep->first_nonmanifold[1] = b;
+            }
+            if ((cab >= 2 || cba >= 2) && rep->num_folded_edges++ == 0) {
+                rep->first_folded[0] = a;
+                rep->first_folded[1] = b;
+            }
+            for (size_t k = cab; k > cba; k--)
+                if (push_chain(&c, c.he[i]))
+                    goto nomem;
+            for (size_t k = cba; k > cab; k--)
+                if (push_chain(&c, c.he[blo]))
+                    goto nomem;
+            i = j;
+        }
+    }
+    /* Boundary-chain area (shoelace, relative to a used vertex for accuracy). */
+    {
+        double ox = 0, oy = 0;
+        if (c.nchain) {
+            const double *o = P(&c, he_org(&c, c.chain[0]));
+            ox = o[0];
+            oy = o[1];
+        }
+        double s = 0.0;
+        for (size_t k = 0; k < c.nchain; k++) {
+            const double *a = P(&c, he_org(&c, c.chain[k])), *b = P(&c, he_dst(&c, c.chain[k]));
+            s += (a[0] - ox) * (b[1] - oy) - (b[0] - ox) * (a[1] - oy);
+        }
+        rep->area_boundary = 0.5 * s;
+    }
+
+    /* 4. duplicate vertices and input points (used vertices sorted by coordinates). */
+    if (nused > 1 || (input_pts && n_input)) {
+        keys = malloc((nused ? nused : 1) * sizeof *keys);
+        if (!keys)
+            goto nomem;
+        size_t nk = 0;
+        for (size_t v = 0; v < nv; v++)
+            if (used[v] && isfinite(c.xy[2 * v]) && isfinite(c.xy[2 * v + 1])) {
+                keys[nk].x = c.xy[2 * v];
+                keys[nk].y = c.xy[2 * v + 1];
+                keys[nk].v = (uint32_t)v;
+                nk++;
+            }
+        qsort(keys, nk, sizeof *keys, cmp_vkey);
+        for (size_t k = 1; k < nk; k++)
+            if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y &&
+                rep->num_duplicate_vertices++ == 0)
+                rep->first_duplicate_vertex = keys[k].v;
+        if (input_pts) {
+            rep->num_input = n_input;
+            for (size_t i = 0; i < n_input; i++) {
+                double qx = input_pts[2 * i], qy = input_pts[2 * i + 1];
+                size_t lo = 0, hi = nk;
+                while (lo < hi) {
+                    size_t mid = lo + (hi - lo) / 2;
+                    if (keys[mid].x < qx || (keys[mid].x == qx && keys[mid].y < qy))
+                        lo = mid + 1;
+                    else
+                        hi = mid;
+                }
+                int found = 0;
+                for (; lo < nk && keys[lo].x == qx && keys[lo].y == qy; lo++)
+                    if (same_bits(keys[lo].x, qx) && same_bits(keys[lo].y, qy)) {
+                        found = 1;
+                        break;
+                    }
+                if (!found && rep->num_missing_input++ == 0)
+                    rep->first_missing_input = (long long)i;
+            }
+        }
+        free(keys);
+        keys = NULL;
+    }
+
+    /* 5. geometry of the boundary chain: hanging vertices, crossings, windings. */
+    if (rep->num_nonfinite == 0 && c.nchain > 0) {
+        ids = malloc((nused > c.nchain ? nused : c.nchain) * sizeof *ids);
+        mark = calloc(nv, 1);
+        if (!ids || !mark)
+            goto nomem;
+        size_t k = 0;
+        for (size_t v = 0; v < nv; v++)
+            if (used[v])
+                ids[k++] = (uint32_t)v;
+        if (qtm_check_bvh_build(&vt, ids, k, vertex_box, &c))
+            goto nomem;
+        for (size_t i = 0; i < c.nchain; i++)
+            ids[i] = (uint32_t)i;
+        if (qtm_check_bvh_build(&ct, ids, c.nchain, chain_box, &c))
+            goto nomem;
+
+        seg_query hq = {&c, NULL, NULL, 0, 0, 0, mark, 0, -1, {-1, -1}};
+        size_t crossings = 0;
+        for (size_t i = 0; i < c.nchain; i++) {
+            uint32_t h = c.chain[i];
+            if (i > 0 && c.chain[i - 1] == h)
+                continue; /* repeated by multiplicity */
+            hq.va = he_org(&c, h);
+            hq.vb = he_dst(&c, h);
+            hq.a = P(&c, hq.va);
+            hq.b = P(&c, hq.vb);
+            hq.self = i;
+            double box[4];
+            chain_box(&c, (uint32_t)i, box);
+            if (qtm_check_bvh_query(&vt, box, line_hits_box, hanging_item, &hq) < 0)
+                goto nomem;
+            seg_query cq = hq;
+            cq.count = 0;
+            if (qtm_check_bvh_query(&ct, box, line_hits_box, crossing_item, &cq) < 0)
+                goto nomem;
+            crossings += cq.count;
+        }
+        rep->num_hanging = hq.count;
+        rep->first_hanging = hq.first;
+        rep->first_hanging_edge[0] = hq.first_e[0];
+        rep->first_hanging_edge[1] = hq.first_e[1];
+        rep->num_boundary_crossings = crossings;
+
+        size_t stride = c.nchain / QTM_CHECK_MAX_SAMPLES + 1;
+        for (size_t i = 0; i < c.nchain; i += stride) {
+            uint32_t h = c.chain[i], t = h / 3;
+            const uint32_t *e = m->elems + 3 * (size_t)t;
+            const double *a = P(&c, e[0]), *b = P(&c, e[1]), *d = P(&c, e[2]);
+            ray_query rq = {&c, {(a[0] + b[0] + d[0]) / 3.0, (a[1] + b[1] + d[1]) / 3.0}, 0};
+            int o = qtm_check_orient2d(a, b, d);
+            if (o == 0)
+                continue;
+            /* the sample must lie strictly inside its triangle */
+            if (qtm_check_orient2d(a, b, rq.p) != o || qtm_check_orient2d(b, d, rq.p) != o ||
+                qtm_check_orient2d(d, a, rq.p) != o)
+                continue;
+            double box[4] = {rq.p[0], rq.p[1], INFINITY, rq.p[1]};
+            if (qtm_check_bvh_query(&ct, box, NULL, ray_item, &rq) < 0)
+                goto nomem;
+            rep->num_winding_samples++;
+            if (rq.wind != 1)
+                rep->num_winding_bad++;
+        }
+    }
+    rep->overlap = rep->num_boundary_crossings > 0 || rep->num_winding_bad > 0;
+
+    rep->valid = m->ne > 0 && rep->num_bad_elements == 0 && rep->num_nonfinite == 0 &&
+                 rep->num_duplicate_vertices == 0 && rep->num_inverted == 0 &&
+                 rep->num_zero_area == 0 && rep->num_nonmanifold_edges == 0 &&
+                 rep->num_folded_edges == 0 && rep->num_hanging == 0 && !rep->overlap &&
+                 rep->num_missing_input == 0;
+    qtm_check_requirements(rep);
+    st = QTM_OK;
+    goto done;
+nomem:
+    st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory checking a mesh of %zu elements", ne);
+done:
+    qtm_check_bvh_free(&vt);
+    qtm_check_bvh_free(&ct);
+    free(ids);
+    free(mark);
+    free(keys);
+    free(used);
+    free(c.off);
+    free(c.he);
+    free(c.chain);
+    return st;
+}

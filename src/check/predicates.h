@@ -1,0 +1,15 @@
+/* Exact orientation test used by the mesh checker.
+ * Private to src/check (prefix qtm_check_). Correct for all finite doubles whose
+ * products neither overflow nor underflow (|x| in about [1e-145, 1e145]). */
+#ifndef QTM_CHECK_PREDICATES_H
+#define QTM_CHECK_PREDICATES_H
+
+/* Sign of the determinant | bx-ax  cx-ax ; by-ay  cy-ay |, i.e. +1 when a, b, c turn
+ * counterclockwise, -1 clockwise, 0 exactly collinear. A fast floating-point filter
+ * decides almost every call; an exact expansion sum decides the rest. */
+int qtm_check_orient2d(const double a[2], const double b[2], const double c[2]);
+
+/* 1 when c lies strictly inside the open segment (a,b) (exactly), else 0. */
+int qtm_check_on_open_segment(const double a[2], const double b[2], const double c[2]);
+
+#endif

@@ -1,0 +1,217 @@
+/* The mesh checker on hand-made meshes: each invalid kind must be found and counted,
+ * and valid meshes (including a larger structured one) must pass. */
+#include "check/mesh_check.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures;
+#define EXPECT(cond)                                                                     \
+    do {                                                                                 \
+        if (!(cond)) {                                                                   \
+            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);          \
+            failures++;                                                                  \
+        }                                                                                \
+    } while (0)
+
+static qtm_mesh *make(size_t nv, const double *xy, size_t ne, const uint32_t *tri)
+{
+    qtm_mesh *m = qtm__mesh_new(2, 3, nv, ne);
+    if (!m)
+        exit(3);
+    memcpy(m->coords, xy, nv * 2 * sizeof *xy);
+    memcpy(m->elems, tri, ne * 3 * sizeof *tri);
+    m->nv = nv;
+    m->ne = ne;
+    return m;
+}
+
+static qtm_check_report run(qtm_context *ctx, qtm_mesh *m, const double *in, size_t nin)
+{
+    qtm_check_report r;
+    qtm_status st = qtm_check_mesh(ctx, m, in, nin, &r);
+    EXPECT(st == QTM_OK);
+    qtm_mesh_free(m);
+    return r;
+}
+
+static void test_square(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 2, 3};
+    const double in[] = {0, 0, 1, 1};
+    qtm_check_report r = run(ctx, make(4, xy, 2, t), in, 2);
+    EXPECT(r.valid);
+    EXPECT(r.num_edges == 5 && r.num_boundary_edges == 4);
+    EXPECT(r.num_hanging == 0 && !r.overlap && r.num_winding_samples > 0);
+    EXPECT(fabs(r.quality.area - 1.0) < 1e-15 && fabs(r.area_boundary - 1.0) < 1e-15);
+    EXPECT(fabs(r.quality.max_aspect - 2.0) < 1e-14);
+    EXPECT(fabs(r.quality.max_angle_deg - 90.0) < 1e-12);
+    EXPECT(fabs(r.quality.min_angle_deg - 45.0) < 1e-12);
+    EXPECT(r.quality.num_right == 2 && r.quality.num_obtuse == 0);
+    EXPECT(r.quality.angle_hist[4] == 4 && r.quality.angle_hist[9] == 2);
+    EXPECT(r.meets_nonobtuse && r.meets_aspect4 && !r.meets_acute);
+    EXPECT(r.num_missing_input == 0 && r.num_input == 2);
+}
+
+static void test_inverted(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 3, 2}; /* second one clockwise */
+    qtm_check_report r = run(ctx, make(4, xy, 2, t), NULL, 0);
+    EXPECT(!r.valid);
+    EXPECT(r.num_inverted == 1 && r.first_inverted == 1);
+    EXPECT(r.quality.num_degenerate == 1);
+    EXPECT(r.num_folded_edges == 1);
+}
+
+static void test_tjunction(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 2, 0, 2, 2, 0, 2, 1, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 4, 3, 4, 2, 3};
+    qtm_check_report r = run(ctx, make(5, xy, 3, t), NULL, 0);
+    EXPECT(!r.valid);
+    EXPECT(r.num_hanging == 1 && r.first_hanging == 4);
+    EXPECT(r.num_inverted == 0 && r.num_nonmanifold_edges == 0 && !r.overlap);
+}
+
+static void test_three_triangles_on_edge(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 1, 0, 0.5, 1, 0.5, -1, 0.25, 2};
+    const uint32_t t[] = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+    qtm_check_report r = run(ctx, make(5, xy, 3, t), NULL, 0);
+    EXPECT(!r.valid);
+    EXPECT(r.num_nonmanifold_edges == 1);
+    EXPECT(r.first_nonmanifold[0] == 0 && r.first_nonmanifold[1] == 1);
+}
+
+static void test_overlap_crossing(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 2, 0, 0, 2, 0.5, 0.5, 3, 0.5, 0.5, 3};
+    const uint32_t t[] = {0, 1, 2, 3, 4, 5};
+    qtm_check_report r = run(ctx, make(6, xy, 2, t), NULL, 0);
+    EXPECT(!r.valid && r.overlap);
+    EXPECT(r.num_boundary_crossings == 2);
+}
+
+static void test_overlap_nested(qtm_context *ctx)
+{
+    /* a small triangle inside a big one: no crossing, but covered twice */
+    const double xy[] = {0, 0, 10, 0, 0, 10, 1, 1, 2, 1, 1, 2};
+    const uint32_t t[] = {0, 1, 2, 3, 4, 5};
+    qtm_check_report r = run(ctx, make(6, xy, 2, t), NULL, 0);
+    EXPECT(!r.valid && r.overlap);
+    EXPECT(r.num_boundary_crossings == 0 && r.num_winding_bad >= 1);
+}
+
+static void test_missing_input(qtm_context *ctx)
+{
+    const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 2, 3};
+    double in[] = {0.5, 0.5, 1, 1, 0, 1};
+    in[5] = nextafter(1.0, 2.0); /* one ulp off a vertex: not bit-exact */
+    qtm_check_report r = run(ctx, make(4, xy, 2, t), in, 3);
+    EXPECT(!r.valid);
+    EXPECT(r.num_missing_input == 2 && r.first_missing_input == 0);
+}
+
+static void test_misc(qtm_context *ctx)
+{
+    /* unused vertex 4: still valid; duplicate vertex 5 (same point as 2) */
+    const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1, 7, 7, 1, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 2, 3};
+    qtm_check_report r = run(ctx, make(5, xy, 2, t), NULL, 0);
+    EXPECT(r.valid && r.num_unused_vertices == 1);
+    const uint32_t t2[] = {0, 1, 5, 0, 2, 3};
+    r = run(ctx, make(6, xy, 2, t2), NULL, 0);
+    EXPECT(!r.valid && r.num_duplicate_vertices == 1);
+    const uint32_t t3[] = {0, 1, 9, 0, 2, 2};
+    r = run(ctx, make(4, xy, 2, t3), NULL, 0);
+    EXPECT(!r.valid && r.num_bad_elements == 2);
+    /* zero-area triangle */
+    const double xz[] = {0, 0, 1, 0, 2, 0};
+    const uint32_t t4[] = {0, 1, 2};
+    r = run(ctx, make(3, xz, 1, t4), NULL, 0);
+    EXPECT(!r.valid && r.num_zero_area == 1);
+    /* empty mesh is not valid */
+    r = run(ctx, make(3, xz, 0, t4), NULL, 0);
+    EXPECT(!r.valid);
+}
+
+/* n x n grid of squares, diagonals alternating by a hash; optional defects. */
+static qtm_mesh *grid(size_t n, double off)
+{
+    size_t nv = (n + 1) * (n + 1), ne = 2 * n * n;
+    qtm_mesh *m = qtm__mesh_new(2, 3, nv, ne);
+    if (!m)
+        exit(3);
+    for (size_t j = 0; j <= n; j++)
+        for (size_t i = 0; i <= n; i++) {
+            m->coords[2 * (j * (n + 1) + i)] = off + (double)i;
+            m->coords[2 * (j * (n + 1) + i) + 1] = off + (double)j;
+        }
+    uint32_t *e = m->elems;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            uint32_t a = (uint32_t)(j * (n + 1) + i), b = a + 1, c = a + (uint32_t)n + 2,
+                     d = a + (uint32_t)n + 1;
+            if ((i * 7 + j * 13) % 3) {
+                uint32_t x[6] = {a, b, c, a, c, d};
+                memcpy(e, x, sizeof x);
+            } else {
+                uint32_t x[6] = {a, b, d, b, c, d};
+                memcpy(e, x, sizeof x);
+            }
+            e += 6;
+        }
+    m->nv = nv;
+    m->ne = ne;
+    return m;
+}
+
+static void test_grid(qtm_context *ctx)
+{
+    size_t n = 300;
+    qtm_mesh *m = grid(n, 1e9); /* large offset: exact predicates must still hold */
+    qtm_check_report r;
+    EXPECT(qtm_check_mesh(ctx, m, m->coords, m->nv, &r) == QTM_OK);
+    EXPECT(r.valid && r.num_boundary_edges == 4 * n && r.num_hanging == 0);
+    EXPECT(r.num_edges == 3 * n * n + 2 * n);
+    EXPECT(fabs(r.quality.area - (double)(n * n)) < 1e-6);
+    /* move one interior vertex onto a neighbour's edge line: the mesh folds/inverts */
+    size_t v = 150 * (n + 1) + 150;
+    m->coords[2 * v] += 1.5;
+    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+    EXPECT(!r.valid && r.num_inverted > 0);
+    qtm_mesh_free(m);
+    /* drop one triangle in the middle: a hole is fine (two boundary loops) */
+    m = grid(n, 0.0);
+    m->elems[3 * 1000] = m->elems[3 * (m->ne - 1)];
+    m->elems[3 * 1000 + 1] = m->elems[3 * (m->ne - 1) + 1];
+    m->elems[3 * 1000 + 2] = m->elems[3 * (m->ne - 1) + 2];
+    m->ne--;
+    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+    EXPECT(r.valid && r.num_boundary_edges == 4 * n + 3);
+    qtm_mesh_free(m);
+}
+
+int main(void)
+{
+    qtm_context *ctx = qtm_context_new();
+    test_square(ctx);
+    test_inverted(ctx);
+    test_tjunction(ctx);
+    test_three_triangles_on_edge(ctx);
+    test_overlap_crossing(ctx);
+    test_overlap_nested(ctx);
+    test_missing_input(ctx);
+    test_misc(ctx);
+    test_grid(ctx);
+    qtm_context_free(ctx);
+    if (failures)
+        fprintf(stderr, "%d check(s) failed\n", failures);
+    else
+        printf("test_check_mesh: all passed\n");
+    return failures ? 1 : 0;
+}
