@@ -74,6 +74,37 @@ QTM_API size_t qtm_input_num_points(const qtm_input *in);
 QTM_API int qtm_input_dim(const qtm_input *in);
 QTM_API const double *qtm_input_points(const qtm_input *in);
 
+/* ---- segments, holes, regions (PSLG input; Theorems 6-8) -------------------- */
+/* A planar straight-line graph: the points above plus segments between them, hole
+ * points and region points, with Triangle's -p meaning (docs/pslg-input.md). The
+ * segments must not cross or overlap, and no segment may pass through a point; this
+ * is checked when the input is meshed, with messages naming the segments by their
+ * 1-based index (and file line when read from a .poly file). */
+/* Appends nseg segments: endpoints holds 2*nseg 0-based point indices (the points may
+ * be added before or after; indices are checked when meshing). markers holds nseg
+ * boundary markers, or is NULL for all 0. Values are copied. */
+QTM_API qtm_status qtm_input_add_segments(qtm_context *ctx, qtm_input *in, size_t nseg,
+                                          const uint32_t *endpoints, const int32_t *markers);
+/* Appends n hole points (xy: 2n doubles): the region containing each, up to the
+ * enclosing segments, is not meshed. */
+QTM_API qtm_status qtm_input_add_holes(qtm_context *ctx, qtm_input *in, size_t n,
+                                       const double *xy);
+/* Appends n region points (xy: 2n doubles) with a regional attribute each (attr: n
+ * doubles, or NULL for 0) and a maximum triangle area each (max_area: n doubles,
+ * or NULL; a value <= 0 means no constraint). */
+QTM_API qtm_status qtm_input_add_regions(qtm_context *ctx, qtm_input *in, size_t n,
+                                         const double *xy, const double *attr,
+                                         const double *max_area);
+QTM_API size_t qtm_input_num_segments(const qtm_input *in);
+QTM_API const uint32_t *qtm_input_segments(const qtm_input *in);   /* 2*nseg, borrowed */
+QTM_API const int32_t *qtm_input_segment_markers(const qtm_input *in); /* nseg */
+QTM_API size_t qtm_input_num_holes(const qtm_input *in);
+QTM_API const double *qtm_input_holes(const qtm_input *in);        /* 2*nholes */
+QTM_API size_t qtm_input_num_regions(const qtm_input *in);
+/* 4 doubles per region: x, y, attribute, max_area (<= 0: none). Borrowed. */
+QTM_API const double *qtm_input_regions(const qtm_input *in);
+/* ---- end of segments, holes, regions ---------------------------------------- */
+
 /* ---- options ---------------------------------------------------------------- */
 typedef struct qtm_options {
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */

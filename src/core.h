@@ -35,7 +35,28 @@ struct qtm_input {
     int dim;
     size_t n, cap;
     double *pts;                /* n*dim */
+    /* PSLG part, owned by src/pslg/input_segments.c (all NULL/0 for a point set).
+     * The *_line arrays hold the source line of each item when the input was read
+     * from a file (0 = unknown), so messages can say FILE:LINE; source is then the
+     * file name. pt_marker/pt_line cover the first npt_info points only. */
+    size_t nseg, seg_cap;
+    uint32_t *seg;              /* 2*nseg 0-based endpoint indices */
+    int32_t *seg_marker;        /* nseg boundary markers */
+    uint32_t *seg_line;         /* nseg source lines */
+    size_t nhole, hole_cap;
+    double *holes;              /* 2*nhole */
+    uint32_t *hole_line;
+    size_t nregion, region_cap;
+    double *regions;            /* 4*nregion: x, y, attribute, max_area (<= 0 none) */
+    uint32_t *region_line;
+    size_t npt_info;
+    int32_t *pt_marker;         /* point boundary markers (from .node/.poly) */
+    uint32_t *pt_line;          /* point source lines */
+    char *source;               /* file the input came from, or NULL */
 };
+/* Frees the PSLG part of an input and resets it to empty (idempotent); called by
+ * qtm_input_free. Defined in src/pslg/input_segments.c. */
+void qtm__input_free_pslg(qtm_input *in);
 
 /* A mesh: plain arrays, all owned by the struct (free with qtm_mesh_free).
  * Optional arrays are NULL when absent. */
