@@ -29,6 +29,6 @@ void qtm_tri_angles(const double a[2], const double b[2], const double c[2], dou
         const double *o = p[i], *u = p[(i + 1) % 3], *v = p[(i + 2) % 3];
         double ux = u[0] - o[0], uy = u[1] - o[1], vx = v[0] - o[0], vy = v[1] - o[1];
         /* atan2(|cross|, dot) is accurate for small and near-180 angles alike. */
-        deg[i] = atan2(fabs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / M_PI);
+        deg[i] = atan2(fabs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
     }
 }

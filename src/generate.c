@@ -1,0 +1,159 @@
+/* qtm_generate: validate and normalise the input (finite values, duplicates), then run
+ * the mesher of the requested guarantee. */
+#include "core.h"
+#include "mesh2d/aspect_mesher.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void qtm_options_init(qtm_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->guarantee = QTM_GUARANTEE_ASPECT;
+    opt->max_vertices = 0;
+    opt->strict = 0;
+    opt->max_size = 0.0;
+}
+
+typedef struct order_ctx {
+    const double *p;
+} order_ctx;
+
+static int cmp_xy(const void *a, const void *b, void *arg)
+{
+    const double *p = ((const order_ctx *)arg)->p;
+    size_t i = *(const size_t *)a, j = *(const size_t *)b;
+    if (p[2 * i] != p[2 * j])
+        return p[2 * i] < p[2 * j] ? -1 : 1;
+    if (p[2 * i + 1] != p[2 * j + 1])
+        return p[2 * i + 1] < p[2 * j + 1] ? -1 : 1;
+    return i < j ? -1 : (i > j);
+}
+
+/* Sorts idx by (x, y, index) with a bottom-up merge sort (qsort_r is not portable C). */
+static int sort_xy(size_t *idx, size_t n, const double *p)
+{
+    size_t *tmp = malloc((n ? n : 1) * sizeof *tmp);
+    if (!tmp)
+        return -1;
+    order_ctx oc = {p};
+    for (size_t w = 1; w < n; w *= 2) {
+        for (size_t lo = 0; lo < n; lo += 2 * w) {
+            size_t mid = lo + w < n ? lo + w : n, hi = lo + 2 * w < n ? lo + 2 * w : n;
+            size_t i = lo, j = mid, k = lo;
+            while (i < mid && j < hi)
+                tmp[k++] = cmp_xy(&idx[i], &idx[j], &oc) <= 0 ? idx[i++] : idx[j++];
+            while (i < mid)
+                tmp[k++] = idx[i++];
+            while (j < hi)
+                tmp[k++] = idx[j++];
+        }
+        memcpy(idx, tmp, n * sizeof *idx);
+    }
+    free(tmp);
+    return 0;
+}
+
+/* Unique points in order of first occurrence; map[i] = vertex of input point i. */
+static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double **uniq,
+                         size_t *nu, uint32_t **map, size_t *ndup)
+{
+    size_t n = in->n;
+    const double *p = in->pts;
+    size_t *idx = malloc(n * sizeof *idx);
+    uint32_t *first = malloc(n * sizeof *first);
+    *map = malloc(n * sizeof **map);
+    *uniq = malloc(2 * n * sizeof **uniq);
+    if (!idx || !first || !*map || !*uniq) {
+        free(idx);
+        free(first);
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory reading %zu points", n);
+    }
+    for (size_t i = 0; i < n; i++)
+        idx[i] = i;
+    if (sort_xy(idx, n, p)) {
+        free(idx);
+        free(first);
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory sorting %zu points", n);
+    }
+    /* first[i]: the lowest input index with the same coordinates as i. */
+    *ndup = 0;
+    for (size_t k = 0; k < n; k++) {
+        size_t i = idx[k];
+        if (k > 0 && p[2 * i] == p[2 * idx[k - 1]] && p[2 * i + 1] == p[2 * idx[k - 1] + 1]) {
+            first[i] = first[idx[k - 1]];
+            (*ndup)++;
+            if (opt->strict) {
+                qtm_status st = qtm__fail(ctx, QTM_ERR_INPUT, "points %u and %zu are duplicates (%.17g, %.17g)",
+                                          first[i] + 1, i + 1, p[2 * i], p[2 * i + 1]);
+                free(idx);
+                free(first);
+                return st;
+            }
+        } else {
+            first[i] = (uint32_t)i;
+        }
+    }
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (first[i] == i) {
+            (*uniq)[2 * m] = p[2 * i];
+            (*uniq)[2 * m + 1] = p[2 * i + 1];
+            (*map)[i] = (uint32_t)m++;
+        } else {
+            (*map)[i] = (*map)[first[i]];
+        }
+    }
+    *nu = m;
+    free(idx);
+    free(first);
+    return QTM_OK;
+}
+
+qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
+{
+    qtm_options defaults;
+    const qtm_options *opt = opt_in;
+    if (!opt) {
+        qtm_options_init(&defaults);
+        opt = &defaults;
+    }
+    *out = NULL;
+    if (ctx) {
+        ctx->msg[0] = '\0';
+        ctx->warn[0] = '\0';
+    }
+    if (!in || in->dim != 2)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "only 2D input is supported");
+    if (in->n == 0)
+        return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
+    if (in->n >= UINT32_MAX / 4)
+        return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu); the limit is %u", in->n, UINT32_MAX / 4);
+    for (size_t i = 0; i < 2 * in->n; i++)
+        if (!isfinite(in->pts[i]))
+            return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
+                             in->pts[i]);
+    if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
+    double *uniq = NULL;
+    uint32_t *map = NULL;
+    size_t nu = 0, ndup = 0;
+    qtm_status st = dedupe(ctx, in, opt, &uniq, &nu, &map, &ndup);
+    if (st == QTM_OK && nu < 2)
+        st = qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (the input has %zu)", nu);
+    qtm_mesh *m = NULL;
+    if (st == QTM_OK)
+        st = qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
+    free(uniq);
+    if (st != QTM_OK) {
+        free(map);
+        return st;
+    }
+    m->input_map = map;
+    m->n_input_raw = in->n;
+    m->n_dup = ndup;
+    if (ndup)
+        qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
+    *out = m;
+    return QTM_OK;
+}

@@ -1,0 +1,13 @@
+/* Sorting arrays of 128-bit keys (LSD radix sort on the bytes that can differ). */
+#ifndef QTM_KEY_SORT_H
+#define QTM_KEY_SORT_H
+#include "tree_key.h"
+#include <stddef.h>
+
+/* Sorts a[0..n-1] ascending and removes duplicates; keys use only the low `bits`
+ * bits. tmp must hold n keys. Returns the new length. */
+size_t qtm_key_sort_unique(qtm_key *a, size_t n, int bits, qtm_key *tmp);
+/* Index of k in sorted a[0..n-1], or -1. */
+ptrdiff_t qtm_key_find(const qtm_key *a, size_t n, qtm_key k);
+
+#endif

@@ -1,0 +1,25 @@
+/* Refinement of the 2^d-tree around points (paper Sec. 2, C1-C3, and Sec. 6).
+ *
+ * Given for each point a required level (from C1/C2: its leaf must be small enough to
+ * separate it from its nearest neighbour), computes the coarsest 2:1 face-balanced tree
+ * in which each point's leaf is surrounded by 3^d - 1 leaves of its own size (the
+ * "extended neighbours" of C3), raising a point's level while any box of its 3^d block
+ * is split. This is the minimal tree the paper's splitting process produces; the block
+ * condition is applied to the point's own box (not to all children of every crowded
+ * box), which is all the warping step needs. */
+#ifndef QTM_POINT_REFINE_H
+#define QTM_POINT_REFINE_H
+
+#include "tree.h"
+#include <stddef.h>
+
+/* pos: n*d integer coordinates of the points at level `finest`; level[i]: required level
+ * on entry, final level on exit (<= finest). Returns 0; -1 out of memory; -2 when a
+ * point would need a level deeper than finest (*bad set to that point). */
+int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level,
+                      size_t *bad);
+
+/* Key of the level-L box containing point i. */
+qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L);
+
+#endif

@@ -1,0 +1,231 @@
+/* Split sets per level; closure under "parent split" and 2:1 face balance. */
+#include "tree.h"
+#include "key_sort.h"
+#include <stdlib.h>
+#include <string.h>
+
+int qtm_tree_init(qtm_tree *t, int d, int maxlevel)
+{
+    memset(t, 0, sizeof *t);
+    if (d < 1 || d > QTM_MAX_DIM || maxlevel < 0 || maxlevel > qtm_key_max_level(d))
+        return -1;
+    t->d = d;
+    t->nlevels = maxlevel;
+    size_t nl = (size_t)maxlevel + 1;
+    t->split = calloc(nl, sizeof *t->split);
+    t->n = calloc(nl, sizeof *t->n);
+    t->cap = calloc(nl, sizeof *t->cap);
+    if (!t->split || !t->n || !t->cap) {
+        qtm_tree_free(t);
+        return -1;
+    }
+    t->closed = 1;
+    return 0;
+}
+
+void qtm_tree_free(qtm_tree *t)
+{
+    if (t->split)
+        for (int L = 0; L <= t->nlevels; L++)
+            free(t->split[L]);
+    free(t->split);
+    free(t->n);
+    free(t->cap);
+    memset(t, 0, sizeof *t);
+}
+
+void qtm_tree_clear(qtm_tree *t)
+{
+    for (int L = 0; L <= t->nlevels; L++)
+        t->n[L] = 0;
+    t->closed = 1;
+}
+
+static int reserve(qtm_tree *t, int L, size_t need)
+{
+    if (need <= t->cap[L])
+        return 0;
+    size_t c = t->cap[L] ? t->cap[L] : 16;
+    while (c < need)
+        c *= 2;
+    qtm_key *p = realloc(t->split[L], c * sizeof *p);
+    if (!p)
+        return -1;
+    t->split[L] = p;
+    t->cap[L] = c;
+    return 0;
+}
+
+int qtm_tree_add_split(qtm_tree *t, int L, qtm_key k)
+{
+    if (L < 0 || L >= t->nlevels)
+        return -1;
+    if (reserve(t, L, t->n[L] + 1))
+        return -1;
+    t->split[L][t->n[L]++] = k;
+    t->closed = 0;
+    return 0;
+}
+
+int qtm_tree_close(qtm_tree *t, int balance)
+{
+    const int d = t->d;
+    size_t tmp_cap = 0;
+    qtm_key *tmp = NULL;
+    int rc = 0;
+    for (int L = t->nlevels - 1; L >= 0; L--) {
+        size_t n = t->n[L];
+        if (n > tmp_cap) {
+            free(tmp);
+            tmp_cap = n;
+            tmp = malloc(tmp_cap * sizeof *tmp);
+            if (!tmp) {
+                rc = -1;
+                break;
+            }
+        }
+        n = qtm_key_sort_unique(t->split[L], n, d * L, tmp);
+        t->n[L] = n;
+        if (L == 0 || n == 0)
+            continue;
+        /* Parents, and for balance the parents of the face neighbours. */
+        size_t per = balance ? 1 + 2 * (size_t)d : 1;
+        if (reserve(t, L - 1, t->n[L - 1] + n * per)) {
+            rc = -1;
+            break;
+        }
+        qtm_key *dst = t->split[L - 1];
+        size_t m = t->n[L - 1];
+        const qtm_key *src = t->split[L];
+        for (size_t i = 0; i < n; i++) {
+            qtm_key p = qtm_key_parent(d, src[i]);
+            if (m == 0 || dst[m - 1] != p)
+                dst[m++] = p;
+            if (!balance)
+                continue;
+            for (int a = 0; a < d; a++)
+                for (int s = -1; s <= 1; s += 2) {
+                    int off[QTM_MAX_DIM] = {0, 0, 0};
+                    off[a] = s;
+                    qtm_key q;
+                    if (qtm_key_offset(d, L, src[i], off, &q)) {
+                        q = qtm_key_parent(d, q);
+                        if (q != p)
+                            dst[m++] = q;
+                    }
+                }
+        }
+        t->n[L - 1] = m;
+    }
+    free(tmp);
+    if (rc == 0)
+        t->closed = 1;
+    return rc;
+}
+
+int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k)
+{
+    if (L < 0 || L >= t->nlevels)
+        return 0;
+    return qtm_key_find(t->split[L], t->n[L], k) >= 0;
+}
+
+int qtm_tree_is_node(const qtm_tree *t, int L, qtm_key k)
+{
+    if (L == 0)
+        return k == 0;
+    return qtm_tree_is_split(t, L - 1, qtm_key_parent(t->d, k));
+}
+
+size_t qtm_tree_num_leaves(const qtm_tree *t)
+{
+    size_t leaves = 1; /* the root */
+    size_t fan = (size_t)1 << t->d;
+    for (int L = 0; L < t->nlevels; L++)
+        leaves += t->n[L] * (fan - 1);
+    return leaves;
+}
+
+void qtm_tree_leaf_containing(const qtm_tree *t, int L, qtm_key k, int *leaf_level, qtm_key *leaf)
+{
+    /* The finest node among the ancestors of (L, k), including itself. */
+    for (int j = L; j >= 0; j--) {
+        qtm_key a = k >> (t->d * (L - j));
+        if (qtm_tree_is_node(t, j, a)) {
+            if (j == L && qtm_tree_is_split(t, L, k)) {
+                *leaf_level = -1;
+                return;
+            }
+            *leaf_level = j;
+            *leaf = a;
+            return;
+        }
+    }
+    *leaf_level = 0;
+    *leaf = 0;
+}
+
+int qtm_tree_is_complete(const qtm_tree *t)
+{
+    const int d = t->d;
+    const unsigned fan = 1u << d;
+    if (t->nlevels == 0 || t->n[0] == 0) {
+        for (int L = 0; L < t->nlevels; L++)
+            if (t->n[L])
+                return 0;
+        return 1; /* the root is the only leaf */
+    }
+    /* Volume, exactly: leaves of level L plus the carry from finer levels, counted in
+     * units of level-L boxes, must come in whole groups of 2^d at every level. */
+    size_t carry = 0; /* volume of the finer leaves, in boxes of level L+1 */
+    for (int L = t->nlevels; L >= 1; L--) {
+        size_t leaves = 0;
+        for (size_t i = 0; i < t->n[L - 1]; i++) {
+            qtm_key p = t->split[L - 1][i];
+            if (i > 0 && !(t->split[L - 1][i - 1] < p))
+                return 0; /* not sorted and unique */
+            if (!qtm_tree_is_node(t, L - 1, p))
+                return 0; /* a split box whose parent is not split */
+            if (d * (L - 1) < 128 && (p >> (d * (L - 1))) != 0)
+                return 0; /* outside the root */
+            for (unsigned c = 0; c < fan; c++)
+                if (!qtm_tree_is_split(t, L, qtm_key_child(d, p, c)))
+                    leaves++;
+        }
+        if (carry % fan != 0)
+            return 0;
+        carry = leaves + carry / fan; /* now in boxes of level L */
+    }
+    return carry == fan; /* the 2^d children of the root */
+}
+
+int qtm_tree_is_balanced(const qtm_tree *t)
+{
+    const int d = t->d;
+    for (int L = 1; L <= t->nlevels; L++) {
+        /* Leaves at level L: children of split boxes at L-1 that are not split. */
+        for (size_t i = 0; i < t->n[L - 1]; i++)
+            for (unsigned c = 0; c < (1u << d); c++) {
+                qtm_key b = qtm_key_child(d, t->split[L - 1][i], c);
+                if (qtm_tree_is_split(t, L, b))
+                    continue;
+                for (int a = 0; a < d; a++)
+                    for (int s = -1; s <= 1; s += 2) {
+                        int off[QTM_MAX_DIM] = {0, 0, 0};
+                        off[a] = s;
+                        qtm_key q;
+                        if (!qtm_key_offset(d, L, b, off, &q) || !qtm_tree_is_split(t, L, q))
+                            continue;
+                        /* q is split; its children facing b must be leaves. */
+                        for (unsigned cc = 0; cc < (1u << d); cc++) {
+                            unsigned bit = (cc >> a) & 1u;
+                            if (bit != (s < 0 ? 1u : 0u))
+                                continue;
+                            if (qtm_tree_is_split(t, L + 1, qtm_key_child(d, q, cc)))
+                                return 0;
+                        }
+                    }
+            }
+    }
+    return 1;
+}

@@ -1,0 +1,81 @@
+#include "mesh_asserts.h"
+#include "check/mesh_check.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int tma_failures = 0;
+
+tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
+                              double aspect_bound)
+{
+    tma_result r;
+    memset(&r, 0, sizeof r);
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    qtm_mesh *m = NULL;
+    TMA_CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "%s", name);
+    TMA_CHECK(qtm_input_add_points(ctx, in, n, pts) == QTM_OK, "%s", name);
+    qtm_status st = qtm_generate(ctx, in, opt, &m);
+    TMA_CHECK(st == QTM_OK, "%s: generate failed: %s", name, qtm_context_message(ctx));
+    if (st != QTM_OK) {
+        qtm_input_free(in);
+        qtm_context_free(ctx);
+        return r;
+    }
+    qtm_check_report rep;
+    TMA_CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK, "%s: check failed", name);
+    TMA_CHECK(rep.valid, "%s: invalid mesh (inverted %zu, zero %zu, nonmanifold %zu, hanging %zu, overlap %d, missing %zu)",
+              name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_hanging, rep.overlap,
+              rep.num_missing_input);
+    TMA_CHECK(rep.quality.max_aspect <= aspect_bound * (1 + 1e-12), "%s: aspect %.17g > %g", name,
+              rep.quality.max_aspect, aspect_bound);
+    /* input points are the first vertices, bit-exact (after merging duplicates) */
+    const double *v = qtm_mesh_vertices(m);
+    const uint32_t *map = qtm_mesh_input_map(m);
+    int exact = 1;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t k = map ? map[i] : (uint32_t)i;
+        if (memcmp(&v[2 * k], &pts[2 * i], 2 * sizeof(double)) != 0)
+            exact = 0;
+    }
+    TMA_CHECK(exact, "%s: input points not bit-exact first vertices", name);
+    /* covers the root box: area sum equals the bounding box of the vertices */
+    size_t nv = qtm_mesh_num_vertices(m), nt = qtm_mesh_num_elements(m);
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (size_t i = 0; i < nv; i++)
+        for (int a = 0; a < 2; a++) {
+            lo[a] = fmin(lo[a], v[2 * i + a]);
+            hi[a] = fmax(hi[a], v[2 * i + a]);
+        }
+    double box = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+    /* Neumaier-compensated sum of signed areas (naive summation of ~1e6 terms of very
+     * different sizes loses more than 1e-12). */
+    const uint32_t *e = qtm_mesh_elements(m);
+    double sum = 0.0, comp = 0.0;
+    for (size_t t = 0; t < nt; t++) {
+        const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
+        double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+        double s2 = sum + ar;
+        comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
+        sum = s2;
+    }
+    sum += comp;
+    TMA_CHECK(fabs(sum - box) <= 1e-12 * box, "%s: area %.17g vs root box %.17g", name, sum, box);
+    TMA_CHECK(rep.num_boundary_edges > 0 && rep.num_unused_vertices == 0, "%s: unused vertices %zu", name,
+              rep.num_unused_vertices);
+    r.nv = nv;
+    r.nt = nt;
+    r.n_input = qtm_mesh_num_input_vertices(m);
+    r.max_aspect = rep.quality.max_aspect;
+    r.min_angle = rep.quality.min_angle_deg;
+    r.max_angle = rep.quality.max_angle_deg;
+    r.ok = rep.valid;
+    printf("%-28s n=%-7zu vertices=%-9zu triangles=%-9zu tri/pt=%7.2f aspect=%.4f angles=[%.2f, %.2f]\n", name, n,
+           nv, nt, (double)nt / (double)n, rep.quality.max_aspect, rep.quality.min_angle_deg,
+           rep.quality.max_angle_deg);
+    qtm_mesh_free(m);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+    return r;
+}

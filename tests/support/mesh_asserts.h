@@ -1,0 +1,29 @@
+/* Shared assertions for mesher tests: run the checker oracle and the guarantees. */
+#ifndef QTM_TEST_MESH_ASSERTS_H
+#define QTM_TEST_MESH_ASSERTS_H
+#include "qtmesh.h"
+#include <stdio.h>
+
+extern int tma_failures;
+#define TMA_CHECK(cond, ...)                                                                   \
+    do {                                                                                       \
+        if (!(cond)) {                                                                         \
+            tma_failures++;                                                                    \
+            fprintf(stderr, "%s:%d: FAILED %s: ", __FILE__, __LINE__, #cond);                \
+            fprintf(stderr, __VA_ARGS__);                                                      \
+            fputc('\n', stderr);                                                               \
+        }                                                                                      \
+    } while (0)
+
+typedef struct tma_result {
+    size_t nv, nt, n_input;
+    double max_aspect, min_angle, max_angle;
+    int ok;
+} tma_result;
+
+/* Meshes pts with opt, checks validity, conformity, input points (bit-exact and as the
+ * first vertices), area == bounding box area of the mesh (the root box) to 1e-12
+ * relative, and aspect ratio <= aspect_bound. Prints one line. */
+tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
+                              double aspect_bound);
+#endif
