@@ -1,0 +1,26 @@
+/* Mesh readers: Triangle .node + .ele pair and Gmsh MSH 4.1 ASCII.
+ * Errors: QTM_ERR_INPUT "FILE:LINE: what is wrong", QTM_ERR_USAGE for an unknown
+ * extension, QTM_ERR_NOMEM. */
+#ifndef QTM_IO_MESH_READER_H
+#define QTM_IO_MESH_READER_H
+
+#include "../core.h"
+
+/* Reads a mesh, choosing the format by extension: BASE.ele or BASE.node (reads both
+ * BASE.node and BASE.ele), or .msh. On failure *out is NULL. The mesh has n_input = 0
+ * (a file does not say which vertices were input points). */
+qtm_status qtm_io_read_mesh(qtm_context *ctx, const char *path, qtm_mesh **out);
+
+/* The Triangle pair: base is the path without extension. */
+qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mesh **out);
+
+/* Gmsh MSH 4.1 ASCII: $Nodes/$Elements with entity blocks. Triangles (type 2) make a
+ * 2D mesh (all z must be 0); if tetrahedra (type 4) are present they are the elements
+ * (a 3D mesh) and triangles are skipped; points and lines are skipped; other types are
+ * an error. The first physical tag of an element's entity, if any, goes to elem_attr. */
+qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out);
+
+/* 1 if path ends with ext (e.g. ".msh", compared case-insensitively). */
+int qtm_io_has_ext(const char *path, const char *ext);
+
+#endif

@@ -1,0 +1,27 @@
+/* Mesh writers. Every writer writes to a temporary file next to the target and renames
+ * it on success; on failure no output file is left behind (and an existing target is
+ * untouched). Coordinates are written so that they read back bit-exact.
+ * Errors: QTM_ERR_INPUT "PATH: cannot create/write ...: reason", QTM_ERR_USAGE (unknown
+ * extension, or a mesh the format cannot hold), QTM_ERR_NOMEM. */
+#ifndef QTM_IO_MESH_WRITER_H
+#define QTM_IO_MESH_WRITER_H
+
+#include "../core.h"
+
+/* Chooses the format by extension: .node or .ele (writes the BASE.node + BASE.ele pair),
+ * .msh (Gmsh 4.1 ASCII), .vtu (VTK XML, ASCII), .svg (picture). */
+qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path);
+
+/* Triangle's pair BASE.node + BASE.ele: 1-based, markers and the first region
+ * attribute when present. */
+qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char *base);
+/* Gmsh MSH 4.1 ASCII, z = 0; one surface entity, or one per region attribute (with
+ * physical tag = the attribute when all are positive, else 1, 2, ... in sorted order). */
+qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *path);
+/* VTK XML UnstructuredGrid, ASCII; cell data "region" when elem_attr is present. */
+qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *path);
+/* SVG picture, about 1000 px: triangles filled by smallest angle (red 0 deg -> green
+ * 30 deg -> blue 60 deg), thin edges, input vertices as dots. 2D triangles only. */
+qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path);
+
+#endif

@@ -1,0 +1,157 @@
+/* Triangle .node reader (see node_reader.h). */
+#include "node_reader.h"
+#include <stdlib.h>
+#include <string.h>
+
+void qtm_io_nodes_free(qtm_io_nodes *nd)
+{
+    if (!nd)
+        return;
+    free(nd->xy);
+    free(nd->marker);
+    nd->xy = NULL;
+    nd->marker = NULL;
+}
+
+qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out)
+{
+    memset(out, 0, sizeof *out);
+    int r = qtm_io_lex_next_data_line(lx);
+    if (r < 0)
+        return QTM_ERR_INPUT;
+    if (r == 0) {
+        lx->line_no++;
+        return qtm_io_lex_error(lx, "file is empty (expected the header line "
+                                    "'<#points> <dim> <#attributes> <#markers>')");
+    }
+    long long n, dim = 2, nattr = 0, nmark = 0;
+    qtm_status st = qtm_io_lex_int(lx, "number of points", 0, 9223372036854775807LL, &n);
+    if (st)
+        return st;
+    if (qtm_io_lex_has_token(lx) && (st = qtm_io_lex_int(lx, "dimension", -1000000, 1000000, &dim)))
+        return st;
+    if (dim != 2)
+        return qtm_io_lex_error(lx, "dimension is %lld, only 2 is supported", dim);
+    if (qtm_io_lex_has_token(lx) &&
+        (st = qtm_io_lex_int(lx, "number of attributes", 0, 1000, &nattr)))
+        return st;
+    if (qtm_io_lex_has_token(lx) &&
+        (st = qtm_io_lex_int(lx, "number of boundary markers", 0, 1, &nmark)))
+        return st;
+    if ((st = qtm_io_lex_end(lx)))
+        return st;
+    if (n == 0 && !allow_empty)
+        return qtm_io_lex_error(lx, "the header says there are no points");
+    /* Each point line takes at least 6 bytes ("1 0 0\n"): refuse absurd counts before
+     * allocating anything. */
+    if (lx->file_size && (unsigned long long)n > lx->file_size / 6)
+        return qtm_io_lex_error(lx, "header claims %lld points but the file has only %llu "
+                                    "bytes (truncated file or bad count)", n, lx->file_size);
+    if ((unsigned long long)n >= 0xffffffffULL)
+        return qtm__fail(lx->ctx, QTM_ERR_LIMIT, "%s:%llu: %lld points is more than supported "
+                         "(2^32-1)", lx->path, lx->line_no, n);
+    out->n = (size_t)n;
+    out->nattr = (int)nattr;
+    out->has_marker = nmark != 0;
+    out->xy = malloc(((size_t)n ? (size_t)n : 1) * 2 * sizeof *out->xy);
+    unsigned char *seen = calloc((size_t)n ? (size_t)n : 1, 1);
+    if (nmark)
+        out->marker = malloc(((size_t)n ? (size_t)n : 1) * sizeof *out->marker);
+    if (!out->xy || !seen || (nmark && !out->marker)) {
+        free(seen);
+        qtm_io_nodes_free(out);
+        return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory reading %lld points from %s", n,
+                         lx->path);
+    }
+    unsigned long long header_line = lx->line_no;
+    for (size_t i = 0; i < (size_t)n; i++) {
+        r = qtm_io_lex_next_data_line(lx);
+        if (r < 0) {
+            st = QTM_ERR_INPUT;
+            goto fail;
+        }
+        if (r == 0) {
+            lx->line_no++;
+            st = qtm_io_lex_error(lx, "unexpected end of file: the header (line %llu) promised "
+                                      "%lld points, found %zu", header_line, n, i);
+            goto fail;
+        }
+        long long idx;
+        if ((st = qtm_io_lex_int(lx, "point index", -9223372036854775807LL, 9223372036854775807LL,
+                                 &idx)))
+            goto fail;
+        if (i == 0) {
+            if (idx != 0 && idx != 1) {
+                st = qtm_io_lex_error(lx, "the first point index must be 0 or 1, found %lld",
+                                      idx);
+                goto fail;
+            }
+            out->base = (int)idx;
+        }
+        if (idx < out->base || idx - out->base >= n) {
+            st = qtm_io_lex_error(lx, "point index %lld out of range [%d, %lld]", idx, out->base,
+                                  n - 1 + out->base);
+            goto fail;
+        }
+        size_t k = (size_t)(idx - out->base);
+        if (seen[k]) {
+            st = qtm_io_lex_error(lx, "point index %lld appears twice", idx);
+            goto fail;
+        }
+        seen[k] = 1;
+        if ((st = qtm_io_lex_double(lx, "x coordinate", &out->xy[2 * k])) ||
+            (st = qtm_io_lex_double(lx, "y coordinate", &out->xy[2 * k + 1])))
+            goto fail;
+        for (long long a = 0; a < nattr; a++) {
+            double dummy;
+            if ((st = qtm_io_lex_double(lx, "attribute", &dummy)))
+                goto fail;
+        }
+        if (nmark) {
+            long long mk;
+            if ((st = qtm_io_lex_int(lx, "boundary marker", INT32_MIN, INT32_MAX, &mk)))
+                goto fail;
+            out->marker[k] = (int32_t)mk;
+        }
+        if ((st = qtm_io_lex_end(lx)))
+            goto fail;
+    }
+    free(seen);
+    return QTM_OK;
+fail:
+    free(seen);
+    qtm_io_nodes_free(out);
+    return st;
+}
+
+qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out)
+{
+    *out = NULL;
+    qtm_lexer lx;
+    qtm_status st = qtm_io_lex_open(ctx, path, 1, &lx);
+    if (st)
+        return st;
+    qtm_io_nodes nd;
+    st = qtm_io_read_node_section(&lx, 0, &nd);
+    if (st == QTM_OK) {
+        int r = qtm_io_lex_next_data_line(&lx);
+        if (r < 0)
+            st = QTM_ERR_INPUT;
+        else if (r > 0)
+            st = qtm_io_lex_error(&lx, "unexpected data after the last of the %zu points "
+                                       "(wrong count in the header?)", nd.n);
+    }
+    if (st == QTM_OK) {
+        qtm_input *in = NULL;
+        st = qtm_input_new(ctx, 2, &in);
+        if (st == QTM_OK)
+            st = qtm_input_add_points(ctx, in, nd.n, nd.xy);
+        if (st == QTM_OK)
+            *out = in;
+        else
+            qtm_input_free(in);
+    }
+    qtm_io_nodes_free(&nd);
+    qtm_io_lex_close(&lx);
+    return st;
+}

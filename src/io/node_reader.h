@@ -1,0 +1,33 @@
+/* Reader for Triangle's .node format (2D):
+ *     # comments anywhere, blank lines ignored
+ *     <#points> <dim=2> <#attributes> <#boundary markers (0 or 1)>
+ *     <index> <x> <y> [attributes...] [marker]      (one line per point)
+ * The first index (0 or 1) fixes the numbering; indices may come in any order but must
+ * be in range and not repeat. Coordinates are parsed with strtod and kept exactly.
+ * Errors: QTM_ERR_INPUT "FILE:LINE: what is wrong", QTM_ERR_NOMEM. */
+#ifndef QTM_IO_NODE_READER_H
+#define QTM_IO_NODE_READER_H
+
+#include "../core.h"
+#include "lexer.h"
+
+/* A node section as read (also the first part of .poly files). */
+typedef struct qtm_io_nodes {
+    size_t n;           /* number of points */
+    int base;           /* 0 or 1: number of the first point */
+    int nattr;          /* attributes per point (read and checked, not kept) */
+    int has_marker;     /* markers were present */
+    double *xy;         /* n*2, in index order */
+    int32_t *marker;    /* n markers or NULL */
+} qtm_io_nodes;
+
+/* Reads the header line and the n point lines from lx. allow_empty: a count of 0 is
+ * accepted (as .poly files do when points are in a separate .node). On failure the
+ * arrays are freed. Free with qtm_io_nodes_free. */
+qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out);
+void qtm_io_nodes_free(qtm_io_nodes *nd);
+
+/* Reads a .node file into a new input (the points in index order). */
+qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out);
+
+#endif

@@ -1,0 +1,210 @@
+/* Buffered, atomic (temp + rename) output files and fast number formatting. */
+#include "outbuf.h"
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
+{
+    memset(ob, 0, sizeof *ob);
+    ob->fd = -1;
+    size_t n = strlen(path);
+    ob->path = malloc(n + 1);
+    ob->tmp = malloc(n + 64);
+    ob->buf = malloc(QTM_OUTBUF_SIZE);
+    if (!ob->path || !ob->tmp || !ob->buf) {
+        free(ob->path);
+        free(ob->tmp);
+        free(ob->buf);
+        memset(ob, 0, sizeof *ob);
+        ob->fd = -1;
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory opening %s", path);
+    }
+    memcpy(ob->path, path, n + 1);
+    int e = 0;
+    for (int attempt = 0; attempt < 100; attempt++) {
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        unsigned long salt = (unsigned long)ts.tv_nsec ^ ((unsigned long)(uintptr_t)ob >> 4) ^
+                             ((unsigned long)attempt * 2654435761u);
+        snprintf(ob->tmp, n + 64, "%s.tmp%ld.%lx", path, (long)getpid(), salt & 0xffffffUL);
+        ob->fd = open(ob->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (ob->fd >= 0)
+            return QTM_OK;
+        e = errno;
+        if (e != EEXIST)
+            break;
+    }
+    free(ob->path);
+    free(ob->tmp);
+    free(ob->buf);
+    memset(ob, 0, sizeof *ob);
+    ob->fd = -1;
+    return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot create output file: %s", path, strerror(e));
+}
+
+void qtm_io_out_flush(qtm_outbuf *ob)
+{
+    size_t off = 0;
+    while (!ob->failed && off < ob->len) {
+        ssize_t w = write(ob->fd, ob->buf + off, ob->len - off);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            ob->failed = 1;
+            ob->err = errno;
+            break;
+        }
+        off += (size_t)w;
+    }
+    ob->written += off;
+    ob->len = 0;
+}
+
+void qtm_io_out_mem(qtm_outbuf *ob, const char *s, size_t n)
+{
+    while (n > 0) {
+        if (ob->len == QTM_OUTBUF_SIZE)
+            qtm_io_out_flush(ob);
+        size_t k = QTM_OUTBUF_SIZE - ob->len;
+        if (k > n)
+            k = n;
+        memcpy(ob->buf + ob->len, s, k);
+        ob->len += k;
+        s += k;
+        n -= k;
+    }
+}
+
+void qtm_io_out_str(qtm_outbuf *ob, const char *s) { qtm_io_out_mem(ob, s, strlen(s)); }
+
+static void release(qtm_outbuf *ob)
+{
+    free(ob->path);
+    free(ob->tmp);
+    free(ob->buf);
+    ob->path = ob->tmp = ob->buf = NULL;
+    ob->fd = -1;
+}
+
+void qtm_io_out_abort(qtm_outbuf *ob)
+{
+    if (ob->fd < 0)
+        return;
+    close(ob->fd);
+    unlink(ob->tmp);
+    release(ob);
+}
+
+qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob)
+{
+    qtm_io_out_flush(ob);
+    int e = ob->failed ? ob->err : 0;
+    if (close(ob->fd) != 0 && !e)
+        e = errno;
+    ob->fd = -1;
+    if (!e && rename(ob->tmp, ob->path) != 0)
+        e = errno;
+    qtm_status st = QTM_OK;
+    if (e) {
+        unlink(ob->tmp);
+        st = qtm__fail(ctx, e == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_INPUT,
+                       "%s: cannot write output file: %s", ob->path, strerror(e));
+    }
+    release(ob);
+    return st;
+}
+
+/* ---- number formatting ------------------------------------------------------------ */
+
+static const char digits2[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+char *qtm_io_fmt_u64(char *p, uint64_t v)
+{
+    char tmp[24];
+    char *e = tmp + sizeof tmp, *s = e;
+    while (v >= 100) {
+        unsigned r = (unsigned)(v % 100);
+        v /= 100;
+        s -= 2;
+        memcpy(s, digits2 + 2 * r, 2);
+    }
+    if (v >= 10) {
+        s -= 2;
+        memcpy(s, digits2 + 2 * v, 2);
+    } else {
+        *--s = (char)('0' + v);
+    }
+    size_t n = (size_t)(e - s);
+    memcpy(p, s, n);
+    return p + n;
+}
+
+char *qtm_io_fmt_i64(char *p, int64_t v)
+{
+    if (v < 0) {
+        *p++ = '-';
+        return qtm_io_fmt_u64(p, (uint64_t)0 - (uint64_t)v);
+    }
+    return qtm_io_fmt_u64(p, (uint64_t)v);
+}
+
+static const double pow10tab[18] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
+                                    1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17};
+
+char *qtm_io_fmt_double(char *p, double d)
+{
+    if (d == 0.0) {
+        if (signbit(d))
+            *p++ = '-';
+        *p++ = '0';
+        return p;
+    }
+    double a = fabs(d);
+    if (a >= 1e-5 && a < 9007199254740992.0) {
+        /* Smallest k with d == N / 10^k for an integer |N| < 2^53: both N and 10^k are
+         * exact doubles and IEEE division rounds correctly, as does strtod, so the
+         * decimal N * 10^-k reads back as exactly d. */
+        for (int k = 0; k < 18; k++) {
+            double s = a * pow10tab[k];
+            if (s >= 9007199254740992.0)
+                break;
+            double r = nearbyint(s);
+            if (r / pow10tab[k] == a) {
+                uint64_t nn = (uint64_t)r;
+                if (d < 0)
+                    *p++ = '-';
+                char dig[24];
+                char *de = qtm_io_fmt_u64(dig, nn);
+                int nd = (int)(de - dig);
+                if (k == 0) {
+                    memcpy(p, dig, (size_t)nd);
+                    return p + nd;
+                }
+                if (nd > k) {
+                    memcpy(p, dig, (size_t)(nd - k));
+                    p += nd - k;
+                    *p++ = '.';
+                    memcpy(p, dig + nd - k, (size_t)k);
+                    return p + k;
+                }
+                *p++ = '0';
+                *p++ = '.';
+                for (int z = nd; z < k; z++)
+                    *p++ = '0';
+                memcpy(p, dig, (size_t)nd);
+                return p + nd;
+            }
+        }
+    }
+    int n = snprintf(p, 32, "%.17g", d);
+    return p + (n > 0 ? n : 0);
+}

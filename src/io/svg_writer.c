@@ -1,0 +1,152 @@
+/* SVG picture of a 2D triangle mesh. Triangles are grouped into 12 colour classes by
+ * their smallest angle (5-degree steps from 0 to 60) and each class is one <path>, so
+ * the file stays compact (about 30 bytes per triangle) and loads with 1e5+ triangles.
+ * Coordinates are integers in units of 1/100 px (viewBox), y flipped upward. */
+#include "../geom/tri_quality.h"
+#include "mesh_writer.h"
+#include "outbuf.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SVG_PX 1000.0
+#define SVG_UNIT 100.0 /* viewBox units per px */
+#define NCLASS 12
+
+typedef struct frame {
+    double x0, y1, s; /* px = (x - x0) * s, py = (y1 - y) * s */
+} frame;
+
+static char *put_xy(char *p, const frame *f, const double *c)
+{
+    long long x = llround((c[0] - f->x0) * f->s * SVG_UNIT);
+    long long y = llround((f->y1 - c[1]) * f->s * SVG_UNIT);
+    p = qtm_io_fmt_i64(p, x);
+    *p++ = ' ';
+    return qtm_io_fmt_i64(p, y);
+}
+
+/* Colour of class i: hue from red (0 deg smallest angle) to blue (60 deg). */
+static void class_colour(int i, char out[8])
+{
+    double h = ((double)i + 0.5) / NCLASS * 240.0 / 60.0; /* hue sextant, 0..4 */
+    double x = 1.0 - fabs(fmod(h, 2.0) - 1.0);
+    double r = 0, g = 0, b = 0;
+    if (h < 1) { r = 1; g = x; }
+    else if (h < 2) { r = x; g = 1; }
+    else if (h < 3) { g = 1; b = x; }
+    else { g = x; b = 1; }
+    /* pastel: mix with white so edges stay visible */
+    snprintf(out, 8, "#%02x%02x%02x", (int)(255 * (0.35 + 0.65 * r)),
+             (int)(255 * (0.35 + 0.65 * g)), (int)(255 * (0.35 + 0.65 * b)));
+}
+
+qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path)
+{
+    if (m->dim != 2 || m->npe != 3)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "%s: SVG pictures need a 2D triangle mesh", path);
+    double lo[2] = {0, 0}, hi[2] = {1, 1};
+    int any = 0;
+    for (size_t i = 0; i < m->nv; i++) {
+        const double *c = m->coords + 2 * i;
+        if (!isfinite(c[0]) || !isfinite(c[1]))
+            continue;
+        for (int d = 0; d < 2; d++) {
+            if (!any || c[d] < lo[d]) lo[d] = c[d];
+            if (!any || c[d] > hi[d]) hi[d] = c[d];
+        }
+        any = 1;
+    }
+    double w = hi[0] - lo[0], h = hi[1] - lo[1], ext = w > h ? w : h;
+    if (!(ext > 0))
+        ext = 1.0;
+    frame f = {lo[0], hi[1], SVG_PX / ext};
+    double pad = 10.0; /* px */
+    long long W = llround(w * f.s + 2 * pad), H = llround(h * f.s + 2 * pad);
+    f.x0 -= pad / f.s;
+    f.y1 += pad / f.s;
+
+    unsigned char *cls = malloc(m->ne ? m->ne : 1);
+    if (!cls)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", path);
+    size_t count[NCLASS] = {0};
+    for (size_t t = 0; t < m->ne; t++) {
+        const uint32_t *e = m->elems + 3 * t;
+        cls[t] = 255;
+        if (e[0] >= m->nv || e[1] >= m->nv || e[2] >= m->nv)
+            continue;
+        double deg[3];
+        qtm_tri_angles(m->coords + 2 * (size_t)e[0], m->coords + 2 * (size_t)e[1],
+                       m->coords + 2 * (size_t)e[2], deg);
+        double mn = deg[0] < deg[1] ? deg[0] : deg[1];
+        mn = mn < deg[2] ? mn : deg[2];
+        int c = isfinite(mn) ? (int)(mn / (60.0 / NCLASS)) : 0;
+        c = c < 0 ? 0 : c >= NCLASS ? NCLASS - 1 : c;
+        cls[t] = (unsigned char)c;
+        count[c]++;
+    }
+
+    qtm_outbuf ob;
+    qtm_status st = qtm_io_out_open(ctx, path, &ob);
+    if (st) {
+        free(cls);
+        return st;
+    }
+    char buf[512];
+    snprintf(buf, sizeof buf,
+             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%lld\" height=\"%lld\" "
+             "viewBox=\"0 0 %lld %lld\">\n"
+             "<title>qtmesh: %zu vertices, %zu triangles; fill = smallest angle "
+             "(red 0, blue 60 degrees)</title>\n"
+             "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
+             "<g stroke=\"#303030\" stroke-width=\"0.25\" stroke-linejoin=\"round\" "
+             "vector-effect=\"non-scaling-stroke\">\n",
+             W, H, W * (long long)SVG_UNIT, H * (long long)SVG_UNIT, m->nv, m->ne);
+    qtm_io_out_str(&ob, buf);
+    for (int c = 0; c < NCLASS; c++) {
+        if (!count[c])
+            continue;
+        char col[8];
+        class_colour(c, col);
+        snprintf(buf, sizeof buf, "<path vector-effect=\"non-scaling-stroke\" fill=\"%s\" d=\"",
+                 col);
+        qtm_io_out_str(&ob, buf);
+        for (size_t t = 0; t < m->ne; t++) {
+            if (cls[t] != c)
+                continue;
+            const uint32_t *e = m->elems + 3 * t;
+            char *p = qtm_io_out_reserve(&ob, 160);
+            *p++ = 'M';
+            p = put_xy(p, &f, m->coords + 2 * (size_t)e[0]);
+            *p++ = 'L';
+            p = put_xy(p, &f, m->coords + 2 * (size_t)e[1]);
+            *p++ = 'L';
+            p = put_xy(p, &f, m->coords + 2 * (size_t)e[2]);
+            *p++ = 'Z';
+            qtm_io_out_advance(&ob, p);
+        }
+        qtm_io_out_str(&ob, "\"/>\n");
+    }
+    qtm_io_out_str(&ob, "</g>\n");
+    size_t nin = m->n_input < m->nv ? m->n_input : m->nv;
+    if (nin) {
+        qtm_io_out_str(&ob, "<path fill=\"none\" stroke=\"#000000\" stroke-width=\"3\" "
+                            "stroke-linecap=\"round\" vector-effect=\"non-scaling-stroke\" d=\"");
+        for (size_t i = 0; i < nin; i++) {
+            const double *c = m->coords + 2 * i;
+            if (!isfinite(c[0]) || !isfinite(c[1]))
+                continue;
+            char *p = qtm_io_out_reserve(&ob, 64);
+            *p++ = 'M';
+            p = put_xy(p, &f, c);
+            memcpy(p, "h0", 2);
+            qtm_io_out_advance(&ob, p + 2);
+        }
+        qtm_io_out_str(&ob, "\"/>\n");
+    }
+    qtm_io_out_str(&ob, "</svg>\n");
+    free(cls);
+    return qtm_io_out_commit(ctx, &ob);
+}

@@ -1,0 +1,250 @@
+/* Readers and writers: number formatting round-trips bit-exact; meshes written as
+ * .node/.ele and .msh read back identical; failed writes leave no file behind. */
+#include "check/mesh_check.h"
+#include "io/mesh_reader.h"
+#include "io/mesh_writer.h"
+#include "io/node_reader.h"
+#include "io/outbuf.h"
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static int failures;
+#define EXPECT(cond)                                                                     \
+    do {                                                                                 \
+        if (!(cond)) {                                                                   \
+            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);          \
+            failures++;                                                                  \
+        }                                                                                \
+    } while (0)
+
+static uint64_t rng_state = 0x9e3779b97f4a7c15ULL;
+static uint64_t rnd(void)
+{
+    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+static double urand(void) { return (double)(rnd() >> 11) * 0x1p-53; }
+
+static void test_format(void)
+{
+    char buf[64];
+    long bad = 0, n = 0;
+    for (int i = 0; i < 400000; i++) {
+        double d;
+        switch (i % 4) {
+        case 0: { uint64_t b = rnd(); memcpy(&d, &b, 8); break; }  /* any bit pattern */
+        case 1: d = urand(); break;
+        case 2: d = (urand() - 0.5) * 1e6; break;
+        default: d = ldexp(floor(urand() * 4096), -(int)(rnd() % 40)); break; /* dyadic */
+        }
+        if (!isfinite(d))
+            continue;
+        char *e = qtm_io_fmt_double(buf, d);
+        *e = '\0';
+        double back = strtod(buf, NULL);
+        n++;
+        if (memcmp(&back, &d, 8) != 0) {
+            if (bad++ < 5)
+                fprintf(stderr, "format %.17g -> '%s' -> %.17g\n", d, buf, back);
+        }
+    }
+    EXPECT(bad == 0 && n > 300000);
+    char *e = qtm_io_fmt_double(buf, -0.0);
+    *e = '\0';
+    EXPECT(strcmp(buf, "-0") == 0);
+    e = qtm_io_fmt_double(buf, 0.375);
+    *e = '\0';
+    EXPECT(strcmp(buf, "0.375") == 0);
+    e = qtm_io_fmt_u64(buf, 18446744073709551615ULL);
+    *e = '\0';
+    EXPECT(strcmp(buf, "18446744073709551615") == 0);
+    e = qtm_io_fmt_i64(buf, INT64_MIN);
+    *e = '\0';
+    EXPECT(strcmp(buf, "-9223372036854775808") == 0);
+}
+
+/* A valid n x n grid mesh with jittered interior vertices (ugly doubles). */
+static qtm_mesh *grid(size_t n, int attrs)
+{
+    size_t nv = (n + 1) * (n + 1), ne = 2 * n * n;
+    qtm_mesh *m = qtm__mesh_new(2, 3, nv, ne);
+    for (size_t j = 0; j <= n; j++)
+        for (size_t i = 0; i <= n; i++) {
+            double jx = (i > 0 && i < n) ? 0.3 * (urand() - 0.5) : 0.0;
+            double jy = (j > 0 && j < n) ? 0.3 * (urand() - 0.5) : 0.0;
+            m->coords[2 * (j * (n + 1) + i)] = 1e3 + ((double)i + jx) / 7.0;
+            m->coords[2 * (j * (n + 1) + i) + 1] = -5e-3 + ((double)j + jy) / 3.0;
+        }
+    if (attrs)
+        m->elem_attr = malloc(ne * sizeof *m->elem_attr);
+    uint32_t *e = m->elems;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            uint32_t a = (uint32_t)(j * (n + 1) + i), b = a + 1, c = a + (uint32_t)n + 2,
+                     d = a + (uint32_t)n + 1;
+            uint32_t x[6] = {a, b, c, a, c, d};
+            memcpy(e, x, sizeof x);
+            if (attrs) {
+                size_t t = (size_t)(e - m->elems) / 3;
+                m->elem_attr[t] = m->elem_attr[t + 1] = i < n / 2 ? 7 : -2;
+            }
+            e += 6;
+        }
+    m->nv = nv;
+    m->ne = ne;
+    m->n_input = 5;
+    return m;
+}
+
+static int same_mesh(const qtm_mesh *a, const qtm_mesh *b, int attrs)
+{
+    if (a->nv != b->nv || a->ne != b->ne || a->dim != b->dim || a->npe != b->npe)
+        return 0;
+    if (memcmp(a->coords, b->coords, a->nv * 2 * sizeof(double)) != 0)
+        return 0;
+    if (memcmp(a->elems, b->elems, a->ne * 3 * sizeof(uint32_t)) != 0)
+        return 0;
+    if (attrs && (!b->elem_attr || memcmp(a->elem_attr, b->elem_attr, a->ne * 4) != 0))
+        return 0;
+    return 1;
+}
+
+static int count_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d)))
+        if (e->d_name[0] != '.')
+            n++;
+    closedir(d);
+    return n;
+}
+
+static void test_meshes(qtm_context *ctx, const char *tmp)
+{
+    char path[512];
+    qtm_mesh *m = grid(40, 1), *r = NULL;
+    /* .node/.ele */
+    snprintf(path, sizeof path, "%s/g.ele", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK);
+    EXPECT(r && same_mesh(m, r, 1));
+    qtm_mesh_free(r);
+    snprintf(path, sizeof path, "%s/g.node", tmp);
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK); /* either name of the pair */
+    EXPECT(r && same_mesh(m, r, 1));
+    qtm_check_report rep;
+    EXPECT(r && qtm_check_mesh(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
+    qtm_mesh_free(r);
+    /* the .node file reads as a point set, bit-exact */
+    qtm_input *in = NULL;
+    EXPECT(qtm_io_read_node(ctx, path, &in) == QTM_OK);
+    EXPECT(in && qtm_input_num_points(in) == m->nv &&
+           memcmp(qtm_input_points(in), m->coords, m->nv * 16) == 0);
+    qtm_input_free(in);
+    /* .msh with regions (negative attribute: physical tags renumbered, order kept) */
+    snprintf(path, sizeof path, "%s/g.msh", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    r = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK);
+    if (r) {
+        EXPECT(r->nv == m->nv && r->ne == m->ne && r->elem_attr);
+        EXPECT(memcmp(r->coords, m->coords, m->nv * 16) == 0);
+        EXPECT(qtm_check_mesh(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
+    }
+    qtm_mesh_free(r);
+    /* .msh with positive regions: exact round trip; elements grouped by region */
+    for (size_t t = 0; t < m->ne; t++)
+        m->elem_attr[t] = m->elem_attr[t] < 0 ? 3 : 9;
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    r = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK);
+    if (r) {
+        size_t n3 = 0;
+        for (size_t t = 0; t < r->ne; t++)
+            n3 += r->elem_attr[t] == 3;
+        EXPECT(n3 == m->ne / 2 && r->elem_attr[0] == 3 && r->elem_attr[r->ne - 1] == 9);
+    }
+    qtm_mesh_free(r);
+    /* .msh without regions: identical */
+    free(m->elem_attr);
+    m->elem_attr = NULL;
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    r = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK);
+    EXPECT(r && same_mesh(m, r, 0) && !r->elem_attr);
+    qtm_mesh_free(r);
+    /* .vtu and .svg are written */
+    struct stat sb;
+    snprintf(path, sizeof path, "%s/g.vtu", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0 && sb.st_size > 1000);
+    snprintf(path, sizeof path, "%s/g.svg", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0 && sb.st_size > 1000);
+    /* unknown extension */
+    snprintf(path, sizeof path, "%s/g.xyz", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_USAGE && stat(path, &sb) != 0);
+    /* failures leave nothing: missing directory; target is a directory */
+    int before = count_entries(tmp);
+    snprintf(path, sizeof path, "%s/nodir/g.msh", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(strstr(qtm_context_message(ctx), "nodir/g.msh") != NULL);
+    snprintf(path, sizeof path, "%s/adir.msh", tmp);
+    mkdir(path, 0755);
+    before = count_entries(tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(count_entries(tmp) == before); /* temporary file removed */
+    rmdir(path);
+    snprintf(path, sizeof path, "%s/adir", tmp);
+    mkdir(path, 0755);
+    snprintf(path, sizeof path, "%s/adir.ele", tmp);
+    mkdir(path, 0755); /* the .ele half cannot be written: neither half may appear */
+    before = count_entries(tmp);
+    snprintf(path, sizeof path, "%s/adir.node", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(count_entries(tmp) == before && stat(path, &sb) != 0);
+    qtm_mesh_free(m);
+}
+
+static void test_data(qtm_context *ctx, const char *data)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/uniform_1e3.node", data);
+    qtm_input *in = NULL;
+    EXPECT(qtm_io_read_node(ctx, path, &in) == QTM_OK);
+    EXPECT(in && qtm_input_num_points(in) == 1000);
+    if (in) {
+        const double *p = qtm_input_points(in);
+        EXPECT(p[0] == 0.4372008806278209 && p[1] == 0.8767156344180049);
+    }
+    qtm_input_free(in);
+}
+
+int main(int argc, char **argv)
+{
+    const char *data = argc > 1 ? argv[1] : "tests/data";
+    char tmp[] = "/tmp/qtm_io_XXXXXX";
+    if (!mkdtemp(tmp))
+        return 3;
+    qtm_context *ctx = qtm_context_new();
+    test_format();
+    test_meshes(ctx, tmp);
+    test_data(ctx, data);
+    qtm_context_free(ctx);
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
+    if (system(cmd) != 0)
+        fprintf(stderr, "could not remove %s\n", tmp);
+    if (failures)
+        fprintf(stderr, "%d check(s) failed\n", failures);
+    else
+        printf("test_io_roundtrip: all passed\n");
+    return failures ? 1 : 0;
+}
