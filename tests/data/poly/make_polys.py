@@ -319,7 +319,7 @@ INVALID = {
                        "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n4 0\n1 1 2\n2 2 3\n3 3 1\n4 2 1\n0\n"),
     "hole_outside.poly": ("hole 1",
                           "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n1\n1 5 5\n"),
-    "open_boundary.poly": ("encloses",
+    "open_boundary.poly": ("enclose no part",
                            "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n3 0\n1 1 2\n2 2 3\n3 3 4\n0\n"),
     "endpoint_on_segment.poly": ("passes through vertex 4",
                                  "5 2 0 0\n1 0 0\n2 2 0\n3 2 2\n4 1 0\n5 1 -1\n4 0\n1 1 2\n"
