@@ -50,7 +50,7 @@ static void test_square(qtm_context *ctx)
     EXPECT(fabs(r.quality.max_angle_deg - 90.0) < 1e-12);
     EXPECT(fabs(r.quality.min_angle_deg - 45.0) < 1e-12);
     EXPECT(r.quality.num_right == 2 && r.quality.num_obtuse == 0);
-    EXPECT(r.quality.angle_hist[4] == 4 && r.quality.angle_hist[9] == 2);
+    EXPECT(r.quality.angle_hist[4] == 4 && r.quality.angle_hist[8] == 2);
     EXPECT(r.meets_nonobtuse && r.meets_aspect4 && !r.meets_acute);
     EXPECT(r.num_missing_input == 0 && r.num_input == 2);
 }

@@ -1,8 +1,45 @@
-/* qtmesh command-line tool (placeholder while the CLI is written). */
-#include "qtmesh.h"
-#include <stdio.h>
-int main(void)
+/* qtmesh: command-line front end of libqtmesh. Subcommands live in cli_*.c. */
+#include "cli.h"
+#include <string.h>
+
+static void main_help(FILE *f)
 {
-    printf("qtmesh %s\n", QTM_VERSION);
-    return 0;
+    fputs("Usage: qtmesh COMMAND [options]\n"
+          "Quadtree meshes with proven quality (Bern, Eppstein, Gilbert 1994).\n"
+          "\n"
+          "Commands:\n"
+          "  mesh INPUT -o OUTPUT   mesh a .node point set or .poly graph\n"
+          "  check MESH             check validity and quality of a mesh\n"
+          "  convert MESH OUTPUT    convert between mesh formats\n"
+          "\n"
+          "  qtmesh COMMAND --help  options of a command\n"
+          "  qtmesh --version       print the version\n"
+          "Formats: .node/.ele (Triangle), .poly (input), .msh (Gmsh 4.1 ASCII), .vtu\n"
+          "(VTK XML, output), .svg (picture, output).\n",
+          f);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        main_help(stderr);
+        return EXIT_USAGE;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
+        main_help(stdout);
+        return EXIT_OK;
+    }
+    if (strcmp(cmd, "--version") == 0) {
+        printf("qtmesh %s\n", QTM_VERSION);
+        return EXIT_OK;
+    }
+    if (strcmp(cmd, "mesh") == 0)
+        return cli_mesh(argc - 2, argv + 2);
+    if (strcmp(cmd, "check") == 0)
+        return cli_check(argc - 2, argv + 2);
+    if (strcmp(cmd, "convert") == 0)
+        return cli_convert(argc - 2, argv + 2);
+    fprintf(stderr, "qtmesh: unknown command '%s'\nTry 'qtmesh --help'.\n", cmd);
+    return EXIT_USAGE;
 }

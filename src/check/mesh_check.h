@@ -30,7 +30,9 @@
 #define QTM_CHECK_ANGLE_TOL 1e-9 /* degrees */
 
 typedef struct qtm_check_report {
-    qtm_quality quality;            /* the qtm_mesh_quality report */
+    qtm_quality quality;            /* the qtm_mesh_quality report; its angle histogram
+                                       uses Triangle's bins: [0,10) ... [70,80), [80,90]
+                                       (right angles there), (90,100] ... (170,180] */
     size_t num_vertices, num_elements;
     size_t num_bad_elements;        /* a corner out of range, or repeated corners */
     size_t num_nonfinite;           /* used vertices with NaN or infinite coordinates */

@@ -59,11 +59,16 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
                 q->num_obtuse++;
             else if (fabs(d - 90.0) <= QTM_CHECK_ANGLE_TOL)
                 q->num_right++;
-            int bin = (int)(d / 10.0);
-            if (bin < 0)
-                bin = 0;
-            if (bin > 17)
-                bin = 17;
+            /* Triangle's (and meshcheck.py's) bins: [0,10) ... [80,90] with right
+             * angles in [80,90], then (90,100] ... (170,180]. */
+            int bin;
+            if (d <= 90.0 + QTM_CHECK_ANGLE_TOL) {
+                bin = (int)(d / 10.0);
+                bin = bin < 0 ? 0 : bin > 8 ? 8 : bin;
+            } else {
+                bin = 17 - (int)((180.0 - d) / 10.0);
+                bin = bin < 9 ? 9 : bin > 17 ? 17 : bin;
+            }
             q->angle_hist[bin]++;
         }
         n_ok++;

@@ -1,0 +1,60 @@
+/* Shared pieces of the qtmesh command-line tool: option parsing, exit codes, report
+ * printing. The tool may use internal modules (readers, writers, checker). */
+#ifndef QTM_CLI_H
+#define QTM_CLI_H
+
+#include "check/mesh_check.h"
+#include "qtmesh.h"
+#include <stddef.h>
+#include <stdio.h>
+
+enum { EXIT_OK = 0, EXIT_BAD = 1, EXIT_USAGE = 2, EXIT_LIMIT = 3 };
+
+/* Exit code for a library status: input 1, usage 2, memory/limit/internal 3. */
+int cli_exit_code(qtm_status st);
+
+/* One long option. has_arg: 0 flag, 1 needs a value. */
+typedef struct cli_opt {
+    const char *name;   /* without the leading "--" */
+    char short_name;    /* 0 or a single letter ("-o") */
+    int has_arg;
+    int id;
+} cli_opt;
+
+typedef struct cli_args {
+    int npos;
+    const char *pos[8];
+    /* parsed options, in order */
+    int nopt;
+    int ids[64];
+    const char *vals[64];
+} cli_args;
+
+/* Parses argv[0..argc) against opts (NULL-terminated by name). "--opt=value" and
+ * "--opt value" both work; "--" ends options. On error prints
+ * "qtmesh CMD: message" plus a hint to stderr and returns -1. */
+int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_args *out);
+
+/* Whole-token numbers (any strtod syntax). Print a usage error and return -1 on
+ * failure. */
+int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out);
+int cli_count(const char *cmd, const char *opt, const char *s, size_t *out);
+
+/* Reads an input file (.node or .poly). Returns a library status. */
+qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);
+/* 1 when the extension is one the tool can write / read as input. */
+int cli_is_output_ext(const char *path);
+int cli_is_input_ext(const char *path);
+
+/* Prints the check report as text or JSON (stdout). */
+void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
+                      const char *mesh_name);
+/* The verdict: valid and (if require) meets it. require: NULL, "aspect4", "nonobtuse",
+ * "acute". */
+int cli_report_ok(const qtm_check_report *r, const char *require);
+
+int cli_mesh(int argc, char **argv);
+int cli_check(int argc, char **argv);
+int cli_convert(int argc, char **argv);
+
+#endif

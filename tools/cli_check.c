@@ -1,0 +1,143 @@
+/* qtmesh check MESH [--input IN] [--json] [--require aspect4|nonobtuse|acute]
+ * qtmesh convert MESH OUTPUT */
+#include "cli.h"
+#include "io/mesh_reader.h"
+#include "io/mesh_writer.h"
+#include <string.h>
+
+enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP };
+
+static const cli_opt check_opts[] = {{"input", 0, 1, C_INPUT},
+                                     {"json", 0, 0, C_JSON},
+                                     {"require", 0, 1, C_REQ},
+                                     {"help", 'h', 0, C_HELP},
+                                     {NULL, 0, 0, 0}};
+
+static void check_help(FILE *f)
+{
+    fputs("Usage: qtmesh check MESH [--input INPUT] [--json] [--require KIND]\n"
+          "Checks a triangle mesh (.ele/.node pair or .msh): orientation, degenerate and\n"
+          "inverted triangles, edges in more than two triangles, hanging vertices,\n"
+          "overlaps, duplicate and unused vertices, and prints its quality (angles,\n"
+          "aspect ratio = longest side / altitude onto it, angle histogram).\n"
+          "\n"
+          "Options:\n"
+          "  --input FILE    the .node or .poly the mesh was made from: every input point\n"
+          "                  must be a mesh vertex, bit-exact\n"
+          "  --require KIND  aspect4 (aspect ratio <= 4), nonobtuse (angles <= 90),\n"
+          "                  acute (angles in [36.87, 80] and aspect <= 5/3)\n"
+          "  --json          print the report as JSON\n"
+          "  -h, --help      this help\n"
+          "Exit status: 0 valid (and meets --require), 1 invalid or unreadable, 2 usage\n"
+          "error, 3 out of memory.\n",
+          f);
+}
+
+int cli_check(int argc, char **argv)
+{
+    cli_args a;
+    if (cli_parse("check", argc, argv, check_opts, &a))
+        return EXIT_USAGE;
+    const char *input = NULL, *require = NULL;
+    int json = 0;
+    for (int i = 0; i < a.nopt; i++) {
+        switch (a.ids[i]) {
+        case C_HELP: check_help(stdout); return EXIT_OK;
+        case C_INPUT: input = a.vals[i]; break;
+        case C_JSON: json = 1; break;
+        case C_REQ:
+            require = a.vals[i];
+            if (strcmp(require, "aspect4") && strcmp(require, "nonobtuse") &&
+                strcmp(require, "acute")) {
+                fprintf(stderr, "qtmesh check: --require must be aspect4, nonobtuse or acute, "
+                                "got '%s'\n", require);
+                return EXIT_USAGE;
+            }
+            break;
+        }
+    }
+    if (a.npos != 1) {
+        fprintf(stderr, "qtmesh check: %s\nTry 'qtmesh check --help'.\n",
+                a.npos == 0 ? "missing MESH file" : "more than one MESH file given");
+        return EXIT_USAGE;
+    }
+    const char *path = a.pos[0];
+    if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
+          qtm_io_has_ext(path, ".msh"))) {
+        fprintf(stderr, "qtmesh check: %s: unknown mesh format (expected .ele, .node or .msh)\n",
+                path);
+        return EXIT_USAGE;
+    }
+    if (input && !cli_is_input_ext(input)) {
+        fprintf(stderr, "qtmesh check: %s: unknown input format (expected .node or .poly)\n",
+                input);
+        return EXIT_USAGE;
+    }
+    qtm_context *ctx = qtm_context_new();
+    if (!ctx)
+        return EXIT_LIMIT;
+    qtm_mesh *m = NULL;
+    qtm_input *in = NULL;
+    int rc;
+    qtm_status st = qtm_io_read_mesh(ctx, path, &m);
+    if (st == QTM_OK && input)
+        st = cli_read_input(ctx, input, &in);
+    if (st) {
+        fprintf(stderr, "qtmesh check: %s\n", qtm_context_message(ctx));
+        rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
+        goto done;
+    }
+    qtm_check_report rep;
+    st = qtm_check_mesh(ctx, m, in ? qtm_input_points(in) : NULL,
+                        in ? qtm_input_num_points(in) : 0, &rep);
+    if (st) {
+        fprintf(stderr, "qtmesh check: %s: %s\n", path, qtm_context_message(ctx));
+        rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
+        goto done;
+    }
+    cli_print_report(stdout, &rep, require, json, path);
+    rc = cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
+done:
+    qtm_mesh_free(m);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+    return rc;
+}
+
+static const cli_opt convert_opts[] = {{"help", 'h', 0, C_HELP}, {NULL, 0, 0, 0}};
+
+int cli_convert(int argc, char **argv)
+{
+    cli_args a;
+    if (cli_parse("convert", argc, argv, convert_opts, &a))
+        return EXIT_USAGE;
+    if (a.nopt) {
+        fputs("Usage: qtmesh convert MESH OUTPUT\n"
+              "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
+              "extension (.node/.ele, .msh, .vtu, .svg).\n",
+              stdout);
+        return EXIT_OK;
+    }
+    if (a.npos != 2) {
+        fprintf(stderr, "qtmesh convert: expected MESH and OUTPUT\nTry 'qtmesh convert --help'.\n");
+        return EXIT_USAGE;
+    }
+    if (!cli_is_output_ext(a.pos[1])) {
+        fprintf(stderr, "qtmesh convert: %s: unknown output format (use .node, .ele, .msh, .vtu "
+                        "or .svg)\n", a.pos[1]);
+        return EXIT_USAGE;
+    }
+    qtm_context *ctx = qtm_context_new();
+    if (!ctx)
+        return EXIT_LIMIT;
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
+    if (st == QTM_OK)
+        st = qtm_io_write_mesh(ctx, m, a.pos[1]);
+    if (st)
+        fprintf(stderr, "qtmesh convert: %s\n", qtm_context_message(ctx));
+    int rc = cli_exit_code(st);
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+    return rc;
+}

@@ -1,0 +1,205 @@
+/* qtmesh mesh INPUT -o OUTPUT [options] */
+#include "cli.h"
+#include "io/mesh_writer.h"
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP };
+
+static const cli_opt mesh_opts[] = {
+    {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
+    {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
+    {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
+    {NULL, 0, 0, 0}};
+
+static void mesh_help(FILE *f)
+{
+    fputs("Usage: qtmesh mesh INPUT -o OUTPUT [options]\n"
+          "Meshes the points (.node) or planar straight-line graph (.poly) in INPUT with a\n"
+          "quadtree mesh of guaranteed quality and writes it to OUTPUT; the format follows\n"
+          "the extension: .node/.ele (Triangle pair), .msh (Gmsh 4.1), .vtu (VTK), .svg.\n"
+          "\n"
+          "Options:\n"
+          "  -o, --output FILE      where to write the mesh (required)\n"
+          "  --guarantee KIND       aspect (default: aspect ratio <= 4), nonobtuse (no angle\n"
+          "                         above 90 degrees), acute (angles in [36.87, 80])\n"
+          "  --stats                check the mesh and print the quality report (stdout)\n"
+          "  --json                 print the report (or summary) as JSON\n"
+          "  --strict               duplicate input points are an error (default: merged)\n"
+          "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
+          "  --max-size H           no element edge longer than H\n"
+          "  --quiet                no progress, summary or warnings on stderr\n"
+          "  -h, --help             this help\n"
+          "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit.\n",
+          f);
+}
+
+typedef struct progress_state {
+    double last;
+    int shown;
+} progress_state;
+
+static int show_progress(void *user, const char *stage, double fraction)
+{
+    progress_state *ps = user;
+    if (fraction < 1.0 && fraction - ps->last < 0.01 && ps->shown)
+        return 0;
+    ps->last = fraction;
+    ps->shown = 1;
+    fprintf(stderr, "\r\033[K%s: %3.0f%%", stage ? stage : "", 100.0 * fraction);
+    fflush(stderr);
+    return 0;
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int cli_mesh(int argc, char **argv)
+{
+    cli_args a;
+    if (cli_parse("mesh", argc, argv, mesh_opts, &a))
+        return EXIT_USAGE;
+    const char *out = NULL;
+    int stats = 0, json = 0, quiet = 0;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    for (int i = 0; i < a.nopt; i++) {
+        const char *v = a.vals[i];
+        switch (a.ids[i]) {
+        case O_HELP: mesh_help(stdout); return EXIT_OK;
+        case O_OUT: out = v; break;
+        case O_STATS: stats = 1; break;
+        case O_JSON: json = 1; break;
+        case O_QUIET: quiet = 1; break;
+        case O_STRICT: opt.strict = 1; break;
+        case O_GUAR:
+            if (strcmp(v, "aspect") == 0)
+                opt.guarantee = QTM_GUARANTEE_ASPECT;
+            else if (strcmp(v, "nonobtuse") == 0)
+                opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
+            else if (strcmp(v, "acute") == 0)
+                opt.guarantee = QTM_GUARANTEE_ACUTE;
+            else {
+                fprintf(stderr, "qtmesh mesh: --guarantee must be aspect, nonobtuse or acute, "
+                                "got '%s'\n", v);
+                return EXIT_USAGE;
+            }
+            break;
+        case O_MAXV:
+            if (cli_count("mesh", "--max-vertices", v, &opt.max_vertices))
+                return EXIT_USAGE;
+            break;
+        case O_MAXS: {
+            double h;
+            if (cli_number("mesh", "--max-size", v, 0.0, 1.7976931348623157e308, &h))
+                return EXIT_USAGE;
+            opt.max_size = h;
+            break;
+        }
+        }
+    }
+    if (a.npos != 1) {
+        fprintf(stderr, "qtmesh mesh: %s\nTry 'qtmesh mesh --help'.\n",
+                a.npos == 0 ? "missing INPUT file" : "more than one INPUT file given");
+        return EXIT_USAGE;
+    }
+    const char *in_path = a.pos[0];
+    if (!out) {
+        fprintf(stderr, "qtmesh mesh: missing -o OUTPUT\nTry 'qtmesh mesh --help'.\n");
+        return EXIT_USAGE;
+    }
+    if (!cli_is_input_ext(in_path)) {
+        fprintf(stderr, "qtmesh mesh: %s: unknown input format (expected .node or .poly)\n",
+                in_path);
+        return EXIT_USAGE;
+    }
+    if (!cli_is_output_ext(out)) {
+        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .msh, .vtu "
+                        "or .svg)\n", out);
+        return EXIT_USAGE;
+    }
+
+    qtm_context *ctx = qtm_context_new();
+    if (!ctx) {
+        fprintf(stderr, "qtmesh mesh: out of memory\n");
+        return EXIT_LIMIT;
+    }
+    int rc = EXIT_OK;
+    qtm_input *in = NULL;
+    qtm_mesh *m = NULL;
+    double t0 = now();
+    qtm_status st = cli_read_input(ctx, in_path, &in);
+    if (st) {
+        fprintf(stderr, "qtmesh mesh: %s\n", qtm_context_message(ctx));
+        rc = cli_exit_code(st);
+        goto done;
+    }
+    progress_state ps = {0, 0};
+    if (!quiet && isatty(2))
+        qtm_context_set_progress(ctx, show_progress, &ps);
+    double t1 = now();
+    st = qtm_generate(ctx, in, &opt, &m);
+    if (ps.shown)
+        fputs("\r\033[K", stderr);
+    double t2 = now();
+    if (st) {
+        fprintf(stderr, "qtmesh mesh: %s: %s\n", in_path, qtm_context_message(ctx));
+        rc = cli_exit_code(st);
+        goto done;
+    }
+    const char *warn = qtm_context_warnings(ctx);
+    if (!quiet && warn[0]) {
+        for (const char *s = warn; *s;) {
+            const char *e = strchr(s, '\n');
+            size_t n = e ? (size_t)(e - s) : strlen(s);
+            fprintf(stderr, "qtmesh mesh: warning: %.*s\n", (int)n, s);
+            s += n + (e ? 1 : 0);
+        }
+    }
+    if (stats) {
+        qtm_check_report rep;
+        st = qtm_check_mesh(ctx, m, qtm_input_points(in), qtm_input_num_points(in), &rep);
+        if (st) {
+            fprintf(stderr, "qtmesh mesh: checking the mesh: %s\n", qtm_context_message(ctx));
+            rc = cli_exit_code(st);
+            goto done;
+        }
+        cli_print_report(stdout, &rep, NULL, json, out);
+        if (!rep.valid) {
+            fprintf(stderr, "qtmesh mesh: internal error: the generated mesh fails the check "
+                            "(not written); please report this with the input\n");
+            rc = EXIT_LIMIT;
+            goto done;
+        }
+    }
+    double t3 = now();
+    st = qtm_io_write_mesh(ctx, m, out);
+    if (st) {
+        fprintf(stderr, "qtmesh mesh: %s\n", qtm_context_message(ctx));
+        rc = cli_exit_code(st);
+        goto done;
+    }
+    double t4 = now();
+    if (json && !stats)
+        printf("{\"input\": \"%s\", \"output\": \"%s\", \"input_points\": %zu, \"vertices\": %zu, "
+               "\"triangles\": %zu, \"duplicates_merged\": %zu, \"seconds_read\": %.3f, "
+               "\"seconds_mesh\": %.3f, \"seconds_write\": %.3f}\n",
+               in_path, out, qtm_input_num_points(in), qtm_mesh_num_vertices(m),
+               qtm_mesh_num_elements(m), qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1,
+               t4 - t3);
+    else if (!quiet)
+        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles "
+                        "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),
+                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), t1 - t0, t2 - t1, t4 - t3);
+done:
+    qtm_mesh_free(m);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+    return rc;
+}

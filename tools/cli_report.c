@@ -1,0 +1,141 @@
+/* Text and JSON rendering of a qtm_check_report (qtmesh check, qtmesh mesh --stats). */
+#include "cli.h"
+#include <math.h>
+#include <string.h>
+
+int cli_report_ok(const qtm_check_report *r, const char *require)
+{
+    if (!r->valid)
+        return 0;
+    if (!require)
+        return 1;
+    if (strcmp(require, "aspect4") == 0)
+        return r->meets_aspect4;
+    if (strcmp(require, "nonobtuse") == 0)
+        return r->meets_nonobtuse;
+    if (strcmp(require, "acute") == 0)
+        return r->meets_acute;
+    return 0;
+}
+
+static void jnum(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fputs("null", f);
+}
+
+typedef struct row {
+    const char *name;
+    size_t count;
+    int fails;
+} row;
+
+void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
+                      const char *mesh_name)
+{
+    const qtm_quality *q = &r->quality;
+    row rows[] = {
+        {"bad_elements", r->num_bad_elements, 1},
+        {"nonfinite_vertices", r->num_nonfinite, 1},
+        {"duplicate_vertices", r->num_duplicate_vertices, 1},
+        {"inverted", r->num_inverted, 1},
+        {"zero_area", r->num_zero_area, 1},
+        {"nonmanifold_edges", r->num_nonmanifold_edges, 1},
+        {"folded_edges", r->num_folded_edges, 1},
+        {"hanging_vertices", r->num_hanging, 1},
+        {"boundary_crossings", r->num_boundary_crossings, 1},
+        {"bad_windings", r->num_winding_bad, 1},
+        {"missing_input_points", r->num_missing_input, 1},
+        {"unused_vertices", r->num_unused_vertices, 0},
+    };
+    const size_t nrows = sizeof rows / sizeof rows[0];
+    int ok = cli_report_ok(r, require);
+    if (json) {
+        fprintf(f, "{\n  \"mesh\": \"");
+        for (const char *s = mesh_name ? mesh_name : ""; *s; s++) {
+            if (*s == '"' || *s == '\\')
+                fputc('\\', f);
+            if ((unsigned char)*s < 0x20)
+                fprintf(f, "\\u%04x", (unsigned)(unsigned char)*s);
+            else
+                fputc(*s, f);
+        }
+        fprintf(f, "\",\n  \"valid\": %s,\n  \"ok\": %s,\n", r->valid ? "true" : "false",
+                ok ? "true" : "false");
+        fprintf(f, "  \"vertices\": %zu,\n  \"triangles\": %zu,\n  \"edges\": %zu,\n"
+                   "  \"boundary_edges\": %zu,\n", r->num_vertices, r->num_elements, r->num_edges,
+                r->num_boundary_edges);
+        fprintf(f, "  \"min_angle_deg\": ");
+        jnum(f, q->min_angle_deg);
+        fprintf(f, ",\n  \"max_angle_deg\": ");
+        jnum(f, q->max_angle_deg);
+        fprintf(f, ",\n  \"max_aspect\": ");
+        jnum(f, q->max_aspect);
+        fprintf(f, ",\n  \"mean_aspect\": ");
+        jnum(f, q->mean_aspect);
+        fprintf(f, ",\n  \"obtuse_angles\": %zu,\n  \"right_angles\": %zu,\n", q->num_obtuse,
+                q->num_right);
+        fprintf(f, "  \"area\": ");
+        jnum(f, q->area);
+        fprintf(f, ",\n  \"boundary_area\": ");
+        jnum(f, r->area_boundary);
+        fprintf(f, ",\n  \"angle_histogram\": [");
+        for (int i = 0; i < 18; i++)
+            fprintf(f, "%s%zu", i ? ", " : "", q->angle_hist[i]);
+        fprintf(f, "],\n  \"checks\": {\n");
+        for (size_t i = 0; i < nrows; i++)
+            fprintf(f, "    \"%s\": %zu,\n", rows[i].name, rows[i].count);
+        fprintf(f, "    \"input_points\": %zu,\n    \"winding_samples\": %zu,\n"
+                   "    \"overlap\": %s\n  },\n",
+                r->num_input, r->num_winding_samples, r->overlap ? "true" : "false");
+        fprintf(f, "  \"meets\": {\"aspect4\": %s, \"nonobtuse\": %s, \"acute\": %s}",
+                r->meets_aspect4 ? "true" : "false", r->meets_nonobtuse ? "true" : "false",
+                r->meets_acute ? "true" : "false");
+        if (require)
+            fprintf(f, ",\n  \"require\": \"%s\"", require);
+        fprintf(f, "\n}\n");
+        return;
+    }
+    fprintf(f, "mesh %s: %zu vertices, %zu triangles, %zu edges (%zu on the boundary)\n",
+            mesh_name ? mesh_name : "", r->num_vertices, r->num_elements, r->num_edges,
+            r->num_boundary_edges);
+    fprintf(f, "angles: min %.6f, max %.6f degrees; %zu obtuse, %zu right\n", q->min_angle_deg,
+            q->max_angle_deg, q->num_obtuse, q->num_right);
+    fprintf(f, "aspect ratio (longest side / its altitude): max %.6g, mean %.6g\n", q->max_aspect,
+            q->mean_aspect);
+    fprintf(f, "area: %.17g (enclosed by the boundary: %.17g)\n", q->area, r->area_boundary);
+    fprintf(f, "angle histogram:\n");
+    for (int i = 0; i < 18; i += 2)
+        fprintf(f, "  %3d-%3d: %12zu    %3d-%3d: %12zu\n", 10 * i, 10 * i + 10, q->angle_hist[i],
+                10 * i + 10, 10 * i + 20, q->angle_hist[i + 1]);
+    fprintf(f, "checks:\n");
+    for (size_t i = 0; i < nrows; i++)
+        fprintf(f, "  %-22s %12zu  %s\n", rows[i].name, rows[i].count,
+                rows[i].count == 0 ? "ok" : rows[i].fails ? "FAIL" : "note");
+    if (r->num_input)
+        fprintf(f, "  %-22s %12zu  (%zu present bit-exact)\n", "input_points", r->num_input,
+                r->num_input - r->num_missing_input);
+    fprintf(f, "  %-22s %12zu  (%s)\n", "winding_samples", r->num_winding_samples,
+            r->overlap ? "overlap FOUND" : "no overlap");
+    if (r->first_inverted >= 0)
+        fprintf(f, "  first inverted triangle: %lld (0-based)\n", r->first_inverted);
+    if (r->first_zero_area >= 0)
+        fprintf(f, "  first zero-area triangle: %lld (0-based)\n", r->first_zero_area);
+    if (r->first_bad_element >= 0)
+        fprintf(f, "  first bad element: %lld (0-based)\n", r->first_bad_element);
+    if (r->first_nonmanifold[0] >= 0)
+        fprintf(f, "  first edge in 3+ triangles: %lld-%lld (0-based vertices)\n",
+                r->first_nonmanifold[0], r->first_nonmanifold[1]);
+    if (r->first_hanging >= 0)
+        fprintf(f, "  first hanging vertex: %lld on edge %lld-%lld (0-based)\n", r->first_hanging,
+                r->first_hanging_edge[0], r->first_hanging_edge[1]);
+    if (r->first_missing_input >= 0)
+        fprintf(f, "  first missing input point: %lld (0-based)\n", r->first_missing_input);
+    fprintf(f, "meets: aspect4 %s, nonobtuse %s, acute %s\n", r->meets_aspect4 ? "yes" : "no",
+            r->meets_nonobtuse ? "yes" : "no", r->meets_acute ? "yes" : "no");
+    if (require)
+        fprintf(f, "required: %s: %s\n", require, ok ? "yes" : "NO");
+    fprintf(f, "result: %s\n", !r->valid ? "INVALID" : ok ? "valid" : "valid, but requirement not met");
+}

@@ -1,0 +1,141 @@
+/* Option parsing, number parsing and input dispatch for the qtmesh tool. */
+#include "cli.h"
+#include "io/mesh_reader.h"
+#include "io/node_reader.h"
+#include "io/poly_reader.h"
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int cli_exit_code(qtm_status st)
+{
+    switch (st) {
+    case QTM_OK: return EXIT_OK;
+    case QTM_ERR_INPUT: return EXIT_BAD;
+    case QTM_ERR_USAGE: return EXIT_USAGE;
+    default: return EXIT_LIMIT; /* NOMEM, LIMIT, INTERNAL */
+    }
+}
+
+static int usage_error(const char *cmd, const char *what, const char *arg)
+{
+    fprintf(stderr, "qtmesh %s: %s%s%s%s\nTry 'qtmesh %s --help'.\n", cmd, what, arg ? " '" : "",
+            arg ? arg : "", arg ? "'" : "", cmd);
+    return -1;
+}
+
+int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_args *out)
+{
+    memset(out, 0, sizeof *out);
+    int only_pos = 0;
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        if (only_pos || a[0] != '-' || a[1] == '\0') {
+            if (out->npos == (int)(sizeof out->pos / sizeof out->pos[0]))
+                return usage_error(cmd, "too many arguments, starting at", a);
+            out->pos[out->npos++] = a;
+            continue;
+        }
+        if (strcmp(a, "--") == 0) {
+            only_pos = 1;
+            continue;
+        }
+        const cli_opt *o = NULL;
+        const char *val = NULL;
+        if (a[1] == '-') {
+            const char *name = a + 2, *eq = strchr(name, '=');
+            size_t n = eq ? (size_t)(eq - name) : strlen(name);
+            for (const cli_opt *p = opts; p->name; p++)
+                if (strlen(p->name) == n && strncmp(p->name, name, n) == 0)
+                    o = p;
+            if (!o)
+                return usage_error(cmd, "unknown option", a);
+            if (eq) {
+                if (!o->has_arg)
+                    return usage_error(cmd, "this option takes no value:", a);
+                val = eq + 1;
+            }
+        } else {
+            for (const cli_opt *p = opts; p->name; p++)
+                if (p->short_name && p->short_name == a[1])
+                    o = p;
+            if (!o)
+                return usage_error(cmd, "unknown option (options are long, like --help)", a);
+            if (a[2] != '\0') {
+                if (!o->has_arg)
+                    return usage_error(cmd, "unknown option", a);
+                val = a + 2;
+            }
+        }
+        if (o->has_arg && !val) {
+            if (i + 1 >= argc)
+                return usage_error(cmd, "missing value for option", a);
+            val = argv[++i];
+        }
+        if (out->nopt == (int)(sizeof out->ids / sizeof out->ids[0]))
+            return usage_error(cmd, "too many options", NULL);
+        out->ids[out->nopt] = o->id;
+        out->vals[out->nopt] = val;
+        out->nopt++;
+    }
+    return 0;
+}
+
+int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || !isfinite(v)) {
+        fprintf(stderr, "qtmesh %s: %s needs a finite number, got '%s'\n", cmd, opt, s);
+        return -1;
+    }
+    if (v < lo || v > hi) {
+        fprintf(stderr, "qtmesh %s: %s must be in [%g, %g], got '%s'\n", cmd, opt, lo, hi, s);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+int cli_count(const char *cmd, const char *opt, const char *s, size_t *out)
+{
+    double v;
+    if (cli_number(cmd, opt, s, 0, 9007199254740992.0, &v))
+        return -1;
+    if (v != floor(v)) {
+        fprintf(stderr, "qtmesh %s: %s needs a whole number, got '%s'\n", cmd, opt, s);
+        return -1;
+    }
+    *out = (size_t)v;
+    return 0;
+}
+
+int cli_is_input_ext(const char *path)
+{
+    return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".poly");
+}
+
+int cli_is_output_ext(const char *path)
+{
+    return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".ele") ||
+           qtm_io_has_ext(path, ".msh") || qtm_io_has_ext(path, ".vtu") ||
+           qtm_io_has_ext(path, ".svg");
+}
+
+qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)
+{
+    *out = NULL;
+    /* Input formats: one branch per reader. */
+    if (qtm_io_has_ext(path, ".node"))
+        return qtm_io_read_node(ctx, path, out);
+    if (qtm_io_has_ext(path, ".poly")) {
+        qtm_status st = qtm_io_read_poly(ctx, path, out);
+        /* the poly reader reports a file it cannot open as a usage error; for the
+         * tool an unreadable input file is bad input (exit 1) */
+        return st == QTM_ERR_USAGE ? QTM_ERR_INPUT : st;
+    }
+    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown input format (expected .node or .poly)",
+                     path);
+}
