@@ -887,8 +887,10 @@ static void measure(qtm_pslg *g)
         uint32_t a = g->out_start[v], deg = g->out_start[v + 1] - a;
         const double *o = P(g, (uint32_t)v);
         if (deg == 0) {
+            /* locate without finding the point itself (no segment passes through it) */
+            uint32_t h = shoot(g, o, +1);
             g->n_isolated++;
-            if (qtm_pslg_in_domain(g, o) == 0)
+            if (!g->face_in_domain[h == NONE ? 0 : qtm_pslg_he_face(g, h)])
                 g->n_isolated_outside++;
             continue;
         }

@@ -103,31 +103,31 @@ def square_with_holes():
 
 
 def naca(t=0.12, n=60, chord=1.0, angle_deg=0.0, dx=0.0, dy=0.0):
-    """Closed NACA 00xx profile, cosine spacing, sharp trailing edge, counterclockwise."""
+    """Closed NACA 00xx profile, cosine spacing, sharp trailing edge, counterclockwise,
+    scaled by chord, rotated by angle_deg (clockwise, nose up for positive) about the
+    leading edge and moved to (dx, dy). Returns (ring, a point inside it)."""
     def yt(x):
         return 5 * t * (0.2969 * math.sqrt(x) - 0.1260 * x - 0.3516 * x ** 2 +
                         0.2843 * x ** 3 - 0.1036 * x ** 4)
     xs = [0.5 * (1 - math.cos(math.pi * i / n)) for i in range(n + 1)]  # 0 .. 1
     lower = [(x, -yt(x)) for x in xs]                 # LE -> TE along the lower side
     upper = [(x, yt(x)) for x in reversed(xs[1:-1])]  # TE -> LE along the upper side
-    ring = lower + upper
     ca, sa = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
-    out = []
-    for (x, y) in ring:
+
+    def tr(x, y):
         x, y = x * chord, y * chord
-        out.append((dx + ca * x + sa * y, dy - sa * x + ca * y))
-    return out
+        return (dx + ca * x + sa * y, dy - sa * x + ca * y)
+    return [tr(x, y) for (x, y) in lower + upper], tr(0.3, 0.0)
 
 
 def three_airfoils():
     p = Poly("three airfoil-like holes close together (slat, main, flap) in a box")
     p.add_ring(rect(-2.0, -2.0, 4.0, 2.0))
-    slat = naca(0.12, 30, 0.2, -25.0, -0.215, -0.03)
-    main = naca(0.12, 60, 1.0, 0.0, 0.0, 0.0)
-    flap = naca(0.10, 30, 0.3, 20.0, 1.02, -0.03)
-    for prof, hp in [(slat, (-0.12, -0.05)), (main, (0.5, 0.0)), (flap, (1.16, -0.085))]:
+    for args in [(0.12, 30, 0.2, -25.0, -0.215, -0.03), (0.12, 60, 1.0, 0.0, 0.0, 0.0),
+                 (0.10, 30, 0.3, 20.0, 1.02, -0.03)]:
+        prof, inside = naca(*args)
         p.add_ring(prof, marker=2, hole=True)
-        p.holes.append(hp)
+        p.holes.append(inside)
     p.min_angle = 90.0  # the convex profiles face the domain with reflex angles only
     p.write("three_airfoils.poly")
 
