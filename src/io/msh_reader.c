@@ -198,6 +198,7 @@ static qtm_status read_nodes(msh *s)
         memset(s->dense, 0xff, (size_t)(maxt - mint + 1) * sizeof *s->dense);
     }
     size_t done = 0;
+    unsigned long long header_line = lx->line_no;
     for (long long b = 0; b < nb; b++) {
         long long edim, etag, par, cnt;
         if ((st = need_line(lx, "$Nodes")) ||
@@ -246,8 +247,8 @@ static qtm_status read_nodes(msh *s)
         done += (size_t)cnt;
     }
     if (done != s->nn)
-        return qtm_io_lex_error(lx, "the node blocks hold %zu nodes, the header says %zu", done,
-                                s->nn);
+        return qtm_io_lex_error(lx, "the node blocks hold %zu nodes, the header (line %llu) says "
+                                    "%zu", done, header_line, s->nn);
     if (!dense && s->nn) {
         s->sorted_idx = malloc(s->nn * sizeof *s->sorted_idx);
         s->sorted_tag = malloc(s->nn * sizeof *s->sorted_tag);
@@ -324,6 +325,7 @@ static qtm_status read_elements(msh *s)
     if ((st = plausible(lx, ne, 4, "elements")) || (st = plausible(lx, nb, 8, "element blocks")))
         return st;
     long long total = 0;
+    unsigned long long header_line = lx->line_no;
     for (long long b = 0; b < nb; b++) {
         long long edim, etag, type, cnt;
         if ((st = need_line(lx, "$Elements")) ||
@@ -370,8 +372,8 @@ static qtm_status read_elements(msh *s)
         }
     }
     if (total != ne)
-        return qtm_io_lex_error(lx, "the element blocks hold %lld elements, the header says %lld",
-                                total, ne);
+        return qtm_io_lex_error(lx, "the element blocks hold %lld elements, the header (line "
+                                    "%llu) says %lld", total, header_line, ne);
     return expect_end(lx, "$Elements");
 }
 
