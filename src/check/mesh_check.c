@@ -223,21 +223,24 @@ static int ray_item(void *user, uint32_t i)
     return 0;
 }
 
-/* ---- input points ---------------------------------------------------------------- */
+/* ---- vertex hash (duplicates, input points) ---------------------------------------- */
 
-typedef struct vkey {
-    double x, y;
-    uint32_t v;
-} vkey;
-
-static int cmp_vkey(const void *pa, const void *pb)
+static uint64_t bits_of(double d)
 {
-    const vkey *a = pa, *b = pb;
-    if (a->x != b->x)
-        return a->x < b->x ? -1 : 1;
-    if (a->y != b->y)
-        return a->y < b->y ? -1 : 1;
-    return (a->v > b->v) - (a->v < b->v);
+    if (d == 0.0)
+        d = 0.0; /* -0 and +0 are the same point */
+    uint64_t u;
+    memcpy(&u, &d, sizeof u);
+    return u;
+}
+
+static size_t hash_xy(double x, double y, size_t mask)
+{
+    uint64_t h = bits_of(x) * 0x9e3779b97f4a7c15ULL ^ bits_of(y);
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 32;
+    return (size_t)h & mask;
 }
 
 static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
@@ -273,7 +276,7 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
     c.xy = m->coords;
     unsigned char *used = calloc(nv ? nv : 1, 1);
     c.off = calloc(nv + 1, sizeof *c.off);
-    vkey *keys = NULL;
+    uint32_t *table = NULL;
     qtm_check_bvh vt = {0}, ct = {0};
     uint32_t *ids = NULL;
     unsigned char *mark = NULL;
@@ -391,48 +394,55 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
         rep->area_boundary = 0.5 * s;
     }
 
-    /* 4. duplicate vertices and input points (used vertices sorted by coordinates). */
+    /* 4. duplicate vertices and input points: open-addressing hash of the used
+     * vertices by coordinates (O(n) expected). */
     if (nused > 1 || (input_pts && n_input)) {
-        keys = malloc((nused ? nused : 1) * sizeof *keys);
-        if (!keys)
+        size_t cap = 16;
+        while (cap < 2 * nused)
+            cap *= 2;
+        table = malloc(cap * sizeof *table);
+        if (!table)
             goto nomem;
-        size_t nk = 0;
-        for (size_t v = 0; v < nv; v++)
-            if (used[v] && isfinite(c.xy[2 * v]) && isfinite(c.xy[2 * v + 1])) {
-                keys[nk].x = c.xy[2 * v];
-                keys[nk].y = c.xy[2 * v + 1];
-                keys[nk].v = (uint32_t)v;
-                nk++;
+        memset(table, 0xff, cap * sizeof *table);
+        const size_t mask = cap - 1;
+        for (size_t v = 0; v < nv; v++) {
+            const double *p = P(&c, (uint32_t)v);
+            if (!used[v] || !isfinite(p[0]) || !isfinite(p[1]))
+                continue;
+            size_t h = hash_xy(p[0], p[1], mask);
+            for (;; h = (h + 1) & mask) {
+                if (table[h] == UINT32_MAX) {
+                    table[h] = (uint32_t)v;
+                    break;
+                }
+                const double *o = P(&c, table[h]);
+                if (o[0] == p[0] && o[1] == p[1]) {
+                    if (rep->num_duplicate_vertices++ == 0)
+                        rep->first_duplicate_vertex = (long long)v;
+                    break;
+                }
             }
-        qsort(keys, nk, sizeof *keys, cmp_vkey);
-        for (size_t k = 1; k < nk; k++)
-            if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y &&
-                rep->num_duplicate_vertices++ == 0)
-                rep->first_duplicate_vertex = keys[k].v;
+        }
         if (input_pts) {
             rep->num_input = n_input;
             for (size_t i = 0; i < n_input; i++) {
                 double qx = input_pts[2 * i], qy = input_pts[2 * i + 1];
-                size_t lo = 0, hi = nk;
-                while (lo < hi) {
-                    size_t mid = lo + (hi - lo) / 2;
-                    if (keys[mid].x < qx || (keys[mid].x == qx && keys[mid].y < qy))
-                        lo = mid + 1;
-                    else
-                        hi = mid;
-                }
                 int found = 0;
-                for (; lo < nk && keys[lo].x == qx && keys[lo].y == qy; lo++)
-                    if (same_bits(keys[lo].x, qx) && same_bits(keys[lo].y, qy)) {
-                        found = 1;
-                        break;
+                if (isfinite(qx) && isfinite(qy))
+                    for (size_t h = hash_xy(qx, qy, mask); table[h] != UINT32_MAX;
+                         h = (h + 1) & mask) {
+                        const double *o = P(&c, table[h]);
+                        if (o[0] == qx && o[1] == qy) {
+                            found = same_bits(o[0], qx) && same_bits(o[1], qy);
+                            break;
+                        }
                     }
                 if (!found && rep->num_missing_input++ == 0)
                     rep->first_missing_input = (long long)i;
             }
         }
-        free(keys);
-        keys = NULL;
+        free(table);
+        table = NULL;
     }
 
     /* 5. geometry of the boundary chain: hanging vertices, crossings, windings. */
@@ -517,7 +527,7 @@ done:
     qtm_check_bvh_free(&ct);
     free(ids);
     free(mark);
-    free(keys);
+    free(table);
     free(used);
     free(c.off);
     free(c.he);
