@@ -13,7 +13,8 @@
  * written out. */
 #include "aspect_mesher.h"
 #include "polygon_triangulate.h"
-#include "vertex_table.h"
+#include "grid_vertices.h"
+#include "../tree/key_sort.h"
 #include "../geom/nearest.h"
 #include "../geom/tri_quality.h"
 #include "../tree/point_refine.h"
@@ -26,13 +27,12 @@
 enum { POS_CENTRE = 8 };
 static const int pos_xy[9][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2},
                                  {1, 2}, {0, 2}, {0, 1}, {1, 1}};
-/* Side s (0 bottom, 1 right, 2 top, 3 left) has its midpoint at position 2s+1. */
-static const int side_off[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
 
 #define ASPECT_BOUND 4.0
 
 typedef struct pattern {
     int ntri;
+    int centre;               /* uses the box centre */
     int tri[QTM_POLY_MAX][3]; /* box positions */
 } pattern;
 
@@ -47,9 +47,14 @@ typedef struct mesher {
     qtm_tree tree;
     uint64_t *pos;  /* n*2 integer coordinates at level root.finest */
     int *level;
-    qtm_vtable vt;
     qtm_mesh *m;
     pattern pat[16];
+    qtm_keylist V;       /* sorted keys (level G) of the grid vertices; vertex n + i */
+    qtm_keylist W;       /* sorted keys of the warped corners ... */
+    uint32_t *wpt;       /* ... and the input point each one moved to */
+    uint8_t *mask;       /* split sides of each leaf, in walk order */
+    size_t nleaves;
+    size_t vcur, wcur, leaf; /* walk-2 cursors */
 } mesher;
 
 static qtm_status nomem(mesher *s)
@@ -78,6 +83,7 @@ static qtm_status build_patterns(mesher *s)
         if (nt == 0 || worst > 2.5 + 1e-12)
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: no box pattern for mask %d", mask);
         s->pat[mask].ntri = nt;
+        s->pat[mask].centre = centre;
         for (int t = 0; t < nt; t++)
             for (int e = 0; e < 3; e++)
                 s->pat[mask].tri[t][e] = map[tri[t][e]];
@@ -156,25 +162,18 @@ static qtm_status refine(mesher *s)
     return QTM_OK;
 }
 
-/* Vertex index of box position p of leaf (L, bx, by), created on first use. */
-static int vertex_at(mesher *s, int L, uint64_t bx, uint64_t by, int p, uint32_t *out)
+/* Morton key (level G) of box position p of leaf (L, b). */
+static qtm_key position_key(const mesher *s, int L, qtm_key b, int p)
 {
-    int sh = s->G - L - 1;
-    uint64_t X = ((2 * bx + (uint64_t)pos_xy[p][0]) << sh);
-    uint64_t Y = ((2 * by + (uint64_t)pos_xy[p][1]) << sh);
-    uint32_t v = (uint32_t)s->m->nv;
-    int rc = qtm_vtable_get_or_put(&s->vt, qtm_vkey(X, Y), &v);
-    if (rc < 0)
-        return -1;
-    if (rc == 1) {
-        if (s->m->nv >= UINT32_MAX - 1 || qtm__mesh_reserve_vertices(s->m, s->m->nv + 1))
-            return -1;
-        s->m->coords[2 * s->m->nv] = qtm_root_coord(&s->root, 0, s->G, X);
-        s->m->coords[2 * s->m->nv + 1] = qtm_root_coord(&s->root, 1, s->G, Y);
-        s->m->nv++;
-    }
-    *out = v;
-    return 0;
+    int e = s->G - L; /* the leaf's side is 2^e vertex-grid units */
+    qtm_key k = b << (2 * e);
+    qtm_key hx = qtm_key2_xunit(e - 1), hy = hx << 1;
+    int px = pos_xy[p][0], py = pos_xy[p][1];
+    for (int i = 0; i < px; i++)
+        k = qtm_key2_add_x(k, hx);
+    for (int i = 0; i < py; i++)
+        k = qtm_key2_add_y(k, hy);
+    return k;
 }
 
 static int emit(mesher *s, uint32_t a, uint32_t b, uint32_t c)
@@ -189,60 +188,169 @@ static int emit(mesher *s, uint32_t a, uint32_t b, uint32_t c)
     return 0;
 }
 
-/* The four boxes around each warped corner: the corner's grid key maps to the input
- * point. */
+typedef struct wentry {
+    qtm_key k;
+    uint32_t i;
+} wentry;
+
+static int cmp_wentry(const void *a, const void *b)
+{
+    const wentry *x = a, *y = b;
+    return x->k < y->k ? -1 : x->k > y->k;
+}
+
+/* The corner of each point's box nearest the point moves to the point: the sorted list
+ * of those corners' keys, with the point each one goes to. */
 static qtm_status warp(mesher *s)
 {
+    wentry *w = malloc(s->n * sizeof *w);
+    s->wpt = malloc(s->n * sizeof *s->wpt);
+    if (!w || !s->wpt) {
+        free(w);
+        return nomem(s);
+    }
     for (size_t i = 0; i < s->n; i++) {
         int L = s->level[i];
         uint64_t bx = s->pos[2 * i] >> (s->root.finest - L), by = s->pos[2 * i + 1] >> (s->root.finest - L);
         double l = qtm_root_box_side(&s->root, L);
         double ux = (s->pts[2 * i] - qtm_root_coord(&s->root, 0, L, bx)) / l;
         double uy = (s->pts[2 * i + 1] - qtm_root_coord(&s->root, 1, L, by)) / l;
-        uint64_t cx = bx + (ux >= 0.5 ? 1 : 0), cy = by + (uy >= 0.5 ? 1 : 0);
-        int sh = s->G - L;
-        uint32_t v = (uint32_t)i;
-        int rc = qtm_vtable_get_or_put(&s->vt, qtm_vkey(cx << sh, cy << sh), &v);
-        if (rc < 0)
-            return nomem(s);
-        if (rc == 0)
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two points warp one corner");
+        uint64_t c[2] = {(bx + (ux >= 0.5 ? 1 : 0)) << (s->G - L), (by + (uy >= 0.5 ? 1 : 0)) << (s->G - L)};
+        w[i].k = qtm_key_encode(2, c);
+        w[i].i = (uint32_t)i;
     }
-    return QTM_OK;
+    qsort(w, s->n, sizeof *w, cmp_wentry);
+    qtm_status st = QTM_OK;
+    for (size_t i = 0; i < s->n && st == QTM_OK; i++) {
+        if (i > 0 && w[i].k == w[i - 1].k)
+            st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two points warp one corner");
+        else if (qtm_keylist_push(&s->W, w[i].k))
+            st = nomem(s);
+        s->wpt[i] = w[i].i;
+    }
+    free(w);
+    return st;
 }
 
-static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b)
+/* Which sides of leaf (L, b) are split (their neighbour of the same size is split). */
+static int split_mask(const mesher *s, const qtm_walk *w, int L, qtm_key b)
 {
-    uint64_t x[2];
-    qtm_key_decode(2, b, x);
+    (void)s;
     int mask = 0;
-    for (int side = 0; side < 4; side++) {
-        qtm_key q;
-        if (qtm_key_offset(2, L, b, side_off[side], &q) && qtm_tree_is_split(&s->tree, L, q))
-            mask |= 1 << side;
+    qtm_key one = qtm_key2_xunit(0);
+    qtm_key kx = b & QTM_KEY2_XMASK, ky = b & QTM_KEY2_YMASK;
+    int x_first = kx == 0, y_first = ky == 0;
+    /* the box is at the last column/row when its dilated coordinate has all L bits */
+    int x_last = kx == (QTM_KEY2_XMASK & ((((qtm_key)1) << (2 * L)) - 1));
+    int y_last = ky == (QTM_KEY2_YMASK & ((((qtm_key)1) << (2 * L)) - 1));
+    if (!y_first && qtm_walk_is_split(w, L, qtm_key2_sub_y(b, one << 1)))
+        mask |= 1;
+    if (!x_last && qtm_walk_is_split(w, L, qtm_key2_add_x(b, one)))
+        mask |= 2;
+    if (!y_last && qtm_walk_is_split(w, L, qtm_key2_add_y(b, one << 1)))
+        mask |= 4;
+    if (!x_first && qtm_walk_is_split(w, L, qtm_key2_sub_x(b, one)))
+        mask |= 8;
+    return mask;
+}
+
+/* Walk 1: split masks, exact triangle count, and the owned vertex keys in order. */
+typedef struct counter {
+    mesher *s;
+    size_t tris, centres;
+    qtm_keylist bnd; /* vertices on the root's top and right sides */
+    int fail;
+} counter;
+
+static int count_leaf(void *user, qtm_walk *w, int L, qtm_key b)
+{
+    counter *c = user;
+    mesher *s = c->s;
+    int mask = split_mask(s, w, L, b);
+    s->mask[s->nleaves++] = (uint8_t)mask;
+    const pattern *pt = &s->pat[mask];
+    c->tris += (size_t)pt->ntri;
+    c->centres += (size_t)pt->centre;
+    qtm_key anchor = position_key(s, L, b, 0);
+    if (qtm_keylist_find_fwd(&s->W, &s->wcur, anchor, 1) < 0 && qtm_keylist_push(&s->V, anchor))
+        return c->fail = 1;
+    if ((mask & 1) && qtm_keylist_push(&s->V, position_key(s, L, b, 1)))
+        return c->fail = 1;
+    if ((mask & 8) && qtm_keylist_push(&s->V, position_key(s, L, b, 7)))
+        return c->fail = 1;
+    uint64_t x[2], last = (1ULL << L) - 1;
+    qtm_key_decode(2, b, x);
+    if (x[0] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 2)))
+        return c->fail = 1;
+    if (x[1] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 6)))
+        return c->fail = 1;
+    if (x[0] == last && x[1] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 4)))
+        return c->fail = 1;
+    return 0;
+}
+
+/* Vertex id of box position p (a key >= the current leaf's anchor). */
+static int vertex_id(mesher *s, int L, qtm_key b, int p, uint32_t *out)
+{
+    qtm_key k = position_key(s, L, b, p);
+    if (!(p & 1) && s->wcur < s->W.n && s->W.k[s->wcur] <= k) { /* a warped corner can only be ahead */
+        size_t h = s->wcur;
+        ptrdiff_t wi = qtm_keylist_find_fwd(&s->W, &h, k, 0);
+        if (wi >= 0) {
+            *out = s->wpt[wi];
+            return 0;
+        }
     }
+    size_t h = s->vcur;
+    ptrdiff_t vi = qtm_keylist_find_fwd(&s->V, &h, k, 0);
+    if (vi < 0)
+        return -1;
+    *out = (uint32_t)(s->n + (size_t)vi);
+    return 0;
+}
+
+static int new_centre(mesher *s, int L, qtm_key b, uint32_t *out)
+{
+    qtm_mesh *m = s->m;
+    if (qtm__mesh_reserve_vertices(m, m->nv + 1))
+        return -1;
+    uint64_t X[2];
+    qtm_key_decode(2, position_key(s, L, b, POS_CENTRE), X);
+    m->coords[2 * m->nv] = qtm_root_coord(&s->root, 0, s->G, X[0]);
+    m->coords[2 * m->nv + 1] = qtm_root_coord(&s->root, 1, s->G, X[1]);
+    *out = (uint32_t)m->nv++;
+    return 0;
+}
+
+static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b, int mask)
+{
+    /* move the cursors to this leaf's anchor */
+    qtm_key anchor = position_key(s, L, b, 0);
+    qtm_keylist_find_fwd(&s->V, &s->vcur, anchor, 1);
+    qtm_keylist_find_fwd(&s->W, &s->wcur, anchor, 1);
     uint32_t vid[9];
     int warped = 0;
     for (int p = 0; p < 8; p++) {
         if ((p & 1) && !(mask & (1 << (p >> 1))))
             continue;
-        if (vertex_at(s, L, x[0], x[1], p, &vid[p]))
-            return nomem(s);
+        if (vertex_id(s, L, b, p, &vid[p]))
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing grid vertex at level %d", L);
         if (!(p & 1) && vid[p] < s->n)
             warped = 1;
     }
     if (!warped) {
         const pattern *pt = &s->pat[mask];
+        if (pt->centre && new_centre(s, L, b, &vid[POS_CENTRE]))
+            return nomem(s);
         for (int t = 0; t < pt->ntri; t++) {
-            for (int e = 0; e < 3; e++)
-                if (pt->tri[t][e] == POS_CENTRE && vertex_at(s, L, x[0], x[1], POS_CENTRE, &vid[POS_CENTRE]))
-                    return nomem(s);
             if (emit(s, vid[pt->tri[t][0]], vid[pt->tri[t][1]], vid[pt->tri[t][2]]))
                 return nomem(s);
         }
         return QTM_OK;
     }
     /* A box with a warped corner: triangulate its actual polygon in box units. */
+    uint64_t x[2];
+    qtm_key_decode(2, b, x);
     double l = qtm_root_box_side(&s->root, L);
     double x0 = qtm_root_coord(&s->root, 0, L, x[0]), y0 = qtm_root_coord(&s->root, 1, L, x[1]);
     double v[QTM_POLY_MAX][2];
@@ -267,7 +375,7 @@ static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b)
     if (nt == 0 || !(worst <= ASPECT_BOUND))
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                          "internal error: warped box at level %d has aspect ratio %.6g > 4", L, worst);
-    if (centre && vertex_at(s, L, x[0], x[1], POS_CENTRE, &vid[POS_CENTRE]))
+    if (centre && new_centre(s, L, b, &vid[POS_CENTRE]))
         return nomem(s);
     for (int t = 0; t < nt; t++)
         if (emit(s, vid[map[tri[t][0]]], vid[map[tri[t][1]]], vid[map[tri[t][2]]]))
@@ -275,44 +383,86 @@ static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b)
     return QTM_OK;
 }
 
+typedef struct tri_walk {
+    mesher *s;
+    qtm_status st;
+    size_t done;
+} tri_walk;
+
+static int tri_leaf(void *user, qtm_walk *w, int L, qtm_key b)
+{
+    (void)w;
+    tri_walk *tw = user;
+    mesher *s = tw->s;
+    tw->st = triangulate_leaf(s, L, b, s->mask[tw->done]);
+    if (tw->st != QTM_OK)
+        return 1;
+    if ((++tw->done & 0xfffff) == 0 &&
+        qtm__progress(s->ctx, "triangulate", 0.5 + 0.5 * (double)tw->done / (double)s->nleaves)) {
+        tw->st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        return 1;
+    }
+    return 0;
+}
+
 static qtm_status triangulate(mesher *s)
 {
-    const qtm_tree *t = &s->tree;
-    size_t leaves = qtm_tree_num_leaves(t);
-    if (s->opt->max_vertices && leaves > s->opt->max_vertices)
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT,
-                         "the mesh needs more than %zu vertices (--max-vertices); it has %zu boxes",
-                         s->opt->max_vertices, leaves);
-    if (qtm_vtable_init(&s->vt, leaves + s->n) || qtm__mesh_reserve_vertices(s->m, leaves + s->n + 16) ||
-        qtm__mesh_reserve_elements(s->m, 2 * leaves + 8 * s->n + 16))
-        return nomem(s);
-    memcpy(s->m->coords, s->pts, 2 * s->n * sizeof(double));
-    s->m->nv = s->n;
     qtm_status st = warp(s);
     if (st != QTM_OK)
         return st;
-    size_t done = 0;
-    for (int L = 1; L <= s->F; L++) {
-        const qtm_key *par = t->split[L - 1], *sp = t->split[L];
-        size_t np = t->n[L - 1], ns = L < t->nlevels ? t->n[L] : 0, j = 0;
-        for (size_t i = 0; i < np; i++)
-            for (unsigned c = 0; c < 4; c++) {
-                qtm_key b = qtm_key_child(2, par[i], c);
-                while (j < ns && sp[j] < b)
-                    j++;
-                if (j < ns && sp[j] == b)
-                    continue; /* split: not a leaf */
-                st = triangulate_leaf(s, L, b);
-                if (st != QTM_OK)
-                    return st;
-                if (s->opt->max_vertices && s->m->nv > s->opt->max_vertices)
-                    return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs more than %zu vertices (--max-vertices)",
-                                     s->opt->max_vertices);
-                if ((++done & 0xfffff) == 0 && qtm__progress(s->ctx, "triangulate", 0.4 + 0.6 * (double)done / (double)leaves))
-                    return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
-            }
+    counter cnt;
+    memset(&cnt, 0, sizeof cnt);
+    cnt.s = s;
+    s->mask = malloc(qtm_tree_num_leaves(&s->tree));
+    if (!s->mask)
+        return nomem(s);
+    s->wcur = 0;
+    qtm_tree_walk_leaves(&s->tree, count_leaf, &cnt);
+    if (cnt.fail) {
+        qtm_keylist_free(&cnt.bnd);
+        return nomem(s);
     }
-    return QTM_OK;
+    /* the root's top and right sides: their keys are larger than all others */
+    qtm_key *tmp = malloc((cnt.bnd.n ? cnt.bnd.n : 1) * sizeof *tmp);
+    int bad = tmp == NULL;
+    if (!bad) {
+        cnt.bnd.n = qtm_key_sort_unique(cnt.bnd.k, cnt.bnd.n, 2 * s->G + 2, tmp);
+        for (size_t i = 0; i < cnt.bnd.n && !bad; i++)
+            bad = qtm_keylist_push(&s->V, cnt.bnd.k[i]);
+    }
+    free(tmp);
+    qtm_keylist_free(&cnt.bnd);
+    if (bad)
+        return nomem(s);
+    for (size_t i = 1; i < s->V.n; i++)
+        if (!(s->V.k[i - 1] < s->V.k[i]))
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: grid vertices out of order");
+    /* Each of the <= 4n warped boxes has at most 8 triangles (a centre fan of 8 sides)
+     * instead of >= 2, and at most one centre. */
+    size_t tmax = cnt.tris + 6 * 4 * s->n;
+    size_t vmax = s->n + s->V.n + cnt.centres + 4 * s->n;
+    if (s->opt->max_vertices && vmax - 4 * s->n > s->opt->max_vertices)
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs %zu vertices, more than --max-vertices %zu",
+                         vmax - 4 * s->n, s->opt->max_vertices);
+    if (vmax >= UINT32_MAX - 1)
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh would have more than 2^32 vertices");
+    if (qtm__mesh_reserve_vertices(s->m, vmax) || qtm__mesh_reserve_elements(s->m, tmax))
+        return nomem(s);
+    memcpy(s->m->coords, s->pts, 2 * s->n * sizeof(double));
+    double *c = s->m->coords + 2 * s->n;
+    for (size_t i = 0; i < s->V.n; i++) {
+        uint64_t X[2];
+        qtm_key_decode(2, s->V.k[i], X);
+        c[2 * i] = qtm_root_coord(&s->root, 0, s->G, X[0]);
+        c[2 * i + 1] = qtm_root_coord(&s->root, 1, s->G, X[1]);
+    }
+    s->m->nv = s->n + s->V.n;
+    if (qtm__progress(s->ctx, "triangulate", 0.5))
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+    s->vcur = s->wcur = 0;
+    tri_walk tw = {s, QTM_OK, 0};
+    qtm_tree_walk_leaves(&s->tree, tri_leaf, &tw);
+    return tw.st;
 }
 
 qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt,
@@ -341,7 +491,10 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     }
     if (st == QTM_OK)
         st = triangulate(&s);
-    qtm_vtable_free(&s.vt);
+    qtm_keylist_free(&s.V);
+    qtm_keylist_free(&s.W);
+    free(s.wpt);
+    free(s.mask);
     qtm_tree_free(&s.tree);
     free(s.pos);
     free(s.level);

@@ -229,3 +229,72 @@ int qtm_tree_is_balanced(const qtm_tree *t)
     }
     return 1;
 }
+
+int qtm_walk_is_split(const qtm_walk *w, int L, qtm_key k)
+{
+    const qtm_tree *t = w->t;
+    if (L < 0 || L >= t->nlevels || t->n[L] == 0)
+        return 0;
+    const qtm_key *a = t->split[L];
+    size_t n = t->n[L], h = w->cur[L] < n ? w->cur[L] : n - 1, lo, hi;
+    if (a[h] == k)
+        return 1;
+    if (a[h] < k) { /* gallop right: a[lo] < k, search (lo, hi] */
+        size_t step = 1;
+        lo = h;
+        while (lo + step < n && a[lo + step] < k) {
+            lo += step;
+            step *= 2;
+        }
+        hi = lo + step < n ? lo + step : n - 1;
+        lo++;
+    } else { /* gallop left: a[hi] > k, search [lo, hi) */
+        size_t step = 1;
+        hi = h;
+        while (hi >= step && a[hi - step] > k) {
+            hi -= step;
+            step *= 2;
+        }
+        lo = hi >= step ? hi - step : 0;
+    }
+    if (lo > hi)
+        return 0;
+    while (lo < hi) { /* first index with a[i] >= k in [lo, hi] */
+        size_t mid = lo + (hi - lo) / 2;
+        if (a[mid] < k)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return a[lo] == k;
+}
+
+static int walk_box(qtm_walk *w, int L, qtm_key k, qtm_leaf_fn fn, void *user)
+{
+    const qtm_tree *t = w->t;
+    int split = 0;
+    if (L < t->nlevels) {
+        size_t c = w->cur[L], n = t->n[L];
+        const qtm_key *a = t->split[L];
+        while (c < n && a[c] < k)
+            c++;
+        w->cur[L] = c;
+        split = c < n && a[c] == k;
+    }
+    if (!split)
+        return fn(user, w, L, k);
+    for (unsigned c = 0; c < (1u << t->d); c++) {
+        int rc = walk_box(w, L + 1, qtm_key_child(t->d, k, c), fn, user);
+        if (rc)
+            return rc;
+    }
+    return 0;
+}
+
+int qtm_tree_walk_leaves(const qtm_tree *t, qtm_leaf_fn fn, void *user)
+{
+    qtm_walk w;
+    memset(&w, 0, sizeof w);
+    w.t = t;
+    return walk_box(&w, 0, 0, fn, user);
+}

@@ -58,3 +58,16 @@ int qtm_tree_is_complete(const qtm_tree *t);
 int qtm_tree_is_balanced(const qtm_tree *t);
 
 #endif
+
+/* Depth-first walk of the leaves in Morton (z-) order. The walk keeps one cursor per
+ * level into the split arrays, so "is this child split" costs O(1) amortised, and
+ * qtm_walk_is_split looks up boxes near the walk (face neighbours) by galloping from
+ * the cursor: O(log distance) instead of O(log n). */
+typedef struct qtm_walk {
+    const qtm_tree *t;
+    size_t cur[128];
+} qtm_walk;
+/* fn returns 0 to go on, non-zero to stop the walk (that value is returned). */
+typedef int (*qtm_leaf_fn)(void *user, qtm_walk *w, int level, qtm_key leaf);
+int qtm_tree_walk_leaves(const qtm_tree *t, qtm_leaf_fn fn, void *user);
+int qtm_walk_is_split(const qtm_walk *w, int level, qtm_key k);

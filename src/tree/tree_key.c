@@ -92,6 +92,31 @@ void qtm_key_decode(int d, qtm_key k, uint64_t x[])
 
 int qtm_key_offset(int d, int level, qtm_key k, const int off[], qtm_key *out)
 {
+    if (d == 2) { /* dilated arithmetic, no decoding */
+        const qtm_key full = (level >= 64 ? ~(qtm_key)0 : (((qtm_key)1 << (2 * level)) - 1));
+        const qtm_key xl = QTM_KEY2_XMASK & full, yl = QTM_KEY2_YMASK & full;
+        const qtm_key one = 1;
+        if (off[0] > 0) {
+            if ((k & QTM_KEY2_XMASK) == xl)
+                return 0;
+            k = qtm_key2_add_x(k, one);
+        } else if (off[0] < 0) {
+            if ((k & QTM_KEY2_XMASK) == 0)
+                return 0;
+            k = qtm_key2_sub_x(k, one);
+        }
+        if (off[1] > 0) {
+            if ((k & QTM_KEY2_YMASK) == yl)
+                return 0;
+            k = qtm_key2_add_y(k, one << 1);
+        } else if (off[1] < 0) {
+            if ((k & QTM_KEY2_YMASK) == 0)
+                return 0;
+            k = qtm_key2_sub_y(k, one << 1);
+        }
+        *out = k;
+        return 1;
+    }
     uint64_t x[QTM_MAX_DIM];
     qtm_key_decode(d, k, x);
     uint64_t n = level >= 64 ? ~0ULL : (1ULL << level);

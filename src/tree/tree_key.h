@@ -26,4 +26,27 @@ static inline qtm_key qtm_key_child(int d, qtm_key k, unsigned c) { return (k <<
  * that box lies outside the root (level L), 1 otherwise with *out set. */
 int qtm_key_offset(int d, int level, qtm_key k, const int off[], qtm_key *out);
 
+/* 2D Morton arithmetic without decoding: x lives in the even bits, y in the odd bits.
+ * qtm_key2_add adds a dilated offset (as made by qtm_key2_dilate) to one lane. */
+#define QTM_KEY2_XMASK ((((qtm_key)0x5555555555555555ULL) << 64) | (qtm_key)0x5555555555555555ULL)
+#define QTM_KEY2_YMASK (QTM_KEY2_XMASK << 1)
+static inline qtm_key qtm_key2_add_x(qtm_key k, qtm_key dx)
+{
+    return ((((k | QTM_KEY2_YMASK) + dx) & QTM_KEY2_XMASK) | (k & QTM_KEY2_YMASK));
+}
+static inline qtm_key qtm_key2_add_y(qtm_key k, qtm_key dy)
+{
+    return ((((k | QTM_KEY2_XMASK) + dy) & QTM_KEY2_YMASK) | (k & QTM_KEY2_XMASK));
+}
+static inline qtm_key qtm_key2_sub_x(qtm_key k, qtm_key dx)
+{
+    return ((((k & QTM_KEY2_XMASK) - dx) & QTM_KEY2_XMASK) | (k & QTM_KEY2_YMASK));
+}
+static inline qtm_key qtm_key2_sub_y(qtm_key k, qtm_key dy)
+{
+    return ((((k & QTM_KEY2_YMASK) - dy) & QTM_KEY2_YMASK) | (k & QTM_KEY2_XMASK));
+}
+/* Dilated x offset 2^e (y offset: shift left by one more). */
+static inline qtm_key qtm_key2_xunit(int e) { return (qtm_key)1 << (2 * e); }
+
 #endif
