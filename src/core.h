@@ -38,7 +38,7 @@ struct qtm_input {
     /* PSLG part, owned by src/pslg/input_segments.c (all NULL/0 for a point set).
      * The *_line arrays hold the source line of each item when the input was read
      * from a file (0 = unknown), so messages can say FILE:LINE; source is then the
-     * file name. pt_marker/pt_line cover the first npt_info points only. */
+     * file name. pt_marker covers the first npt_info points only. */
     size_t nseg, seg_cap;
     uint32_t *seg;              /* 2*nseg 0-based endpoint indices */
     int32_t *seg_marker;        /* nseg boundary markers */
@@ -51,7 +51,6 @@ struct qtm_input {
     uint32_t *region_line;
     size_t npt_info;
     int32_t *pt_marker;         /* point boundary markers (from .node/.poly) */
-    uint32_t *pt_line;          /* point source lines */
     char *source;               /* file the input came from, or NULL */
 };
 /* Frees the PSLG part of an input and resets it to empty (idempotent); called by

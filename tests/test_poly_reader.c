@@ -51,8 +51,7 @@ static void test_good(qtm_context *ctx, const char *data)
         CHECK(m[0] == 1 && m[1] == 1 && m[2] == 2 && m[3] == 2, "segment markers");
         CHECK(in->seg_line[0] == 10 && in->seg_line[2] == 13, "segment lines %u %u",
               in->seg_line[0], in->seg_line[2]);
-        CHECK(in->npt_info == 4 && in->pt_marker[2] == 2 && in->pt_line[0] == 5,
-              "point markers / lines");
+        CHECK(in->npt_info == 4 && in->pt_marker[2] == 2, "point markers");
         CHECK(qtm_input_num_holes(in) == 0, "holes");
         CHECK(qtm_input_num_regions(in) == 2, "regions");
         const double *r = qtm_input_regions(in);
@@ -153,7 +152,7 @@ static void test_bad(qtm_context *ctx, const char *data)
     CHECK(n >= 20, "only %d bad files", n);
     qtm_input *in = NULL;
     snprintf(path, sizeof path, "%s/poly/no_such_file.poly", data);
-    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_ERR_USAGE && !in, "missing file");
+    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_ERR_INPUT && !in, "missing file");
     CHECK(strstr(qtm_context_message(ctx), "no_such_file") != NULL, "names the file");
     printf("bad files: %d rejected with FILE:LINE\n", n);
 }

@@ -15,9 +15,9 @@ qtm_status qtm_pslg_input_add_holes(qtm_context *ctx, qtm_input *in, size_t n,
 qtm_status qtm_pslg_input_add_regions(qtm_context *ctx, qtm_input *in, size_t n,
                                       const double *xy, const double *attr,
                                       const double *max_area, const uint32_t *lines);
-/* Records markers and source lines of the first n points (either may be NULL). */
-qtm_status qtm_pslg_input_set_point_info(qtm_context *ctx, qtm_input *in, size_t n,
-                                         const int32_t *markers, const uint32_t *lines);
+/* Records the boundary markers of the first n points (NULL: all 0). */
+qtm_status qtm_pslg_input_set_point_markers(qtm_context *ctx, qtm_input *in, size_t n,
+                                            const int32_t *markers);
 /* Records the file name the input was read from (copied). */
 qtm_status qtm_pslg_input_set_source(qtm_context *ctx, qtm_input *in, const char *path);
 

@@ -16,7 +16,6 @@ void qtm__input_free_pslg(qtm_input *in)
     free(in->regions);
     free(in->region_line);
     free(in->pt_marker);
-    free(in->pt_line);
     free(in->source);
     in->seg = NULL;
     in->seg_marker = NULL;
@@ -26,7 +25,6 @@ void qtm__input_free_pslg(qtm_input *in)
     in->regions = NULL;
     in->region_line = NULL;
     in->pt_marker = NULL;
-    in->pt_line = NULL;
     in->source = NULL;
     in->nseg = in->seg_cap = in->nhole = in->hole_cap = 0;
     in->nregion = in->region_cap = in->npt_info = 0;
@@ -141,28 +139,19 @@ qtm_status qtm_pslg_input_add_regions(qtm_context *ctx, qtm_input *in, size_t n,
     return QTM_OK;
 }
 
-qtm_status qtm_pslg_input_set_point_info(qtm_context *ctx, qtm_input *in, size_t n,
-                                         const int32_t *markers, const uint32_t *lines)
+qtm_status qtm_pslg_input_set_point_markers(qtm_context *ctx, qtm_input *in, size_t n,
+                                            const int32_t *markers)
 {
     int32_t *m = NULL;
-    uint32_t *l = NULL;
     if (n > 0) {
         m = malloc(n * sizeof *m);
-        l = malloc(n * sizeof *l);
-        if (!m || !l) {
-            free(m);
-            free(l);
+        if (!m)
             return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory storing point markers");
-        }
-        for (size_t i = 0; i < n; i++) {
+        for (size_t i = 0; i < n; i++)
             m[i] = markers ? markers[i] : 0;
-            l[i] = lines ? lines[i] : 0;
-        }
     }
     free(in->pt_marker);
-    free(in->pt_line);
     in->pt_marker = m;
-    in->pt_line = l;
     in->npt_info = n;
     return QTM_OK;
 }
