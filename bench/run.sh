@@ -4,6 +4,8 @@
 #   bench/run.sh [--quick] [--repeat R] [--build DIR] [--out DIR] [--only REGEX]
 #                [--no-build] [--no-cgal] [--no-qhull] [--no-check] [--check-max N]
 #
+# --quick: a subset of small cases (1e4/1e5 points), checks only up to 2e4 points.
+#
 # Builds the project (Release) unless --no-build, generates the inputs with
 # bench/gen_points (fixed seeds), and for every case measures
 #   - the whole process `qtmesh mesh IN -o OUT.ele [--guarantee G]` (wall time, median of
@@ -25,7 +27,7 @@ DO_BUILD=1
 DO_CGAL=1
 DO_QHULL=1
 DO_CHECK=1
-CHECK_MAX=100000
+CHECK_MAX=
 ONLY=
 TIMEOUT=${QTM_BENCH_TIMEOUT:-900}
 MESHCHECK=${MESHCHECK:-/work/shared/tools/meshcheck.py}
@@ -90,7 +92,7 @@ if [ -x "$QTMESH" ] && "$QTMESH" check --help >/dev/null 2>&1; then HAVE_QCHECK=
 if [ $QUICK = 1 ]; then
   POINT_CASES="uniform_1e4|uniform 1e4 1
 uniform_1e5|uniform 1e5 2
-clusters_1e5|clusters 1e5 20 4
+clusters_1e4|clusters 1e4 20 4
 graded_a1e3|graded 1000 1e3
 circle_1e3|circle 1e3
 grid_100x100|grid 100 100"
@@ -127,6 +129,7 @@ circle_1e4 acute"
   POLY_CASES="holes_64|holes 64
 holes_1024|holes 1024"
 fi
+[ -n "$CHECK_MAX" ] || { [ $QUICK = 1 ] && CHECK_MAX=20000 || CHECK_MAX=100000; }
 # PSLGs from the repository's test data (copied, so every input sits in OUT/data).
 POLY_FILES="square_holes naca0012_box"
 
