@@ -133,6 +133,11 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
                              in->pts[i]);
+    if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0)
+        return qtm__fail(ctx, QTM_ERR_USAGE,
+                         "the input has %zu segments, %zu holes and %zu regions: meshing segments and "
+                         "polygons (Theorems 6-8) is not implemented yet; give the points alone",
+                         in->nseg, in->nhole, in->nregion);
     if (opt->guarantee != QTM_GUARANTEE_ASPECT)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
     double *uniq = NULL;
