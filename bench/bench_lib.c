@@ -1,15 +1,16 @@
 /* bench_lib: times qtm_generate in memory (no file I/O inside the timing).
  *
- *   bench_lib IN.node [--guarantee aspect|nonobtuse|acute] [--repeat R] [--json]
+ *   bench_lib IN.node|IN.poly [--guarantee aspect|nonobtuse|acute] [--repeat R] [--json]
  *
- * Reads the points of a Triangle .node file with its own small reader (the library's
- * readers are internal), then runs qtm_generate R times (default 3) and reports the
+ * Reads a Triangle .node file (or the points, segments and holes of a .poly) with its
+ * own small reader (the library's readers are internal), then runs qtm_generate R times (default 3) and reports the
  * median wall time and CPU time of the generation alone, triangles per second, the
  * process's peak RSS (getrusage) and the growth of the peak during generation, and
  * bytes of peak memory per output triangle. Quality (qtm_mesh_quality) is computed
  * once, outside the timing. MIT licence, see LICENSE. */
 #include <qtmesh.h>
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,48 +45,81 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Reads the point section of a .node (or .poly) file. Returns the number of points,
- * or 0 on error; *xy is malloc'ed. */
-static size_t read_node(const char *path, double **xy)
+/* A tiny Triangle .node/.poly reader: points, and for .poly segments and holes. The
+ * numbering base (0 or 1) is that of the first point. A .poly with 0 points (points
+ * in a separate .node) is not supported here. */
+typedef struct {
+    size_t n, nseg, nholes;
+    double *xy, *holes;
+    uint32_t *seg;
+} bench_input;
+
+/* Next non-empty line with comments removed, or NULL at end of file. */
+static char *next_line(FILE *f, char *buf, int size)
 {
+    while (fgets(buf, size, f)) {
+        char *h = strchr(buf, '#');
+        if (h) *h = 0;
+        char *s = buf;
+        while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
+        if (*s) return s;
+    }
+    return NULL;
+}
+
+static int read_input(const char *path, bench_input *bi)
+{
+    memset(bi, 0, sizeof *bi);
     FILE *f = fopen(path, "r");
     if (!f) {
         perror(path);
         return 0;
     }
-    char line[4096];
-    long n = -1, got = 0;
-    double *p = NULL;
-    while (fgets(line, sizeof line, f)) {
-        char *h = strchr(line, '#');
-        if (h) *h = 0;
-        char *s = line;
-        while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
-        if (!*s) continue;
-        if (n < 0) {
-            n = strtol(s, NULL, 10);
-            if (n <= 0 || !(p = malloc((size_t)n * 2 * sizeof *p))) {
-                fprintf(stderr, "bench_lib: bad header in %s\n", path);
-                fclose(f);
-                return 0;
-            }
-            continue;
+    size_t len = strlen(path);
+    int poly = len > 5 && !strcmp(path + len - 5, ".poly");
+    char line[4096], *s, *e;
+    long n, base = 0;
+    if (!(s = next_line(f, line, sizeof line)) || (n = strtol(s, NULL, 10)) <= 0 ||
+        !(bi->xy = malloc((size_t)n * 2 * sizeof *bi->xy)))
+        goto bad;
+    for (long i = 0; i < n; i++) {
+        if (!(s = next_line(f, line, sizeof line))) goto bad;
+        long id = strtol(s, &e, 10);
+        if (i == 0) base = id;
+        bi->xy[2 * i] = strtod(e, &e);
+        bi->xy[2 * i + 1] = strtod(e, &e);
+    }
+    bi->n = (size_t)n;
+    if (poly) {
+        long m;
+        if (!(s = next_line(f, line, sizeof line)) || (m = strtol(s, NULL, 10)) < 0) goto bad;
+        if (m > 0 && !(bi->seg = malloc((size_t)m * 2 * sizeof *bi->seg))) goto bad;
+        for (long i = 0; i < m; i++) {
+            if (!(s = next_line(f, line, sizeof line))) goto bad;
+            strtol(s, &e, 10);
+            long a = strtol(e, &e, 10) - base, b = strtol(e, &e, 10) - base;
+            if (a < 0 || b < 0 || a >= n || b >= n) goto bad;
+            bi->seg[2 * i] = (uint32_t)a;
+            bi->seg[2 * i + 1] = (uint32_t)b;
         }
-        if (got >= n) break;
-        char *e;
-        strtol(s, &e, 10);
-        p[2 * got] = strtod(e, &e);
-        p[2 * got + 1] = strtod(e, &e);
-        got++;
+        bi->nseg = (size_t)m;
+        long h = 0;
+        if ((s = next_line(f, line, sizeof line))) h = strtol(s, NULL, 10);
+        if (h > 0 && !(bi->holes = malloc((size_t)h * 2 * sizeof *bi->holes))) goto bad;
+        for (long i = 0; i < h; i++) {
+            if (!(s = next_line(f, line, sizeof line))) goto bad;
+            strtol(s, &e, 10);
+            bi->holes[2 * i] = strtod(e, &e);
+            bi->holes[2 * i + 1] = strtod(e, &e);
+        }
+        bi->nholes = h > 0 ? (size_t)h : 0;
     }
     fclose(f);
-    if (got != n) {
-        fprintf(stderr, "bench_lib: %s has %ld of %ld points\n", path, got, n);
-        free(p);
-        return 0;
-    }
-    *xy = p;
-    return (size_t)n;
+    return 1;
+bad:
+    fprintf(stderr, "bench_lib: cannot read %s (short or malformed)\n", path);
+    fclose(f);
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -107,9 +141,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_lib: need an input file and 1 <= R <= 100\n");
         return 2;
     }
-    double *xy = NULL;
-    size_t n = read_node(path, &xy);
-    if (!n) return 2;
+    bench_input bi;
+    if (!read_input(path, &bi)) return 2;
+    size_t n = bi.n, nseg = bi.nseg;
 
     qtm_options opt;
     qtm_options_init(&opt);
@@ -124,11 +158,15 @@ int main(int argc, char **argv)
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
     if (!ctx || qtm_input_new(ctx, 2, &in) != QTM_OK ||
-        qtm_input_add_points(ctx, in, n, xy) != QTM_OK) {
+        qtm_input_add_points(ctx, in, n, bi.xy) != QTM_OK ||
+        (bi.nseg && qtm_input_add_segments(ctx, in, bi.nseg, bi.seg, NULL) != QTM_OK) ||
+        (bi.nholes && qtm_input_add_holes(ctx, in, bi.nholes, bi.holes) != QTM_OK)) {
         fprintf(stderr, "bench_lib: input: %s\n", ctx ? qtm_context_message(ctx) : "no memory");
         return 1;
     }
-    free(xy); /* the input holds a copy */
+    free(bi.xy); /* the input holds copies */
+    free(bi.seg);
+    free(bi.holes);
 
     long rss_before = maxrss_kib();
     double wt[100], ct[100];
@@ -168,13 +206,13 @@ int main(int argc, char **argv)
     double bpt_peak = ntri ? (double)rss_after * 1024.0 / (double)ntri : 0.0;
     double bpt_gen = ntri ? (double)(rss_after - rss_before) * 1024.0 / (double)ntri : 0.0;
     if (json) {
-        printf("{\"input_points\": %zu, \"guarantee\": \"%s\", \"vertices\": %zu, "
+        printf("{\"input_points\": %zu, \"input_segments\": %zu, \"guarantee\": \"%s\", \"vertices\": %zu, "
                "\"triangles\": %zu, \"triangles_per_point\": %.4f, \"repeat\": %d, "
                "\"gen_wall_s_median\": %.6f, \"gen_wall_s_min\": %.6f, "
                "\"gen_cpu_s_median\": %.6f, \"triangles_per_s\": %.1f, "
                "\"ns_per_triangle\": %.3f, \"maxrss_kib\": %ld, \"maxrss_growth_kib\": %ld, "
                "\"bytes_per_triangle_peak\": %.2f, \"bytes_per_triangle_gen\": %.2f",
-               n, guar, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
+               n, nseg, guar, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
                ntri ? 1e9 * wmed / (double)ntri : 0.0, rss_after, rss_after - rss_before,
                bpt_peak, bpt_gen);
         if (have_q)

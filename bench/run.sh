@@ -202,7 +202,7 @@ run_case() {
   fi
 
   # in memory
-  if [ -x "$BLIB" ] && [ "$kind" = node ]; then
+  if [ -x "$BLIB" ]; then
     log "$row: bench_lib"
     timeout "$TIMEOUT" "$BLIB" "$in" --repeat "$REPEAT" --json --guarantee "$guar" \
       >"$dir/lib.json" 2>"$dir/lib_stderr"
