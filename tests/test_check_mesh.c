@@ -21,7 +21,8 @@ static qtm_mesh *make(size_t nv, const double *xy, size_t ne, const uint32_t *tr
     if (!m)
         exit(3);
     memcpy(m->coords, xy, nv * 2 * sizeof *xy);
-    memcpy(m->elems, tri, ne * 3 * sizeof *tri);
+    if (ne)
+        memcpy(m->elems, tri, ne * 3 * sizeof *tri);
     m->nv = nv;
     m->ne = ne;
     return m;
