@@ -46,6 +46,9 @@ qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);
 int cli_is_output_ext(const char *path);
 int cli_is_input_ext(const char *path);
 
+/* Writes s as a JSON string literal (quoted, escaped). */
+void cli_json_string(FILE *f, const char *s);
+
 /* Prints the check report as text or JSON (stdout). */
 void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
                       const char *mesh_name);

@@ -186,13 +186,17 @@ int cli_mesh(int argc, char **argv)
         goto done;
     }
     double t4 = now();
-    if (json && !stats)
-        printf("{\"input\": \"%s\", \"output\": \"%s\", \"input_points\": %zu, \"vertices\": %zu, "
-               "\"triangles\": %zu, \"duplicates_merged\": %zu, \"seconds_read\": %.3f, "
-               "\"seconds_mesh\": %.3f, \"seconds_write\": %.3f}\n",
-               in_path, out, qtm_input_num_points(in), qtm_mesh_num_vertices(m),
-               qtm_mesh_num_elements(m), qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1,
-               t4 - t3);
+    if (json && !stats) {
+        fputs("{\"input\": ", stdout);
+        cli_json_string(stdout, in_path);
+        fputs(", \"output\": ", stdout);
+        cli_json_string(stdout, out);
+        printf(", \"input_points\": %zu, \"vertices\": %zu, \"triangles\": %zu, "
+               "\"duplicates_merged\": %zu, \"seconds_read\": %.3f, \"seconds_mesh\": %.3f, "
+               "\"seconds_write\": %.3f}\n",
+               qtm_input_num_points(in), qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m),
+               qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1, t4 - t3);
+    }
     else if (!quiet)
         fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles "
                         "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),

@@ -18,6 +18,21 @@ int cli_report_ok(const qtm_check_report *r, const char *require)
     return 0;
 }
 
+void cli_json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
 static void jnum(FILE *f, double v)
 {
     if (isfinite(v))
@@ -53,16 +68,9 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
     const size_t nrows = sizeof rows / sizeof rows[0];
     int ok = cli_report_ok(r, require);
     if (json) {
-        fprintf(f, "{\n  \"mesh\": \"");
-        for (const char *s = mesh_name ? mesh_name : ""; *s; s++) {
-            if (*s == '"' || *s == '\\')
-                fputc('\\', f);
-            if ((unsigned char)*s < 0x20)
-                fprintf(f, "\\u%04x", (unsigned)(unsigned char)*s);
-            else
-                fputc(*s, f);
-        }
-        fprintf(f, "\",\n  \"valid\": %s,\n  \"ok\": %s,\n", r->valid ? "true" : "false",
+        fprintf(f, "{\n  \"mesh\": ");
+        cli_json_string(f, mesh_name ? mesh_name : "");
+        fprintf(f, ",\n  \"valid\": %s,\n  \"ok\": %s,\n", r->valid ? "true" : "false",
                 ok ? "true" : "false");
         fprintf(f, "  \"vertices\": %zu,\n  \"triangles\": %zu,\n  \"edges\": %zu,\n"
                    "  \"boundary_edges\": %zu,\n", r->num_vertices, r->num_elements, r->num_edges,
