@@ -464,13 +464,18 @@ def search_pattern(labels, kmin, kmax, restarts, rng, log=print, time_limit=120,
     return best
 
 
-def snap(labels, inter, tris, dens=(12, 24, 36, 48, 60, 72, 84, 96, 108, 120, 144, 180, 240, 360, 720)):
-    """Round interior points to the grid 1/D and improve by lattice coordinate descent;
-    returns (D, exact points, exact worst aspect^2) for the first D that passes."""
+def snap(labels, inter, tris, max_over=None,
+         dens=(12, 24, 36, 48, 60, 72, 84, 96, 108, 120, 144, 180, 240)):
+    """Round interior points to the grid 1/D and improve by lattice descent; return
+    (D, exact points, check result) for the first D whose exact worst aspect is <= 5/3
+    (and <= max_over if given) and which passes the full exact check."""
     bpts, _ = tc.boundary(labels)
     for D in dens:
         q = [(F(round(x * D), D), F(round(y * D), D)) for x, y in inter]
         q = lattice_descent(bpts, q, tris, D)
+        w = exact_worst(bpts, q, tris)
+        if w > tc.ASPECT2_MAX or (max_over is not None and w > F(max_over) ** 2):
+            continue
         try:
             res = tc.check_tile(labels, q, tris)
         except AssertionError:
