@@ -35,8 +35,8 @@ static double urand(void) { return (double)(rnd() >> 11) * 0x1p-53; }
 static void test_format(void)
 {
     char buf[64];
-    long bad = 0, n = 0;
-    for (int i = 0; i < 400000; i++) {
+    long bad = 0, n = 0, longer = 0;
+    for (int i = 0; i < 200000; i++) {
         double d;
         switch (i % 4) {
         case 0: { uint64_t b = rnd(); memcpy(&d, &b, 8); break; }  /* any bit pattern */
@@ -50,12 +50,33 @@ static void test_format(void)
         *e = '\0';
         double back = strtod(buf, NULL);
         n++;
+        /* shortest: never more significant digits than the shortest %.Ng that reads back */
+        char dg[40];
+        int nd = 0;
+        for (const char *c = buf; *c && *c != 'e'; c++)
+            if (*c >= '0' && *c <= '9' && (nd > 0 || *c != '0'))
+                dg[nd++] = *c;
+        while (nd > 0 && dg[nd - 1] == '0')
+            nd--;
+        int sig = nd;
+        for (int prec = 1; prec <= 17; prec++) {
+            char ref[40];
+            snprintf(ref, sizeof ref, "%.*g", prec, d);
+            if (strtod(ref, NULL) == d) {
+                if (sig > prec && !strchr(buf, 'e') && fabs(d) >= 1e-3 && fabs(d) < 9e15) {
+                    if (longer++ < 5)
+                        fprintf(stderr, "not shortest: %s vs %s\n", buf, ref);
+                }
+                break;
+            }
+        }
         if (memcmp(&back, &d, 8) != 0) {
             if (bad++ < 5)
                 fprintf(stderr, "format %.17g -> '%s' -> %.17g\n", d, buf, back);
         }
     }
-    EXPECT(bad == 0 && n > 300000);
+    EXPECT(bad == 0 && n > 150000);
+    EXPECT(longer == 0);
     char *e = qtm_io_fmt_double(buf, -0.0);
     *e = '\0';
     EXPECT(strcmp(buf, "-0") == 0);

@@ -1,6 +1,7 @@
 /* Buffered, atomic (temp + rename) output files and fast number formatting. */
 #include "outbuf.h"
 #include <errno.h>
+#include <float.h>
 #include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
@@ -160,6 +161,91 @@ char *qtm_io_fmt_i64(char *p, int64_t v)
 static const double pow10tab[18] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
                                     1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17};
 
+#if defined(__SIZEOF_INT128__) && LDBL_MANT_DIG >= 64
+typedef unsigned __int128 u128;
+
+/* 1 when strtod reads the decimal N * 10^-k back as a = M * 2^E (M in [2^52, 2^53)):
+ * N * 10^-k must lie within the rounding interval of a (ties go to even M). Exact:
+ * everything is scaled by 10^k * 2^(2-E) into 128-bit integers (needs 2-E <= 64 and
+ * N < 10^17, i.e. a >= 1e-3, and k <= 19). */
+static int reads_back(uint64_t n, int k, uint64_t m, int e)
+{
+    int s = 2 - e;
+    u128 p10 = 1;
+    for (int i = 0; i < k; i++)
+        p10 *= 10;
+    u128 x = (u128)n << s;
+    u128 am = ((u128)m * p10) << 2;
+    u128 up = am + 2 * p10;
+    u128 lo = am - (m == (1ULL << 52) ? p10 : 2 * p10);
+    if (x > lo && x < up)
+        return 1;
+    return (x == lo || x == up) && (m % 2 == 0);
+}
+
+/* Writes n (p digits) scaled by 10^-k, for 0 < a < 2^53. */
+static char *put_fixed(char *p, int neg, uint64_t n, int k)
+{
+    if (neg)
+        *p++ = '-';
+    while (k > 0 && n % 10 == 0) {
+        n /= 10;
+        k--;
+    }
+    char dig[24];
+    char *de = qtm_io_fmt_u64(dig, n);
+    int nd = (int)(de - dig);
+    if (k == 0) {
+        memcpy(p, dig, (size_t)nd);
+        return p + nd;
+    }
+    if (nd > k) {
+        memcpy(p, dig, (size_t)(nd - k));
+        p += nd - k;
+        *p++ = '.';
+        memcpy(p, dig + nd - k, (size_t)k);
+        return p + k;
+    }
+    *p++ = '0';
+    *p++ = '.';
+    for (int z = nd; z < k; z++)
+        *p++ = '0';
+    memcpy(p, dig, (size_t)nd);
+    return p + nd;
+}
+
+/* Shortest of 16 or 17 significant digits that reads back exactly, for
+ * 1e-3 <= |d| < 2^53; NULL if it cannot decide (caller falls back to printf). */
+static char *fmt_digits16_17(char *p, double d)
+{
+    double a = fabs(d);
+    int e2;
+    double fr = frexp(a, &e2); /* a = fr * 2^e2, fr in [0.5, 1) */
+    uint64_t m = (uint64_t)ldexp(fr, 53);
+    int e = e2 - 53;
+    if (2 - e > 64 || e > 0)
+        return NULL;
+    int e10 = (int)floor(log10(a));
+    for (int pd = 16; pd <= 17; pd++) {
+        int k = pd - 1 - e10;
+        if (k < 0 || k > 19)
+            return NULL;
+        long double pk = 1.0L;
+        for (int i = 0; i < k; i++)
+            pk *= 10.0L;
+        long double sv = (long double)a * pk; /* relative error <= 2^-64 */
+        long double fl = floorl(sv);
+        uint64_t c = (uint64_t)fl;
+        uint64_t first = (sv - fl) < 0.5L ? c : c + 1, second = first == c ? c + 1 : c;
+        uint64_t cand[3] = {first, second, first == c ? c - 1 : c + 2};
+        for (int i = 0; i < 3; i++)
+            if (cand[i] > 0 && reads_back(cand[i], k, m, e))
+                return put_fixed(p, d < 0, cand[i], k);
+    }
+    return NULL;
+}
+#endif
+
 char *qtm_io_fmt_double(char *p, double d)
 {
     if (d == 0.0) {
@@ -205,6 +291,13 @@ char *qtm_io_fmt_double(char *p, double d)
             }
         }
     }
+#if defined(__SIZEOF_INT128__) && LDBL_MANT_DIG >= 64
+    if (a >= 1e-3 && a < 9007199254740992.0) {
+        char *q = fmt_digits16_17(p, d);
+        if (q)
+            return q;
+    }
+#endif
     int n = snprintf(p, 32, "%.17g", d);
     return p + (n > 0 ? n : 0);
 }
