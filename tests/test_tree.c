@@ -57,11 +57,44 @@ static void test_keys(int d)
 /* Brute force: repeatedly find a leaf sharing a face with a box two levels finer (a split
  * face neighbour whose child facing the leaf is split) and split it (with its
  * ancestors), until there is none. */
-static void brute_balance(qtm_tree *t)
+static void brute_balance(qtm_tree *t, int strong)
 {
     const int d = t->d;
     for (;;) {
         qtm_tree_close(t, 0);
+        if (strong ? qtm_tree_is_strongly_balanced(t) : 0)
+            return;
+        if (strong) { /* split every leaf that touches a box two levels finer */
+            int nnb = d == 2 ? 9 : 27;
+            for (int L = 1; L <= t->nlevels; L++)
+                for (size_t i = 0; i < t->n[L - 1]; i++)
+                    for (unsigned c = 0; c < (1u << d); c++) {
+                        qtm_key b = qtm_key_child(d, t->split[L - 1][i], c);
+                        if (qtm_tree_is_split(t, L, b))
+                            continue;
+                        for (int nb = 0; nb < nnb; nb++) {
+                            int off[3] = {0, 0, 0}, cc = nb;
+                            for (int a = 0; a < d; a++) {
+                                off[a] = cc % 3 - 1;
+                                cc /= 3;
+                            }
+                            qtm_key q;
+                            if (!qtm_key_offset(d, L, b, off, &q) || !qtm_tree_is_split(t, L, q))
+                                continue;
+                            for (unsigned ch = 0; ch < (1u << d); ch++) {
+                                int touches = 1;
+                                for (int a = 0; a < d; a++) {
+                                    unsigned bit = (ch >> a) & 1u;
+                                    if ((off[a] > 0 && bit) || (off[a] < 0 && !bit))
+                                        touches = 0;
+                                }
+                                if (touches && qtm_tree_is_split(t, L + 1, qtm_key_child(d, q, ch)))
+                                    qtm_tree_add_split(t, L, b);
+                            }
+                        }
+                    }
+            continue;
+        }
         int found = 0;
         for (int L = 1; L <= t->nlevels && !found; L++)
             for (size_t i = 0; i < t->n[L - 1] && !found; i++)
@@ -102,7 +135,7 @@ static int same_tree(const qtm_tree *a, const qtm_tree *b)
     return 1;
 }
 
-static void test_balance(int d, int maxlevel, int cases)
+static void test_balance(int d, int maxlevel, int cases, int strong)
 {
     tps_rng r = {1000u + (unsigned)d};
     for (int cs = 0; cs < cases; cs++) {
@@ -119,10 +152,11 @@ static void test_balance(int d, int maxlevel, int cases)
             qtm_tree_add_node(&fast, L, k);
             qtm_tree_add_node(&slow, L, k);
         }
-        qtm_tree_close(&fast, 1);
-        brute_balance(&slow);
+        qtm_tree_close(&fast, strong ? 2 : 1);
+        brute_balance(&slow, strong);
         CHECK(qtm_tree_is_complete(&fast), "d=%d case %d: fast tree incomplete", d, cs);
         CHECK(qtm_tree_is_balanced(&fast), "d=%d case %d: fast tree unbalanced", d, cs);
+        CHECK(!strong || qtm_tree_is_strongly_balanced(&fast), "d=%d case %d: not strongly balanced", d, cs);
         CHECK(qtm_tree_is_complete(&slow) && qtm_tree_is_balanced(&slow), "d=%d case %d: brute tree", d, cs);
         CHECK(same_tree(&fast, &slow), "d=%d case %d: fast balance differs from brute force (%zu vs %zu leaves)", d,
               cs, qtm_tree_num_leaves(&fast), qtm_tree_num_leaves(&slow));
@@ -161,8 +195,9 @@ int main(void)
     for (int d = 2; d <= 3; d++) {
         test_keys(d);
         test_oracles_reject(d);
-        test_balance(d, d == 2 ? 7 : 5, d == 2 ? 300 : 120);
-        printf("d=%d: keys, oracles and balance vs brute force done\n", d);
+        test_balance(d, d == 2 ? 7 : 5, d == 2 ? 300 : 120, 0);
+        test_balance(d, d == 2 ? 7 : 5, d == 2 ? 200 : 60, 1);
+        printf("d=%d: keys, oracles, face and strong balance vs brute force done\n", d);
     }
     if (failures)
         fprintf(stderr, "%d failure(s)\n", failures);

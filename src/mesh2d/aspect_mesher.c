@@ -139,7 +139,7 @@ static qtm_status refine(mesher *s)
     }
     if (st == QTM_OK) {
         size_t bad = 0;
-        int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, &bad);
+        int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, 1, 1, &bad);
         if (rc == -1)
             st = nomem(s);
         else if (rc == -2)

@@ -1,4 +1,4 @@
-/* Fixpoint: seed the 3^d block of every point at its current level, close the tree
+/* Fixpoint: seed the (2r+1)^d block of every point at its current level, close the tree
  * under parent and balance rules, and raise each point whose block got split. Levels
  * only grow and are bounded by `finest`, so the loop ends; in practice it takes a few
  * rounds. */
@@ -12,61 +12,55 @@ qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L)
     return qtm_key_encode(d, x);
 }
 
-/* Is any box of the 3^d block around b at level L split? */
-static int block_split(const qtm_tree *t, int L, qtm_key b)
+/* Visits the boxes of the (2r+1)^d block around b at level L that lie inside the root:
+ * fn returns non-zero to stop (that value is returned). */
+typedef int (*block_fn)(qtm_tree *t, int L, qtm_key q);
+
+static int for_block(qtm_tree *t, int L, qtm_key b, int r, block_fn fn)
 {
     const int d = t->d;
-    int nb = 1;
+    uint64_t x[QTM_MAX_DIM], y[QTM_MAX_DIM];
+    qtm_key_decode(d, b, x);
+    const uint64_t side = L >= 64 ? ~0ULL : (1ULL << L);
+    int w = 2 * r + 1, nb = 1;
     for (int a = 0; a < d; a++)
-        nb *= 3;
+        nb *= w;
     for (int c = 0; c < nb; c++) {
-        int off[QTM_MAX_DIM] = {0, 0, 0}, cc = c;
+        int cc = c, inside = 1;
         for (int a = 0; a < d; a++) {
-            off[a] = cc % 3 - 1;
-            cc /= 3;
+            int64_t o = cc % w - r;
+            cc /= w;
+            if ((o < 0 && x[a] < (uint64_t)(-o)) || (o > 0 && x[a] + (uint64_t)o >= side))
+                inside = 0;
+            y[a] = x[a] + (uint64_t)o;
         }
-        qtm_key q;
-        if (qtm_key_offset(d, L, b, off, &q) && qtm_tree_is_split(t, L, q))
-            return 1;
+        if (!inside)
+            continue;
+        int rc = fn(t, L, qtm_key_encode(d, y));
+        if (rc)
+            return rc;
     }
     return 0;
 }
 
-/* Makes every box of the 3^d block around b at level L a node of the tree. */
-static int seed_block(qtm_tree *t, int L, qtm_key b)
-{
-    const int d = t->d;
-    int nb = 1;
-    for (int a = 0; a < d; a++)
-        nb *= 3;
-    for (int c = 0; c < nb; c++) {
-        int off[QTM_MAX_DIM] = {0, 0, 0}, cc = c;
-        for (int a = 0; a < d; a++) {
-            off[a] = cc % 3 - 1;
-            cc /= 3;
-        }
-        qtm_key q;
-        if (qtm_key_offset(d, L, b, off, &q) && L >= 1 && qtm_tree_add_node(t, L, q))
-            return -1;
-    }
-    return 0;
-}
+static int is_split_fn(qtm_tree *t, int L, qtm_key q) { return qtm_tree_is_split(t, L, q); }
+static int seed_fn(qtm_tree *t, int L, qtm_key q) { return L >= 1 && qtm_tree_add_node(t, L, q) ? -1 : 0; }
 
-int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level,
-                      size_t *bad)
+int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
+                      int balance, size_t *bad)
 {
     const int d = t->d;
     for (;;) {
         qtm_tree_clear(t);
         for (size_t i = 0; i < n; i++)
-            if (seed_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i])))
+            if (for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn))
                 return -1;
-        if (qtm_tree_close(t, 1))
+        if (qtm_tree_close(t, balance))
             return -1;
         int changed = 0;
         for (size_t i = 0; i < n; i++) {
             const uint64_t *p = pos + i * (size_t)d;
-            if (!block_split(t, level[i], qtm_point_box(d, p, finest, level[i])))
+            if (!for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn))
                 continue;
             changed = 1;
             /* The current tree is contained in the final one (every seed is a lower
@@ -77,7 +71,7 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
                     return -2;
                 }
                 level[i]++;
-            } while (block_split(t, level[i], qtm_point_box(d, p, finest, level[i])));
+            } while (for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn));
         }
         if (!changed)
             return 0;

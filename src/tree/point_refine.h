@@ -14,10 +14,13 @@
 #include <stddef.h>
 
 /* pos: n*d integer coordinates of the points at level `finest`; level[i]: required level
- * on entry, final level on exit (<= finest). Returns 0; -1 out of memory; -2 when a
- * point would need a level deeper than finest (*bad set to that point). */
-int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level,
-                      size_t *bad);
+ * on entry, final level on exit (<= finest). The block around each point's box has
+ * radius `radius` (1: the 3^d block of Theorem 1; larger for the constructions of
+ * Theorems 2 and 4); `balance` is passed to qtm_tree_close (1 face, 2 strong).
+ * Returns 0; -1 out of memory; -2 when a point would need a level deeper than finest
+ * (*bad set to that point). */
+int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
+                      int balance, size_t *bad);
 
 /* Key of the level-L box containing point i. */
 qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L);

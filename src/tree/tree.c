@@ -89,7 +89,10 @@ int qtm_tree_close(qtm_tree *t, int balance)
         if (L == 0 || n == 0)
             continue;
         /* Parents, and for balance the parents of the face neighbours. */
-        size_t per = balance ? 1 + 2 * (size_t)d : 1;
+        int nnb = 1;
+        for (int a = 0; a < d; a++)
+            nnb *= 3;
+        size_t per = balance == 2 ? (size_t)nnb : balance ? 1 + 2 * (size_t)d : 1;
         if (reserve(t, L - 1, t->n[L - 1] + n * per)) {
             rc = -1;
             break;
@@ -103,6 +106,22 @@ int qtm_tree_close(qtm_tree *t, int balance)
                 dst[m++] = p;
             if (!balance)
                 continue;
+            if (balance == 2) {
+                for (int c = 0; c < nnb; c++) {
+                    int off[QTM_MAX_DIM] = {0, 0, 0}, cc = c;
+                    for (int a = 0; a < d; a++) {
+                        off[a] = cc % 3 - 1;
+                        cc /= 3;
+                    }
+                    qtm_key q;
+                    if (qtm_key_offset(d, L, src[i], off, &q)) {
+                        q = qtm_key_parent(d, q);
+                        if (q != p)
+                            dst[m++] = q;
+                    }
+                }
+                continue;
+            }
             for (int a = 0; a < d; a++)
                 for (int s = -1; s <= 1; s += 2) {
                     int off[QTM_MAX_DIM] = {0, 0, 0};
@@ -297,4 +316,41 @@ int qtm_tree_walk_leaves(const qtm_tree *t, qtm_leaf_fn fn, void *user)
     memset(&w, 0, sizeof w);
     w.t = t;
     return walk_box(&w, 0, 0, fn, user);
+}
+
+int qtm_tree_is_strongly_balanced(const qtm_tree *t)
+{
+    const int d = t->d;
+    int nnb = 1;
+    for (int a = 0; a < d; a++)
+        nnb *= 3;
+    for (int L = 1; L <= t->nlevels; L++)
+        for (size_t i = 0; i < t->n[L - 1]; i++)
+            for (unsigned c = 0; c < (1u << d); c++) {
+                qtm_key b = qtm_key_child(d, t->split[L - 1][i], c);
+                if (qtm_tree_is_split(t, L, b))
+                    continue;
+                for (int nb = 0; nb < nnb; nb++) {
+                    int off[QTM_MAX_DIM] = {0, 0, 0}, cc = nb;
+                    for (int a = 0; a < d; a++) {
+                        off[a] = cc % 3 - 1;
+                        cc /= 3;
+                    }
+                    qtm_key q;
+                    if (!qtm_key_offset(d, L, b, off, &q) || !qtm_tree_is_split(t, L, q))
+                        continue;
+                    /* q is split: its children touching b must be leaves */
+                    for (unsigned ch = 0; ch < (1u << d); ch++) {
+                        int touches = 1;
+                        for (int a = 0; a < d; a++) {
+                            unsigned bit = (ch >> a) & 1u;
+                            if ((off[a] > 0 && bit != 0) || (off[a] < 0 && bit != 1))
+                                touches = 0;
+                        }
+                        if (touches && qtm_tree_is_split(t, L + 1, qtm_key_child(d, q, ch)))
+                            return 0;
+                    }
+                }
+            }
+    return 1;
 }

@@ -32,10 +32,11 @@ static inline int qtm_tree_add_node(qtm_tree *t, int L, qtm_key k)
 {
     return qtm_tree_add_split(t, L - 1, qtm_key_parent(t->d, k));
 }
-/* Closes the split set: every split box's parent is split (a tree) and, if balance
- * is set, every split box's 2d face neighbours are nodes (2:1 face balance: no leaf
- * shares a face with a box two levels finer). The result is the coarsest tree that
- * contains the requested nodes. Returns 0 or -1 out of memory. */
+/* Closes the split set: every split box's parent is split (a tree) and, with
+ * balance == 1, every split box's 2d face neighbours are nodes (2:1 face balance: no
+ * leaf shares a face with a box two levels finer); with balance == 2 all 3^d - 1
+ * neighbours, faces, edges and corners (strong balance, paper Sec. 4). The result is
+ * the coarsest tree that contains the requested nodes. Returns 0 or -1 out of memory. */
 int qtm_tree_close(qtm_tree *t, int balance);
 
 int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k);
@@ -56,6 +57,8 @@ void qtm_tree_leaf_containing(const qtm_tree *t, int L, qtm_key k, int *leaf_lev
 int qtm_tree_is_complete(const qtm_tree *t);
 /* No leaf shares a face with a leaf more than one level finer. */
 int qtm_tree_is_balanced(const qtm_tree *t);
+/* No leaf touches (face, edge or corner) a leaf more than one level finer. */
+int qtm_tree_is_strongly_balanced(const qtm_tree *t);
 
 #endif
 
