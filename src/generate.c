@@ -138,7 +138,7 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
                          "the input has %zu segments, %zu holes and %zu regions: meshing segments and "
                          "polygons (Theorems 6-8) is not implemented yet; give the points alone",
                          in->nseg, in->nhole, in->nregion);
-    if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+    if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
     double *uniq = NULL;
     uint32_t *map = NULL;

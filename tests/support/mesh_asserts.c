@@ -5,6 +5,7 @@
 #include <string.h>
 
 int tma_failures = 0;
+double tma_max_angle = 180.0, tma_min_angle = 0.0;
 
 tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
                               double aspect_bound)
@@ -30,6 +31,10 @@ tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, con
               rep.num_missing_input);
     TMA_CHECK(rep.quality.max_aspect <= aspect_bound * (1 + 1e-12), "%s: aspect %.17g > %g", name,
               rep.quality.max_aspect, aspect_bound);
+    TMA_CHECK(rep.quality.max_angle_deg <= tma_max_angle + 1e-9, "%s: max angle %.17g > %g", name,
+              rep.quality.max_angle_deg, tma_max_angle);
+    TMA_CHECK(rep.quality.min_angle_deg >= tma_min_angle - 1e-9, "%s: min angle %.17g < %g", name,
+              rep.quality.min_angle_deg, tma_min_angle);
     /* input points are the first vertices, bit-exact (after merging duplicates) */
     const double *v = qtm_mesh_vertices(m);
     const uint32_t *map = qtm_mesh_input_map(m);

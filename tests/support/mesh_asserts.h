@@ -26,4 +26,7 @@ typedef struct tma_result {
  * relative, and aspect ratio <= aspect_bound. Prints one line. */
 tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
                               double aspect_bound);
+/* Largest angle allowed (degrees, checked with 1e-9 slack); 180 = no bound. Smallest
+ * angle required. Set before tma_mesh_and_check; reset by the caller. */
+extern double tma_max_angle, tma_min_angle;
 #endif
