@@ -208,7 +208,22 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     snprintf(path, sizeof path, "%s/g.vtu", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0 && sb.st_size > 1000);
     snprintf(path, sizeof path, "%s/g.svg", tmp);
-    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0 && sb.st_size > 1000);
+    m->n_input = 0; /* no input points: the whole mesh, one "Z" per triangle */
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0);
+    {
+        FILE *f = fopen(path, "rb");
+        size_t nz = 0;
+        int ch;
+        while (f && (ch = getc(f)) != EOF)
+            nz += ch == 'Z';
+        if (f)
+            fclose(f);
+        EXPECT(nz == m->ne);
+    }
+    m->n_input = 5; /* framed on the first 5 vertices (bottom row): fewer triangles */
+    off_t whole = sb.st_size;
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0);
+    EXPECT(sb.st_size > 200 && sb.st_size < whole);
     /* unknown extension */
     snprintf(path, sizeof path, "%s/g.xyz", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_USAGE && stat(path, &sb) != 0);

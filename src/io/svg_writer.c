@@ -1,7 +1,8 @@
 /* SVG picture of a 2D triangle mesh. Triangles are grouped into 12 colour classes by
  * their smallest angle (5-degree steps from 0 to 60) and each class is one <path>, so
  * the file stays compact (about 30 bytes per triangle) and loads with 1e5+ triangles.
- * Coordinates are integers in units of 1/100 px (viewBox), y flipped upward. */
+ * Coordinates are integers in units of 1/100 px (viewBox), y flipped upward. The picture
+ * frames the input points (the root box of a quadtree mesh is much larger). */
 #include "../geom/tri_quality.h"
 #include "mesh_writer.h"
 #include "outbuf.h"
@@ -46,23 +47,41 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
 {
     if (m->dim != 2 || m->npe != 3)
         return qtm__fail(ctx, QTM_ERR_USAGE, "%s: SVG pictures need a 2D triangle mesh", path);
+    /* Frame: the input points (first n_input vertices) with a 5% margin when there are
+     * any, since the quadtree's root box is much larger than the input; else all
+     * vertices. Triangles entirely outside the frame are left out. */
     double lo[2] = {0, 0}, hi[2] = {1, 1};
     int any = 0;
-    for (size_t i = 0; i < m->nv; i++) {
-        const double *c = m->coords + 2 * i;
-        if (!isfinite(c[0]) || !isfinite(c[1]))
-            continue;
-        for (int d = 0; d < 2; d++) {
-            if (!any || c[d] < lo[d]) lo[d] = c[d];
-            if (!any || c[d] > hi[d]) hi[d] = c[d];
+    size_t nframe = m->n_input >= 2 && m->n_input <= m->nv ? m->n_input : m->nv;
+    for (int pass = 0; pass < 2 && !any; pass++) {
+        for (size_t i = 0; i < nframe; i++) {
+            const double *c = m->coords + 2 * i;
+            if (!isfinite(c[0]) || !isfinite(c[1]))
+                continue;
+            for (int d = 0; d < 2; d++) {
+                if (!any || c[d] < lo[d]) lo[d] = c[d];
+                if (!any || c[d] > hi[d]) hi[d] = c[d];
+            }
+            any = 1;
         }
-        any = 1;
+        if (any && nframe < m->nv) {
+            double mw = hi[0] - lo[0] > hi[1] - lo[1] ? hi[0] - lo[0] : hi[1] - lo[1];
+            if (!(mw > 0)) {
+                any = 0; /* all input points coincide: frame the whole mesh */
+                nframe = m->nv;
+                continue;
+            }
+            for (int d = 0; d < 2; d++) {
+                lo[d] -= 0.05 * mw;
+                hi[d] += 0.05 * mw;
+            }
+        }
     }
     double w = hi[0] - lo[0], h = hi[1] - lo[1], ext = w > h ? w : h;
     if (!(ext > 0))
         ext = 1.0;
     frame f = {lo[0], hi[1], SVG_PX / ext};
-    double pad = 10.0; /* px */
+    double pad = nframe < m->nv ? 0.0 : 10.0; /* px */
     long long W = llround(w * f.s + 2 * pad), H = llround(h * f.s + 2 * pad);
     f.x0 -= pad / f.s;
     f.y1 += pad / f.s;
@@ -76,6 +95,13 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
         cls[t] = 255;
         if (e[0] >= m->nv || e[1] >= m->nv || e[2] >= m->nv)
             continue;
+        const double *p0 = m->coords + 2 * (size_t)e[0], *p1 = m->coords + 2 * (size_t)e[1],
+                     *p2 = m->coords + 2 * (size_t)e[2];
+        if ((p0[0] < lo[0] && p1[0] < lo[0] && p2[0] < lo[0]) ||
+            (p0[0] > hi[0] && p1[0] > hi[0] && p2[0] > hi[0]) ||
+            (p0[1] < lo[1] && p1[1] < lo[1] && p2[1] < lo[1]) ||
+            (p0[1] > hi[1] && p1[1] > hi[1] && p2[1] > hi[1]))
+            continue; /* outside the frame */
         double deg[3];
         qtm_tri_angles(m->coords + 2 * (size_t)e[0], m->coords + 2 * (size_t)e[1],
                        m->coords + 2 * (size_t)e[2], deg);
@@ -101,17 +127,16 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
              "<title>qtmesh: %zu vertices, %zu triangles; fill = smallest angle "
              "(red 0, blue 60 degrees)</title>\n"
              "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
-             "<g stroke=\"#303030\" stroke-width=\"0.25\" stroke-linejoin=\"round\" "
-             "vector-effect=\"non-scaling-stroke\">\n",
-             W, H, W * (long long)SVG_UNIT, H * (long long)SVG_UNIT, m->nv, m->ne);
+             "<g stroke=\"#303030\" stroke-width=\"%d\" stroke-linejoin=\"round\">\n",
+             W, H, W * (long long)SVG_UNIT, H * (long long)SVG_UNIT, m->nv, m->ne,
+             (int)(0.3 * SVG_UNIT));
     qtm_io_out_str(&ob, buf);
     for (int c = 0; c < NCLASS; c++) {
         if (!count[c])
             continue;
         char col[8];
         class_colour(c, col);
-        snprintf(buf, sizeof buf, "<path vector-effect=\"non-scaling-stroke\" fill=\"%s\" d=\"",
-                 col);
+        snprintf(buf, sizeof buf, "<path fill=\"%s\" d=\"", col);
         qtm_io_out_str(&ob, buf);
         for (size_t t = 0; t < m->ne; t++) {
             if (cls[t] != c)
@@ -132,8 +157,9 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
     qtm_io_out_str(&ob, "</g>\n");
     size_t nin = m->n_input < m->nv ? m->n_input : m->nv;
     if (nin) {
-        qtm_io_out_str(&ob, "<path fill=\"none\" stroke=\"#000000\" stroke-width=\"3\" "
-                            "stroke-linecap=\"round\" vector-effect=\"non-scaling-stroke\" d=\"");
+        snprintf(buf, sizeof buf, "<path fill=\"none\" stroke=\"#000000\" stroke-width=\"%d\" "
+                 "stroke-linecap=\"round\" d=\"", (int)(4.0 * SVG_UNIT));
+        qtm_io_out_str(&ob, buf);
         for (size_t i = 0; i < nin; i++) {
             const double *c = m->coords + 2 * i;
             if (!isfinite(c[0]) || !isfinite(c[1]))
