@@ -249,6 +249,74 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     qtm_mesh_free(m);
 }
 
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+/* Triangle's conventions: comments anywhere, blank lines, CRLF, 0-based numbering,
+ * indices in any order, attributes and markers; exact strtod values. */
+static void test_node_syntax(qtm_context *ctx, const char *tmp)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/syntax.node", tmp);
+    write_text(path, "# header follows\n\n  4 2 1 1 # four points\r\n"
+                     "\t0 1e-300 -0.0 0 0 # first: 0-based\n"
+                     "2 0.1 0.2 9.5 1\n"
+                     "\n# a comment line\n"
+                     "3 0x1p-3 123456789012345678901234567890 1 -7\n"
+                     "1 +5 -.5e1 2 3");
+    qtm_input *in = NULL;
+    EXPECT(qtm_io_read_node(ctx, path, &in) == QTM_OK);
+    if (!in) {
+        fprintf(stderr, "%s\n", qtm_context_message(ctx));
+        return;
+    }
+    const double want[8] = {1e-300, -0.0, 5, -5, 0.1, 0.2, 0.125, 123456789012345678901234567890.0};
+    EXPECT(qtm_input_num_points(in) == 4 && memcmp(qtm_input_points(in), want, sizeof want) == 0);
+    qtm_input_free(in);
+}
+
+/* Gmsh: tetrahedra are read as a 3D mesh (triangles, lines and points skipped) and can
+ * be written again; the checker refuses them cleanly. */
+static void test_msh_tets(qtm_context *ctx, const char *tmp)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/tet.msh", tmp);
+    write_text(path, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+                     "$Comments\nanything $Nodes here\n$EndComments\n"
+                     "$Entities\n0 0 1 1\n1 0 0 0 1 1 0 0 0\n7 0 0 0 1 1 1 1 42 0\n$EndEntities\n"
+                     "$Nodes\n1 4 10 40\n3 7 0 4\n10\n20\n30\n40\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n"
+                     "$Elements\n3 3 1 3\n2 1 2 1\n1 10 20 30\n3 7 4 1\n2 10 20 30 40\n"
+                     "1 1 1 1\n3 10 20\n$EndElements\n");
+    qtm_mesh *m = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &m) == QTM_OK);
+    if (!m) {
+        fprintf(stderr, "%s\n", qtm_context_message(ctx));
+        return;
+    }
+    EXPECT(m->dim == 3 && m->npe == 4 && m->nv == 4 && m->ne == 1);
+    EXPECT(m->elems[0] == 0 && m->elems[3] == 3 && m->coords[11] == 1.0);
+    EXPECT(m->elem_attr && m->elem_attr[0] == 42);
+    qtm_check_report rep;
+    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_ERR_USAGE && !rep.valid);
+    snprintf(path, sizeof path, "%s/tet2.msh", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    qtm_mesh *r = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK);
+    EXPECT(r && r->ne == 1 && r->npe == 4 && memcmp(r->coords, m->coords, 12 * sizeof(double)) == 0);
+    qtm_mesh_free(r);
+    snprintf(path, sizeof path, "%s/tet.vtu", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    snprintf(path, sizeof path, "%s/tet.svg", tmp);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_USAGE);
+    qtm_mesh_free(m);
+}
+
 static void test_data(qtm_context *ctx, const char *data)
 {
     char path[512];
@@ -273,6 +341,8 @@ int main(int argc, char **argv)
     test_format();
     test_meshes(ctx, tmp);
     test_data(ctx, data);
+    test_node_syntax(ctx, tmp);
+    test_msh_tets(ctx, tmp);
     qtm_context_free(ctx);
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
