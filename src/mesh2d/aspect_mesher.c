@@ -68,6 +68,7 @@ typedef struct mesher {
     size_t nleaves;
     size_t vcur, wcur, leaf; /* walk-2 cursors */
     int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
+    int uniform_level;   /* max_size: every box of this level is a node (0: off) */
     claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
     size_t nclaims, ccur;
 } mesher;
@@ -150,6 +151,19 @@ static qtm_status refine(mesher *s)
     }
     const int finest = s->root.finest;
     qtm_status st = QTM_OK;
+    if (s->opt->max_size > 0.0) {
+        /* Every edge of a box's triangles is shorter than 2.2 box sides (the longest is
+         * from a warped point to a far corner of a neighbouring box: < 1.5 sqrt(2)). */
+        int L = 0;
+        while (L < finest && 2.2 * qtm_root_box_side(&s->root, L) > s->opt->max_size)
+            L++;
+        if (2.2 * qtm_root_box_side(&s->root, L) > s->opt->max_size || (L >= 1 && 2 * (L - 1) > 40) ||
+            (s->opt->max_vertices && ((size_t)1 << (2 * L)) > s->opt->max_vertices))
+            st = qtm__fail(s->ctx, QTM_ERR_LIMIT,
+                           "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits", s->opt->max_size,
+                           L, qtm_root_box_side(&s->root, L));
+        s->uniform_level = L;
+    }
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
         s->level[i] = required_level(s, nn2[i]);
         double l = qtm_root_box_side(&s->root, s->level[i]);
@@ -169,7 +183,8 @@ static qtm_status refine(mesher *s)
     }
     if (st == QTM_OK) {
         size_t bad = 0;
-        int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, s->nonobtuse ? 4 : 1, 1, &bad);
+        int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, s->nonobtuse ? 4 : 1, 1, s->uniform_level,
+                                   &bad);
         if (rc == -1)
             st = nomem(s);
         else if (rc == -2)

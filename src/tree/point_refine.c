@@ -47,11 +47,15 @@ static int is_split_fn(qtm_tree *t, int L, qtm_key q) { return qtm_tree_is_split
 static int seed_fn(qtm_tree *t, int L, qtm_key q) { return L >= 1 && qtm_tree_add_node(t, L, q) ? -1 : 0; }
 
 int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
-                      int balance, size_t *bad)
+                      int balance, int uniform_level, size_t *bad)
 {
     const int d = t->d;
     for (;;) {
         qtm_tree_clear(t);
+        if (uniform_level > 0) /* all boxes of level uniform_level - 1 split: keys 0 .. 2^(d L) - 1 */
+            for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))); k++)
+                if (qtm_tree_add_split(t, uniform_level - 1, k))
+                    return -1;
         for (size_t i = 0; i < n; i++)
             if (for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn))
                 return -1;

@@ -20,7 +20,9 @@
  * Returns 0; -1 out of memory; -2 when a point would need a level deeper than finest
  * (*bad set to that point). */
 int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
-                      int balance, size_t *bad);
+                      int balance, int uniform_level, size_t *bad);
+/* uniform_level > 0: additionally every box of that level is a node (a uniform upper
+ * bound on box size, for a user size field). */
 
 /* Key of the level-L box containing point i. */
 qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L);

@@ -1,0 +1,309 @@
+/* Fig. 9 triangulation of an acute corner (see acute_corner.h). */
+#include "acute_corner.h"
+#include "../geom/tri_quality.h"
+#include "../geom/predicates.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Below this height / spacing ratio no further strip is laid. */
+#define MIN_STRIP_RATIO 1.5
+
+void qtm_acute_out_free(qtm_acute_out *out)
+{
+    if (!out)
+        return;
+    free(out->xy);
+    free(out->tri);
+    memset(out, 0, sizeof *out);
+}
+
+static int add_point(qtm_acute_out *o, double x, double y, uint32_t *id)
+{
+    if (o->npts == o->pcap) {
+        size_t cap = o->pcap ? 2 * o->pcap : 64;
+        double *p = realloc(o->xy, 2 * cap * sizeof *p);
+        if (!p)
+            return -1;
+        o->xy = p;
+        o->pcap = cap;
+    }
+    o->xy[2 * o->npts] = x;
+    o->xy[2 * o->npts + 1] = y;
+    *id = (uint32_t)o->npts++;
+    return 0;
+}
+
+static int add_tri(qtm_acute_out *o, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (o->ntri == o->tcap) {
+        size_t cap = o->tcap ? 2 * o->tcap : 64;
+        uint32_t *t = realloc(o->tri, 3 * cap * sizeof *t);
+        if (!t)
+            return -1;
+        o->tri = t;
+        o->tcap = cap;
+    }
+    uint32_t *t = o->tri + 3 * o->ntri++;
+    t[0] = a;
+    t[1] = b;
+    t[2] = c;
+    return 0;
+}
+
+static double dist(const double *a, const double *b)
+{
+    return hypot(a[0] - b[0], a[1] - b[1]);
+}
+
+static double min_angle(const double *a, const double *b, const double *c)
+{
+    double deg[3];
+    qtm_tri_angles(a, b, c, deg);
+    return fmin(deg[0], fmin(deg[1], deg[2]));
+}
+
+/* Triangulates the strip between the bottom chain B[0..p-1] and the top chain
+ * T[0..q-1] (both left to right, the top one towards the apex, B[0]T[0] and
+ * B[p-1]T[q-1] the strip's ends) with triangles having two vertices on one chain
+ * and one on the other, maximising the smallest angle (dynamic programme over the
+ * pairs (i, j) of the current edge B[i]T[j]). The strip is convex, so every such
+ * "ladder" triangulation is valid. Stores the smallest angle in *value; adds the
+ * triangles only when emit is set. Returns 0 or -1 out of memory. */
+static int ladder(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T, size_t q,
+                  int emit, double *value)
+{
+    double *best = malloc(p * q * sizeof *best);
+    unsigned char *step = malloc(p * q);
+    if (!best || !step) {
+        free(best);
+        free(step);
+        return -1;
+    }
+    const double *X = o->xy;
+    for (size_t i = p; i-- > 0;)
+        for (size_t j = q; j-- > 0;) {
+            size_t k = i * q + j;
+            if (i == p - 1 && j == q - 1) {
+                best[k] = INFINITY;
+                step[k] = 0;
+                continue;
+            }
+            double vb = -1, vt = -1;
+            if (i + 1 < p)
+                vb = fmin(min_angle(X + 2 * B[i], X + 2 * B[i + 1], X + 2 * T[j]), best[k + q]);
+            if (j + 1 < q)
+                vt = fmin(min_angle(X + 2 * B[i], X + 2 * T[j + 1], X + 2 * T[j]), best[k + 1]);
+            best[k] = vb >= vt ? vb : vt;
+            step[k] = vb >= vt ? 1 : 2;
+        }
+    size_t i = 0, j = 0;
+    int rc = 0;
+    *value = best[0];
+    while (emit && rc == 0 && !(i == p - 1 && j == q - 1)) {
+        if (step[i * q + j] == 1) {
+            rc = add_tri(o, B[i], B[i + 1], T[j]);
+            i++;
+        } else {
+            rc = add_tri(o, B[i], T[j + 1], T[j]);
+            j++;
+        }
+    }
+    free(best);
+    free(step);
+    return rc;
+}
+
+/* Moves the top vertices T[k], k in [k0, k1), along e (direction t) to the positions
+ * that maximise the smallest angle of the best ladder between B[0..p-1] and
+ * T[0..q-1]: a few rounds of coordinate search over offsets in [-3l/4, 3l/4],
+ * keeping the top vertices in order at least 0.4 l apart. The end vertices T[0] and
+ * T[q-1] (on the legs) never move. */
+static int improve_top(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
+                       size_t q, size_t k0, size_t k1, double l, double tx, double ty)
+{
+    double cur_val;
+    if (ladder(o, B, p, T, q, 0, &cur_val))
+        return -1;
+    for (int round = 0; round < 3; round++) {
+        int moved = 0;
+        for (size_t k = k0; k < k1; k++) {
+            double *v = o->xy + 2 * T[k];
+            const double *a = o->xy + 2 * T[k - 1], *b = o->xy + 2 * T[k + 1];
+            double lo = (v[0] - a[0]) * tx + (v[1] - a[1]) * ty; /* distance to the left */
+            double hi = (b[0] - v[0]) * tx + (b[1] - v[1]) * ty; /* ... to the right */
+            double x0 = v[0], y0 = v[1], best_d = 0, val;
+            for (int c = -3; c <= 3; c++) {
+                double d = 0.25 * l * c;
+                if (c == 0 || lo + d < 0.4 * l || hi - d < 0.4 * l)
+                    continue;
+                v[0] = x0 + d * tx;
+                v[1] = y0 + d * ty;
+                if (ladder(o, B, p, T, q, 0, &val))
+                    return -1;
+                if (val > cur_val + 1e-12) {
+                    cur_val = val;
+                    best_d = d;
+                }
+            }
+            v[0] = x0 + best_d * tx;
+            v[1] = y0 + best_d * ty;
+            moved |= best_d != 0;
+        }
+        if (!moved)
+            break;
+    }
+    return 0;
+}
+
+/* Lays the strip between the base B[0..p-1] and e's vertices T[0..q-1]. across[k]
+ * is the base index T[k] was placed across from (SIZE_MAX for the others). Long
+ * strips are cut along the chords B[across[k]]T[k] at the third such vertex from each
+ * end: the middle keeps the paper's regular pattern (chosen by the ladder), the two
+ * ends, where the base edges are irregular, get their top vertices moved for the
+ * best smallest angle. Short strips are improved as a whole. */
+static int lay_strip(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
+                     size_t q, const size_t *across, double l, double tx, double ty)
+{
+    size_t left = SIZE_MAX, right = SIZE_MAX, seen = 0;
+    for (size_t k = 0; k < q; k++)
+        if (across[k] != SIZE_MAX && ++seen == 3) {
+            left = k;
+            break;
+        }
+    seen = 0;
+    for (size_t k = q; k-- > 0;)
+        if (across[k] != SIZE_MAX && ++seen == 3) {
+            right = k;
+            break;
+        }
+    double val;
+    if (left == SIZE_MAX || right == SIZE_MAX || left >= right) {
+        if (q > 2 && improve_top(o, B, p, T, q, 1, q - 1, l, tx, ty))
+            return -1;
+        return ladder(o, B, p, T, q, 1, &val);
+    }
+    size_t bl = across[left], br = across[right];
+    if (improve_top(o, B, bl + 1, T, left + 1, 1, left, l, tx, ty) ||
+        improve_top(o, B + br, p - br, T + right, q - right, 1, q - right - 1, l, tx, ty))
+        return -1;
+    if (ladder(o, B, bl + 1, T, left + 1, 1, &val) ||
+        ladder(o, B + bl, br - bl + 1, T + left, right - left + 1, 1, &val) ||
+        ladder(o, B + br, p - br, T + right, q - right, 1, &val))
+        return -1;
+    return 0;
+}
+
+qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
+                            const double *base, double l, qtm_acute_out *out)
+{
+    free(out->xy);
+    free(out->tri);
+    memset(out, 0, sizeof *out);
+    if (m < 2)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "acute corner: the base needs 2 vertices");
+    int o = qtm_pred_orient2d(base, base + 2 * (m - 1), apex);
+    if (o == 0)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "acute corner: the apex lies on the base line");
+    uint32_t id, *cur = malloc(m * sizeof *cur), *top = malloc((m + 8) * sizeof *top);
+    size_t *across = malloc((m + 8) * sizeof *across);
+    if (!cur || !top || !across || add_point(out, apex[0], apex[1], &id))
+        goto nomem;
+    for (size_t i = 0; i < m; i++)
+        if (add_point(out, base[2 * i], base[2 * i + 1], &id))
+            goto nomem;
+    /* the current base, ordered so that the apex is on its left */
+    for (size_t i = 0; i < m; i++)
+        cur[i] = (uint32_t)(o > 0 ? 1 + i : m - i);
+    if (!(l > 0)) {
+        const double *b = base;
+        l = m >= 6 ? dist(b + 4, b + 6) : dist(b, b + 2 * (m - 1)) / (double)(m - 1);
+    }
+    size_t mc = m;
+    for (;;) {
+        const double *A = out->xy; /* the apex (index 0); re-read, xy may move */
+        double p0[2] = {out->xy[2 * cur[0]], out->xy[2 * cur[0] + 1]};
+        double p1[2] = {out->xy[2 * cur[mc - 1]], out->xy[2 * cur[mc - 1] + 1]};
+        double tx = p1[0] - p0[0], ty = p1[1] - p0[1], tl = hypot(tx, ty);
+        tx /= tl;
+        ty /= tl;
+        double nx = -ty, ny = tx; /* unit normal towards the apex (it is on the left) */
+        double h = (A[0] - p0[0]) * nx + (A[1] - p0[1]) * ny;
+        if (mc == 2 || h < MIN_STRIP_RATIO * l) {
+            /* the rest is the triangle over the base: a fan from the apex */
+            for (size_t i = 0; i + 1 < mc; i++)
+                if (add_tri(out, cur[i], cur[i + 1], 0))
+                    goto nomem;
+            break;
+        }
+        /* e: parallel to the base at distance l, between the legs */
+        double f = l / h, ax = A[0], ay = A[1];
+        uint32_t u_start, u_end;
+        if (add_point(out, p0[0] + (ax - p0[0]) * f, p0[1] + (ay - p0[1]) * f, &u_start) ||
+            add_point(out, p1[0] + (ax - p1[0]) * f, p1[1] + (ay - p1[1]) * f, &u_end))
+            goto nomem;
+        /* positions along e, measured from e's start */
+        double e0x = out->xy[2 * u_start], e0y = out->xy[2 * u_start + 1];
+        double E = dist(out->xy + 2 * u_start, out->xy + 2 * u_end);
+        size_t nt = 0;
+        across[nt] = SIZE_MAX;
+        top[nt++] = u_start;
+        /* the paper's vertices: across from the middle members b3, b5, ... of the
+         * groups {b2,b3,b4}, {b4,b5,b6}, ... except the last group; skipped when
+         * closer than l to an end of e (short bases, angles near 90 degrees) */
+        size_t G = mc / 2; /* groups {0,1,2}, {2,3,4}, ...: ceil((mc - 1) / 2) */
+        double prev = 0;
+        for (size_t g = 1; g + 1 < G; g++) {
+            const double *v = out->xy + 2 * cur[2 * g + 1];
+            double x = v[0] + l * nx, y = v[1] + l * ny;
+            double sx = (x - e0x) * tx + (y - e0y) * ty;
+            if (sx < l || E - sx < l)
+                continue;
+            if (nt == 1 && sx > 3 * l) {
+                /* the first gap would exceed 3l: a vertex 2l before this one */
+                if (add_point(out, e0x + (sx - 2 * l) * tx, e0y + (sx - 2 * l) * ty, &id))
+                    goto nomem;
+                across[nt] = SIZE_MAX;
+                top[nt++] = id;
+            }
+            if (add_point(out, x, y, &id))
+                goto nomem;
+            across[nt] = 2 * g + 1;
+            top[nt++] = id;
+            prev = sx;
+        }
+        if (nt == 1) {
+            /* no paper vertex fits: divide e evenly into pieces of at most 2l */
+            size_t k = (size_t)ceil(E / (2 * l) - 1e-9);
+            for (size_t i = 1; i < k; i++) {
+                double sx = E * (double)i / (double)k;
+                if (add_point(out, e0x + sx * tx, e0y + sx * ty, &id))
+                    goto nomem;
+                across[nt] = SIZE_MAX;
+                top[nt++] = id;
+            }
+        } else if (E - prev > 3 * l) {
+            if (add_point(out, e0x + (prev + 2 * l) * tx, e0y + (prev + 2 * l) * ty, &id))
+                goto nomem;
+            across[nt] = SIZE_MAX;
+            top[nt++] = id;
+        }
+        across[nt] = SIZE_MAX;
+        top[nt++] = u_end;
+        if (lay_strip(out, cur, mc, top, nt, across, l, tx, ty))
+            goto nomem;
+        memcpy(cur, top, nt * sizeof *top);
+        mc = nt;
+        l *= 2;
+    }
+    free(cur);
+    free(top);
+    free(across);
+    return QTM_OK;
+nomem:
+    free(cur);
+    free(top);
+    free(across);
+    qtm_acute_out_free(out);
+    return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory triangulating an acute corner");
+}
