@@ -125,6 +125,7 @@ class Case:
         self.cli_status = None
         if self.cli_rc not in (None, 0):
             first = self.cli_err.splitlines()[0] if self.cli_err else ""
+            first = re.sub(r"^qtmesh \w+: [^:]*: ", "", first)
             if self.cli_rc in (1, 2) and REJECT_RE.search(self.cli_err):
                 self.cli_status = "rejected: " + first[:80]
             elif self.cli_rc == 124:
@@ -244,7 +245,8 @@ def main():
             fmt(lib.get("min_angle_deg") if lib else None, "{:.2f}")))
         if lib is None and c.lib_rc not in (None, 0):
             pass
-    fails = [c for c in cases if c.lib_rc not in (None, 0)]
+    fails = [c for c in cases if c.lib_rc not in (None, 0) and
+             not (c.cli_status or "").startswith("rejected")]
     if fails:
         P()
         P("In-memory generation failures:")
@@ -257,19 +259,22 @@ def main():
     uni = {c.n: c for c in cases if c.name.startswith("uniform_") and c.guar == "aspect"}
     P("### Time per output triangle, uniform series")
     P()
-    P("| points | triangles | ns/tri (generate) | vs 1e4 | ns/tri (whole process) | vs 1e4 |")
-    P("|---:|---:|---:|---:|---:|---:|")
-    base_g = base_w = None
+    P("| points | triangles | ns/tri (generate, wall) | vs 1e4 | ns/tri (generate, cpu) | vs 1e4 | "
+      "ns/tri (whole process) | vs 1e4 |")
+    P("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    base_g = base_w = base_c = None
     for n in sorted(uni):
         c = uni[n]
         tri = c.tri
         g = 1e9 * c.gen / tri if c.gen and tri else None
         w = 1e9 * c.whole / tri if c.whole and tri else None
+        cpu = 1e9 * c.lib["gen_cpu_s_median"] / tri if c.lib and c.lib_rc == 0 and tri else None
         if n == 10000:
-            base_g, base_w = g, w
-        P("| %s | %s | %s | %s | %s | %s |" % (
+            base_g, base_w, base_c = g, w, cpu
+        P("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
             fint(n), fint(tri), fmt(g, "{:.1f}"),
-            fmt(g / base_g if g and base_g else None, "{:.2f}x"), fmt(w, "{:.1f}"),
+            fmt(g / base_g if g and base_g else None, "{:.2f}x"), fmt(cpu, "{:.1f}"),
+            fmt(cpu / base_c if cpu and base_c else None, "{:.2f}x"), fmt(w, "{:.1f}"),
             fmt(w / base_w if w and base_w else None, "{:.2f}x")))
     P()
 
@@ -381,8 +386,12 @@ def main():
         a, b = uni[10000], uni[1000000]
         if a.gen and b.gen and a.tri and b.tri:
             r = (b.gen / b.tri) / (a.gen / a.tri)
-            P("| time per triangle 1e6 / 1e4 <= 1.5x (generate) | %.2fx | %s |" % (
+            P("| time per triangle 1e6 / 1e4 <= 1.5x (generate, wall) | %.2fx | %s |" % (
                 r, "yes" if r <= TARGET_SCALING else "no"))
+            if a.lib and b.lib:
+                r = (b.lib["gen_cpu_s_median"] / b.tri) / (a.lib["gen_cpu_s_median"] / a.tri)
+                P("| time per triangle 1e6 / 1e4 <= 1.5x (generate, cpu) | %.2fx | %s |" % (
+                    r, "yes" if r <= TARGET_SCALING else "no"))
         if a.whole and b.whole and a.tri and b.tri:
             r = (b.whole / b.tri) / (a.whole / a.tri)
             P("| time per triangle 1e6 / 1e4 <= 1.5x (whole process) | %.2fx | %s |" % (
