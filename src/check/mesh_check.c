@@ -18,6 +18,7 @@ typedef struct chk {
     const double *xy;
     size_t *off;          /* nv+1 offsets into he */
     uint32_t *he;         /* half-edge ids h = 3t+i, grouped by origin, sorted by dest */
+    uint32_t *dst;        /* destination of he[k] */
     uint32_t *chain;      /* boundary-chain half-edges (repeated by multiplicity) */
     size_t nchain, chain_cap;
 } chk;
@@ -29,56 +30,54 @@ static uint32_t he_dst(const chk *c, uint32_t h)
 }
 static const double *P(const chk *c, uint32_t v) { return c->xy + 2 * (size_t)v; }
 
-/* Sorts a[0..n) by destination (insertion sort for the usual short lists). */
-static void sort_by_dst(const chk *c, uint32_t *a, size_t n)
+/* Sorts the pairs (d[i], h[i]), i < n, by d (insertion sort for the usual short lists,
+ * heap sort for high-degree vertices: O(n log n), no recursion). */
+static void sift(uint32_t *d, uint32_t *h, size_t r, size_t n)
+{
+    for (;;) {
+        size_t ch = 2 * r + 1;
+        if (ch >= n)
+            return;
+        if (ch + 1 < n && d[ch + 1] > d[ch])
+            ch++;
+        if (d[ch] <= d[r])
+            return;
+        uint32_t t = d[r];
+        d[r] = d[ch];
+        d[ch] = t;
+        t = h[r];
+        h[r] = h[ch];
+        h[ch] = t;
+        r = ch;
+    }
+}
+
+static void sort_by_dst(uint32_t *d, uint32_t *h, size_t n)
 {
     if (n <= 48) {
         for (size_t i = 1; i < n; i++) {
-            uint32_t x = a[i], dx = he_dst(c, x);
+            uint32_t x = d[i], y = h[i];
             size_t j = i;
-            while (j > 0 && he_dst(c, a[j - 1]) > dx) {
-                a[j] = a[j - 1];
+            while (j > 0 && d[j - 1] > x) {
+                d[j] = d[j - 1];
+                h[j] = h[j - 1];
                 j--;
             }
-            a[j] = x;
+            d[j] = x;
+            h[j] = y;
         }
         return;
     }
-    /* Long list (high-degree vertex): heap sort, O(n log n) and no recursion. */
-    for (size_t start = n / 2; start-- > 0;) {
-        size_t r = start;
-        for (;;) {
-            size_t ch = 2 * r + 1;
-            if (ch >= n)
-                break;
-            if (ch + 1 < n && he_dst(c, a[ch + 1]) > he_dst(c, a[ch]))
-                ch++;
-            if (he_dst(c, a[ch]) <= he_dst(c, a[r]))
-                break;
-            uint32_t t = a[r];
-            a[r] = a[ch];
-            a[ch] = t;
-            r = ch;
-        }
-    }
+    for (size_t start = n / 2; start-- > 0;)
+        sift(d, h, start, n);
     for (size_t end = n; end-- > 1;) {
-        uint32_t t = a[0];
-        a[0] = a[end];
-        a[end] = t;
-        size_t r = 0;
-        for (;;) {
-            size_t ch = 2 * r + 1;
-            if (ch >= end)
-                break;
-            if (ch + 1 < end && he_dst(c, a[ch + 1]) > he_dst(c, a[ch]))
-                ch++;
-            if (he_dst(c, a[ch]) <= he_dst(c, a[r]))
-                break;
-            uint32_t tt = a[r];
-            a[r] = a[ch];
-            a[ch] = tt;
-            r = ch;
-        }
+        uint32_t t = d[0];
+        d[0] = d[end];
+        d[end] = t;
+        t = h[0];
+        h[0] = h[end];
+        h[end] = t;
+        sift(d, h, 0, end);
     }
 }
 
@@ -88,14 +87,14 @@ static void find_run(const chk *c, uint32_t v, uint32_t w, size_t *lo, size_t *h
     size_t a = c->off[v], b = c->off[v + 1];
     while (a < b) {
         size_t mid = a + (b - a) / 2;
-        if (he_dst(c, c->he[mid]) < w)
+        if (c->dst[mid] < w)
             a = mid + 1;
         else
             b = mid;
     }
     *lo = a;
     b = c->off[v + 1];
-    while (a < b && he_dst(c, c->he[a]) == w)
+    while (a < b && c->dst[a] == w)
         a++;
     *hi = a;
 }
@@ -116,14 +115,6 @@ static int push_chain(chk *c, uint32_t h)
 
 /* ---- geometric queries ---------------------------------------------------------- */
 
-static void vertex_box(const void *user, uint32_t v, double box[4])
-{
-    const chk *c = user;
-    const double *p = P(c, v);
-    box[0] = box[2] = p[0];
-    box[1] = box[3] = p[1];
-}
-
 static void chain_box(const void *user, uint32_t i, double box[4])
 {
     const chk *c = user;
@@ -139,9 +130,7 @@ typedef struct seg_query {
     const double *a, *b;  /* the query segment */
     uint32_t va, vb;      /* its endpoints (vertex ids) */
     size_t self;          /* chain index of the query edge */
-    unsigned char *mark;  /* hanging vertices seen */
-    size_t count;
-    long long first, first_e[2];
+    size_t count;         /* crossings found */
 } seg_query;
 
 /* Conservative: 0 only when the whole box is strictly on one side of line ab. */
@@ -165,21 +154,25 @@ static int line_hits_box(const void *user, const double box[4])
     return !(pos == 4 || neg == 4);
 }
 
-static int hanging_item(void *user, uint32_t v)
+typedef struct pt_query {
+    chk *c;
+    uint32_t v;
+    const double *p;
+    long long edge[2]; /* first chain edge found with v strictly inside, or -1 */
+} pt_query;
+
+/* Chain edge i against the query vertex: stops at the first edge that v hangs on. */
+static int point_on_edge_item(void *user, uint32_t i)
 {
-    seg_query *q = user;
-    if (v == q->va || v == q->vb)
+    pt_query *q = user;
+    chk *c = q->c;
+    uint32_t h = c->chain[i], a = he_org(c, h), b = he_dst(c, h);
+    if (a == q->v || b == q->v)
         return 0;
-    if (qtm_check_on_open_segment(q->a, q->b, P(q->c, v))) {
-        if (!q->mark[v]) {
-            q->mark[v] = 1;
-            q->count++;
-        }
-        if (q->first < 0) {
-            q->first = v;
-            q->first_e[0] = q->va;
-            q->first_e[1] = q->vb;
-        }
+    if (qtm_check_on_open_segment(P(c, a), P(c, b), q->p)) {
+        q->edge[0] = a;
+        q->edge[1] = b;
+        return 1;
     }
     return 0;
 }
@@ -277,9 +270,8 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
     unsigned char *used = calloc(nv ? nv : 1, 1);
     c.off = calloc(nv + 1, sizeof *c.off);
     uint32_t *table = NULL;
-    qtm_check_bvh vt = {0}, ct = {0};
+    qtm_check_bvh ct = {0};
     uint32_t *ids = NULL;
-    unsigned char *mark = NULL;
     if (!used || !c.off)
         goto nomem;
 
@@ -322,7 +314,8 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
         c.off[v + 1] += c.off[v];
     size_t nhe = c.off[nv];
     c.he = malloc((nhe ? nhe : 1) * sizeof *c.he);
-    if (!c.he)
+    c.dst = malloc((nhe ? nhe : 1) * sizeof *c.dst);
+    if (!c.he || !c.dst)
         goto nomem;
     {
         size_t *fill = malloc((nv ? nv : 1) * sizeof *fill);
@@ -334,21 +327,24 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
             if (e[0] >= nv || e[1] >= nv || e[2] >= nv || e[0] == e[1] || e[1] == e[2] ||
                 e[0] == e[2])
                 continue;
-            for (int i = 0; i < 3; i++)
-                c.he[fill[e[i]]++] = (uint32_t)(3 * t + (size_t)i);
+            for (int i = 0; i < 3; i++) {
+                size_t k = fill[e[i]]++;
+                c.he[k] = (uint32_t)(3 * t + (size_t)i);
+                c.dst[k] = e[(i + 1) % 3];
+            }
         }
         free(fill);
     }
     for (size_t v = 0; v < nv; v++)
-        sort_by_dst(&c, c.he + c.off[v], c.off[v + 1] - c.off[v]);
+        sort_by_dst(c.dst + c.off[v], c.he + c.off[v], c.off[v + 1] - c.off[v]);
 
     /* 3. edges. */
     for (uint32_t a = 0; a < nv; a++) {
         size_t i = c.off[a], end = c.off[a + 1];
         while (i < end) {
-            uint32_t b = he_dst(&c, c.he[i]);
+            uint32_t b = c.dst[i];
             size_t j = i;
-            while (j < end && he_dst(&c, c.he[j]) == b)
+            while (j < end && c.dst[j] == b)
                 j++;
             size_t cab = j - i, blo, bhi;
             find_run(&c, b, a, &blo, &bhi);
@@ -447,46 +443,47 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
 
     /* 5. geometry of the boundary chain: hanging vertices, crossings, windings. */
     if (rep->num_nonfinite == 0 && c.nchain > 0) {
-        ids = malloc((nused > c.nchain ? nused : c.nchain) * sizeof *ids);
-        mark = calloc(nv, 1);
-        if (!ids || !mark)
-            goto nomem;
-        size_t k = 0;
-        for (size_t v = 0; v < nv; v++)
-            if (used[v])
-                ids[k++] = (uint32_t)v;
-        if (qtm_check_bvh_build(&vt, ids, k, vertex_box, &c))
+        ids = malloc(c.nchain * sizeof *ids);
+        if (!ids)
             goto nomem;
         for (size_t i = 0; i < c.nchain; i++)
             ids[i] = (uint32_t)i;
         if (qtm_check_bvh_build(&ct, ids, c.nchain, chain_box, &c))
             goto nomem;
 
-        seg_query hq = {&c, NULL, NULL, 0, 0, 0, mark, 0, -1, {-1, -1}};
+        /* Hanging vertices: every used vertex against the boundary-chain edges whose
+         * boxes contain it. */
+        for (size_t v = 0; v < nv; v++) {
+            if (!used[v])
+                continue;
+            pt_query pq = {&c, (uint32_t)v, P(&c, (uint32_t)v), {-1, -1}};
+            double box[4] = {pq.p[0], pq.p[1], pq.p[0], pq.p[1]};
+            int r = qtm_check_bvh_query(&ct, box, NULL, point_on_edge_item, &pq);
+            if (r < 0)
+                goto nomem;
+            if (r == 1 && rep->num_hanging++ == 0) {
+                rep->first_hanging = (long long)v;
+                rep->first_hanging_edge[0] = pq.edge[0];
+                rep->first_hanging_edge[1] = pq.edge[1];
+            }
+        }
+        /* Crossings: each chain edge against the others near its line. */
         size_t crossings = 0;
         for (size_t i = 0; i < c.nchain; i++) {
             uint32_t h = c.chain[i];
             if (i > 0 && c.chain[i - 1] == h)
                 continue; /* repeated by multiplicity */
-            hq.va = he_org(&c, h);
-            hq.vb = he_dst(&c, h);
-            hq.a = P(&c, hq.va);
-            hq.b = P(&c, hq.vb);
-            hq.self = i;
+            seg_query cq = {&c, NULL, NULL, 0, 0, i, 0};
+            cq.va = he_org(&c, h);
+            cq.vb = he_dst(&c, h);
+            cq.a = P(&c, cq.va);
+            cq.b = P(&c, cq.vb);
             double box[4];
             chain_box(&c, (uint32_t)i, box);
-            if (qtm_check_bvh_query(&vt, box, line_hits_box, hanging_item, &hq) < 0)
-                goto nomem;
-            seg_query cq = hq;
-            cq.count = 0;
             if (qtm_check_bvh_query(&ct, box, line_hits_box, crossing_item, &cq) < 0)
                 goto nomem;
             crossings += cq.count;
         }
-        rep->num_hanging = hq.count;
-        rep->first_hanging = hq.first;
-        rep->first_hanging_edge[0] = hq.first_e[0];
-        rep->first_hanging_edge[1] = hq.first_e[1];
         rep->num_boundary_crossings = crossings;
 
         size_t stride = c.nchain / QTM_CHECK_MAX_SAMPLES + 1;
@@ -523,14 +520,13 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
 nomem:
     st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory checking a mesh of %zu elements", ne);
 done:
-    qtm_check_bvh_free(&vt);
     qtm_check_bvh_free(&ct);
     free(ids);
-    free(mark);
     free(table);
     free(used);
     free(c.off);
     free(c.he);
+    free(c.dst);
     free(c.chain);
     return st;
 }

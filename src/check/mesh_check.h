@@ -20,7 +20,8 @@
  *    covered exactly once (winding number of the boundary chain == 1);
  *  - with input points: every input point is a vertex, bit-exact.
  * Unused vertices are counted but do not make a mesh invalid.
- * Cost: O(n log n) time and about 60 bytes per triangle of extra memory. */
+ * Cost: O(n log n) time and about 40 bytes per triangle of extra memory (5e7
+ * triangles: under a minute on one core). */
 #ifndef QTM_CHECK_MESH_CHECK_H
 #define QTM_CHECK_MESH_CHECK_H
 

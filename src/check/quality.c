@@ -1,10 +1,102 @@
-/* qtm_mesh_quality: angle and aspect-ratio report of a 2D triangle mesh. */
+/* qtm_mesh_quality: angle and aspect-ratio report of a 2D triangle mesh.
+ * Angles are classified without trigonometry: with X = |cross| and D = dot of the two
+ * sides at a corner, the angle is atan2(X, D), and "angle >= T" is D <= X cot T. The
+ * extreme angles are converted with atan2 once, at the end, from the (X, D) pair of
+ * the winning corner, so the values equal qtm_tri_angles'. */
 #include "../core.h"
 #include "../geom/tri_quality.h"
 #include "mesh_check.h"
 #include "predicates.h"
 #include <math.h>
 #include <string.h>
+
+/* cot(10 k degrees), k = 1..8, and tan(1e-9 degrees) */
+static const double cot10[9] = {0.0,
+                                5.671281819617709,
+                                2.7474774194546225,
+                                1.7320508075688774,
+                                1.19175359259421,
+                                0.83909963117728,
+                                0.577350269189626,
+                                0.36397023426620245,
+                                0.17632698070846506};
+#define TAN_TOL 1.7453292519943298e-11
+
+typedef struct acc {
+    qtm_quality *q;
+    double min_x, min_d, min_cot; /* corner with the largest cot (smallest angle) */
+    double max_x, max_d, max_cot; /* corner with the smallest cot (largest angle) */
+    int have;
+} acc;
+
+/* Triangle's bins: [0,10) ... [70,80), [80,90] (right angles there), (90,100] ...
+ * (170,180]. */
+static int bin_of_degrees(double d)
+{
+    int bin;
+    if (d <= 90.0 + QTM_CHECK_ANGLE_TOL) {
+        bin = (int)(d / 10.0);
+        return bin < 0 ? 0 : bin > 8 ? 8 : bin;
+    }
+    bin = 17 - (int)((180.0 - d) / 10.0);
+    return bin < 9 ? 9 : bin > 17 ? 17 : bin;
+}
+
+static void corner(acc *s, double x, double d)
+{
+    qtm_quality *q = s->q;
+    if (!(x > 0.0) || !isfinite(d) || !isfinite(x)) {
+        /* a flat corner (0 or 180 degrees) or nonfinite data: the plain formula */
+        double deg = atan2(x, d) * (180.0 / M_PI);
+        if (isnan(deg))
+            return;
+        if (deg > 90.0 + QTM_CHECK_ANGLE_TOL)
+            q->num_obtuse++;
+        else if (fabs(deg - 90.0) <= QTM_CHECK_ANGLE_TOL)
+            q->num_right++;
+        q->angle_hist[bin_of_degrees(deg)]++;
+        double c = deg < 90.0 ? INFINITY : -INFINITY;
+        if (!s->have || c > s->min_cot) {
+            s->min_cot = c;
+            s->min_x = x;
+            s->min_d = d;
+        }
+        if (!s->have || c < s->max_cot) {
+            s->max_cot = c;
+            s->max_x = x;
+            s->max_d = d;
+        }
+        s->have = 1;
+        return;
+    }
+    int bin = 0;
+    if (d < -x * TAN_TOL) {
+        q->num_obtuse++;
+        int k = 0;
+        while (k < 8 && d >= -x * cot10[k + 1])
+            k++;
+        bin = 17 - k;
+        bin = bin < 9 ? 9 : bin;
+    } else {
+        if (fabs(d) <= x * TAN_TOL)
+            q->num_right++;
+        while (bin < 8 && d <= x * cot10[bin + 1])
+            bin++;
+    }
+    q->angle_hist[bin]++;
+    double c = d / x;
+    if (!s->have || c > s->min_cot) {
+        s->min_cot = c;
+        s->min_x = x;
+        s->min_d = d;
+    }
+    if (!s->have || c < s->max_cot) {
+        s->max_cot = c;
+        s->max_x = x;
+        s->max_d = d;
+    }
+    s->have = 1;
+}
 
 qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
 {
@@ -13,15 +105,16 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
         return qtm__fail(ctx, QTM_ERR_USAGE, "no mesh given");
     q->num_vertices = m->nv;
     q->num_elements = m->ne;
-    q->min_angle_deg = 180.0;
-    q->max_angle_deg = 0.0;
     if (m->dim != 2 || m->npe != 3)
         return qtm__fail(ctx, QTM_ERR_USAGE,
                          "quality report needs a 2D triangle mesh (this one has dimension %d, "
                          "%d nodes per element)", m->dim, m->npe);
+    acc s;
+    memset(&s, 0, sizeof s);
+    s.q = q;
     double area_sum = 0.0, area_c = 0.0; /* Kahan-compensated sum */
     double asp_sum = 0.0;
-    size_t n_asp = 0, n_ok = 0;
+    size_t n_asp = 0;
     for (size_t t = 0; t < m->ne; t++) {
         const uint32_t *e = m->elems + 3 * t;
         if (e[0] >= m->nv || e[1] >= m->nv || e[2] >= m->nv) {
@@ -34,10 +127,10 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
         int o = qtm_check_orient2d(a, b, c);
         if (o <= 0)
             q->num_degenerate++;
-        double ar = 0.5 * qtm_tri_area2(a, b, c);
-        double y = ar - area_c, s = area_sum + y;
-        area_c = (s - area_sum) - y;
-        area_sum = s;
+        double ar2 = qtm_tri_area2(a, b, c);
+        double y = 0.5 * ar2 - area_c, sum = area_sum + y;
+        area_c = (sum - area_sum) - y;
+        area_sum = sum;
         double asp = o != 0 ? qtm_tri_aspect(a, b, c) : INFINITY;
         if (asp > q->max_aspect || isnan(asp))
             q->max_aspect = isnan(asp) ? INFINITY : asp;
@@ -45,36 +138,18 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
             asp_sum += asp;
             n_asp++;
         }
-        double deg[3];
-        qtm_tri_angles(a, b, c, deg);
+        /* corners, as in qtm_tri_angles: at o with sides to u and v */
+        const double *p[3] = {a, b, c};
         for (int i = 0; i < 3; i++) {
-            double d = deg[i];
-            if (isnan(d))
-                continue;
-            if (d < q->min_angle_deg)
-                q->min_angle_deg = d;
-            if (d > q->max_angle_deg)
-                q->max_angle_deg = d;
-            if (d > 90.0 + QTM_CHECK_ANGLE_TOL)
-                q->num_obtuse++;
-            else if (fabs(d - 90.0) <= QTM_CHECK_ANGLE_TOL)
-                q->num_right++;
-            /* Triangle's (and meshcheck.py's) bins: [0,10) ... [80,90] with right
-             * angles in [80,90], then (90,100] ... (170,180]. */
-            int bin;
-            if (d <= 90.0 + QTM_CHECK_ANGLE_TOL) {
-                bin = (int)(d / 10.0);
-                bin = bin < 0 ? 0 : bin > 8 ? 8 : bin;
-            } else {
-                bin = 17 - (int)((180.0 - d) / 10.0);
-                bin = bin < 9 ? 9 : bin > 17 ? 17 : bin;
-            }
-            q->angle_hist[bin]++;
+            const double *po = p[i], *u = p[(i + 1) % 3], *v = p[(i + 2) % 3];
+            double ux = u[0] - po[0], uy = u[1] - po[1], vx = v[0] - po[0], vy = v[1] - po[1];
+            corner(&s, fabs(ux * vy - uy * vx), ux * vx + uy * vy);
         }
-        n_ok++;
     }
-    if (n_ok == 0)
-        q->min_angle_deg = q->max_angle_deg = 0.0;
+    if (s.have) {
+        q->min_angle_deg = atan2(s.min_x, s.min_d) * (180.0 / M_PI);
+        q->max_angle_deg = atan2(s.max_x, s.max_d) * (180.0 / M_PI);
+    }
     q->mean_aspect = n_asp ? asp_sum / (double)n_asp : 0.0;
     q->area = area_sum;
     return QTM_OK;
