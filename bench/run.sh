@@ -3,7 +3,9 @@
 #
 #   bench/run.sh [--quick] [--repeat R] [--build DIR] [--out DIR] [--only REGEX]
 #                [--no-build] [--no-cgal] [--no-qhull] [--no-check] [--check-max N]
+#                [--setup]
 #
+# --setup: first apt-get install the peers and the checker's dependencies (root).
 # --quick: a subset of small cases (1e4/1e5 points), checks only up to 2e4 points.
 #
 # Builds the project (Release) unless --no-build, generates the inputs with
@@ -29,6 +31,7 @@ DO_QHULL=1
 DO_CHECK=1
 CHECK_MAX=
 ONLY=
+SETUP=0
 TIMEOUT=${QTM_BENCH_TIMEOUT:-900}
 MESHCHECK=${MESHCHECK:-/work/shared/tools/meshcheck.py}
 
@@ -44,7 +47,8 @@ while [ $# -gt 0 ]; do
     --no-qhull) DO_QHULL=0 ;;
     --no-check) DO_CHECK=0 ;;
     --check-max) CHECK_MAX=$2; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --setup) SETUP=1 ;;
+    -h|--help) sed -n '2,/^set -u/p' "$0" | grep '^#'; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -55,6 +59,12 @@ case "$OUT" in /*) ;; *) OUT=$PWD/$OUT ;; esac
 mkdir -p "$OUT/data" "$OUT/mesh" "$OUT/raw" "$OUT/bin"
 
 log() { echo "[bench $(date +%H:%M:%S)] $*" >&2; }
+
+if [ $SETUP = 1 ]; then
+  log "installing qhull-bin libcgal-dev and meshcheck.py's python3 packages"
+  apt-get install -y qhull-bin libcgal-dev python3-numpy python3-scipy python3-meshio \
+    python3-matplotlib >"$OUT/setup.log" 2>&1 || log "apt-get failed (see $OUT/setup.log)"
+fi
 
 # ---- build ------------------------------------------------------------------------
 if [ $DO_BUILD = 1 ]; then
