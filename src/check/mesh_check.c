@@ -486,7 +486,12 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
         }
         rep->num_boundary_crossings = crossings;
 
-        size_t stride = c.nchain / QTM_CHECK_MAX_SAMPLES + 1;
+        /* A ray crosses about sqrt(#chain edges) of them: bound the total work. */
+        double budget = 2e7 / (1.0 + sqrt((double)c.nchain));
+        size_t nsamp = budget < 1000.0 ? 1000 : budget > QTM_CHECK_MAX_SAMPLES
+                                                     ? QTM_CHECK_MAX_SAMPLES
+                                                     : (size_t)budget;
+        size_t stride = c.nchain / nsamp + 1;
         for (size_t i = 0; i < c.nchain; i += stride) {
             uint32_t h = c.chain[i], t = h / 3;
             const uint32_t *e = m->elems + 3 * (size_t)t;

@@ -16,8 +16,9 @@
  *  - no used vertex lies strictly inside a boundary edge (hanging vertex, T-junction;
  *    a vertex inside an interior edge always makes an overlap as well);
  *  - no overlap: boundary edges do not cross each other, and the centroid of the
- *    triangle next to each boundary edge (up to QTM_CHECK_MAX_SAMPLES of them) is
- *    covered exactly once (winding number of the boundary chain == 1);
+ *    triangle next to each boundary edge (up to QTM_CHECK_MAX_SAMPLES of them, fewer
+ *    when there are very many boundary edges) is covered exactly once (winding number
+ *    of the boundary chain == 1);
  *  - with input points: every input point is a vertex, bit-exact.
  * Unused vertices are counted but do not make a mesh invalid.
  * Cost: O(n log n) time and about 40 bytes per triangle of extra memory (5e7
