@@ -1,6 +1,7 @@
 /* The mesh checker on hand-made meshes: each invalid kind must be found and counted,
  * and valid meshes (including a larger structured one) must pass. */
 #include "check/mesh_check.h"
+#include "check/predicates.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -197,6 +198,81 @@ static void test_grid(qtm_context *ctx)
     qtm_mesh_free(m);
 }
 
+/* A grid of squares where a random subset is refined into 4 sub-squares without
+ * refining the neighbours: every midpoint on a side shared with an unrefined square
+ * is a hanging vertex. The count must match both the combinatorial answer and a
+ * brute-force scan of all (vertex, edge) pairs; nothing else may be reported. */
+static void test_random_tjunctions(qtm_context *ctx)
+{
+    uint64_t seed = 0x1234567;
+    for (int round = 0; round < 20; round++) {
+        size_t n = 4 + (size_t)round % 9, w = 2 * n + 1;
+        unsigned char *ref = calloc(n * n, 1);
+        for (size_t k = 0; k < n * n; k++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            ref[k] = (seed >> 60) < 6;
+        }
+        qtm_mesh *m = qtm__mesh_new(2, 3, w * w, 8 * n * n);
+        for (size_t y = 0; y < w; y++)
+            for (size_t x = 0; x < w; x++) {
+                m->coords[2 * (y * w + x)] = 0.5 * (double)x - 3.25;
+                m->coords[2 * (y * w + x) + 1] = 0.5 * (double)y + 1e3;
+            }
+        m->nv = w * w;
+        size_t ne = 0;
+#define V(x, y) ((uint32_t)((y) * w + (x)))
+#define TRI(p, q, r) do { m->elems[3 * ne] = (p); m->elems[3 * ne + 1] = (q); m->elems[3 * ne + 2] = (r); ne++; } while (0)
+        for (size_t j = 0; j < n; j++)
+            for (size_t i = 0; i < n; i++) {
+                size_t x = 2 * i, y = 2 * j;
+                if (!ref[j * n + i]) {
+                    TRI(V(x, y), V(x + 2, y), V(x + 2, y + 2));
+                    TRI(V(x, y), V(x + 2, y + 2), V(x, y + 2));
+                } else {
+                    for (size_t dy = 0; dy < 2; dy++)
+                        for (size_t dx = 0; dx < 2; dx++) {
+                            size_t a = x + dx, b = y + dy;
+                            TRI(V(a, b), V(a + 1, b), V(a + 1, b + 1));
+                            TRI(V(a, b), V(a + 1, b + 1), V(a, b + 1));
+                        }
+                }
+            }
+#undef TRI
+        m->ne = ne;
+        size_t expect = 0;
+        for (size_t j = 0; j < n; j++)
+            for (size_t i = 0; i < n; i++) {
+                if (i + 1 < n && ref[j * n + i] != ref[j * n + i + 1])
+                    expect++;
+                if (j + 1 < n && ref[j * n + i] != ref[(j + 1) * n + i])
+                    expect++;
+            }
+        /* brute force: every used vertex against every element side */
+        size_t brute = 0;
+        for (uint32_t v = 0; v < m->nv; v++) {
+            int used = 0, hangs = 0;
+            for (size_t t = 0; t < ne && !used; t++)
+                used = m->elems[3 * t] == v || m->elems[3 * t + 1] == v || m->elems[3 * t + 2] == v;
+            for (size_t t = 0; t < ne && used && !hangs; t++)
+                for (int k = 0; k < 3 && !hangs; k++)
+                    hangs = qtm_check_on_open_segment(m->coords + 2 * m->elems[3 * t + k],
+                                                      m->coords + 2 * m->elems[3 * t + (k + 1) % 3],
+                                                      m->coords + 2 * v);
+            brute += (size_t)hangs;
+        }
+        qtm_check_report r;
+        EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+        EXPECT(r.num_hanging == expect && brute == expect);
+        EXPECT(r.valid == (expect == 0));
+        EXPECT(!r.overlap && r.num_inverted == 0 && r.num_nonmanifold_edges == 0 &&
+               r.num_folded_edges == 0 && r.num_duplicate_vertices == 0);
+        EXPECT(fabs(r.quality.area - (double)(n * n)) < 1e-9);
+        free(ref);
+        qtm_mesh_free(m);
+    }
+#undef V
+}
+
 int main(void)
 {
     qtm_context *ctx = qtm_context_new();
@@ -209,6 +285,7 @@ int main(void)
     test_missing_input(ctx);
     test_misc(ctx);
     test_grid(ctx);
+    test_random_tjunctions(ctx);
     qtm_context_free(ctx);
     if (failures)
         fprintf(stderr, "%d check(s) failed\n", failures);
