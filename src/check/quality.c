@@ -47,7 +47,7 @@ static void corner(acc *s, double x, double d)
     qtm_quality *q = s->q;
     if (!(x > 0.0) || !isfinite(d) || !isfinite(x)) {
         /* a flat corner (0 or 180 degrees) or nonfinite data: the plain formula */
-        double deg = atan2(x, d) * (180.0 / M_PI);
+        double deg = atan2(x, d) * (180.0 / 3.14159265358979323846);
         if (isnan(deg))
             return;
         if (deg > 90.0 + QTM_CHECK_ANGLE_TOL)
@@ -147,8 +147,8 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
         }
     }
     if (s.have) {
-        q->min_angle_deg = atan2(s.min_x, s.min_d) * (180.0 / M_PI);
-        q->max_angle_deg = atan2(s.max_x, s.max_d) * (180.0 / M_PI);
+        q->min_angle_deg = atan2(s.min_x, s.min_d) * (180.0 / 3.14159265358979323846);
+        q->max_angle_deg = atan2(s.max_x, s.max_d) * (180.0 / 3.14159265358979323846);
     }
     q->mean_aspect = n_asp ? asp_sum / (double)n_asp : 0.0;
     q->area = area_sum;
