@@ -27,7 +27,7 @@ cat >"$T/r.ele" <<'E'
 3 3 5 4 9
 E
 fail=0
-for ext in msh vtu; do
+for ext in msh vtu vtk mesh off; do
     "$Q" convert "$T/r.ele" "$T/r.$ext" || { echo "FAIL convert r.$ext"; fail=1; }
 done
 "$PY" - "$T" <<'P' || fail=1
@@ -36,19 +36,23 @@ t = sys.argv[1]
 pts = np.array([[float(v) for v in l.split()[1:3]] for l in open(t + "/r.node").read().split("\n")[1:6]])
 tri = np.array([[int(v) - 1 for v in l.split()[1:4]] for l in open(t + "/r.ele").read().split("\n")[1:4]])
 reg = np.array([4, 4, 9])
-for ext in ("msh", "vtu"):
+for ext in ("msh", "vtu", "vtk", "mesh", "off"):
     m = meshio.read(t + "/r." + ext)
     assert np.array_equal(m.points[:, :2].view(np.int64), pts.view(np.int64)), (ext, m.points)
-    assert np.all(m.points[:, 2] == 0)
+    assert m.points.shape[1] == 2 or np.all(m.points[:, 2] == 0)
     cells = np.concatenate([c.data for c in m.cells if c.type == "triangle"])
     if ext == "msh":
-        phys = np.concatenate(m.cell_data["gmsh:physical"])
-        got = sorted(map(tuple, np.column_stack([cells, phys]).tolist()))
+        regions = np.concatenate(m.cell_data["gmsh:physical"])
+    elif ext == "mesh":
+        regions = np.concatenate(m.cell_data["medit:ref"])
+    elif ext == "off":
+        regions = reg
     else:
-        got = sorted(map(tuple, np.column_stack([cells, m.cell_data["region"][0]]).tolist()))
+        regions = m.cell_data["region"][0]
+    got = sorted(map(tuple, np.column_stack([cells, regions]).tolist()))
     want = sorted(map(tuple, np.column_stack([tri, reg]).tolist()))
     assert got == want, (ext, got, want)
-print("meshio reads .msh and .vtu: points bit-exact, triangles and regions match")
+print("meshio reads .msh .vtu .vtk .mesh .off: points bit-exact, triangles and regions match")
 P
 # a generated mesh, if the mesher is available
 if "$Q" mesh "$D/uniform_1e3.node" -o "$T/u.msh" --quiet 2>/dev/null; then

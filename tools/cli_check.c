@@ -114,7 +114,7 @@ int cli_convert(int argc, char **argv)
     if (a.nopt) {
         fputs("Usage: qtmesh convert MESH OUTPUT\n"
               "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
-              "extension (.node/.ele, .msh, .vtu, .svg).\n",
+              "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg).\n",
               stdout);
         return EXIT_OK;
     }
@@ -123,8 +123,8 @@ int cli_convert(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (!cli_is_output_ext(a.pos[1])) {
-        fprintf(stderr, "qtmesh convert: %s: unknown output format (use .node, .ele, .msh, .vtu "
-                        "or .svg)\n", a.pos[1]);
+        fprintf(stderr, "qtmesh convert: %s: unknown output format (use .node, .ele, .msh, "
+                        ".vtu, .vtk, .mesh, .off or .svg)\n", a.pos[1]);
         return EXIT_USAGE;
     }
     qtm_context *ctx = qtm_context_new();

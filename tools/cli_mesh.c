@@ -19,7 +19,8 @@ static void mesh_help(FILE *f)
     fputs("Usage: qtmesh mesh INPUT -o OUTPUT [options]\n"
           "Meshes the points (.node) or planar straight-line graph (.poly) in INPUT with a\n"
           "quadtree mesh of guaranteed quality and writes it to OUTPUT; the format follows\n"
-          "the extension: .node/.ele (Triangle pair), .msh (Gmsh 4.1), .vtu (VTK), .svg.\n"
+          "the extension: .node/.ele (Triangle pair), .msh (Gmsh 4.1), .vtu (VTK XML),\n"
+          ".vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n"
           "\n"
           "Options:\n"
           "  -o, --output FILE      where to write the mesh (required)\n"
@@ -120,8 +121,8 @@ int cli_mesh(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (!cli_is_output_ext(out)) {
-        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .msh, .vtu "
-                        "or .svg)\n", out);
+        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .msh, .vtu, "
+                        ".vtk, .mesh, .off or .svg)\n", out);
         return EXIT_USAGE;
     }
 

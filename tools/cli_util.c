@@ -121,7 +121,8 @@ int cli_is_output_ext(const char *path)
 {
     return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".ele") ||
            qtm_io_has_ext(path, ".msh") || qtm_io_has_ext(path, ".vtu") ||
-           qtm_io_has_ext(path, ".svg");
+           qtm_io_has_ext(path, ".svg") || qtm_io_has_ext(path, ".vtk") ||
+           qtm_io_has_ext(path, ".mesh") || qtm_io_has_ext(path, ".off");
 }
 
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)

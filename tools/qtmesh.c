@@ -14,8 +14,8 @@ static void main_help(FILE *f)
           "\n"
           "  qtmesh COMMAND --help  options of a command\n"
           "  qtmesh --version       print the version\n"
-          "Formats: .node/.ele (Triangle), .poly (input), .msh (Gmsh 4.1 ASCII), .vtu\n"
-          "(VTK XML, output), .svg (picture, output).\n",
+          "Formats: .node/.ele (Triangle), .poly (input), .msh (Gmsh 4.1 ASCII); output\n"
+          "only: .vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n",
           f);
 }
 

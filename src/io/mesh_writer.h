@@ -9,7 +9,8 @@
 #include "../core.h"
 
 /* Chooses the format by extension: .node or .ele (writes the BASE.node + BASE.ele pair),
- * .msh (Gmsh 4.1 ASCII), .vtu (VTK XML, ASCII), .svg (picture). */
+ * .msh (Gmsh 4.1 ASCII), .vtu (VTK XML, ASCII), .vtk (legacy VTK), .mesh (MEDIT),
+ * .off, .svg (picture). */
 qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
 /* Triangle's pair BASE.node + BASE.ele: 1-based, markers and the first region
@@ -23,5 +24,13 @@ qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *pat
 /* SVG picture, about 1000 px: triangles filled by smallest angle (red 0 deg -> green
  * 30 deg -> blue 60 deg), thin edges, input vertices as dots. 2D triangles only. */
 qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path);
+
+/* Legacy VTK ASCII unstructured grid (cell data "region" when present). */
+qtm_status qtm_io_write_vtk(qtm_context *ctx, const qtm_mesh *m, const char *path);
+/* MEDIT .mesh (MeshVersionFormatted 2): 1-based, vertex refs = markers, element refs =
+ * region attributes (0 when absent). */
+qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *path);
+/* OFF: 0-based faces, z = 0 for 2D meshes. */
+qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
 #endif

@@ -25,8 +25,14 @@ qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *pa
         return qtm_io_write_vtu(ctx, m, path);
     if (qtm_io_has_ext(path, ".svg"))
         return qtm_io_write_svg(ctx, m, path);
+    if (qtm_io_has_ext(path, ".vtk"))
+        return qtm_io_write_vtk(ctx, m, path);
+    if (qtm_io_has_ext(path, ".mesh"))
+        return qtm_io_write_medit(ctx, m, path);
+    if (qtm_io_has_ext(path, ".off"))
+        return qtm_io_write_off(ctx, m, path);
     return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown output format (use .node, .ele, .msh, "
-                                         ".vtu or .svg)", path);
+                                         ".vtu, .vtk, .mesh, .off or .svg)", path);
 }
 
 static void write_nodes(qtm_outbuf *ob, const qtm_mesh *m)

@@ -29,7 +29,8 @@ DATA = os.path.join(HERE, "acute_tiles.json")
 C_OUT = os.path.join(ROOT, "src", "mesh2d", "acute_tiles.c")
 DOC_OUT = os.path.join(ROOT, "docs", "acute-tiles.md")
 SVG_DIR = os.path.join(ROOT, "docs", "tiles")
-POINT_PATTERN = "aaaa"  # the tile whose interior vertex carries an input point
+# The box that carries an input point uses a variant of the aaaa tile ("point tile",
+# same triangulation, points re-optimised for a large movable square around the centre).
 
 
 def frac(s):
@@ -47,6 +48,13 @@ def load():
             "tris": [tuple(x) for x in t["tris"]],
             "search": t.get("search", {}),
         }
+    pt = d["point_tile"]
+    tiles["point"] = {
+        "pattern": pt["pattern"], "vertex": pt["vertex"],
+        "interior": [(frac(x), frac(y)) for x, y in pt["interior"]],
+        "tris": [tuple(x) for x in pt["tris"]],
+        "search": pt.get("search", {}),
+    }
     return d, tiles
 
 
@@ -95,10 +103,11 @@ def incident_worst(pts, tris, v):
 
 def analyse(tiles):
     out = {}
-    for p in tc.CANONICAL:
+    for p in tc.CANONICAL + ["point"]:
         t = tiles[p]
-        res = tc.check_tile(p, t["interior"], t["tris"])
-        bpts, keys = tc.boundary(p)
+        lab = t.get("pattern", p)
+        res = tc.check_tile(lab, t["interior"], t["tris"])
+        bpts, keys = tc.boundary(lab)
         pts = bpts + t["interior"]
         nb = len(bpts)
         deltas = [max_delta(pts, t["tris"], nb + j) for j in range(len(t["interior"]))]
@@ -110,11 +119,9 @@ def analyse(tiles):
     return out
 
 
-def point_vertex(an):
-    """The interior vertex of POINT_PATTERN with the largest delta."""
-    a = an[POINT_PATTERN]
-    j = max(range(len(a["deltas"])), key=lambda i: (a["deltas"][i], -i))
-    return j
+def point_delta(tiles, an):
+    t, a = tiles["point"], an["point"]
+    return a["deltas"][t["vertex"] - a["nb"]]
 
 
 # ---------------------------------------------------------------- C generation
@@ -170,12 +177,9 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
     return -1;
 }
 
-int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+/* Places canonical tile c (table index p) under transform t into *out. */
+static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out)
 {
-    int p, t;
-    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
-        return -1;
-    const qtm_acute_tile *c = &qtm_acute_tiles[p];
     const int den = c->den, refl = t / 4, k = t % 4;
     int nv = c->nb + c->ni, map[QTM_ACUTE_MAX_VERTS];
     int num[QTM_ACUTE_MAX_VERTS][2], key[QTM_ACUTE_MAX_VERTS];
@@ -234,14 +238,60 @@ int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
     }
     return 0;
 }
+
+int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+{
+    int p, t;
+    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
+        return -1;
+    return place(&qtm_acute_tiles[p], p, t, out);
+}
+
+int qtm_acute_point_tile_get(qtm_acute_tile_inst *out)
+{
+    if (!out)
+        return -1;
+    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
+        if (qtm_acute_tiles[p].pattern[0] == qtm_acute_point_tile.pattern[0] &&
+            qtm_acute_tiles[p].pattern[1] == qtm_acute_point_tile.pattern[1] &&
+            qtm_acute_tiles[p].pattern[2] == qtm_acute_point_tile.pattern[2] &&
+            qtm_acute_tiles[p].pattern[3] == qtm_acute_point_tile.pattern[3])
+            return place(&qtm_acute_point_tile, p, 0, out);
+    return -1;
+}
 '''
 
 
+def gen_tile_init(w, name, lab, t, a, pv, indent="    "):
+    pts = a["pts"]
+    den = common_den(pts)
+    w(indent + "/* %s: %d boundary + %d interior vertices, %d triangles;" %
+      (name, a["nb"], len(t["interior"]), len(t["tris"])))
+    w(indent + " * worst aspect %s (exact: sqrt(%s)), angles %.4f..%.4f deg */" %
+      (sqrt_str(a["worst_aspect2"]), a["worst_aspect2"], a["min_angle"], a["max_angle"]))
+    w(indent + "{\"%s\", %d, %d, %d, %d," % (lab, a["nb"], len(t["interior"]), len(t["tris"]), den))
+    w(indent + " /* vertex coordinates * den (exact) */")
+    w(indent + " {")
+    for i, (x, y) in enumerate(pts):
+        kind = "boundary key %d" % a["keys"][i] if i < a["nb"] else "interior"
+        w(indent + "  {%d, %d}, /* %d: (%s, %s) %s */" % (int(x * den), int(y * den), i, x, y, kind))
+    w(indent + " },")
+    w(indent + " /* boundary keys: perimeter position ccw from (0,0) in 1/12 of a side */")
+    w(indent + " {" + ", ".join(str(k) for k in a["keys"]) + "},")
+    w(indent + " /* triangles, counterclockwise */")
+    w(indent + " {" + ", ".join("{%d, %d, %d}" % tr for tr in t["tris"]) + "},")
+    w(indent + " /* delta per interior vertex: half-side (box units) of the square in which it")
+    w(indent + "  * may move with every incident triangle keeping aspect <= 5/3 (exact) */")
+    w(indent + " {" + ", ".join("%s" % ("%.3f" % float(d) if d >= 0 else "0.0") for d in a["deltas"]) + "},")
+    w(indent + " %d, %.6f, %.6f, %.6f}" % (pv, math.sqrt(float(a["worst_aspect2"])),
+                                            a["min_angle"], a["max_angle"]))
+
+
 def gen_c(tiles, an):
-    pv = point_vertex(an)
-    maxv = max(an[p]["nb"] + len(tiles[p]["interior"]) for p in tc.CANONICAL)
-    maxt = max(len(tiles[p]["tris"]) for p in tc.CANONICAL)
-    maxi = max(len(tiles[p]["interior"]) for p in tc.CANONICAL)
+    keys = tc.CANONICAL + ["point"]
+    maxv = max(an[p]["nb"] + len(tiles[p]["interior"]) for p in keys)
+    maxt = max(len(tiles[p]["tris"]) for p in keys)
+    maxi = max(len(tiles[p]["interior"]) for p in keys)
     L = []
     w = L.append
     w("/* GENERATED by tools/tilegen/acute_tiles.py --write from tools/tilegen/acute_tiles.json.")
@@ -251,8 +301,11 @@ def gen_c(tiles, an):
     w(" * Acute tiles of Theorem 4 (Bern-Eppstein-Gilbert 1994, Sec. 4, Lemma 5): for each of")
     w(" * the nine canonical label patterns, the deformed unit box, interior Steiner points")
     w(" * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles")
-    w(" * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic. */")
+    w(" * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;")
+    w(" * plus the point tile (an aaaa variant whose centre carries an input point). */")
     w('#include "acute_tiles.h"')
+    w("")
+    w("#include <stddef.h>")
     w("")
     w("#if QTM_ACUTE_MAX_VERTS < %d || QTM_ACUTE_MAX_TRIS < %d || QTM_ACUTE_MAX_INTERIOR < %d"
       % (maxv, maxt, maxi))
@@ -261,37 +314,21 @@ def gen_c(tiles, an):
     w("")
     w("const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {")
     for p in tc.CANONICAL:
-        t, a = tiles[p], an[p]
-        pts = a["pts"]
-        den = common_den(pts)
-        w("    /* %s: %d boundary + %d interior vertices, %d triangles;" %
-          (p, a["nb"], len(t["interior"]), len(t["tris"])))
-        w("     * worst aspect %s (exact: sqrt(%s)), angles %.4f..%.4f deg */" %
-          (sqrt_str(a["worst_aspect2"]), a["worst_aspect2"], a["min_angle"], a["max_angle"]))
-        w("    {\"%s\", %d, %d, %d, %d," % (p, a["nb"], len(t["interior"]), len(t["tris"]), den))
-        w("     /* vertex coordinates * den (exact) */")
-        w("     {")
-        for i, (x, y) in enumerate(pts):
-            kind = "boundary key %d" % a["keys"][i] if i < a["nb"] else "interior"
-            w("      {%d, %d}, /* %d: (%s, %s) %s */" % (int(x * den), int(y * den), i, x, y, kind))
-        w("     },")
-        w("     /* boundary keys: perimeter position ccw from (0,0) in 1/12 of a side */")
-        w("     {" + ", ".join(str(k) for k in a["keys"]) + "},")
-        w("     /* triangles, counterclockwise */")
-        w("     {" + ", ".join("{%d, %d, %d}" % tr for tr in t["tris"]) + "},")
-        w("     /* delta per interior vertex: half-side (box units) of the square in which it")
-        w("      * may move with every incident triangle keeping aspect <= 5/3 (exact) */")
-        w("     {" + ", ".join("%s" % ("%.3f" % float(d) if d >= 0 else "0.0") for d in a["deltas"]) + "},")
-        w("     %d, %.6f, %.6f, %.6f}," % (a["nb"] + pv if p == POINT_PATTERN else -1,
-                                         math.sqrt(float(a["worst_aspect2"])),
-                                         a["min_angle"], a["max_angle"]))
+        gen_tile_init(w, p, p, tiles[p], an[p], -1)
+        L[-1] += ","
     w("};")
+    w("")
+    t = tiles["point"]
+    w("const qtm_acute_tile qtm_acute_point_tile =")
+    gen_tile_init(w, "point tile (aaaa, input point at vertex %d, delta %s)" % (t["vertex"], point_delta(tiles, an)),
+                  t["pattern"], t, an["point"], t["vertex"], indent="")
+    L[-1] += ";"
     w(C_ACCESSOR)
     return "\n".join(L)
 
 
 # ---------------------------------------------------------------- SVG
-def gen_svg(p, t, a):
+def gen_svg(p, t, a, mark=None):
     S, M = 400, 40
     pts = a["pts"]
 
@@ -313,6 +350,11 @@ def gen_svg(p, t, a):
         col = "#%02x%02x%02x" % (int(120 + 135 * s), int(220 - 120 * s), 120)
         L.append('<polygon points="%s" fill="%s" stroke="#222" stroke-width="1.2"/>' % (
             " ".join("%.2f,%.2f" % (X(pts[m]), Y(pts[m])) for m in (i, j, k)), col))
+    if mark is not None:
+        v, dl = mark
+        L.append('<rect x="%.2f" y="%.2f" width="%.2f" height="%.2f" fill="none" stroke="#000" '
+                 'stroke-width="1"/>' % (X(pts[v]) - float(dl) * S, Y(pts[v]) - float(dl) * S,
+                                         2 * float(dl) * S, 2 * float(dl) * S))
     for m, q in enumerate(pts):
         fill = "#000" if m < a["nb"] else "#1f4fd0"
         L.append('<circle cx="%.2f" cy="%.2f" r="3.5" fill="%s"/>' % (X(q), Y(q), fill))
@@ -325,9 +367,9 @@ def gen_svg(p, t, a):
 
 # ---------------------------------------------------------------- docs
 def gen_doc(d, tiles, an):
-    pv = point_vertex(an)
-    a0 = an[POINT_PATTERN]
-    pvpt = tiles[POINT_PATTERN]["interior"][pv]
+    tp, a0 = tiles["point"], an["point"]
+    pv = tp["vertex"] - a0["nb"]
+    pvpt = tp["interior"][pv]
     L = []
     w = L.append
     w("# Acute tiles (Theorem 4)")
@@ -413,16 +455,27 @@ def gen_doc(d, tiles, an):
     w("")
     w("Theorem 4's proof puts each input point at an interior vertex of a tile whose incident")
     w("triangles stay within the bound when that vertex moves in a small neighbourhood; the")
-    w("paper uses the centre of the `aaaa` tile.  We do the same: vertex %d of `%s` (table"
-      % (a0["nb"] + pv, POINT_PATTERN))
-    w("index; `point_vertex` in `qtm_acute_tile`), at (%s, %s).  Its incident triangles have"
-      % pvpt)
-    w("worst aspect %s at the rest position.  **delta = %s**: the vertex may move anywhere in"
-      % (sqrt_str(a0["inc_worst"][pv]), a0["deltas"][pv]))
-    w("the closed square of half-side delta (in units of the box side) around (%s, %s) and"
-      % pvpt)
-    w("every incident triangle keeps aspect <= 5/3 (hence angles in [36.87, 79.61] deg) and")
-    w("positive orientation, so the tile stays a valid triangulation.")
+    w("paper uses the centre of the `aaaa` tile (incident aspect 8/5).  We do the same, with a")
+    w("separate **point tile** (`qtm_acute_point_tile`, `qtm_acute_point_tile_get`): the `aaaa`")
+    w("triangulation with its points re-optimised (`tools/tilegen/point_tile_opt.py`: maximise")
+    w("the movable square, incident triangles <= 1.655 at its corners, others <= 1.64; then")
+    w("snapped to 1/96), so the ordinary `aaaa` tile keeps its better aspect ratio.")
+    w("")
+    w("![point tile](tiles/aaaa-point.svg)")
+    w("")
+    w("Interior points: " + ", ".join("(%s, %s)" % q for q in tp["interior"]) + ".")
+    w("")
+    w("The point vertex is vertex %d (`point_vertex`), at (%s, %s), of degree %d.  At rest the"
+      % ((tp["vertex"],) + tuple(pvpt) + (sum(1 for t in tp["tris"] if tp["vertex"] in t),)))
+    w("tile's worst aspect is %s (angles %.2f..%.2f deg) and its incident triangles' worst is %s."
+      % (sqrt_str(a0["worst_aspect2"]), a0["min_angle"], a0["max_angle"], sqrt_str(a0["inc_worst"][pv])))
+    w("**delta = %s** (= %.3f): the vertex may move anywhere in the closed square of"
+      % (a0["deltas"][pv], float(a0["deltas"][pv])))
+    w("half-side delta (in units of the box side) around (%s, %s), and every incident" % tuple(pvpt))
+    w("triangle keeps aspect <= 5/3 (hence angles in [36.87, 79.61] deg) and positive")
+    w("orientation, so the tile stays a valid triangulation with all bounds of Theorem 4.")
+    w("(For comparison, the centre of the ordinary `aaaa` tile has delta %s.)"
+      % an["aaaa"]["deltas"][-1])
     w("")
     w("Why checking the 4 corners of the square is a proof: for one triangle (v,p,q) with p, q")
     w("fixed, the condition is `|e|^2 <= (5/3) * orient(v,p,q)` for its three sides e.")
@@ -430,7 +483,8 @@ def gen_doc(d, tiles, an):
     w("is `|v-p|^2 - (5/3) orient(v,p,q) <= 0`, a quadratic with Hessian 2I: a disk.  So the")
     w("set of good positions is an intersection of half-planes and disks, convex, and a square")
     w("lies in a convex set iff its corners do.  delta is the largest multiple of 1/1000 whose")
-    w("4 corners pass the exact test.  The other triangles of the tile do not move.")
+    w("4 corners pass the exact test (`max_delta` in acute_tiles.py).  The other triangles of")
+    w("the tile do not move.")
     w("")
     w("delta of every interior vertex of every tile (largest multiple of 1/1000; 0 means the")
     w("vertex must stay put), for a mesher that prefers another tile:")
@@ -451,7 +505,8 @@ def gen_doc(d, tiles, an):
     w("turns about the centre), and returns the transformed tile in unit-box coordinates:")
     w("boundary vertices again counterclockwise from (0,0) with their perimeter keys, interior")
     w("vertices after them, triangles counterclockwise (a reflection swaps two indices), the")
-    w("exact coordinates `num/den`, and `point_vertex`/`delta` for the `aaaa` tile.")
+    w("exact coordinates `num/den`, and per-vertex `delta`.  `qtm_acute_point_tile_get(&inst)`")
+    w("returns the point tile (`point_vertex` set; it is -1 in all other instances).")
     w("`tests/test_acute_tiles.c` re-checks all 72 instances in floating point (angles,")
     w("aspect, area sums, and that each side carries exactly the vertices its label")
     w("prescribes).")
@@ -499,8 +554,12 @@ def gen_doc(d, tiles, an):
       % sqrt_str(max(an[p]["worst_aspect2"] for p in tc.CANONICAL)))
     w("  coordinates `x0 + l * num/den` keep the bound with a wide margin.")
     w("* To place an input point, grid shifting (as in Sec. 3.1, see docs/nonobtuse.md) must")
-    w("  bring the point within delta * l of the point vertex of an `aaaa` box of side l;")
-    w("  then that vertex is replaced by the input point.")
+    w("  make the point's box an `aaaa` box (all four neighbours split) of side l whose centre")
+    w("  is within delta * l = %.3f l of the point in both coordinates; triangulate that box"
+      % float(a0["deltas"][pv]))
+    w("  with the point tile and replace its point vertex by the input point.  With a grid")
+    w("  of cells of side h around the point, the nearest cell corner is within h/2 per axis,")
+    w("  so l >= h / (2 delta), i.e. l = 16 h suffices (h/(2*16h) = 0.031 <= delta).")
     return "\n".join(L) + "\n"
 
 
@@ -509,11 +568,14 @@ def outputs(d, tiles, an):
     files = {C_OUT: gen_c(tiles, an) + "\n", DOC_OUT: gen_doc(d, tiles, an)}
     for p in tc.CANONICAL:
         files[os.path.join(SVG_DIR, p + ".svg")] = gen_svg(p, tiles[p], an[p])
+    tp = tiles["point"]
+    files[os.path.join(SVG_DIR, "aaaa-point.svg")] = gen_svg(
+        "aaaa point tile", tp, an["point"], mark=(tp["vertex"], an["point"]["deltas"][tp["vertex"] - an["point"]["nb"]]))
     return files
 
 
 def report(an):
-    for p in tc.CANONICAL:
+    for p in tc.CANONICAL + ["point"]:
         a = an[p]
         print("%s: %2d triangles, worst aspect %s (exact %s), angles %.4f..%.4f deg, deltas %s" % (
             p, a["ntris"], sqrt_str(a["worst_aspect2"]), a["worst_aspect2"], a["min_angle"],
@@ -523,8 +585,9 @@ def report(an):
 def check_symmetries(tiles):
     """Every one of the 8 symmetries of every tile is again a valid tile for the
     transformed labels (exact)."""
-    for p in tc.CANONICAL:
-        t = tiles[p]
+    for name in tc.CANONICAL + ["point"]:
+        t = tiles[name]
+        p = t.get("pattern", name)
         bpts, keys = tc.boundary(p)
         pts = bpts + t["interior"]
         for s in range(8):
@@ -597,7 +660,7 @@ def main():
         if stale:
             print("STALE generated files (run --write):", ", ".join(os.path.relpath(s, ROOT) for s in stale))
             return 1
-        print("CHECK PASSED: all 9 tiles and their 8 symmetries pass the exact tests; "
+        print("CHECK PASSED: all 9 tiles, the point tile and their 8 symmetries pass the exact tests; "
               "generated files are up to date")
     return 0
 
