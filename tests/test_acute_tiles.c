@@ -250,11 +250,7 @@ int main(int argc, char **argv)
             for (int i = 1; i < c->nb; i++)
                 CHECK(c->key[i] > c->key[i - 1], "%s keys not increasing", c->pattern);
         }
-        /* the point-carrying vertex */
-        if (strncmp(c->pattern, "aaaa", 4) == 0) {
-            CHECK(c->point_vertex >= c->nb && c->point_vertex < c->nb + c->ni, "aaaa point vertex");
-            CHECK(c->delta[c->point_vertex - c->nb] > 0, "aaaa delta");
-        }
+        CHECK(c->point_vertex == -1, "%s: pattern tile with a point vertex", c->pattern);
     }
     /* 2. the accessor, for all 81 label strings */
     const char abc[3] = {'a', 'b', 'c'};
@@ -310,12 +306,53 @@ int main(int argc, char **argv)
         int pat, tr;
         CHECK(qtm_acute_tile_find(lab, &pat, &tr) == 0 && pat == in.pattern && tr == in.transform,
               "find/get disagree");
-        if (strncmp(qtm_acute_tiles[in.pattern].pattern, "aaaa", 4) == 0)
-            CHECK(in.point_vertex >= in.nb && in.delta[in.point_vertex] > 0, "aaaa point vertex");
-        else
-            CHECK(in.point_vertex == -1, "point vertex outside aaaa");
+        CHECK(in.point_vertex == -1, "point vertex outside the point tile");
     }
     CHECK(nvalid == 1 + 4 + 4 + 2 + 4 + 4 + 1 + 4 + 4, "valid label strings %d", nvalid);
+    /* 3. the point tile: a valid aaaa tile, and its point vertex may move anywhere in the
+     * square of half-side delta (sampled on a 41 x 41 grid including the corners) */
+    {
+        qtm_acute_tile_inst pt;
+        CHECK(qtm_acute_point_tile_get(&pt) == 0, "point tile");
+        CHECK(qtm_acute_point_tile_get(NULL) == -1, "point tile NULL");
+        check_tile("point tile", "aaaa", pt.nb, pt.nv, pt.nt, pt.den, (const int(*)[2])pt.num,
+                   (const double(*)[2])pt.v, (const int(*)[3])pt.tri);
+        ninst++;
+        int pv = pt.point_vertex;
+        CHECK(pv >= pt.nb && pv < pt.nv, "point vertex %d", pv);
+        CHECK(pv == qtm_acute_point_tile.point_vertex, "point vertex index moved");
+        double d = pv >= 0 ? pt.delta[pv] : 0.0;
+        CHECK(d >= 0.03, "point tile delta %g", d);
+        CHECK(strncmp(qtm_acute_tiles[pt.pattern].pattern, "aaaa", 4) == 0, "point tile pattern");
+        double worst_moved = 0.0;
+        if (pv >= 0) {
+            double c0 = pt.v[pv][0], c1 = pt.v[pv][1];
+            for (int i = 0; i <= 40; i++)
+                for (int j = 0; j <= 40; j++) {
+                    double m[QTM_ACUTE_MAX_VERTS][2];
+                    memcpy(m, pt.v, sizeof m);
+                    m[pv][0] = c0 - d + 2 * d * i / 40.0;
+                    m[pv][1] = c1 - d + 2 * d * j / 40.0;
+                    for (int k = 0; k < pt.nt; k++) {
+                        const int *t = pt.tri[k];
+                        if (t[0] != pv && t[1] != pv && t[2] != pv)
+                            continue;
+                        const double *a = m[t[0]], *b = m[t[1]], *c = m[t[2]];
+                        double ar = orient(a, b, c);
+                        double l2 = fmax((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]),
+                                         fmax((c[0] - b[0]) * (c[0] - b[0]) + (c[1] - b[1]) * (c[1] - b[1]),
+                                              (a[0] - c[0]) * (a[0] - c[0]) + (a[1] - c[1]) * (a[1] - c[1])));
+                        CHECK(ar > 0, "moved point vertex: triangle %d flipped", k);
+                        double asp = l2 / ar;
+                        if (asp > worst_moved)
+                            worst_moved = asp;
+                        CHECK(asp <= 5.0 / 3.0 + 1e-12, "moved point vertex (%d,%d): aspect %.17g", i, j, asp);
+                    }
+                }
+        }
+        printf("test_acute_tiles: point tile delta %.3f, worst incident aspect over the square %.9f\n",
+               d, worst_moved);
+    }
     const char bad[4] = {'a', 'x', 'b', 'b'};
     qtm_acute_tile_inst in;
     CHECK(qtm_acute_tile_get(bad, &in) == -1, "bad label accepted");

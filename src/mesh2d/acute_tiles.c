@@ -5,8 +5,11 @@
  * Acute tiles of Theorem 4 (Bern-Eppstein-Gilbert 1994, Sec. 4, Lemma 5): for each of
  * the nine canonical label patterns, the deformed unit box, interior Steiner points
  * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles
- * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic. */
+ * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;
+ * plus the point tile (an aaaa variant whose centre carries an input point). */
 #include "acute_tiles.h"
+
+#include <stddef.h>
 
 #if QTM_ACUTE_MAX_VERTS < 25 || QTM_ACUTE_MAX_TRIS < 32 || QTM_ACUTE_MAX_INTERIOR < 9
 #error acute_tiles.h limits too small for the generated table
@@ -51,7 +54,7 @@ const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {
      /* delta per interior vertex: half-side (box units) of the square in which it
       * may move with every incident triangle keeping aspect <= 5/3 (exact) */
      {0.009, 0.009, 0.009, 0.009, 0.011, 0.011, 0.011, 0.011, 0.017},
-     24, 1.553571, 41.633539, 74.631537},
+     -1, 1.553571, 41.633539, 74.631537},
     /* abbb: 13 boundary + 9 interior vertices, 29 triangles;
      * worst aspect 1.523810 (exact: sqrt(1024/441)), angles 41.1859..73.9846 deg */
     {"abbb", 13, 9, 29, 96,
@@ -330,6 +333,47 @@ const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {
      -1, 1.562500, 42.709390, 75.963757},
 };
 
+const qtm_acute_tile qtm_acute_point_tile =
+/* point tile (aaaa, input point at vertex 24, delta 19/500): 16 boundary + 9 interior vertices, 32 triangles;
+ * worst aspect 1.610294 (exact: sqrt(47961/18496)), angles 38.9910..77.3196 deg */
+{"aaaa", 16, 9, 32, 96,
+ /* vertex coordinates * den (exact) */
+ {
+  {0, 0}, /* 0: (0, 0) boundary key 0 */
+  {24, 8}, /* 1: (1/4, 1/12) boundary key 3 */
+  {48, 0}, /* 2: (1/2, 0) boundary key 6 */
+  {72, 8}, /* 3: (3/4, 1/12) boundary key 9 */
+  {96, 0}, /* 4: (1, 0) boundary key 12 */
+  {88, 24}, /* 5: (11/12, 1/4) boundary key 15 */
+  {96, 48}, /* 6: (1, 1/2) boundary key 18 */
+  {88, 72}, /* 7: (11/12, 3/4) boundary key 21 */
+  {96, 96}, /* 8: (1, 1) boundary key 24 */
+  {72, 88}, /* 9: (3/4, 11/12) boundary key 27 */
+  {48, 96}, /* 10: (1/2, 1) boundary key 30 */
+  {24, 88}, /* 11: (1/4, 11/12) boundary key 33 */
+  {0, 96}, /* 12: (0, 1) boundary key 36 */
+  {8, 72}, /* 13: (1/12, 3/4) boundary key 39 */
+  {0, 48}, /* 14: (0, 1/2) boundary key 42 */
+  {8, 24}, /* 15: (1/12, 1/4) boundary key 45 */
+  {48, 79}, /* 16: (1/2, 79/96) interior */
+  {79, 48}, /* 17: (79/96, 1/2) interior */
+  {48, 17}, /* 18: (1/2, 17/96) interior */
+  {17, 48}, /* 19: (17/96, 1/2) interior */
+  {26, 26}, /* 20: (13/48, 13/48) interior */
+  {70, 26}, /* 21: (35/48, 13/48) interior */
+  {70, 70}, /* 22: (35/48, 35/48) interior */
+  {26, 70}, /* 23: (13/48, 35/48) interior */
+  {48, 48}, /* 24: (1/2, 1/2) interior */
+ },
+ /* boundary keys: perimeter position ccw from (0,0) in 1/12 of a side */
+ {0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39, 42, 45},
+ /* triangles, counterclockwise */
+ {{11, 12, 13}, {0, 1, 15}, {3, 4, 5}, {7, 8, 9}, {9, 10, 16}, {9, 16, 22}, {7, 9, 22}, {10, 11, 16}, {7, 22, 17}, {6, 7, 17}, {5, 6, 17}, {11, 23, 16}, {11, 13, 23}, {13, 19, 23}, {13, 14, 19}, {14, 15, 19}, {19, 24, 23}, {16, 23, 24}, {19, 20, 24}, {18, 24, 20}, {15, 20, 19}, {1, 20, 15}, {1, 18, 20}, {1, 2, 18}, {3, 5, 21}, {5, 17, 21}, {3, 21, 18}, {2, 3, 18}, {17, 22, 24}, {16, 24, 22}, {18, 21, 24}, {17, 24, 21}},
+ /* delta per interior vertex: half-side (box units) of the square in which it
+  * may move with every incident triangle keeping aspect <= 5/3 (exact) */
+ {0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.038},
+ 24, 1.610294, 38.990994, 77.319617};
+
 /* ---- accessor (hand-written part of the generator's template) ---------------- */
 
 static int label_code(char c)
@@ -369,12 +413,9 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
     return -1;
 }
 
-int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+/* Places canonical tile c (table index p) under transform t into *out. */
+static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out)
 {
-    int p, t;
-    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
-        return -1;
-    const qtm_acute_tile *c = &qtm_acute_tiles[p];
     const int den = c->den, refl = t / 4, k = t % 4;
     int nv = c->nb + c->ni, map[QTM_ACUTE_MAX_VERTS];
     int num[QTM_ACUTE_MAX_VERTS][2], key[QTM_ACUTE_MAX_VERTS];
@@ -432,5 +473,26 @@ int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
         out->tri[j][2] = refl ? b : d;
     }
     return 0;
+}
+
+int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+{
+    int p, t;
+    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
+        return -1;
+    return place(&qtm_acute_tiles[p], p, t, out);
+}
+
+int qtm_acute_point_tile_get(qtm_acute_tile_inst *out)
+{
+    if (!out)
+        return -1;
+    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
+        if (qtm_acute_tiles[p].pattern[0] == qtm_acute_point_tile.pattern[0] &&
+            qtm_acute_tiles[p].pattern[1] == qtm_acute_point_tile.pattern[1] &&
+            qtm_acute_tiles[p].pattern[2] == qtm_acute_point_tile.pattern[2] &&
+            qtm_acute_tiles[p].pattern[3] == qtm_acute_point_tile.pattern[3])
+            return place(&qtm_acute_point_tile, p, 0, out);
+    return -1;
 }
 

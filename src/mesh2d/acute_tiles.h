@@ -37,11 +37,21 @@ typedef struct qtm_acute_tile {
      * around it in which it may move while every incident triangle keeps aspect <= 5/3
      * (proved exactly, see docs); 0 when it must stay put. */
     double delta[QTM_ACUTE_MAX_INTERIOR];
-    int point_vertex;               /* vertex that carries an input point; -1 if none */
+    int point_vertex;               /* vertex that carries an input point: -1 in the nine
+                                     * pattern tiles, set in qtm_acute_point_tile */
     double worst_aspect, min_angle_deg, max_angle_deg; /* exact check, rounded */
 } qtm_acute_tile;
 
+/* The nine canonical tiles, in the order aaaa abbb aabb abab aaab abcb bbbb bbcc bbbc. */
 extern const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS];
+
+/* The point tile: an aaaa box whose vertex point_vertex (the centre) carries an input
+ * point.  Same boundary and triangulation as the aaaa tile, points optimised so that
+ * point_vertex may move anywhere in the closed square of half-side
+ * delta[point_vertex - nb] (box units) around its position with every triangle keeping
+ * aspect <= 5/3 (exact proof: docs/acute-tiles.md).  Its boundary is that of aaaa,
+ * which all 8 symmetries of the square map to itself, so it needs no transform. */
+extern const qtm_acute_tile qtm_acute_point_tile;
 
 /* A tile placed for a given label string, in unit-box coordinates. */
 typedef struct qtm_acute_tile_inst {
@@ -57,7 +67,7 @@ typedef struct qtm_acute_tile_inst {
     int key[QTM_ACUTE_MAX_VERTS];
     int tri[QTM_ACUTE_MAX_TRIS][3];    /* counterclockwise */
     double delta[QTM_ACUTE_MAX_VERTS]; /* 0 for boundary vertices */
-    int point_vertex;                  /* -1 unless the pattern is aaaa */
+    int point_vertex;                  /* -1 except from qtm_acute_point_tile_get */
 } qtm_acute_tile_inst;
 
 /* Finds the canonical pattern and the transform t (see qtm_acute_tile_inst) whose
@@ -69,5 +79,9 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform);
 /* Fills *out with the tile for labels (4 chars, not NUL-terminated).  Returns 0, or -1
  * (out untouched) as for qtm_acute_tile_find or if an argument is NULL. Pure function. */
 int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out);
+
+/* Fills *out with the point tile (pattern = index of aaaa, transform 0, point_vertex
+ * and delta set).  Returns 0, or -1 if out is NULL. */
+int qtm_acute_point_tile_get(qtm_acute_tile_inst *out);
 
 #endif
