@@ -358,7 +358,7 @@ def gen_svg(p, t, a, mark=None):
     for m, q in enumerate(pts):
         fill = "#000" if m < a["nb"] else "#1f4fd0"
         L.append('<circle cx="%.2f" cy="%.2f" r="3.5" fill="%s"/>' % (X(q), Y(q), fill))
-    L.append('<text x="%d" y="%d" font-family="sans-serif" font-size="16">%s: worst aspect %s, '
+    L.append('<text x="%d" y="%d" font-family="sans-serif" font-size="13">%s: worst aspect %s, '
              'angles %.2f-%.2f deg</text>' % (M, S + 2 * M + 15, p, sqrt_str(worst),
                                              a["min_angle"], a["max_angle"]))
     L.append("</svg>")
@@ -507,9 +507,11 @@ def gen_doc(d, tiles, an):
     w("vertices after them, triangles counterclockwise (a reflection swaps two indices), the")
     w("exact coordinates `num/den`, and per-vertex `delta`.  `qtm_acute_point_tile_get(&inst)`")
     w("returns the point tile (`point_vertex` set; it is -1 in all other instances).")
-    w("`tests/test_acute_tiles.c` re-checks all 72 instances in floating point (angles,")
-    w("aspect, area sums, and that each side carries exactly the vertices its label")
-    w("prescribes).")
+    w("`tests/test_acute_tiles.c` re-checks, in floating point, all 72 symmetric images of the")
+    w("nine tiles (transformed by the test's own code), the 28 valid label strings through the")
+    w("accessor (and that the 53 invalid ones are refused), and the point tile, also with its")
+    w("point vertex moved over a 41 x 41 grid of the delta square: angles, aspect, area sums,")
+    w("conformity, and that each side carries exactly the vertices its label prescribes.")
     w("")
     w("## How the tiles were found (tools/tilegen/acute_search.py)")
     w("")
@@ -550,9 +552,10 @@ def gen_doc(d, tiles, an):
     w("* The tiles assume the strongly balanced tree and the labels exactly as above; a box")
     w("  with an `a` next to a `c`, or two opposite `c`s, has no tile (`qtm_acute_tile_get`")
     w("  returns -1).")
-    w("* A triangle of aspect exactly 5/3 does not occur (worst is %s), so floating-point"
-      % sqrt_str(max(an[p]["worst_aspect2"] for p in tc.CANONICAL)))
-    w("  coordinates `x0 + l * num/den` keep the bound with a wide margin.")
+    w("* A triangle of aspect exactly 5/3 does not occur (worst %s in the nine tiles, %s in"
+      % (sqrt_str(max(an[p]["worst_aspect2"] for p in tc.CANONICAL)), sqrt_str(an["point"]["worst_aspect2"])))
+    w("  the point tile at rest), so floating-point coordinates `x0 + l * num/den` keep the")
+    w("  bound with a wide margin; only the moved point vertex can approach 5/3.")
     w("* To place an input point, grid shifting (as in Sec. 3.1, see docs/nonobtuse.md) must")
     w("  make the point's box an `aaaa` box (all four neighbours split) of side l whose centre")
     w("  is within delta * l = %.3f l of the point in both coordinates; triangulate that box"
@@ -560,6 +563,12 @@ def gen_doc(d, tiles, an):
     w("  with the point tile and replace its point vertex by the input point.  With a grid")
     w("  of cells of side h around the point, the nearest cell corner is within h/2 per axis,")
     w("  so l >= h / (2 delta), i.e. l = 16 h suffices (h/(2*16h) = 0.031 <= delta).")
+    w("* Not designed here: the acute version of grid shifting itself.  In Sec. 3.1 the")
+    w("  shifted boxes are glued to the tree with isosceles right triangles; for Theorem 4")
+    w("  the shifted block and its seam with the unshifted tree must also be covered by")
+    w("  tiles with aspect <= 5/3 (for instance by shifting a whole box of the strongly")
+    w("  balanced tree, so that the seam is a box side with standard labels).  The paper")
+    w("  gives no details; this is open work for the mesher.")
     return "\n".join(L) + "\n"
 
 
