@@ -149,6 +149,14 @@ static int count_entries(const char *dir)
     return n;
 }
 
+static int cancel_at(void *user, const char *stage, double f)
+{
+    (void)f;
+    int *calls = user;
+    (*calls)++;
+    return strcmp(stage, "write") == 0;
+}
+
 static void test_meshes(qtm_context *ctx, const char *tmp)
 {
     char path[512];
@@ -246,6 +254,18 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     snprintf(path, sizeof path, "%s/adir.node", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
     EXPECT(count_entries(tmp) == before && stat(path, &sb) != 0);
+    /* a progress callback that cancels: every writer fails cleanly, nothing is left */
+    int calls = 0;
+    qtm_context_set_progress(ctx, cancel_at, &calls);
+    before = count_entries(tmp);
+    const char *exts[] = {"c.msh", "c.ele", "c.vtu", "c.svg", "c.vtk", "c.mesh", "c.off"};
+    for (int i = 0; i < 7; i++) {
+        snprintf(path, sizeof path, "%s/%s", tmp, exts[i]);
+        EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_LIMIT);
+        EXPECT(strstr(qtm_context_message(ctx), "cancelled") != NULL);
+    }
+    EXPECT(calls >= 7 && count_entries(tmp) == before);
+    qtm_context_set_progress(ctx, NULL, NULL);
     qtm_mesh_free(m);
 }
 

@@ -1,6 +1,8 @@
 /* qtmesh mesh INPUT -o OUTPUT [options] */
 #include "cli.h"
 #include "io/mesh_writer.h"
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -33,20 +35,36 @@ static void mesh_help(FILE *f)
           "  --max-size H           no element edge longer than H\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
-          "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit.\n",
+          "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
+          "128+N killed by signal N (SIGINT/SIGTERM: no output file is left behind).\n",
           f);
 }
 
 typedef struct progress_state {
     double last;
     int shown;
+    int display;        /* print progress (stderr is a terminal, no --quiet) */
+    char stage[32];
 } progress_state;
+
+/* Set by SIGINT/SIGTERM; the progress callback turns it into a clean cancel (the
+ * library then removes its temporary files). The tool's only mutable global. */
+static volatile sig_atomic_t interrupted;
+
+static void on_signal(int sig) { interrupted = sig; }
 
 static int show_progress(void *user, const char *stage, double fraction)
 {
     progress_state *ps = user;
-    if (fraction < 1.0 && fraction - ps->last < 0.01 && ps->shown)
+    if (interrupted)
+        return 1;
+    if (!ps->display)
         return 0;
+    int same = stage && strncmp(stage, ps->stage, sizeof ps->stage - 1) == 0;
+    if (same && fraction < 1.0 && fraction - ps->last < 0.01 && ps->shown)
+        return 0;
+    if (stage && !same)
+        snprintf(ps->stage, sizeof ps->stage, "%s", stage);
     ps->last = fraction;
     ps->shown = 1;
     fprintf(stderr, "\r\033[K%s: %3.0f%%", stage ? stage : "", 100.0 * fraction);
@@ -141,14 +159,24 @@ int cli_mesh(int argc, char **argv)
         rc = cli_exit_code(st);
         goto done;
     }
-    progress_state ps = {0, 0};
-    if (!quiet && isatty(2))
-        qtm_context_set_progress(ctx, show_progress, &ps);
+    progress_state ps = {0, 0, !quiet && isatty(2), ""};
+    qtm_context_set_progress(ctx, show_progress, &ps);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
     double t1 = now();
     st = qtm_generate(ctx, in, &opt, &m);
     if (ps.shown)
         fputs("\r\033[K", stderr);
     double t2 = now();
+    if (interrupted) {
+        fprintf(stderr, "qtmesh mesh: interrupted\n");
+        rc = 128 + (int)interrupted;
+        goto done;
+    }
     if (st) {
         fprintf(stderr, "qtmesh mesh: %s: %s\n", in_path, qtm_context_message(ctx));
         rc = cli_exit_code(st);
@@ -181,6 +209,13 @@ int cli_mesh(int argc, char **argv)
     }
     double t3 = now();
     st = qtm_io_write_mesh(ctx, m, out);
+    if (ps.shown)
+        fputs("\r\033[K", stderr);
+    if (interrupted) {
+        fprintf(stderr, "qtmesh mesh: interrupted (no output written)\n");
+        rc = 128 + (int)interrupted;
+        goto done;
+    }
     if (st) {
         fprintf(stderr, "qtmesh mesh: %s\n", qtm_context_message(ctx));
         rc = cli_exit_code(st);

@@ -85,6 +85,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
     if (st)
         goto out;
+    qtm_io_out_expect(&ob, (unsigned long long)m->nv * 60 + (unsigned long long)m->ne * 40);
     qtm_io_out_str(&ob, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
     if (regs) {
         qtm_io_out_str(&ob, "$PhysicalNames\n");

@@ -27,6 +27,7 @@ qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory opening %s", path);
     }
     memcpy(ob->path, path, n + 1);
+    ob->ctx = ctx;
     int e = 0;
     for (int attempt = 0; attempt < 100; attempt++) {
         struct timespec ts;
@@ -49,8 +50,17 @@ qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
     return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot create output file: %s", path, strerror(e));
 }
 
+void qtm_io_out_expect(qtm_outbuf *ob, unsigned long long bytes) { ob->expected = bytes; }
+
 void qtm_io_out_flush(qtm_outbuf *ob)
 {
+    if (!ob->failed && ob->ctx && ob->ctx->progress) {
+        double f = ob->expected ? (double)ob->written / (double)ob->expected : 0.0;
+        if (qtm__progress(ob->ctx, "write", f > 1.0 ? 1.0 : f)) {
+            ob->failed = 1;
+            ob->cancelled = 1;
+        }
+    }
     size_t off = 0;
     while (!ob->failed && off < ob->len) {
         ssize_t w = write(ob->fd, ob->buf + off, ob->len - off);
@@ -109,6 +119,12 @@ qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob)
     if (close(ob->fd) != 0 && !e)
         e = errno;
     ob->fd = -1;
+    if (ob->cancelled) {
+        unlink(ob->tmp);
+        qtm_status cst = qtm__fail(ctx, QTM_ERR_LIMIT, "%s: writing cancelled", ob->path);
+        release(ob);
+        return cst;
+    }
     if (!e && rename(ob->tmp, ob->path) != 0)
         e = errno;
     qtm_status st = QTM_OK;

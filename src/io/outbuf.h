@@ -20,11 +20,18 @@ typedef struct qtm_outbuf {
     char *path;         /* final path */
     char *tmp;          /* temporary path */
     char *buf;
+    qtm_context *ctx;   /* for progress reports and cancellation */
+    unsigned long long expected; /* estimated total bytes (0: unknown) */
+    int cancelled;      /* the progress callback asked to stop */
 } qtm_outbuf;
 
 /* Creates the temporary file for path. On failure returns QTM_ERR_INPUT (cannot create:
  * message names the path and the reason) or QTM_ERR_NOMEM, and *ob needs no cleanup. */
 qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob);
+/* Sets the estimated size, for progress reports ("write", written/expected) made at
+ * every flush. A progress callback returning non-zero cancels the write: commit then
+ * fails with QTM_ERR_LIMIT and removes the temporary file. */
+void qtm_io_out_expect(qtm_outbuf *ob, unsigned long long bytes);
 /* Flushes, closes and renames over the target. On failure the temporary file is
  * removed and the target is untouched. Either way ob is closed afterwards. */
 qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob);

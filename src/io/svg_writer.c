@@ -119,6 +119,7 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
         free(cls);
         return st;
     }
+    qtm_io_out_expect(&ob, (unsigned long long)m->ne * 36);
     char buf[512];
     snprintf(buf, sizeof buf,
              "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

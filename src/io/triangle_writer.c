@@ -106,10 +106,18 @@ qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char
         free(path);
         return st;
     }
+    qtm_io_out_expect(&nodes, (unsigned long long)m->nv * 45);
+    qtm_io_out_expect(&eles, (unsigned long long)m->ne * 35);
     write_nodes(&nodes, m);
     write_elems(&eles, m);
     /* Commit .ele first: if the .node commit then fails, remove the new .ele so no half
      * of a pair is left. */
+    if (nodes.failed) { /* the .node half failed (or was cancelled): neither half */
+        qtm_io_out_abort(&eles);
+        st = qtm_io_out_commit(ctx, &nodes); /* reports the error, removes the temp */
+        free(path);
+        return st != QTM_OK ? st : qtm__fail(ctx, QTM_ERR_INTERNAL, "write failed");
+    }
     st = qtm_io_out_commit(ctx, &eles);
     if (st) {
         qtm_io_out_abort(&nodes);

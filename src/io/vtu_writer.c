@@ -13,6 +13,7 @@ qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *pat
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
     if (st)
         return st;
+    qtm_io_out_expect(&ob, (unsigned long long)m->nv * 50 + (unsigned long long)m->ne * 40);
     char head[256];
     snprintf(head, sizeof head,
              "<?xml version=\"1.0\"?>\n"
