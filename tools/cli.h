@@ -56,6 +56,18 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
  * "acute". */
 int cli_report_ok(const qtm_check_report *r, const char *require);
 
+/* Progress display (when display) and SIGINT/SIGTERM handling: after a signal the
+ * progress callback cancels the running library call, which then removes its
+ * temporary files; cli_interrupted() returns the signal number (0: none). */
+typedef struct cli_progress {
+    double last;
+    int shown;   /* something is on the terminal line (clear it with "\r\033[K") */
+    int display;
+    char stage[32];
+} cli_progress;
+void cli_progress_install(qtm_context *ctx, cli_progress *ps, int display);
+int cli_interrupted(void);
+
 int cli_mesh(int argc, char **argv);
 int cli_check(int argc, char **argv);
 int cli_convert(int argc, char **argv);

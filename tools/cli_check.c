@@ -131,12 +131,18 @@ int cli_convert(int argc, char **argv)
     if (!ctx)
         return EXIT_LIMIT;
     qtm_mesh *m = NULL;
+    cli_progress ps;
+    cli_progress_install(ctx, &ps, 0);
     qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
     if (st == QTM_OK)
         st = qtm_io_write_mesh(ctx, m, a.pos[1]);
-    if (st)
-        fprintf(stderr, "qtmesh convert: %s\n", qtm_context_message(ctx));
     int rc = cli_exit_code(st);
+    if (cli_interrupted()) {
+        fprintf(stderr, "qtmesh convert: interrupted (no output written)\n");
+        rc = 128 + cli_interrupted();
+    } else if (st) {
+        fprintf(stderr, "qtmesh convert: %s\n", qtm_context_message(ctx));
+    }
     qtm_mesh_free(m);
     qtm_context_free(ctx);
     return rc;

@@ -40,38 +40,6 @@ static void mesh_help(FILE *f)
           f);
 }
 
-typedef struct progress_state {
-    double last;
-    int shown;
-    int display;        /* print progress (stderr is a terminal, no --quiet) */
-    char stage[32];
-} progress_state;
-
-/* Set by SIGINT/SIGTERM; the progress callback turns it into a clean cancel (the
- * library then removes its temporary files). The tool's only mutable global. */
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig) { interrupted = sig; }
-
-static int show_progress(void *user, const char *stage, double fraction)
-{
-    progress_state *ps = user;
-    if (interrupted)
-        return 1;
-    if (!ps->display)
-        return 0;
-    int same = stage && strncmp(stage, ps->stage, sizeof ps->stage - 1) == 0;
-    if (same && fraction < 1.0 && fraction - ps->last < 0.01 && ps->shown)
-        return 0;
-    if (stage && !same)
-        snprintf(ps->stage, sizeof ps->stage, "%s", stage);
-    ps->last = fraction;
-    ps->shown = 1;
-    fprintf(stderr, "\r\033[K%s: %3.0f%%", stage ? stage : "", 100.0 * fraction);
-    fflush(stderr);
-    return 0;
-}
-
 static double now(void)
 {
     struct timespec ts;
@@ -159,22 +127,16 @@ int cli_mesh(int argc, char **argv)
         rc = cli_exit_code(st);
         goto done;
     }
-    progress_state ps = {0, 0, !quiet && isatty(2), ""};
-    qtm_context_set_progress(ctx, show_progress, &ps);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    cli_progress ps;
+    cli_progress_install(ctx, &ps, !quiet && isatty(2));
     double t1 = now();
     st = qtm_generate(ctx, in, &opt, &m);
     if (ps.shown)
         fputs("\r\033[K", stderr);
     double t2 = now();
-    if (interrupted) {
+    if (cli_interrupted()) {
         fprintf(stderr, "qtmesh mesh: interrupted\n");
-        rc = 128 + (int)interrupted;
+        rc = 128 + cli_interrupted();
         goto done;
     }
     if (st) {
@@ -211,9 +173,9 @@ int cli_mesh(int argc, char **argv)
     st = qtm_io_write_mesh(ctx, m, out);
     if (ps.shown)
         fputs("\r\033[K", stderr);
-    if (interrupted) {
+    if (cli_interrupted()) {
         fprintf(stderr, "qtmesh mesh: interrupted (no output written)\n");
-        rc = 128 + (int)interrupted;
+        rc = 128 + cli_interrupted();
         goto done;
     }
     if (st) {

@@ -4,6 +4,7 @@
 #include "io/node_reader.h"
 #include "io/poly_reader.h"
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -139,4 +140,44 @@ qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)
     }
     return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown input format (expected .node or .poly)",
                      path);
+}
+
+/* Set by SIGINT/SIGTERM; the progress callback turns it into a clean cancel (the
+ * library then removes its temporary files). The tool's only mutable global. */
+static volatile sig_atomic_t interrupted;
+
+static void on_signal(int sig) { interrupted = sig; }
+
+static int show_progress(void *user, const char *stage, double fraction)
+{
+    cli_progress *ps = user;
+    if (interrupted)
+        return 1;
+    if (!ps->display)
+        return 0;
+    int same = stage && strncmp(stage, ps->stage, sizeof ps->stage - 1) == 0;
+    if (same && fraction < 1.0 && fraction - ps->last < 0.01 && ps->shown)
+        return 0;
+    if (stage && !same)
+        snprintf(ps->stage, sizeof ps->stage, "%s", stage);
+    ps->last = fraction;
+    ps->shown = 1;
+    fprintf(stderr, "\r\033[K%s: %3.0f%%", stage ? stage : "", 100.0 * fraction);
+    fflush(stderr);
+    return 0;
+}
+
+int cli_interrupted(void) { return (int)interrupted; }
+
+void cli_progress_install(qtm_context *ctx, cli_progress *ps, int display)
+{
+    memset(ps, 0, sizeof *ps);
+    ps->display = display;
+    qtm_context_set_progress(ctx, show_progress, ps);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
 }
