@@ -45,8 +45,14 @@ fi
 # summary on stderr unless --quiet
 "$Q" mesh "$IN" -o "$T/v.msh" 2>"$T/err" >/dev/null
 grep -q "1000 points" "$T/err" || say "summary on stderr"
+grep -q $'\r' "$T/err" && say "progress written to a non-terminal"
 "$Q" mesh "$IN" -o "$T/q.msh" --quiet 2>"$T/err"
 [ ! -s "$T/err" ] || say "--quiet still prints"
+# progress on a terminal: run under a pseudo-terminal (script)
+if command -v script >/dev/null; then
+    script -qec "'$Q' mesh '$IN' -o '$T/tty.msh'" /dev/null >"$T/tty" 2>&1 </dev/null
+    grep -q "%" "$T/tty" || say "no progress on a terminal"
+fi
 # duplicates: merged with a warning; --strict makes them an error (exit 1)
 { echo "4 2 0 0"; echo "1 0 0"; echo "2 1 0"; echo "3 0 1"; echo "4 1 0"; } >"$T/dup.node"
 "$Q" mesh "$T/dup.node" -o "$T/dup.msh" 2>"$T/err" || say "mesh with duplicates"
