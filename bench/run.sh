@@ -124,15 +124,15 @@ circle_1e3|circle 1e3
 circle_1e4|circle 1e4
 grid_100x100|grid 100 100
 grid_316x316|grid 316 316"
+  # No 1e6-point runs of nonobtuse/acute: at ~400 triangles per point (measured at
+  # 1e4) they would need ~16 GB on a shared 24 GB machine.
   GUAR_CASES="uniform_1e4 nonobtuse
 uniform_1e5 nonobtuse
-uniform_1e6 nonobtuse
 clusters_1e5 nonobtuse
 graded_a1e3 nonobtuse
 circle_1e4 nonobtuse
 uniform_1e4 acute
 uniform_1e5 acute
-uniform_1e6 acute
 clusters_1e5 acute
 graded_a1e3 acute
 circle_1e4 acute"
