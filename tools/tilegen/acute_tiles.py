@@ -423,6 +423,10 @@ def gen_doc(d, tiles, an):
     w("used once and every interior edge has its twin, every boundary edge is covered, no")
     w("vertex lies inside a triangle or in the interior of an edge (conforming), every")
     w("vertex is used, and #triangles = B + 2I - 2.")
+    w("Also checked exactly: each tile's 8 images under the symmetries of the square are")
+    w("valid tiles for the transformed labels, and sides glue: a `b` side equals the `b` side")
+    w("of the same-size neighbour, an `a` side equals the two `c` sides of the half-size")
+    w("neighbours (vertex sets, exact).")
     w("")
     w("## The tiles")
     w("")
@@ -614,6 +618,43 @@ def check_symmetries(tiles):
             tc.check_tile(lab, q[len(bpts):], tr)
 
 
+def side_vertices(label, side, x0=F(0), y0=F(0), size=F(1)):
+    """Vertices (global coordinates, including both corners) of one deformed side of the
+    box [x0,x0+size] x [y0,y0+size]; side in label order (0 top, 1 right, 2 bottom, 3 left)."""
+    lab = ["b"] * 4
+    lab[side] = label
+    pts, keys = tc.boundary("".join(lab))
+    k0 = {2: 0, 1: 12, 0: 24, 3: 36}[side]
+    out = set()
+    for q, k in zip(pts, keys):
+        if k0 <= k <= k0 + 12 or (k0 == 36 and k == 0):
+            out.add((x0 + size * q[0], y0 + size * q[1]))
+    return out
+
+
+def check_gluing():
+    """Exact: the deformed sides of neighbouring boxes coincide.  A b side meets the b side
+    of the same-size neighbour; an a side meets the c sides of the two half-size
+    neighbours (and conversely a c side of a half-size box is half of an a side)."""
+    opp = {0: 2, 1: 3, 2: 0, 3: 1}
+    off = {0: (0, 1), 1: (1, 0), 2: (0, -1), 3: (-1, 0)}
+    h = F(1, 2)
+    for side in range(4):
+        dx, dy = off[side]
+        a = side_vertices("b", side)
+        b = side_vertices("b", opp[side], F(dx), F(dy))
+        assert a == b, ("b/b", side)
+        # two half-size neighbours across an a side
+        if side in (0, 2):
+            boxes = [(F(0), F(1) if side == 0 else -h), (h, F(1) if side == 0 else -h)]
+        else:
+            boxes = [(F(1) if side == 1 else -h, F(0)), (F(1) if side == 1 else -h, h)]
+        small = set()
+        for bx, by in boxes:
+            small |= side_vertices("c", opp[side], bx, by, h)
+        assert side_vertices("a", side) == small, ("a/cc", side)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--check", action="store_true")
@@ -655,6 +696,7 @@ def main():
     d, tiles = load()
     an = analyse(tiles)
     check_symmetries(tiles)
+    check_gluing()
     report(an)
     files = outputs(d, tiles, an)
     if args.write:
@@ -670,6 +712,7 @@ def main():
             print("STALE generated files (run --write):", ", ".join(os.path.relpath(s, ROOT) for s in stale))
             return 1
         print("CHECK PASSED: all 9 tiles, the point tile and their 8 symmetries pass the exact tests; "
+              "sides glue (b/b, a/cc); "
               "generated files are up to date")
     return 0
 
