@@ -3,6 +3,7 @@
 #include "check/mesh_check.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
+#include "io/lexer.h"
 #include "io/node_reader.h"
 #include "io/outbuf.h"
 #include <dirent.h>
@@ -31,6 +32,38 @@ static uint64_t rnd(void)
     return z ^ (z >> 31);
 }
 static double urand(void) { return (double)(rnd() >> 11) * 0x1p-53; }
+
+/* The reader's fast decimal parser must agree with strtod bit for bit. */
+static void test_parse(void)
+{
+    char s[64];
+    long bad = 0;
+    for (int i = 0; i < 300000; i++) {
+        char *p = s;
+        if (rnd() % 3 == 0)
+            *p++ = rnd() % 2 ? '-' : '+';
+        int nint = (int)(rnd() % 12), nfrac = (int)(rnd() % 14);
+        if (rnd() % 8 == 0)
+            nint = (int)(rnd() % 25);
+        for (int k = 0; k < nint; k++)
+            *p++ = (char)('0' + (k == 0 && rnd() % 4 ? 0 : rnd() % 10));
+        if (nfrac || rnd() % 2) {
+            *p++ = '.';
+            for (int k = 0; k < nfrac; k++)
+                *p++ = (char)('0' + rnd() % 10);
+        }
+        if (rnd() % 3 == 0)
+            p += sprintf(p, "e%d", (int)(rnd() % 70) - 35);
+        *p = '\0';
+        char *e1, *e2;
+        double a = qtm_io_parse_double(s, &e1), b = strtod(s, &e2);
+        if (memcmp(&a, &b, 8) != 0 || e1 != e2) {
+            if (bad++ < 5)
+                fprintf(stderr, "parse '%s': %.17g vs strtod %.17g\n", s, a, b);
+        }
+    }
+    EXPECT(bad == 0);
+}
 
 static void test_format(void)
 {
@@ -359,6 +392,7 @@ int main(int argc, char **argv)
         return 3;
     qtm_context *ctx = qtm_context_new();
     test_format();
+    test_parse();
     test_meshes(ctx, tmp);
     test_data(ctx, data);
     test_node_syntax(ctx, tmp);

@@ -1,6 +1,7 @@
 /* Line tokenizer for the text readers (see lexer.h). */
 #include "lexer.h"
 #include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -26,16 +27,15 @@ qtm_status qtm_io_lex_open(qtm_context *ctx, const char *path, int hash_comments
         if (S_ISREG(sb.st_mode))
             lx->file_size = (unsigned long long)sb.st_size;
     }
-    setvbuf(lx->f, NULL, _IOFBF, 1 << 20);
-    lx->cap = 256;
-    lx->line = malloc(lx->cap);
-    if (!lx->line) {
+    lx->cap = (size_t)1 << 20;
+    lx->buf = malloc(lx->cap + 1);
+    if (!lx->buf) {
         fclose(lx->f);
         lx->f = NULL;
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory reading %s", path);
     }
-    lx->line[0] = '\0';
-    lx->pos = lx->line;
+    lx->buf[0] = '\0';
+    lx->line = lx->pos = lx->buf;
     return QTM_OK;
 }
 
@@ -43,9 +43,9 @@ void qtm_io_lex_close(qtm_lexer *lx)
 {
     if (lx->f)
         fclose(lx->f);
-    free(lx->line);
+    free(lx->buf);
     lx->f = NULL;
-    lx->line = NULL;
+    lx->buf = lx->line = lx->pos = NULL;
 }
 
 qtm_status qtm_io_lex_error(qtm_lexer *lx, const char *fmt, ...)
@@ -62,41 +62,72 @@ int qtm_io_lex_next_line(qtm_lexer *lx)
 {
     if (lx->eof)
         return 0;
-    errno = 0;
-    ssize_t n = getline(&lx->line, &lx->cap, lx->f);
-    if (n < 0) {
-        if (ferror(lx->f)) {
-            int e = errno;
-            if (e == ENOMEM || e == EOVERFLOW) {
+    char *nl;
+    for (;;) {
+        nl = memchr(lx->buf + lx->beg, '\n', lx->end - lx->beg);
+        if (nl || lx->src_eof)
+            break;
+        /* need more data: move the partial line to the front, grow if it fills all */
+        if (lx->beg > 0) {
+            memmove(lx->buf, lx->buf + lx->beg, lx->end - lx->beg);
+            lx->end -= lx->beg;
+            lx->beg = 0;
+        }
+        if (lx->end == lx->cap) {
+            if (lx->cap >= ((size_t)1 << 31)) {
+                lx->line_no++;
+                qtm_io_lex_error(lx, "line longer than 2 GiB");
+                return -1;
+            }
+            char *p = realloc(lx->buf, 2 * lx->cap + 1);
+            if (!p) {
                 qtm__fail(lx->ctx, QTM_ERR_NOMEM, "%s:%llu: out of memory reading a line",
                           lx->path, lx->line_no + 1);
                 return -1;
             }
-            qtm__fail(lx->ctx, QTM_ERR_INPUT, "%s:%llu: read error: %s", lx->path,
-                      lx->line_no + 1, strerror(e));
-            return -1;
+            lx->buf = p;
+            lx->cap *= 2;
         }
-        lx->eof = 1;
-        if (lx->line)
-            lx->line[0] = '\0';
-        lx->pos = lx->line;
-        return 0;
+        size_t got = fread(lx->buf + lx->end, 1, lx->cap - lx->end, lx->f);
+        lx->end += got;
+        if (got == 0) {
+            if (ferror(lx->f)) {
+                qtm__fail(lx->ctx, QTM_ERR_INPUT, "%s:%llu: read error: %s", lx->path,
+                          lx->line_no + 1, strerror(errno));
+                return -1;
+            }
+            lx->src_eof = 1;
+        }
+    }
+    char *start = lx->buf + lx->beg;
+    size_t len;
+    if (nl) {
+        len = (size_t)(nl - start);
+        lx->beg += len + 1;
+    } else {
+        len = lx->end - lx->beg; /* last line without a newline */
+        if (len == 0) {
+            lx->eof = 1;
+            lx->buf[0] = '\0';
+            lx->line = lx->pos = lx->buf;
+            return 0;
+        }
+        lx->beg = lx->end;
     }
     lx->line_no++;
-    size_t len = (size_t)n;
-    if (memchr(lx->line, '\0', len)) {
+    if (memchr(start, '\0', len)) {
         qtm_io_lex_error(lx, "NUL byte in a text file (binary data?)");
         return -1;
     }
     if (lx->hash_comments) {
-        char *h = memchr(lx->line, '#', len);
+        char *h = memchr(start, '#', len);
         if (h)
-            len = (size_t)(h - lx->line);
+            len = (size_t)(h - start);
     }
-    while (len > 0 && (lx->line[len - 1] == '\n' || lx->line[len - 1] == '\r'))
+    while (len > 0 && start[len - 1] == '\r')
         len--;
-    lx->line[len] = '\0';
-    lx->pos = lx->line;
+    start[len] = '\0'; /* overwrites the newline (or the spare byte after the data) */
+    lx->line = lx->pos = start;
     return 1;
 }
 
@@ -188,25 +219,96 @@ qtm_status qtm_io_lex_int(qtm_lexer *lx, const char *what, long long lo, long lo
     return QTM_OK;
 }
 
+static const double exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+double qtm_io_parse_double(const char *s, char **end)
+{
+    const char *p = s;
+    int neg = 0;
+    if (*p == '+' || *p == '-')
+        neg = *p++ == '-';
+    uint64_t m = 0;
+    int nd = 0, frac = 0, any = 0;
+    while (*p == '0') { /* leading zeros do not count */
+        p++;
+        any = 1;
+    }
+    for (; *p >= '0' && *p <= '9'; p++, any = 1)
+        if (nd++ < 19)
+            m = m * 10 + (uint64_t)(*p - '0');
+        else
+            goto slow;
+    if (*p == '.') {
+        p++;
+        if (nd == 0)
+            while (*p == '0') {
+                p++;
+                frac++;
+                any = 1;
+            }
+        for (; *p >= '0' && *p <= '9'; p++, any = 1) {
+            if (nd++ >= 19)
+                goto slow;
+            m = m * 10 + (uint64_t)(*p - '0');
+            frac++;
+        }
+    }
+    if (!any)
+        goto slow;
+    int ex = 0;
+    if (*p == 'e' || *p == 'E') {
+        const char *q = p + 1;
+        int eneg = 0;
+        if (*q == '+' || *q == '-')
+            eneg = *q++ == '-';
+        if (*q < '0' || *q > '9')
+            goto slow;
+        for (; *q >= '0' && *q <= '9'; q++) {
+            if (ex > 10000)
+                goto slow;
+            ex = ex * 10 + (*q - '0');
+        }
+        ex = eneg ? -ex : ex;
+        p = q;
+    }
+    ex -= frac;
+    if (m > (1ULL << 53) || ex < -22 || ex > 22)
+        goto slow;
+    double v = (double)m;
+    v = ex >= 0 ? v * exact_pow10[ex] : v / exact_pow10[-ex];
+    if (end)
+        *end = (char *)p;
+    return neg ? -v : v;
+slow:
+    return strtod(s, end);
+}
+
 qtm_status qtm_io_lex_double(qtm_lexer *lx, const char *what, double *out)
 {
     char *t = take_token(lx);
     if (!t)
         return qtm_io_lex_error(lx, "missing %s (line ends early)", what);
     char *end;
-    errno = 0;
-    double v = strtod(t, &end);
+    double v = qtm_io_parse_double(t, &end);
+    if (end != t && !*end && isfinite(v)) {
+        *out = v;
+        return QTM_OK;
+    }
+    errno = 0; /* the messages need strtod's view (errno for overflow) */
+    v = strtod(t, &end);
+    if (end != t && !*end && isfinite(v)) { /* hexadecimal, long mantissas, ... */
+        *out = v;
+        return QTM_OK;
+    }
     char c[40];
     clip(t, c);
     if (end == t || *end)
         return qtm_io_lex_error(lx, "%s: expected a number, found '%s'", what, c);
-    if (!isfinite(v)) {
-        if (isnan(v) || !(errno == ERANGE))
-            return qtm_io_lex_error(lx, "%s is not finite ('%s')", what, c);
-        return qtm_io_lex_error(lx, "%s '%s' overflows a double", what, c);
-    }
-    *out = v;
-    return QTM_OK;
+    if (isnan(v) || errno != ERANGE)
+        return qtm_io_lex_error(lx, "%s is not finite ('%s')", what, c);
+    return qtm_io_lex_error(lx, "%s '%s' overflows a double", what, c);
 }
 
 const char *qtm_io_lex_word(qtm_lexer *lx, const char *what)

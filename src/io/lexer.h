@@ -17,9 +17,11 @@ typedef struct qtm_lexer {
     unsigned long long line_no;   /* number of the current line (1-based) */
     int hash_comments;            /* '#' starts a comment */
     char *line;                   /* current line, NUL-terminated, comment removed */
-    size_t cap;
     char *pos;                    /* tokenizer position in line */
-    int eof;
+    char *buf;                    /* read buffer: unread data in [beg, end) */
+    size_t cap, beg, end;
+    int eof;                      /* no more lines */
+    int src_eof;                  /* the file is read to its end */
 } qtm_lexer;
 
 /* Opens path. Failure: QTM_ERR_INPUT "PATH: cannot open: reason" or QTM_ERR_NOMEM. */
@@ -51,6 +53,11 @@ qtm_status qtm_io_lex_double(qtm_lexer *lx, const char *what, double *out);
 /* Reads one token as a word (returns a pointer into the line, NUL-terminated, valid
  * until the next line); NULL with an error recorded when there is none. */
 const char *qtm_io_lex_word(qtm_lexer *lx, const char *what);
+/* strtod with a fast exact path (Clinger: at most 19 digits giving an integer below
+ * 2^53, decimal exponent within +-22: one correctly rounded multiply or divide), so
+ * the result is always bit-identical to strtod's. */
+double qtm_io_parse_double(const char *s, char **end);
+
 /* Error unless the rest of the line is empty. */
 qtm_status qtm_io_lex_end(qtm_lexer *lx);
 
