@@ -178,7 +178,7 @@ static const double pow10tab[18] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                     1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17};
 
 #if defined(__SIZEOF_INT128__) && LDBL_MANT_DIG >= 64
-typedef unsigned __int128 u128;
+__extension__ typedef unsigned __int128 u128;
 
 /* 1 when strtod reads the decimal N * 10^-k back as a = M * 2^E (M in [2^52, 2^53)):
  * N * 10^-k must lie within the rounding interval of a (ties go to even M). Exact:
