@@ -114,16 +114,37 @@ static int ladder(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t 
     return rc;
 }
 
+/* Smallest angle of the fan from the apex (point 0) over the chain T[0..q-1]. */
+static double fan_value(const qtm_acute_out *o, const uint32_t *T, size_t q)
+{
+    double v = INFINITY;
+    for (size_t i = 0; i + 1 < q; i++)
+        v = fmin(v, min_angle(o->xy + 2 * T[i], o->xy + 2 * T[i + 1], o->xy));
+    return v;
+}
+
+/* Quality of a strip choice: the best ladder's smallest angle and, when the next
+ * level is the final fan from the apex, that fan's too. */
+static int strip_value(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
+                       size_t q, int final_fan, double *value)
+{
+    if (ladder(o, B, p, T, q, 0, value))
+        return -1;
+    if (final_fan)
+        *value = fmin(*value, fan_value(o, T, q));
+    return 0;
+}
+
 /* Moves the top vertices T[k], k in [k0, k1), along e (direction t) to the positions
- * that maximise the smallest angle of the best ladder between B[0..p-1] and
- * T[0..q-1]: a few rounds of coordinate search over offsets in [-3l/4, 3l/4],
- * keeping the top vertices in order at least 0.4 l apart. The end vertices T[0] and
- * T[q-1] (on the legs) never move. */
+ * that maximise strip_value: a few rounds of coordinate search over offsets in
+ * [-3l/4, 3l/4], keeping the top vertices in order at least 0.4 l apart. The end
+ * vertices T[0] and T[q-1] (on the legs) never move. Stores the value reached. */
 static int improve_top(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
-                       size_t q, size_t k0, size_t k1, double l, double tx, double ty)
+                       size_t q, size_t k0, size_t k1, double l, double tx, double ty,
+                       int final_fan, double *value)
 {
     double cur_val;
-    if (ladder(o, B, p, T, q, 0, &cur_val))
+    if (strip_value(o, B, p, T, q, final_fan, &cur_val))
         return -1;
     for (int round = 0; round < 3; round++) {
         int moved = 0;
@@ -139,7 +160,7 @@ static int improve_top(qtm_acute_out *o, const uint32_t *B, size_t p, const uint
                     continue;
                 v[0] = x0 + d * tx;
                 v[1] = y0 + d * ty;
-                if (ladder(o, B, p, T, q, 0, &val))
+                if (strip_value(o, B, p, T, q, final_fan, &val))
                     return -1;
                 if (val > cur_val + 1e-12) {
                     cur_val = val;
@@ -153,43 +174,91 @@ static int improve_top(qtm_acute_out *o, const uint32_t *B, size_t p, const uint
         if (!moved)
             break;
     }
+    *value = cur_val;
     return 0;
 }
 
-/* Lays the strip between the base B[0..p-1] and e's vertices T[0..q-1]. across[k]
+/* Lays the strip between the base B[0..p-1] and e's vertices T[0..*q-1]. across[k]
  * is the base index T[k] was placed across from (SIZE_MAX for the others). Long
  * strips are cut along the chords B[across[k]]T[k] at the third such vertex from each
  * end: the middle keeps the paper's regular pattern (chosen by the ladder), the two
  * ends, where the base edges are irregular, get their top vertices moved for the
- * best smallest angle. Short strips are improved as a whole. */
-static int lay_strip(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
-                     size_t q, const size_t *across, double l, double tx, double ty)
+ * best smallest angle. Short strips: see short_strip. */
+static int lay_strip(qtm_acute_out *o, const uint32_t *B, size_t p, uint32_t *T, size_t *q,
+                     const size_t *across, double l, double tx, double ty, int final_fan)
 {
-    size_t left = SIZE_MAX, right = SIZE_MAX, seen = 0;
-    for (size_t k = 0; k < q; k++)
+    size_t n = *q, left = SIZE_MAX, right = SIZE_MAX, seen = 0;
+    for (size_t k = 0; k < n; k++)
         if (across[k] != SIZE_MAX && ++seen == 3) {
             left = k;
             break;
         }
     seen = 0;
-    for (size_t k = q; k-- > 0;)
+    for (size_t k = n; k-- > 0;)
         if (across[k] != SIZE_MAX && ++seen == 3) {
             right = k;
             break;
         }
     double val;
     if (left == SIZE_MAX || right == SIZE_MAX || left >= right) {
-        if (q > 2 && improve_top(o, B, p, T, q, 1, q - 1, l, tx, ty))
+        if (n > 2 && improve_top(o, B, p, T, n, 1, n - 1, l, tx, ty, final_fan, &val))
             return -1;
-        return ladder(o, B, p, T, q, 1, &val);
+        if (n == 2 && strip_value(o, B, p, T, n, final_fan, &val))
+            return -1;
+        if (final_fan) {
+            /* alternatives for the last strip: e with its ends only, or with its ends
+             * and one vertex at one of 7 positions; T[1..n-2] are the last points
+             * added, so dropping them shrinks the point list */
+            uint32_t ends[2] = {T[0], T[n - 1]}, id;
+            double best, v;
+            if (strip_value(o, B, p, ends, 2, 1, &best))
+                return -1;
+            int choice = -1; /* -1: ends only, 0..6: one vertex */
+            size_t first = o->npts - (n - 2), keep = o->npts;
+            double x0 = o->xy[2 * T[0]], y0 = o->xy[2 * T[0] + 1];
+            double E = hypot(o->xy[2 * T[n - 1]] - x0, o->xy[2 * T[n - 1] + 1] - y0);
+            if (add_point(o, 0, 0, &id))
+                return -1;
+            uint32_t three[3] = {T[0], id, T[n - 1]};
+            for (int c = 0; c < 7; c++) {
+                double sx = E * (c + 1) / 8.0;
+                o->xy[2 * id] = x0 + sx * tx;
+                o->xy[2 * id + 1] = y0 + sx * ty;
+                if (strip_value(o, B, p, three, 3, 1, &v))
+                    return -1;
+                if (v > best + 1e-12) {
+                    best = v;
+                    choice = c;
+                }
+            }
+            if (n > 2 && val >= best - 1e-12) {
+                o->npts = keep; /* keep T as improved */
+            } else {
+                o->npts = first;
+                if (choice >= 0) {
+                    double sx = E * (choice + 1) / 8.0;
+                    if (add_point(o, x0 + sx * tx, y0 + sx * ty, &id))
+                        return -1;
+                    T[1] = id;
+                    T[2] = ends[1];
+                    n = 3;
+                } else {
+                    T[1] = ends[1];
+                    n = 2;
+                }
+                *q = n;
+            }
+        }
+        return ladder(o, B, p, T, n, 1, &val);
     }
     size_t bl = across[left], br = across[right];
-    if (improve_top(o, B, bl + 1, T, left + 1, 1, left, l, tx, ty) ||
-        improve_top(o, B + br, p - br, T + right, q - right, 1, q - right - 1, l, tx, ty))
+    if (improve_top(o, B, bl + 1, T, left + 1, 1, left, l, tx, ty, 0, &val) ||
+        improve_top(o, B + br, p - br, T + right, n - right, 1, n - right - 1, l, tx, ty, 0,
+                    &val))
         return -1;
     if (ladder(o, B, bl + 1, T, left + 1, 1, &val) ||
         ladder(o, B + bl, br - bl + 1, T + left, right - left + 1, 1, &val) ||
-        ladder(o, B + br, p - br, T + right, q - right, 1, &val))
+        ladder(o, B + br, p - br, T + right, n - right, 1, &val))
         return -1;
     return 0;
 }
@@ -205,8 +274,8 @@ qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
     int o = qtm_pred_orient2d(base, base + 2 * (m - 1), apex);
     if (o == 0)
         return qtm__fail(ctx, QTM_ERR_USAGE, "acute corner: the apex lies on the base line");
-    uint32_t id, *cur = malloc(m * sizeof *cur), *top = malloc((m + 8) * sizeof *top);
-    size_t *across = malloc((m + 8) * sizeof *across);
+    uint32_t id, *cur = malloc((m + 32) * sizeof *cur), *top = malloc((m + 32) * sizeof *top);
+    size_t *across = malloc((m + 32) * sizeof *across);
     if (!cur || !top || !across || add_point(out, apex[0], apex[1], &id))
         goto nomem;
     for (size_t i = 0; i < m; i++)
@@ -290,7 +359,9 @@ qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
         }
         across[nt] = SIZE_MAX;
         top[nt++] = u_end;
-        if (lay_strip(out, cur, mc, top, nt, across, l, tx, ty))
+        /* the next level is the final fan when the rest is too short for a strip */
+        int final_fan = h - l < MIN_STRIP_RATIO * 2 * l;
+        if (lay_strip(out, cur, mc, top, &nt, across, l, tx, ty, final_fan))
             goto nomem;
         memcpy(cur, top, nt * sizeof *top);
         mc = nt;

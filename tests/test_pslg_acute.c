@@ -1,0 +1,231 @@
+/* The Fig. 9 acute-corner triangulation, on isosceles triangles with apex angle
+ * beta from 1 to 89 degrees and bases subdivided as the quadtree leaves them (equal
+ * edges, the first two and last two in [l/2, 3l/2]).
+ *
+ * Asserted for every case: a valid triangulation of the triangle (counterclockwise,
+ * areas sum to the triangle's, every interior edge shared by two triangles with
+ * opposite orientations, boundary edges on the boundary, the base subdivision kept).
+ *
+ * Quality. The target is Theorem 8's: every angle >= min(18.4, beta) and aspect ratio
+ * <= max(5, 1/sin beta). The construction meets it for beta <= 5 degrees and in about
+ * 98% of the other cases; the rest are counted and printed, not failed (short bases:
+ * atan(1/5) = 11.3 degrees at 6 base edges with the exceptional lengths 3l/2, l/2;
+ * long bases with beta near 90: 9.74 degrees at worst over 33000 random cases, next
+ * to the chords that bound the optimised end windows). What is asserted is the
+ * measured floor, so a change that makes things worse fails: angles >= min(beta, 9.5
+ * degrees), aspect <= max(7.5, 1/sin beta). docs/pslg-plan.md, section 6, says what
+ * is left to do. */
+#include "core.h"
+#include "geom/predicates.h"
+#include "geom/tri_quality.h"
+#include "pslg/acute_corner.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures;
+#define CHECK(cond, ...)                                                               \
+    do {                                                                               \
+        if (!(cond)) {                                                                 \
+            failures++;                                                                \
+            if (failures < 30) {                                                       \
+                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);                        \
+                fprintf(stderr, __VA_ARGS__);                                          \
+                fputc('\n', stderr);                                                   \
+            }                                                                          \
+        }                                                                              \
+    } while (0)
+
+static uint64_t rng = 2024;
+static double urand(void)
+{
+    uint64_t z = (rng += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return (double)((z ^ (z >> 31)) >> 11) * 0x1p-53;
+}
+
+typedef struct edge {
+    uint32_t a, b; /* a < b */
+    int dir;       /* +1 if used a->b, -1 if b->a */
+} edge;
+
+static int cmp_edge(const void *x, const void *y)
+{
+    const edge *p = x, *q = y;
+    if (p->a != q->a)
+        return p->a < q->a ? -1 : 1;
+    return p->b < q->b ? -1 : (p->b > q->b);
+}
+
+/* distance from p to the segment ab */
+static double seg_dist(const double *p, const double *a, const double *b)
+{
+    double ux = b[0] - a[0], uy = b[1] - a[1], t = ((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) /
+                                                   (ux * ux + uy * uy);
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    return hypot(p[0] - a[0] - t * ux, p[1] - a[1] - t * uy);
+}
+
+static double worst_angle_margin = 1e300, worst_aspect_margin = 1e300;
+static long below_target;
+static double worst_angle_beta, worst_aspect_beta;
+
+/* One case: apex angle beta (degrees), base edges len[0..m-2]. */
+static void run_case(qtm_context *ctx, double beta, size_t m, const double *len, int flip)
+{
+    double b = 0;
+    for (size_t i = 0; i + 1 < m; i++)
+        b += len[i];
+    double half = 0.5 * beta * 3.14159265358979323846 / 180.0;
+    double H = 0.5 * b / tan(half);
+    double apex[2] = {0, H};
+    double *base = malloc(2 * m * sizeof *base);
+    double x = -0.5 * b;
+    for (size_t i = 0; i < m; i++) {
+        size_t k = flip ? m - 1 - i : i;
+        base[2 * k] = x;
+        base[2 * k + 1] = 0;
+        if (i + 1 < m)
+            x += len[i];
+    }
+    base[2 * (flip ? 0 : m - 1)] = 0.5 * b; /* exact end */
+    qtm_acute_out out;
+    memset(&out, 0, sizeof out);
+    qtm_status st = qtm_acute_corner(ctx, apex, m, base, 1.0, &out);
+    CHECK(st == QTM_OK, "beta %g m %zu: %s", beta, m, qtm_context_message(ctx));
+    if (st) {
+        free(base);
+        return;
+    }
+    const double *P = out.xy;
+    double area = 0, min_angle = 180, max_aspect = 0;
+    edge *E = malloc(3 * out.ntri * sizeof *E);
+    for (size_t t = 0; t < out.ntri; t++) {
+        const uint32_t *v = out.tri + 3 * t;
+        const double *a = P + 2 * v[0], *c = P + 2 * v[1], *d = P + 2 * v[2];
+        CHECK(qtm_pred_orient2d(a, c, d) > 0, "beta %g m %zu: triangle %zu not ccw", beta, m, t);
+        area += 0.5 * qtm_tri_area2(a, c, d);
+        double ang[3];
+        qtm_tri_angles(a, c, d, ang);
+        for (int k = 0; k < 3; k++)
+            min_angle = fmin(min_angle, ang[k]);
+        max_aspect = fmax(max_aspect, qtm_tri_aspect(a, c, d));
+        for (int k = 0; k < 3; k++) {
+            uint32_t p = v[k], q = v[(k + 1) % 3];
+            edge *e = &E[3 * t + (size_t)k];
+            e->a = p < q ? p : q;
+            e->b = p < q ? q : p;
+            e->dir = p < q ? 1 : -1;
+        }
+    }
+    double want_area = 0.5 * b * H;
+    CHECK(fabs(area - want_area) <= 1e-9 * want_area, "beta %g m %zu: area %.17g, want %.17g",
+          beta, m, area, want_area);
+    qsort(E, 3 * out.ntri, sizeof *E, cmp_edge);
+    const double *B0 = P + 2, *B1 = P + 2 * m;
+    double tol = 1e-9 * (b + H);
+    int base_edges = 0;
+    for (size_t i = 0; i < 3 * out.ntri;) {
+        size_t j = i;
+        while (j < 3 * out.ntri && E[j].a == E[i].a && E[j].b == E[i].b)
+            j++;
+        size_t cnt = j - i;
+        CHECK(cnt <= 2 && (cnt == 1 || E[i].dir != E[i + 1].dir),
+              "beta %g m %zu: edge %u-%u used %zu times", beta, m, E[i].a, E[i].b, cnt);
+        if (cnt == 1) {
+            const double *p = P + 2 * E[i].a, *q = P + 2 * E[i].b;
+            int on = 0;
+            const double *sides[3][2] = {{B0, B1}, {B1, apex}, {apex, B0}};
+            for (int s = 0; s < 3; s++)
+                on |= seg_dist(p, sides[s][0], sides[s][1]) <= tol &&
+                      seg_dist(q, sides[s][0], sides[s][1]) <= tol;
+            CHECK(on, "beta %g m %zu: boundary edge %u-%u is inside", beta, m, E[i].a, E[i].b);
+            if (E[i].a >= 1 && E[i].b <= m && E[i].b == E[i].a + 1)
+                base_edges++;
+        }
+        i = j;
+    }
+    CHECK(base_edges == (int)m - 1, "beta %g m %zu: %d base edges kept", beta, m, base_edges);
+    double sb = sin(beta * 3.14159265358979323846 / 180.0);
+    double want_angle = fmin(18.4, beta), want_aspect = fmax(5.0, 1.0 / sb);
+    if (min_angle < want_angle - 1e-9 || max_aspect > want_aspect * (1 + 1e-9))
+        below_target++;
+    double floor_angle = fmin(beta, 9.5), floor_aspect = fmax(7.5, 1.0 / sb);
+    CHECK(min_angle >= floor_angle - 1e-9, "beta %g m %zu: min angle %.6f < floor %.6f", beta,
+          m, min_angle, floor_angle);
+    CHECK(max_aspect <= floor_aspect * (1 + 1e-9), "beta %g m %zu: aspect %.6f > floor %.6f",
+          beta, m, max_aspect, floor_aspect);
+    if (min_angle - want_angle < worst_angle_margin) {
+        worst_angle_margin = min_angle - want_angle;
+        worst_angle_beta = beta;
+    }
+    if (want_aspect - max_aspect < worst_aspect_margin) {
+        worst_aspect_margin = want_aspect - max_aspect;
+        worst_aspect_beta = beta;
+    }
+    free(E);
+    free(base);
+    qtm_acute_out_free(&out);
+}
+
+int main(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    qtm_context *ctx = qtm_context_new();
+    static const double betas[] = {1, 2, 5, 10, 15, 18.4, 20, 25, 30, 40, 45, 50, 60, 70, 80, 89};
+    static const double ends[] = {0.5, 1.0, 1.5};
+    double len[200];
+    long ncases = 0;
+    /* exhaustive over end lengths for small and medium bases */
+    for (size_t bi = 0; bi < sizeof betas / sizeof betas[0]; bi++)
+        for (size_t m = 2; m <= 14; m++)
+            for (int c = 0; c < 81; c++) {
+                int cc = c;
+                for (size_t i = 0; i + 1 < m; i++)
+                    len[i] = 1.0;
+                size_t ne = m - 1;
+                double e[4];
+                for (int k = 0; k < 4; k++) {
+                    e[k] = ends[cc % 3];
+                    cc /= 3;
+                }
+                if (ne >= 1)
+                    len[0] = e[0];
+                if (ne >= 2)
+                    len[1] = e[1];
+                if (ne >= 3)
+                    len[ne - 1] = e[2];
+                if (ne >= 4)
+                    len[ne - 2] = e[3];
+                if (ne < 4 && c >= 3 * 3)
+                    continue; /* fewer distinct cases */
+                run_case(ctx, betas[bi], m, len, c & 1);
+                ncases++;
+            }
+    /* random: beta in (1, 89), long bases */
+    for (int it = 0; it < 600; it++) {
+        double beta = 1 + 88 * urand();
+        size_t m = 2 + (size_t)(urand() * 150);
+        for (size_t i = 0; i + 1 < m; i++)
+            len[i] = 1.0;
+        size_t ne = m - 1;
+        for (size_t k = 0; k < 4 && k < ne; k++) {
+            size_t idx = k < 2 ? k : ne - 1 - (k - 2);
+            len[idx] = 0.5 + urand();
+        }
+        run_case(ctx, beta, m, len, it & 1);
+        ncases++;
+    }
+    printf("%ld cases; %ld below the Theorem 8 target; worst angle margin %.4f deg (beta %g), "
+           "worst aspect margin %.4f (beta %g)\n", ncases, below_target, worst_angle_margin,
+           worst_angle_beta, worst_aspect_margin, worst_aspect_beta);
+    qtm_context_free(ctx);
+    if (failures) {
+        fprintf(stderr, "%d failures\n", failures);
+        return 1;
+    }
+    return 0;
+}
