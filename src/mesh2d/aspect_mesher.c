@@ -127,9 +127,10 @@ static double separation2(const mesher *s)
 
 static int required_level(const mesher *s, double nn2)
 {
-    int L = 0;
+    int L = 0, e;
+    frexp(s->root.side, &e);
     while (L < s->root.finest) {
-        double l = qtm_root_box_side(&s->root, L);
+        double l = ldexp(qtm_root_box_side(&s->root, L), -e); /* in the units of nn2 */
         if (separation2(s) * l * l * (1.0 + 1e-9) < nn2)
             break;
         L++;
@@ -144,11 +145,20 @@ static qtm_status refine(mesher *s)
     size_t *nni = malloc(n * sizeof *nni);
     s->level = malloc(n * sizeof *s->level);
     s->pos = malloc(2 * n * sizeof *s->pos);
-    if (!nn2 || !nni || !s->level || !s->pos || qtm_nearest_neighbours(2, n, s->pts, nn2, nni)) {
+    /* Distances in units of the root side (scaling by a power of two is exact), so
+     * squares neither overflow for coordinates near 1e300 nor underflow near 1e-300. */
+    double *scaled = malloc(2 * n * sizeof *scaled);
+    int scale_exp;
+    frexp(s->root.side, &scale_exp);
+    for (size_t i = 0; scaled && i < 2 * n; i++)
+        scaled[i] = ldexp(s->pts[i], -scale_exp);
+    if (!nn2 || !nni || !s->level || !s->pos || !scaled || qtm_nearest_neighbours(2, n, scaled, nn2, nni)) {
         free(nn2);
         free(nni);
+        free(scaled);
         return nomem(s);
     }
+    free(scaled);
     const int finest = s->root.finest;
     qtm_status st = QTM_OK;
     if (s->opt->max_size > 0.0) {
@@ -166,13 +176,13 @@ static qtm_status refine(mesher *s)
     }
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
         s->level[i] = required_level(s, nn2[i]);
-        double l = qtm_root_box_side(&s->root, s->level[i]);
+        double l = ldexp(qtm_root_box_side(&s->root, s->level[i]), -scale_exp);
         if (!(separation2(s) * l * l * (1.0 + 1e-9) < nn2[i]))
             st = qtm__fail(s->ctx, QTM_ERR_INPUT,
                            "points %zu (%.17g, %.17g) and %zu (%.17g, %.17g) are too close for double "
                            "precision at this coordinate magnitude (distance %.3g)",
                            i + 1, s->pts[2 * i], s->pts[2 * i + 1], nni[i] + 1, s->pts[2 * nni[i]],
-                           s->pts[2 * nni[i] + 1], sqrt(nn2[i]));
+                           s->pts[2 * nni[i] + 1], ldexp(sqrt(nn2[i]), scale_exp));
         qtm_root_locate(&s->root, s->pts + 2 * i, finest, s->pos + 2 * i);
     }
     if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.2))
@@ -737,7 +747,12 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     *out = NULL;
     if (n < 2)
         return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);
-    if (qtm_root_init(&s.root, 2, n, pts, qtm_key_max_level(2)))
+    int rr = qtm_root_init(&s.root, 2, n, pts, qtm_key_max_level(2));
+    if (rr == -2)
+        return qtm__fail(ctx, QTM_ERR_INPUT,
+                         "the coordinates are too large: the root box (8 to 16 times the bounding square) "
+                         "would overflow double precision; scale the input down");
+    if (rr)
         return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
     qtm_status st = build_patterns(&s);
     if (st == QTM_OK)

@@ -21,7 +21,9 @@ int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_l
     double s = 0.0;
     for (int a = 0; a < d; a++)
         s = fmax(s, hi[a] - lo[a]);
-    if (!(s > 0.0) || !isfinite(s))
+    if (!isfinite(s))
+        return -2; /* the extent itself overflows */
+    if (!(s > 0.0))
         return -1;
     int e;
     frexp(s, &e); /* s in [2^(e-1), 2^e) */
@@ -29,6 +31,8 @@ int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_l
     if (ldexp(1.0, e - 1) >= s)
         h0 = ldexp(1.0, e - 1);
     r->side = 8.0 * h0;
+    if (!isfinite(r->side))
+        return -2; /* the root box would overflow */
     double q = h0 / 2.0;
     double M = 0.0;
     for (int a = 0; a < d; a++) {
@@ -37,9 +41,10 @@ int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_l
         M = fmax(M, fmax(fabs(r->origin[a]), fabs(r->origin[a] + r->side)));
     }
     /* Deepest level whose boxes are at least 2^12 ulps of the largest coordinate wide. */
-    double ulp = ldexp(1.0, ilogb(M) - 52);
+    /* ... and never below 2^-1000, so box sides and their squares stay normal numbers. */
+    double ulp = ldexp(1.0, ilogb(M) - 52), floor_side = fmax(ldexp(ulp, 12), ldexp(1.0, -1000));
     int finest = 0;
-    while (finest < key_max_level - 1 && ldexp(r->side, -(finest + 1)) >= ldexp(ulp, 12))
+    while (finest < key_max_level - 1 && ldexp(r->side, -(finest + 1)) >= floor_side)
         finest++;
     r->finest = finest;
     return 0;

@@ -21,7 +21,8 @@ typedef struct qtm_root {
     int finest;         /* deepest usable level */
 } qtm_root;
 
-/* Returns 0, or -1 if the points have zero extent or are not finite. */
+/* Returns 0; -1 if the points have zero extent or are not finite; -2 if the root box
+ * (8 to 16 times the bounding square) would overflow. */
 int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_level);
 /* Side of a box of the given level. */
 double qtm_root_box_side(const qtm_root *r, int level);
