@@ -54,6 +54,19 @@ for ext in ("msh", "vtu", "vtk", "mesh", "off"):
     assert got == want, (ext, got, want)
 print("meshio reads .msh .vtu .vtk .mesh .off: points bit-exact, triangles and regions match")
 P
+# MSH 2.2 written by meshio (gmsh22) reads back the same points, triangles, regions
+"$PY" - "$T" <<'P' || fail=1
+import sys, meshio
+t = sys.argv[1]
+m = meshio.read(t + "/r.msh")
+meshio.write(t + "/r22.msh", m, file_format="gmsh22", binary=False)
+P
+"$Q" convert "$T/r22.msh" "$T/r22.ele" || { echo "FAIL: reading meshio's MSH 2.2"; fail=1; }
+"$Q" convert "$T/r.msh" "$T/r41.ele" || fail=1
+cmp -s "$T/r22.node" "$T/r41.node" || { echo "FAIL: MSH 2.2 points differ"; fail=1; }
+tail -n +2 "$T/r22.ele" | cut -d" " -f2- | sort >"$T/a"
+tail -n +2 "$T/r41.ele" | cut -d" " -f2- | sort >"$T/b"
+cmp -s "$T/a" "$T/b" || { echo "FAIL: MSH 2.2 triangles/regions differ"; diff "$T/a" "$T/b"; fail=1; }
 # a generated mesh, if the mesher is available
 if "$Q" mesh "$D/uniform_1e3.node" -o "$T/u.msh" --quiet 2>/dev/null; then
     "$Q" convert "$T/u.msh" "$T/u.vtu" && "$Q" convert "$T/u.msh" "$T/u.ele" || fail=1

@@ -30,6 +30,11 @@ static const char msh_txt[] =
     "0.5 0.5 0\n$EndNodes\n$Elements\n2 5 1 5\n0 1 15 1\n1 1\n2 1 2 4\n2 1 2 5\n3 2 3 5\n"
     "4 3 4 5\n5 4 1 5\n$EndElements\n";
 
+static const char msh22_txt[] =
+    "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+    "9 0.5 0.5 0\n$EndNodes\n$Elements\n5\n1 15 2 0 1 1\n2 2 2 3 1 1 2 9\n3 2 2 3 1 2 3 9\n"
+    "4 2 2 4 1 3 4 9\n5 2 0 4 1 9\n$EndElements\n";
+
 static size_t mutate(char *buf, size_t n, size_t cap)
 {
     static const char alphabet[] = "0123456789 .-+eE#\n\tx$9";
@@ -111,9 +116,12 @@ int main(void)
     qtm_context *ctx = qtm_context_new();
     int failures = 0, ok_reads = 0, rejects = 0;
     char buf[4096];
-    for (int it = 0; it < 6000; it++) {
-        int which = it % 3;
-        const char *src = which == 0 ? node_txt : which == 1 ? ele_txt : msh_txt;
+    for (int it = 0; it < 8000; it++) {
+        int which = it % 4;
+        const char *src = which == 0   ? node_txt
+                          : which == 1 ? ele_txt
+                          : which == 2 ? msh_txt
+                                       : msh22_txt;
         size_t n = strlen(src);
         memcpy(buf, src, n);
         n = mutate(buf, n, sizeof buf);

@@ -365,6 +365,29 @@ static void test_msh_tets(qtm_context *ctx, const char *tmp)
     qtm_mesh_free(r);
     snprintf(path, sizeof path, "%s/tet.vtu", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
+    /* sparse node tags (sorted map), MSH 4.1 and 2.2 */
+    snprintf(path, sizeof path, "%s/sparse41.msh", tmp);
+    write_text(path, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 5 9000000\n2 1 0 3\n"
+                     "9000000\n5\n77\n0 0 0\n1 0 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n"
+                     "2 1 2 1\n1 5 77 9000000\n$EndElements\n");
+    qtm_mesh *s41 = NULL, *s22 = NULL;
+    EXPECT(qtm_io_read_mesh(ctx, path, &s41) == QTM_OK);
+    snprintf(path, sizeof path, "%s/sparse22.msh", tmp);
+    write_text(path, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n9000000 0 0 0\n5 1 0 0\n"
+                     "77 0 1 0\n$EndNodes\n$Elements\n2\n1 15 2 0 1 5\n2 2 2 6 1 5 77 9000000\n"
+                     "$EndElements\n");
+    EXPECT(qtm_io_read_mesh(ctx, path, &s22) == QTM_OK);
+    if (s41 && s22) {
+        EXPECT(s41->ne == 1 && s22->ne == 1 && s41->elems[0] == 1 && s41->elems[1] == 2 &&
+               s41->elems[2] == 0 && memcmp(s41->elems, s22->elems, 12) == 0);
+        EXPECT(memcmp(s41->coords, s22->coords, 6 * sizeof(double)) == 0);
+        EXPECT(!s41->elem_attr && s22->elem_attr && s22->elem_attr[0] == 6);
+        EXPECT(qtm_check_mesh(ctx, s22, NULL, 0, &rep) == QTM_OK && rep.valid);
+    } else {
+        fprintf(stderr, "%s\n", qtm_context_message(ctx));
+    }
+    qtm_mesh_free(s41);
+    qtm_mesh_free(s22);
     snprintf(path, sizeof path, "%s/tet.svg", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_USAGE);
     qtm_mesh_free(m);

@@ -1,4 +1,4 @@
-/* Mesh readers: Triangle .node + .ele pair and Gmsh MSH 4.1 ASCII.
+/* Mesh readers: Triangle .node + .ele pair and Gmsh MSH 4.1 / 2.2 ASCII.
  * Errors: QTM_ERR_INPUT "FILE:LINE: what is wrong", QTM_ERR_USAGE for an unknown
  * extension, QTM_ERR_NOMEM. */
 #ifndef QTM_IO_MESH_READER_H
@@ -14,7 +14,8 @@ qtm_status qtm_io_read_mesh(qtm_context *ctx, const char *path, qtm_mesh **out);
 /* The Triangle pair: base is the path without extension. */
 qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mesh **out);
 
-/* Gmsh MSH 4.1 ASCII: $Nodes/$Elements with entity blocks. Triangles (type 2) make a
+/* Gmsh MSH 4.1 ASCII ($Nodes/$Elements with entity blocks) or 2.2 ASCII (tags on the
+ * element lines: the first is the physical tag). Triangles (type 2) make a
  * 2D mesh (all z must be 0); if tetrahedra (type 4) are present they are the elements
  * (a 3D mesh) and triangles are skipped; points and lines are skipped; other types are
  * an error. The first physical tag of an element's entity, if any, goes to elem_attr. */

@@ -26,6 +26,7 @@ typedef struct msh {
     uint32_t *sorted_idx;  /* ... their indices */
     unsigned long long z_line; /* first line with z != 0 */
     int have_nodes;
+    int v2;                /* MSH 2.x (no entity blocks, tags on element lines) */
     /* elements by kind: 0 triangles, 1 tetrahedra */
     uint32_t *el[2];
     int32_t *el_phys[2];
@@ -163,6 +164,46 @@ static uint32_t node_index(const msh *s, long long t)
     return lo < s->nn && s->sorted_tag[lo] == t ? s->sorted_idx[lo] : UINT32_MAX;
 }
 
+/* Sorted tag -> index map (sparse tags); also rejects repeated tags. */
+static qtm_status sort_node_tags(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    s->sorted_idx = malloc(s->nn * sizeof *s->sorted_idx);
+    s->sorted_tag = malloc(s->nn * sizeof *s->sorted_tag);
+    if (!s->sorted_idx || !s->sorted_tag)
+        return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+    for (size_t i = 0; i < s->nn; i++)
+        s->sorted_idx[i] = (uint32_t)i;
+    /* insertion-merge free: a simple bottom-up merge sort on indices by tag */
+    uint32_t *tmp = malloc(s->nn * sizeof *tmp);
+    if (!tmp)
+        return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+    for (size_t w = 1; w < s->nn; w *= 2) {
+        for (size_t lo = 0; lo < s->nn; lo += 2 * w) {
+            size_t mid = lo + w < s->nn ? lo + w : s->nn;
+            size_t hi = lo + 2 * w < s->nn ? lo + 2 * w : s->nn;
+            size_t i = lo, j = mid, k = lo;
+            while (i < mid && j < hi)
+                tmp[k++] = cmp_tagidx(&s->sorted_idx[j], &s->sorted_idx[i], s->tags) < 0
+                               ? s->sorted_idx[j++]
+                               : s->sorted_idx[i++];
+            while (i < mid)
+                tmp[k++] = s->sorted_idx[i++];
+            while (j < hi)
+                tmp[k++] = s->sorted_idx[j++];
+        }
+        memcpy(s->sorted_idx, tmp, s->nn * sizeof *tmp);
+    }
+    free(tmp);
+    for (size_t i = 0; i < s->nn; i++) {
+        s->sorted_tag[i] = s->tags[s->sorted_idx[i]];
+        if (i > 0 && s->sorted_tag[i] == s->sorted_tag[i - 1])
+            return qtm_io_lex_error(lx, "node tag %lld appears twice in $Nodes",
+                                    s->sorted_tag[i]);
+    }
+    return QTM_OK;
+}
+
 static qtm_status read_nodes(msh *s)
 {
     qtm_lexer *lx = s->lx;
@@ -249,41 +290,8 @@ static qtm_status read_nodes(msh *s)
     if (done != s->nn)
         return qtm_io_lex_error(lx, "the node blocks hold %zu nodes, the header (line %llu) says "
                                     "%zu", done, header_line, s->nn);
-    if (!dense && s->nn) {
-        s->sorted_idx = malloc(s->nn * sizeof *s->sorted_idx);
-        s->sorted_tag = malloc(s->nn * sizeof *s->sorted_tag);
-        if (!s->sorted_idx || !s->sorted_tag)
-            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
-        for (size_t i = 0; i < s->nn; i++)
-            s->sorted_idx[i] = (uint32_t)i;
-        /* insertion-merge free: a simple bottom-up merge sort on indices by tag */
-        uint32_t *tmp = malloc(s->nn * sizeof *tmp);
-        if (!tmp)
-            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
-        for (size_t w = 1; w < s->nn; w *= 2) {
-            for (size_t lo = 0; lo < s->nn; lo += 2 * w) {
-                size_t mid = lo + w < s->nn ? lo + w : s->nn;
-                size_t hi = lo + 2 * w < s->nn ? lo + 2 * w : s->nn;
-                size_t i = lo, j = mid, k = lo;
-                while (i < mid && j < hi)
-                    tmp[k++] = cmp_tagidx(&s->sorted_idx[j], &s->sorted_idx[i], s->tags) < 0
-                                   ? s->sorted_idx[j++]
-                                   : s->sorted_idx[i++];
-                while (i < mid)
-                    tmp[k++] = s->sorted_idx[i++];
-                while (j < hi)
-                    tmp[k++] = s->sorted_idx[j++];
-            }
-            memcpy(s->sorted_idx, tmp, s->nn * sizeof *tmp);
-        }
-        free(tmp);
-        for (size_t i = 0; i < s->nn; i++) {
-            s->sorted_tag[i] = s->tags[s->sorted_idx[i]];
-            if (i > 0 && s->sorted_tag[i] == s->sorted_tag[i - 1])
-                return qtm_io_lex_error(lx, "node tag %lld appears twice in $Nodes",
-                                        s->sorted_tag[i]);
-        }
-    }
+    if (!dense && s->nn && (st = sort_node_tags(s)))
+        return st;
     return expect_end(lx, "$Nodes");
 }
 
@@ -377,6 +385,120 @@ static qtm_status read_elements(msh *s)
     return expect_end(lx, "$Elements");
 }
 
+/* ---- MSH 2.2 --------------------------------------------------------------------- */
+
+/* Builds the tag -> index map after all nodes of a 2.2 file are read. */
+static qtm_status build_node_map(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    if (s->nn == 0)
+        return QTM_OK;
+    long long mint = s->tags[0], maxt = s->tags[0];
+    for (size_t i = 1; i < s->nn; i++) {
+        if (s->tags[i] < mint) mint = s->tags[i];
+        if (s->tags[i] > maxt) maxt = s->tags[i];
+    }
+    s->min_tag = mint;
+    s->max_tag = maxt;
+    if ((unsigned long long)(maxt - mint) < 2ULL * (unsigned long long)s->nn + 1024) {
+        s->dense = malloc((size_t)(maxt - mint + 1) * sizeof *s->dense);
+        if (!s->dense)
+            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+        memset(s->dense, 0xff, (size_t)(maxt - mint + 1) * sizeof *s->dense);
+        for (size_t i = 0; i < s->nn; i++) {
+            if (s->dense[s->tags[i] - mint] != UINT32_MAX)
+                return qtm_io_lex_error(lx, "node tag %lld appears twice in $Nodes", s->tags[i]);
+            s->dense[s->tags[i] - mint] = (uint32_t)i;
+        }
+        return QTM_OK;
+    }
+    return sort_node_tags(s);
+}
+
+static qtm_status read_nodes22(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    if (s->have_nodes)
+        return qtm_io_lex_error(lx, "second $Nodes section");
+    s->have_nodes = 1;
+    long long nn;
+    qtm_status st;
+    if ((st = need_line(lx, "$Nodes")) || (st = qtm_io_lex_int(lx, "number of nodes", 0, MAXLL, &nn)) ||
+        (st = qtm_io_lex_end(lx)) || (st = plausible(lx, nn, 8, "nodes")))
+        return st;
+    s->nn = (size_t)nn;
+    s->xyz = malloc(((size_t)nn ? (size_t)nn : 1) * 3 * sizeof *s->xyz);
+    s->tags = malloc(((size_t)nn ? (size_t)nn : 1) * sizeof *s->tags);
+    if (!s->xyz || !s->tags)
+        return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory for %lld nodes", nn);
+    for (size_t i = 0; i < s->nn; i++) {
+        double *p = s->xyz + 3 * i;
+        if ((st = need_line(lx, "$Nodes")) ||
+            (st = qtm_io_lex_int(lx, "node tag", 1, MAXLL, &s->tags[i])) ||
+            (st = qtm_io_lex_double(lx, "x coordinate", &p[0])) ||
+            (st = qtm_io_lex_double(lx, "y coordinate", &p[1])) ||
+            (st = qtm_io_lex_double(lx, "z coordinate", &p[2])) || (st = qtm_io_lex_end(lx)))
+            return st;
+        if (p[2] != 0.0 && !s->z_line)
+            s->z_line = lx->line_no;
+    }
+    if ((st = expect_end(lx, "$Nodes")))
+        return st;
+    return build_node_map(s);
+}
+
+static qtm_status read_elements22(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    if (!s->have_nodes)
+        return qtm_io_lex_error(lx, "$Elements before $Nodes");
+    long long ne;
+    qtm_status st;
+    if ((st = need_line(lx, "$Elements")) ||
+        (st = qtm_io_lex_int(lx, "number of elements", 0, MAXLL, &ne)) ||
+        (st = qtm_io_lex_end(lx)) || (st = plausible(lx, ne, 8, "elements")))
+        return st;
+    for (long long i = 0; i < ne; i++) {
+        long long t, type, ntags, tag, v, phys = 0;
+        if ((st = need_line(lx, "$Elements")) ||
+            (st = qtm_io_lex_int(lx, "element tag", -MAXLL, MAXLL, &t)) ||
+            (st = qtm_io_lex_int(lx, "element type", -MAXLL, MAXLL, &type)) ||
+            (st = qtm_io_lex_int(lx, "number of tags", 0, 1000, &ntags)))
+            return st;
+        for (long long k = 0; k < ntags; k++) {
+            if ((st = qtm_io_lex_int(lx, "element tag value", -MAXLL, MAXLL, &tag)))
+                return st;
+            if (k == 0)
+                phys = tag;
+        }
+        int nper, kind;
+        switch (type) {
+        case 15: nper = 1; kind = -1; break;
+        case 1: nper = 2; kind = -1; break;
+        case 2: nper = 3; kind = 0; break;
+        case 4: nper = 4; kind = 1; break;
+        default:
+            return qtm_io_lex_error(lx, "element type %lld is not supported (only points 15, "
+                                        "lines 1, triangles 2, tetrahedra 4)", type);
+        }
+        uint32_t vi[4];
+        for (int c = 0; c < nper; c++) {
+            if ((st = qtm_io_lex_int(lx, "node tag", -MAXLL, MAXLL, &v)))
+                return st;
+            uint32_t idx = node_index(s, v);
+            if (idx == UINT32_MAX)
+                return qtm_io_lex_error(lx, "element %lld uses node tag %lld, which is not in "
+                                            "$Nodes", t, v);
+            vi[c] = idx;
+        }
+        if ((st = qtm_io_lex_end(lx)))
+            return st;
+        if (kind >= 0 && push_elem(s, kind, vi, (int32_t)phys))
+            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory reading elements");
+    }
+    return expect_end(lx, "$Elements");
+}
+
 static qtm_status skip_section(qtm_lexer *lx, const char *name)
 {
     char want[80];
@@ -443,8 +565,11 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
                 st = QTM_ERR_INPUT;
                 goto done;
             }
-            if (strcmp(ver, "4.1") != 0) {
-                st = qtm_io_lex_error(&lx, "MSH version %.20s is not supported (only 4.1)", ver);
+            if (strcmp(ver, "2.2") == 0 || strcmp(ver, "2.1") == 0 || strcmp(ver, "2") == 0) {
+                s.v2 = 1;
+            } else if (strcmp(ver, "4.1") != 0) {
+                st = qtm_io_lex_error(&lx, "MSH version %.20s is not supported (only 4.1 and 2.2)",
+                                      ver);
                 goto done;
             }
             if ((st = qtm_io_lex_int(&lx, "file type", 0, 1, &ft)) ||
@@ -460,7 +585,7 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
             if ((st = read_entities(&s)))
                 goto done;
         } else if (strcmp(w, "$Nodes") == 0) {
-            if ((st = read_nodes(&s)))
+            if ((st = s.v2 ? read_nodes22(&s) : read_nodes(&s)))
                 goto done;
         } else if (strcmp(w, "$Elements") == 0) {
             if (have_elems) {
@@ -468,7 +593,7 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
                 goto done;
             }
             have_elems = 1;
-            if ((st = read_elements(&s)))
+            if ((st = s.v2 ? read_elements22(&s) : read_elements(&s)))
                 goto done;
         } else {
             char name[64];
