@@ -315,7 +315,7 @@ int main(int argc, char **argv)
         qtm_acute_tile_inst pt;
         CHECK(qtm_acute_point_tile_get(&pt) == 0, "point tile");
         CHECK(qtm_acute_point_tile_get(NULL) == -1, "point tile NULL");
-        check_tile("point tile", "aaaa", pt.nb, pt.nv, pt.nt, pt.den, (const int(*)[2])pt.num,
+        check_tile("point tile", qtm_acute_point_tile.pattern, pt.nb, pt.nv, pt.nt, pt.den, (const int(*)[2])pt.num,
                    (const double(*)[2])pt.v, (const int(*)[3])pt.tri);
         ninst++;
         int pv = pt.point_vertex;
@@ -323,7 +323,9 @@ int main(int argc, char **argv)
         CHECK(pv == qtm_acute_point_tile.point_vertex, "point vertex index moved");
         double d = pv >= 0 ? pt.delta[pv] : 0.0;
         CHECK(d >= 0.03, "point tile delta %g", d);
-        CHECK(strncmp(qtm_acute_tiles[pt.pattern].pattern, "aaaa", 4) == 0, "point tile pattern");
+        CHECK(strncmp(qtm_acute_tiles[pt.pattern].pattern, qtm_acute_point_tile.pattern, 4) == 0,
+              "point tile pattern");
+        CHECK(d >= 0.05, "point tile delta %g", d);
         double worst_moved = 0.0;
         if (pv >= 0) {
             double c0 = pt.v[pv][0], c1 = pt.v[pv][1];

@@ -6,7 +6,7 @@
  * the nine canonical label patterns, the deformed unit box, interior Steiner points
  * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles
  * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;
- * plus the point tile (an aaaa variant whose centre carries an input point). */
+ * plus the point tile (a bbbb tile whose centre vertex carries an input point). */
 #include "acute_tiles.h"
 
 #include <stddef.h>
@@ -334,45 +334,41 @@ const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {
 };
 
 const qtm_acute_tile qtm_acute_point_tile =
-/* point tile (aaaa, input point at vertex 24, delta 19/500): 16 boundary + 9 interior vertices, 32 triangles;
- * worst aspect 1.610294 (exact: sqrt(47961/18496)), angles 38.9910..77.3196 deg */
-{"aaaa", 16, 9, 32, 96,
+/* point tile (bbbb, input point at vertex 20, delta 27/500): 12 boundary + 9 interior vertices, 28 triangles;
+ * worst aspect 1.636364 (exact: sqrt(324/121)), angles 42.5104..78.5788 deg */
+{"bbbb", 12, 9, 28, 48,
  /* vertex coordinates * den (exact) */
  {
   {0, 0}, /* 0: (0, 0) boundary key 0 */
-  {24, 8}, /* 1: (1/4, 1/12) boundary key 3 */
-  {48, 0}, /* 2: (1/2, 0) boundary key 6 */
-  {72, 8}, /* 3: (3/4, 1/12) boundary key 9 */
-  {96, 0}, /* 4: (1, 0) boundary key 12 */
-  {88, 24}, /* 5: (11/12, 1/4) boundary key 15 */
-  {96, 48}, /* 6: (1, 1/2) boundary key 18 */
-  {88, 72}, /* 7: (11/12, 3/4) boundary key 21 */
-  {96, 96}, /* 8: (1, 1) boundary key 24 */
-  {72, 88}, /* 9: (3/4, 11/12) boundary key 27 */
-  {48, 96}, /* 10: (1/2, 1) boundary key 30 */
-  {24, 88}, /* 11: (1/4, 11/12) boundary key 33 */
-  {0, 96}, /* 12: (0, 1) boundary key 36 */
-  {8, 72}, /* 13: (1/12, 3/4) boundary key 39 */
-  {0, 48}, /* 14: (0, 1/2) boundary key 42 */
-  {8, 24}, /* 15: (1/12, 1/4) boundary key 45 */
-  {48, 79}, /* 16: (1/2, 79/96) interior */
-  {79, 48}, /* 17: (79/96, 1/2) interior */
-  {48, 17}, /* 18: (1/2, 17/96) interior */
-  {17, 48}, /* 19: (17/96, 1/2) interior */
-  {26, 26}, /* 20: (13/48, 13/48) interior */
-  {70, 26}, /* 21: (35/48, 13/48) interior */
-  {70, 70}, /* 22: (35/48, 35/48) interior */
-  {26, 70}, /* 23: (13/48, 35/48) interior */
-  {48, 48}, /* 24: (1/2, 1/2) interior */
+  {16, 0}, /* 1: (1/3, 0) boundary key 4 */
+  {32, 0}, /* 2: (2/3, 0) boundary key 8 */
+  {48, 0}, /* 3: (1, 0) boundary key 12 */
+  {48, 16}, /* 4: (1, 1/3) boundary key 16 */
+  {48, 32}, /* 5: (1, 2/3) boundary key 20 */
+  {48, 48}, /* 6: (1, 1) boundary key 24 */
+  {32, 48}, /* 7: (2/3, 1) boundary key 28 */
+  {16, 48}, /* 8: (1/3, 1) boundary key 32 */
+  {0, 48}, /* 9: (0, 1) boundary key 36 */
+  {0, 32}, /* 10: (0, 2/3) boundary key 40 */
+  {0, 16}, /* 11: (0, 1/3) boundary key 44 */
+  {28, 37}, /* 12: (7/12, 37/48) interior */
+  {37, 28}, /* 13: (37/48, 7/12) interior */
+  {20, 11}, /* 14: (5/12, 11/48) interior */
+  {11, 20}, /* 15: (11/48, 5/12) interior */
+  {10, 10}, /* 16: (5/24, 5/24) interior */
+  {35, 13}, /* 17: (35/48, 13/48) interior */
+  {38, 38}, /* 18: (19/24, 19/24) interior */
+  {13, 35}, /* 19: (13/48, 35/48) interior */
+  {24, 24}, /* 20: (1/2, 1/2) interior */
  },
  /* boundary keys: perimeter position ccw from (0,0) in 1/12 of a side */
- {0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39, 42, 45},
+ {0, 4, 8, 12, 16, 20, 24, 28, 32, 36, 40, 44},
  /* triangles, counterclockwise */
- {{11, 12, 13}, {0, 1, 15}, {3, 4, 5}, {7, 8, 9}, {9, 10, 16}, {9, 16, 22}, {7, 9, 22}, {10, 11, 16}, {7, 22, 17}, {6, 7, 17}, {5, 6, 17}, {11, 23, 16}, {11, 13, 23}, {13, 19, 23}, {13, 14, 19}, {14, 15, 19}, {19, 24, 23}, {16, 23, 24}, {19, 20, 24}, {18, 24, 20}, {15, 20, 19}, {1, 20, 15}, {1, 18, 20}, {1, 2, 18}, {3, 5, 21}, {5, 17, 21}, {3, 21, 18}, {2, 3, 18}, {17, 22, 24}, {16, 24, 22}, {18, 21, 24}, {17, 24, 21}},
+ {{9, 10, 19}, {8, 9, 19}, {10, 15, 19}, {8, 19, 12}, {7, 8, 12}, {10, 11, 15}, {12, 19, 20}, {15, 20, 19}, {14, 20, 15}, {6, 7, 18}, {5, 6, 18}, {7, 12, 18}, {14, 15, 16}, {1, 14, 16}, {1, 2, 14}, {11, 16, 15}, {0, 1, 16}, {0, 16, 11}, {3, 4, 17}, {2, 17, 14}, {2, 3, 17}, {14, 17, 20}, {13, 20, 17}, {4, 13, 17}, {4, 5, 13}, {5, 18, 13}, {12, 13, 18}, {12, 20, 13}},
  /* delta per interior vertex: half-side (box units) of the square in which it
   * may move with every incident triangle keeping aspect <= 5/3 (exact) */
- {0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.004, 0.038},
- 24, 1.610294, 38.990994, 77.319617};
+ {0.003, 0.003, 0.003, 0.003, 0.002, 0.006, 0.002, 0.006, 0.054},
+ 20, 1.636364, 42.510447, 78.578814};
 
 /* ---- accessor (hand-written part of the generator's template) ---------------- */
 

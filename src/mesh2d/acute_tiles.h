@@ -45,12 +45,12 @@ typedef struct qtm_acute_tile {
 /* The nine canonical tiles, in the order aaaa abbb aabb abab aaab abcb bbbb bbcc bbbc. */
 extern const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS];
 
-/* The point tile: an aaaa box whose vertex point_vertex (the centre) carries an input
- * point.  Same boundary and triangulation as the aaaa tile, points optimised so that
- * point_vertex may move anywhere in the closed square of half-side
+/* The point tile: a bbbb box whose vertex point_vertex (the centre (1/2,1/2)) carries an
+ * input point.  Its boundary is that of bbbb; its interior points and triangulation
+ * were designed so that point_vertex may move anywhere in the closed square of half-side
  * delta[point_vertex - nb] (box units) around its position with every triangle keeping
- * aspect <= 5/3 (exact proof: docs/acute-tiles.md).  Its boundary is that of aaaa,
- * which all 8 symmetries of the square map to itself, so it needs no transform. */
+ * aspect <= 5/3 (exact proof: docs/acute-tiles.md).  The bbbb boundary is mapped to
+ * itself by all 8 symmetries of the square, so it needs no transform. */
 extern const qtm_acute_tile qtm_acute_point_tile;
 
 /* A tile placed for a given label string, in unit-box coordinates. */
@@ -80,8 +80,8 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform);
  * (out untouched) as for qtm_acute_tile_find or if an argument is NULL. Pure function. */
 int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out);
 
-/* Fills *out with the point tile (pattern = index of aaaa, transform 0, point_vertex
- * and delta set).  Returns 0, or -1 if out is NULL. */
+/* Fills *out with the point tile (pattern = index of its pattern, bbbb; transform 0;
+ * point_vertex and delta set).  Returns 0, or -1 if out is NULL. */
 int qtm_acute_point_tile_get(qtm_acute_tile_inst *out);
 
 #endif

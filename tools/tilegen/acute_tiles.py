@@ -29,8 +29,8 @@ DATA = os.path.join(HERE, "acute_tiles.json")
 C_OUT = os.path.join(ROOT, "src", "mesh2d", "acute_tiles.c")
 DOC_OUT = os.path.join(ROOT, "docs", "acute-tiles.md")
 SVG_DIR = os.path.join(ROOT, "docs", "tiles")
-# The box that carries an input point uses a variant of the aaaa tile ("point tile",
-# same triangulation, points re-optimised for a large movable square around the centre).
+# The box that carries an input point uses a separate "point tile" (json: point_tile): a
+# tile for one of the patterns (bbbb) whose centre vertex may move in a large square.
 
 
 def frac(s):
@@ -302,7 +302,7 @@ def gen_c(tiles, an):
     w(" * the nine canonical label patterns, the deformed unit box, interior Steiner points")
     w(" * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles")
     w(" * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;")
-    w(" * plus the point tile (an aaaa variant whose centre carries an input point). */")
+    w(" * plus the point tile (a bbbb tile whose centre vertex carries an input point). */")
     w('#include "acute_tiles.h"')
     w("")
     w("#include <stddef.h>")
@@ -320,7 +320,7 @@ def gen_c(tiles, an):
     w("")
     t = tiles["point"]
     w("const qtm_acute_tile qtm_acute_point_tile =")
-    gen_tile_init(w, "point tile (aaaa, input point at vertex %d, delta %s)" % (t["vertex"], point_delta(tiles, an)),
+    gen_tile_init(w, "point tile (%s, input point at vertex %d, delta %s)" % (t["pattern"], t["vertex"], point_delta(tiles, an)),
                   t["pattern"], t, an["point"], t["vertex"], indent="")
     L[-1] += ";"
     w(C_ACCESSOR)
@@ -459,13 +459,20 @@ def gen_doc(d, tiles, an):
     w("")
     w("Theorem 4's proof puts each input point at an interior vertex of a tile whose incident")
     w("triangles stay within the bound when that vertex moves in a small neighbourhood; the")
-    w("paper uses the centre of the `aaaa` tile (incident aspect 8/5).  We do the same, with a")
-    w("separate **point tile** (`qtm_acute_point_tile`, `qtm_acute_point_tile_get`): the `aaaa`")
-    w("triangulation with its points re-optimised (`tools/tilegen/point_tile_opt.py`: maximise")
-    w("the movable square, incident triangles <= 1.655 at its corners, others <= 1.64; then")
-    w("snapped to 1/96), so the ordinary `aaaa` tile keeps its better aspect ratio.")
+    w("paper uses the centre of the `aaaa` tile (incident aspect 8/5).  We use a separate")
+    w("**point tile** (`qtm_acute_point_tile`, `qtm_acute_point_tile_get`) for the pattern")
+    w("`%s`, designed for a large movable square around its centre vertex: structured" % tp["pattern"])
+    w("seeds with a centre vertex, the search's triangulation step, then")
+    w("`tools/tilegen/point_tile_opt.py` maximises delta (incident triangles <= 1.655 at the")
+    w("square's corners, all others <= 1.64) and the result is snapped to 1/%s." % tp["search"].get("D", "?"))
+    w("Why `bbbb` and not `aaaa`: (1) a larger delta: %s here, against 0.038 for the best" % a0["deltas"][pv])
+    w("`aaaa` variant we found (the `aaaa` triangulation re-optimised the same way) and %s"
+      % an["aaaa"]["deltas"][-1])
+    w("for the centre of the ordinary `aaaa` tile; (2) the point's box then only needs four")
+    w("same-size neighbours, which is what a uniform (shifted) block of boxes gives, while")
+    w("`aaaa` needs all four neighbours split.  The ordinary tiles are not affected.")
     w("")
-    w("![point tile](tiles/aaaa-point.svg)")
+    w("![point tile](tiles/point.svg)")
     w("")
     w("Interior points: " + ", ".join("(%s, %s)" % q for q in tp["interior"]) + ".")
     w("")
@@ -478,8 +485,6 @@ def gen_doc(d, tiles, an):
     w("half-side delta (in units of the box side) around (%s, %s), and every incident" % tuple(pvpt))
     w("triangle keeps aspect <= 5/3 (hence angles in [36.87, 79.61] deg) and positive")
     w("orientation, so the tile stays a valid triangulation with all bounds of Theorem 4.")
-    w("(For comparison, the centre of the ordinary `aaaa` tile has delta %s.)"
-      % an["aaaa"]["deltas"][-1])
     w("")
     w("Why checking the 4 corners of the square is a proof: for one triangle (v,p,q) with p, q")
     w("fixed, the condition is `|e|^2 <= (5/3) * orient(v,p,q)` for its three sides e.")
@@ -561,7 +566,7 @@ def gen_doc(d, tiles, an):
     w("  the point tile at rest), so floating-point coordinates `x0 + l * num/den` keep the")
     w("  bound with a wide margin; only the moved point vertex can approach 5/3.")
     w("* To place an input point, grid shifting (as in Sec. 3.1, see docs/nonobtuse.md) must")
-    w("  make the point's box an `aaaa` box (all four neighbours split) of side l whose centre")
+    w("  make the point's box a `%s` box (four same-size neighbours) of side l whose centre" % tp["pattern"])
     w("  is within delta * l = %.3f l of the point in both coordinates; triangulate that box"
       % float(a0["deltas"][pv]))
     w("  with the point tile and replace its point vertex by the input point.  With a grid")
@@ -582,8 +587,8 @@ def outputs(d, tiles, an):
     for p in tc.CANONICAL:
         files[os.path.join(SVG_DIR, p + ".svg")] = gen_svg(p, tiles[p], an[p])
     tp = tiles["point"]
-    files[os.path.join(SVG_DIR, "aaaa-point.svg")] = gen_svg(
-        "aaaa point tile", tp, an["point"], mark=(tp["vertex"], an["point"]["deltas"][tp["vertex"] - an["point"]["nb"]]))
+    files[os.path.join(SVG_DIR, "point.svg")] = gen_svg(
+        "point tile (%s)" % tp["pattern"], tp, an["point"], mark=(tp["vertex"], an["point"]["deltas"][tp["vertex"] - an["point"]["nb"]]))
     return files
 
 
