@@ -59,5 +59,13 @@ rc=$(run "$B/mesh_missing_input.ele")
 # an unreadable --input is exit 1 with file:line
 rc=$(run "$T/sq.ele" --input "$B/node_nan.node")
 [ "$rc" = 1 ] && grep -q "node_nan.node:3:" "$T/err" || { echo "FAIL bad --input: $rc"; cat "$T/err"; fail=1; }
+# stats: the same report, exit 0 for a readable invalid mesh, 1 for an unreadable one
+"$Q" stats "$B/mesh_overlap.ele" >"$T/out" 2>"$T/err"
+rc=$?
+[ $rc = 0 ] || { echo "FAIL stats on an invalid mesh: exit $rc"; fail=1; }
+has "boundary_crossings +2 +FAIL"
+"$Q" stats "$B/msh_nan.msh" >"$T/out" 2>"$T/err"
+rc=$?
+[ $rc = 1 ] && grep -q "msh_nan.msh:12:" "$T/err" || { echo "FAIL stats on a bad file: exit $rc"; fail=1; }
 [ $fail -eq 0 ] && echo "test_cli_check: all passed"
 exit $fail

@@ -70,6 +70,7 @@ int cli_interrupted(void);
 
 int cli_mesh(int argc, char **argv);
 int cli_check(int argc, char **argv);
+int cli_stats(int argc, char **argv);
 int cli_convert(int argc, char **argv);
 
 #endif

@@ -33,43 +33,50 @@ static void check_help(FILE *f)
           f);
 }
 
-int cli_check(int argc, char **argv)
+/* check (stats_only = 0) and stats (1: report only, exit 0 whenever readable) */
+static int check_or_stats(int argc, char **argv, int stats_only)
 {
+    const char *cmd = stats_only ? "stats" : "check";
     cli_args a;
-    if (cli_parse("check", argc, argv, check_opts, &a))
+    if (cli_parse(cmd, argc, argv, check_opts, &a))
         return EXIT_USAGE;
     const char *input = NULL, *require = NULL;
     int json = 0;
     for (int i = 0; i < a.nopt; i++) {
         switch (a.ids[i]) {
-        case C_HELP: check_help(stdout); return EXIT_OK;
+        case C_HELP:
+            check_help(stdout);
+            if (stats_only)
+                fputs("\n'qtmesh stats' prints the same report but exits 0 whenever the mesh "
+                      "could be read.\n", stdout);
+            return EXIT_OK;
         case C_INPUT: input = a.vals[i]; break;
         case C_JSON: json = 1; break;
         case C_REQ:
             require = a.vals[i];
             if (strcmp(require, "aspect4") && strcmp(require, "nonobtuse") &&
                 strcmp(require, "acute")) {
-                fprintf(stderr, "qtmesh check: --require must be aspect4, nonobtuse or acute, "
-                                "got '%s'\n", require);
+                fprintf(stderr, "qtmesh %s: --require must be aspect4, nonobtuse or acute, "
+                                "got '%s'\n", cmd, require);
                 return EXIT_USAGE;
             }
             break;
         }
     }
     if (a.npos != 1) {
-        fprintf(stderr, "qtmesh check: %s\nTry 'qtmesh check --help'.\n",
-                a.npos == 0 ? "missing MESH file" : "more than one MESH file given");
+        fprintf(stderr, "qtmesh %s: %s\nTry 'qtmesh %s --help'.\n", cmd,
+                a.npos == 0 ? "missing MESH file" : "more than one MESH file given", cmd);
         return EXIT_USAGE;
     }
     const char *path = a.pos[0];
     if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
           qtm_io_has_ext(path, ".msh"))) {
-        fprintf(stderr, "qtmesh check: %s: unknown mesh format (expected .ele, .node or .msh)\n",
-                path);
+        fprintf(stderr, "qtmesh %s: %s: unknown mesh format (expected .ele, .node or .msh)\n",
+                cmd, path);
         return EXIT_USAGE;
     }
     if (input && !cli_is_input_ext(input)) {
-        fprintf(stderr, "qtmesh check: %s: unknown input format (expected .node or .poly)\n",
+        fprintf(stderr, "qtmesh %s: %s: unknown input format (expected .node or .poly)\n", cmd,
                 input);
         return EXIT_USAGE;
     }
@@ -83,7 +90,7 @@ int cli_check(int argc, char **argv)
     if (st == QTM_OK && input)
         st = cli_read_input(ctx, input, &in);
     if (st) {
-        fprintf(stderr, "qtmesh check: %s\n", qtm_context_message(ctx));
+        fprintf(stderr, "qtmesh %s: %s\n", cmd, qtm_context_message(ctx));
         rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
         goto done;
     }
@@ -91,18 +98,21 @@ int cli_check(int argc, char **argv)
     st = qtm_check_mesh(ctx, m, in ? qtm_input_points(in) : NULL,
                         in ? qtm_input_num_points(in) : 0, &rep);
     if (st) {
-        fprintf(stderr, "qtmesh check: %s: %s\n", path, qtm_context_message(ctx));
+        fprintf(stderr, "qtmesh %s: %s: %s\n", cmd, path, qtm_context_message(ctx));
         rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
         goto done;
     }
     cli_print_report(stdout, &rep, require, json, path);
-    rc = cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
+    rc = stats_only || cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
 done:
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
     return rc;
 }
+
+int cli_check(int argc, char **argv) { return check_or_stats(argc, argv, 0); }
+int cli_stats(int argc, char **argv) { return check_or_stats(argc, argv, 1); }
 
 static const cli_opt convert_opts[] = {{"help", 'h', 0, C_HELP}, {NULL, 0, 0, 0}};
 

@@ -9,7 +9,8 @@ static void main_help(FILE *f)
           "\n"
           "Commands:\n"
           "  mesh INPUT -o OUTPUT   mesh a .node point set or .poly graph\n"
-          "  check MESH             check validity and quality of a mesh\n"
+          "  check MESH             check validity and quality of a mesh (exit 1 if invalid)\n"
+          "  stats MESH             the same report, exit 0 whenever the mesh is readable\n"
           "  convert MESH OUTPUT    convert between mesh formats\n"
           "\n"
           "  qtmesh COMMAND --help  options of a command\n"
@@ -38,6 +39,8 @@ int main(int argc, char **argv)
         return cli_mesh(argc - 2, argv + 2);
     if (strcmp(cmd, "check") == 0)
         return cli_check(argc - 2, argv + 2);
+    if (strcmp(cmd, "stats") == 0)
+        return cli_stats(argc - 2, argv + 2);
     if (strcmp(cmd, "convert") == 0)
         return cli_convert(argc - 2, argv + 2);
     fprintf(stderr, "qtmesh: unknown command '%s'\nTry 'qtmesh --help'.\n", cmd);
