@@ -187,6 +187,19 @@ static void test_grid(qtm_context *ctx)
     EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
     EXPECT(!r.valid && r.num_inverted > 0);
     qtm_mesh_free(m);
+    /* extreme scales: exact power-of-two scaling must change nothing but the area */
+    const int exps[5] = {-1070, -600, 0, 600, 1015};
+    for (int k = 0; k < 5; k++) {
+        int ex = exps[k];
+        m = grid(60, 0.0);
+        for (size_t i = 0; i < 2 * m->nv; i++)
+            m->coords[i] = ldexp(m->coords[i] + 0.25, ex);
+        EXPECT(qtm_check_mesh(ctx, m, m->coords, m->nv, &r) == QTM_OK);
+        EXPECT(r.valid && r.num_hanging == 0 && r.num_missing_input == 0);
+        EXPECT(fabs(r.quality.max_aspect - 2.0) < 1e-12 && fabs(r.quality.min_angle_deg - 45.0) < 1e-9);
+        EXPECT(r.quality.num_right == 2 * 60 * 60);
+        qtm_mesh_free(m);
+    }
     /* drop one triangle in the middle: a hole is fine (two boundary loops) */
     m = grid(n, 0.0);
     m->elems[3 * 1000] = m->elems[3 * (m->ne - 1)];

@@ -2,6 +2,7 @@
  * straightforward formula) and an exact fallback that expands the determinant into
  * six exact products of input coordinates and sums them without rounding. */
 #include "predicates.h"
+#include "../geom/predicates.h"
 #include <float.h>
 #include <math.h>
 
@@ -32,8 +33,19 @@ static int grow(double *e, int n, double x)
     return k;
 }
 
+/* The expansion below is exact when no product overflows or underflows: every nonzero
+ * coordinate within [1e-140, 1e150]. */
+static int in_safe_range(double x)
+{
+    double ax = fabs(x);
+    return ax == 0.0 || (ax >= 1e-140 && ax <= 1e150);
+}
+
 static int orient_exact(const double a[2], const double b[2], const double c[2])
 {
+    if (!(in_safe_range(a[0]) && in_safe_range(a[1]) && in_safe_range(b[0]) &&
+          in_safe_range(b[1]) && in_safe_range(c[0]) && in_safe_range(c[1])))
+        return qtm_pred_orient2d(a, b, c); /* the library's all-range exact predicate */
     /* det = ax*by - ax*cy - bx*ay + bx*cy + cx*ay - cx*by */
     double t[12];
     two_prod(a[0], b[1], &t[0], &t[1]);

@@ -1,6 +1,8 @@
-/* Exact orientation test used by the mesh checker.
- * Private to src/check (prefix qtm_check_). Correct for all finite doubles whose
- * products neither overflow nor underflow (|x| in about [1e-145, 1e145]). */
+/* Exact orientation test used by the mesh checker, written independently of the
+ * mesher's predicates (src/geom) so the oracle does not share their bugs: a filter and
+ * an expansion sum, exact while no product overflows or underflows (nonzero |x| in
+ * [1e-140, 1e150]). Outside that range it defers to qtm_pred_orient2d, which is exact
+ * for every finite double. Private to src/check (prefix qtm_check_). */
 #ifndef QTM_CHECK_PREDICATES_H
 #define QTM_CHECK_PREDICATES_H
 

@@ -125,9 +125,31 @@ qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
         const double *b = m->coords + 2 * (size_t)e[1];
         const double *c = m->coords + 2 * (size_t)e[2];
         int o = qtm_check_orient2d(a, b, c);
+        /* Angles and aspect ratio do not change with scale: bring huge or tiny triangles
+         * into the normal range by an exact power of two so squares do not overflow. */
+        double sc[6];
+        double big = 0.0;
+        for (int k = 0; k < 2; k++) {
+            big = fmax(big, fmax(fabs(a[k]), fmax(fabs(b[k]), fabs(c[k]))));
+        }
+        if ((big > 1e150 || (big < 1e-140 && big > 0.0)) && isfinite(big)) {
+            int ex;
+            frexp(big, &ex);
+            for (int k = 0; k < 2; k++) {
+                sc[k] = ldexp(a[k], -ex);
+                sc[2 + k] = ldexp(b[k], -ex);
+                sc[4 + k] = ldexp(c[k], -ex);
+            }
+            a = sc;
+            b = sc + 2;
+            c = sc + 4;
+        }
         if (o <= 0)
             q->num_degenerate++;
         double ar2 = qtm_tri_area2(a, b, c);
+        if (a == sc) /* the area is not scale-free: undo the scaling (may overflow) */
+            ar2 = qtm_tri_area2(m->coords + 2 * (size_t)e[0], m->coords + 2 * (size_t)e[1],
+                                m->coords + 2 * (size_t)e[2]);
         double y = 0.5 * ar2 - area_c, sum = area_sum + y;
         area_c = (sum - area_sum) - y;
         area_sum = sum;
