@@ -57,6 +57,11 @@ expect 2 "check: bad require" -- check "$T/x.msh" --require=square
 expect 2 "check: missing mesh" -- check
 expect 2 "check: missing --input value" -- check "$T/x.msh" --input
 expect 2 "convert: one argument" -- convert "$T/x.msh"
+# an output that would replace the input (directly or as the .node half of a pair)
+cp "$IN" "$T/pts.node"
+expect 2 "output replaces input (pair)" -- mesh "$T/pts.node" -o "$T/pts.ele"
+expect 2 "output replaces input" -- mesh "$T/pts.node" -o "$T/pts.node"
+cmp -s "$IN" "$T/pts.node" || { echo "FAIL: input was modified"; fail=1; }
 # accepted forms: --opt=value, --opt value, C float syntax for numbers
 expect 0 "--opt=value" -- mesh "$IN" --output="$T/out.msh" --max-size=1e3 --quiet
 expect 0 "--opt value" -- mesh "$IN" --output "$T/out.msh" --max-size 0x1p10 --quiet

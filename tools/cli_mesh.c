@@ -1,10 +1,12 @@
 /* qtmesh mesh INPUT -o OUTPUT [options] */
 #include "cli.h"
+#include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -38,6 +40,34 @@ static void mesh_help(FILE *f)
           "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
           "128+N killed by signal N (SIGINT/SIGTERM: no output file is left behind).\n",
           f);
+}
+
+/* 1 when path names the same existing file as other. */
+static int same_file(const char *path, const char *other)
+{
+    struct stat a, b;
+    return stat(path, &a) == 0 && stat(other, &b) == 0 && a.st_dev == b.st_dev &&
+           a.st_ino == b.st_ino;
+}
+
+/* 1 when writing out would replace the input file (out may be a .node/.ele pair). */
+static int output_hits_input(const char *out, const char *in)
+{
+    if (same_file(out, in))
+        return 1;
+    size_t n = strlen(out), k = qtm_io_has_ext(out, ".ele") ? 4 : qtm_io_has_ext(out, ".node") ? 5 : 0;
+    if (!k)
+        return 0;
+    char *pair = malloc(n + 2);
+    if (!pair)
+        return 0;
+    memcpy(pair, out, n - k);
+    memcpy(pair + n - k, ".node", 6);
+    int hit = same_file(pair, in);
+    memcpy(pair + n - k, ".ele", 5);
+    hit = hit || same_file(pair, in);
+    free(pair);
+    return hit;
 }
 
 static double now(void)
@@ -112,6 +142,11 @@ int cli_mesh(int argc, char **argv)
         return EXIT_USAGE;
     }
 
+    if (output_hits_input(out, in_path)) {
+        fprintf(stderr, "qtmesh mesh: writing %s would replace the input %s; choose another "
+                        "output name\n", out, in_path);
+        return EXIT_USAGE;
+    }
     qtm_context *ctx = qtm_context_new();
     if (!ctx) {
         fprintf(stderr, "qtmesh mesh: out of memory\n");
