@@ -144,6 +144,11 @@ static void test_random(qtm_context *ctx)
         int grid = 3 + (int)rnd(30);
         double scale = (iter % 3 == 0) ? 1e-7 : (iter % 3 == 1 ? 1.0 : 3e5);
         double off = (iter % 4 == 0) ? 1e12 : 0.0;
+        if (iter % 5 == 0) { /* a rounded bounding-box centre (a past bug: points at the
+                              * extremes fell outside the bucketing root) */
+            off = 1e9 + 0.123;
+            scale = 0.0371;
+        }
         double *pts = malloc(2 * nv * sizeof *pts);
         uint32_t *seg = malloc(2 * ns * sizeof *seg);
         for (size_t i = 0; i < 2 * nv; i++)

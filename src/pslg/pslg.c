@@ -1,5 +1,6 @@
 /* PSLG validation, faces and domain classification (see pslg.h). */
 #include "pslg.h"
+#include "pslg_node.h"
 #include "input_pslg.h"
 #include "../geom/predicates.h"
 #include <math.h>
@@ -7,11 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-struct qtm_pslg_node {
-    double x0, y0, x1, y1;  /* translated box (unexpanded) */
-    int32_t child;          /* first of 4 consecutive children (SW, SE, NW, NE), or -1 */
-    uint32_t first, count;  /* leaf items: g->items[first .. first+count-1] */
-};
 
 #define LEAF_ITEMS 8
 #define MAX_DEPTH 48
@@ -578,7 +574,11 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g)
     }
     g->cx = 0.5 * xmin + 0.5 * xmax;
     g->cy = 0.5 * ymin + 0.5 * ymax;
-    double half = fmax(0.5 * xmax - 0.5 * xmin, 0.5 * ymax - 0.5 * ymin);
+    /* the root must contain every translated point as computed (the centre is
+     * rounded: at offsets like 1e9 it can be off by far more than the tolerance) */
+    double half = 0;
+    for (size_t i = 0; i < nv; i++)
+        half = fmax(half, fmax(fabs(g->pts[2 * i] - g->cx), fabs(g->pts[2 * i + 1] - g->cy)));
     if (!(half > 0))
         half = fmax(1.0, fmax(fabs(g->cx), fabs(g->cy)));
     half *= 1.0 + 1e-9;

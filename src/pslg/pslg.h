@@ -88,7 +88,22 @@ int qtm_pslg_in_domain(const qtm_pslg *g, const double p[2]);
 int32_t qtm_pslg_region(const qtm_pslg *g, const double p[2], double *attr,
                         double *max_area);
 
-/* The face on the left of half-edge h, and whether it is inside the domain. */
+/* The face on the left of half-edge h. */
 int32_t qtm_pslg_he_face(const qtm_pslg *g, uint32_t h);
+
+/* ---- nearest foreign neighbours (paper Sec. 5, crowding rules C1 and C3) ------
+ * Foreign to a vertex v: every other vertex and every point of a segment not
+ * incident to v. Foreign to the interior points of segment s: every vertex other
+ * than s's endpoints and every point of a segment sharing no endpoint with s (a walk
+ * along the boundary to anything else passes through at most one vertex). Distances
+ * are Euclidean, not the paper's geodesic ones (never larger, so refinement with them
+ * can only over-refine), squared, in floating point; INFINITY when nothing is
+ * foreign. src/pslg/foreign.c, branch and bound over the bucketing quadtree. */
+/* From canonical vertex v. */
+double qtm_pslg_foreign_dist2_vertex(const qtm_pslg *g, uint32_t v);
+/* From the piece pq of segment s (e.g. s clipped to a quadtree box; pq must lie on
+ * s). */
+double qtm_pslg_foreign_dist2_piece(const qtm_pslg *g, uint32_t s, const double p[2],
+                                    const double q[2]);
 
 #endif
