@@ -217,17 +217,17 @@ static qtm_status refine(mesher *s)
     return QTM_OK;
 }
 
-/* Morton key (level G) of box position p of leaf (L, b). */
+/* Morton key (level G) of box position p of leaf (L, b): the anchor plus dilated
+ * offsets of 0, 1/2 or 1 box side per axis. */
 static qtm_key position_key(const mesher *s, int L, qtm_key b, int p)
 {
     int e = s->G - L; /* the leaf's side is 2^e vertex-grid units */
     qtm_key k = b << (2 * e);
-    qtm_key hx = qtm_key2_xunit(e - 1), hy = hx << 1;
     int px = pos_xy[p][0], py = pos_xy[p][1];
-    for (int i = 0; i < px; i++)
-        k = qtm_key2_add_x(k, hx);
-    for (int i = 0; i < py; i++)
-        k = qtm_key2_add_y(k, hy);
+    if (px)
+        k = qtm_key2_add_x(k, qtm_key2_xunit(e - 2 + px));
+    if (py)
+        k = qtm_key2_add_y(k, qtm_key2_xunit(e - 2 + py) << 1);
     return k;
 }
 

@@ -3,6 +3,7 @@
  * only grow and are bounded by `finest`, so the loop ends; in practice it takes a few
  * rounds. */
 #include "point_refine.h"
+#include <stdlib.h>
 
 qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L)
 {
@@ -50,34 +51,50 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
                       int balance, int uniform_level, size_t *bad)
 {
     const int d = t->d;
-    for (;;) {
-        qtm_tree_clear(t);
-        if (uniform_level > 0) /* all boxes of level uniform_level - 1 split: keys 0 .. 2^(d L) - 1 */
-            for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))); k++)
-                if (qtm_tree_add_split(t, uniform_level - 1, k))
-                    return -1;
-        for (size_t i = 0; i < n; i++)
-            if (for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn))
-                return -1;
-        if (qtm_tree_close(t, balance))
-            return -1;
+    unsigned char *raised = calloc(n ? n : 1, 1);
+    if (!raised)
+        return -1;
+    int rc = 0;
+    qtm_tree_clear(t);
+    if (uniform_level > 0) /* all boxes of level uniform_level - 1 split: keys 0 .. 2^(d L) - 1 */
+        for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))) && rc == 0; k++)
+            rc = qtm_tree_add_split(t, uniform_level - 1, k);
+    for (size_t i = 0; i < n && rc == 0; i++)
+        rc = for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn);
+    /* Rounds: close (incrementally), raise every point whose block is split, seed the
+     * blocks of the raised points, until no point moves. Seeds accumulate, so each
+     * tree contains the previous one and levels only grow. */
+    while (rc == 0) {
+        if (qtm_tree_close(t, balance)) {
+            rc = -1;
+            break;
+        }
         int changed = 0;
-        for (size_t i = 0; i < n; i++) {
+        for (size_t i = 0; i < n && rc == 0; i++) {
             const uint64_t *p = pos + i * (size_t)d;
             if (!for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn))
                 continue;
             changed = 1;
-            /* The current tree is contained in the final one (every seed is a lower
-             * bound), so while the block stays split one level finer, go on. */
+            raised[i] = 1;
+            /* while the block stays split one level finer in this tree (contained in
+             * the final one), go on */
             do {
                 if (level[i] + 1 > finest) {
                     *bad = i;
-                    return -2;
+                    rc = -2;
+                    break;
                 }
                 level[i]++;
             } while (for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn));
         }
-        if (!changed)
-            return 0;
+        if (rc || !changed)
+            break;
+        for (size_t i = 0; i < n && rc == 0; i++)
+            if (raised[i]) {
+                raised[i] = 0;
+                rc = for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn);
+            }
     }
+    free(raised);
+    return rc;
 }

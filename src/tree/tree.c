@@ -15,7 +15,8 @@ int qtm_tree_init(qtm_tree *t, int d, int maxlevel)
     t->split = calloc(nl, sizeof *t->split);
     t->n = calloc(nl, sizeof *t->n);
     t->cap = calloc(nl, sizeof *t->cap);
-    if (!t->split || !t->n || !t->cap) {
+    t->nsorted = calloc(nl, sizeof *t->nsorted);
+    if (!t->split || !t->n || !t->cap || !t->nsorted) {
         qtm_tree_free(t);
         return -1;
     }
@@ -31,14 +32,16 @@ void qtm_tree_free(qtm_tree *t)
     free(t->split);
     free(t->n);
     free(t->cap);
+    free(t->nsorted);
     memset(t, 0, sizeof *t);
 }
 
 void qtm_tree_clear(qtm_tree *t)
 {
     for (int L = 0; L <= t->nlevels; L++)
-        t->n[L] = 0;
+        t->n[L] = t->nsorted[L] = 0;
     t->closed = 1;
+    t->closed_balance = 0;
 }
 
 static int reserve(qtm_tree *t, int L, size_t need)
@@ -67,78 +70,100 @@ int qtm_tree_add_split(qtm_tree *t, int L, qtm_key k)
     return 0;
 }
 
+/* Appends the boxes that the new split box k (level L) forces at level L-1. */
+static void propagate(const qtm_tree *t, int L, qtm_key k, int balance, qtm_key *dst, size_t *m)
+{
+    const int d = t->d;
+    qtm_key p = qtm_key_parent(d, k);
+    if (*m == 0 || dst[*m - 1] != p)
+        dst[(*m)++] = p;
+    if (!balance)
+        return;
+    int nnb = 1;
+    for (int a = 0; a < d; a++)
+        nnb *= 3;
+    for (int c = 0; c < nnb; c++) {
+        int off[QTM_MAX_DIM] = {0, 0, 0}, cc = c, nz = 0;
+        for (int a = 0; a < d; a++) {
+            off[a] = cc % 3 - 1;
+            nz += off[a] != 0;
+            cc /= 3;
+        }
+        if (nz == 0 || (balance == 1 && nz != 1))
+            continue; /* face balance: face neighbours only */
+        qtm_key q;
+        if (qtm_key_offset(d, L, k, off, &q)) {
+            q = qtm_key_parent(d, q);
+            if (q != p)
+                dst[(*m)++] = q;
+        }
+    }
+}
+
 int qtm_tree_close(qtm_tree *t, int balance)
 {
     const int d = t->d;
+    int nnb = 1;
+    for (int a = 0; a < d; a++)
+        nnb *= 3;
+    const size_t per = balance == 2 ? (size_t)nnb : balance ? 1 + 2 * (size_t)d : 1;
+    if (balance > t->closed_balance) /* a stronger rule: everything must be propagated again */
+        for (int L = 0; L <= t->nlevels; L++)
+            t->nsorted[L] = 0;
     size_t tmp_cap = 0;
     qtm_key *tmp = NULL;
     int rc = 0;
-    for (int L = t->nlevels - 1; L >= 0; L--) {
-        size_t n = t->n[L];
-        if (n > tmp_cap) {
+    for (int L = t->nlevels - 1; L >= 0 && rc == 0; L--) {
+        size_t old = t->nsorted[L], tail = t->n[L] - old;
+        if (tail == 0)
+            continue;
+        if (2 * tail > tmp_cap) {
             free(tmp);
-            tmp_cap = n;
+            tmp_cap = 2 * tail;
             tmp = malloc(tmp_cap * sizeof *tmp);
             if (!tmp) {
                 rc = -1;
                 break;
             }
         }
-        n = qtm_key_sort_unique(t->split[L], n, d * L, tmp);
-        t->n[L] = n;
-        if (L == 0 || n == 0)
-            continue;
-        /* Parents, and for balance the parents of the face neighbours. */
-        int nnb = 1;
-        for (int a = 0; a < d; a++)
-            nnb *= 3;
-        size_t per = balance == 2 ? (size_t)nnb : balance ? 1 + 2 * (size_t)d : 1;
-        if (reserve(t, L - 1, t->n[L - 1] + n * per)) {
-            rc = -1;
-            break;
+        qtm_key *a = t->split[L];
+        tail = qtm_key_sort_unique(a + old, tail, d * L, tmp);
+        /* keep only the keys not already in the sorted prefix */
+        size_t nn = 0, i = 0;
+        for (size_t j = 0; j < tail; j++) {
+            while (i < old && a[i] < a[old + j])
+                i++;
+            if (i < old && a[i] == a[old + j])
+                continue;
+            tmp[nn++] = a[old + j];
         }
-        qtm_key *dst = t->split[L - 1];
-        size_t m = t->n[L - 1];
-        const qtm_key *src = t->split[L];
-        for (size_t i = 0; i < n; i++) {
-            qtm_key p = qtm_key_parent(d, src[i]);
-            if (m == 0 || dst[m - 1] != p)
-                dst[m++] = p;
-            if (!balance)
-                continue;
-            if (balance == 2) {
-                for (int c = 0; c < nnb; c++) {
-                    int off[QTM_MAX_DIM] = {0, 0, 0}, cc = c;
-                    for (int a = 0; a < d; a++) {
-                        off[a] = cc % 3 - 1;
-                        cc /= 3;
-                    }
-                    qtm_key q;
-                    if (qtm_key_offset(d, L, src[i], off, &q)) {
-                        q = qtm_key_parent(d, q);
-                        if (q != p)
-                            dst[m++] = q;
-                    }
-                }
-                continue;
+        /* propagate the new ones to level L-1 (before merging: tmp holds them) */
+        if (L > 0) {
+            if (reserve(t, L - 1, t->n[L - 1] + nn * per)) {
+                rc = -1;
+                break;
             }
-            for (int a = 0; a < d; a++)
-                for (int s = -1; s <= 1; s += 2) {
-                    int off[QTM_MAX_DIM] = {0, 0, 0};
-                    off[a] = s;
-                    qtm_key q;
-                    if (qtm_key_offset(d, L, src[i], off, &q)) {
-                        q = qtm_key_parent(d, q);
-                        if (q != p)
-                            dst[m++] = q;
-                    }
-                }
+            size_t m = t->n[L - 1];
+            for (size_t j = 0; j < nn; j++)
+                propagate(t, L, tmp[j], balance, t->split[L - 1], &m);
+            t->n[L - 1] = m;
+            a = t->split[L]; /* (reserve on L-1 does not move level L) */
         }
-        t->n[L - 1] = m;
+        /* merge prefix [0, old) and tmp[0, nn) into a[0, old + nn), from the back */
+        size_t x = old, y = nn, w = old + nn;
+        while (y > 0) {
+            if (x > 0 && a[x - 1] > tmp[y - 1])
+                a[--w] = a[--x];
+            else
+                a[--w] = tmp[--y];
+        }
+        t->n[L] = t->nsorted[L] = old + nn;
     }
     free(tmp);
-    if (rc == 0)
+    if (rc == 0) {
         t->closed = 1;
+        t->closed_balance = balance;
+    }
     return rc;
 }
 

@@ -16,7 +16,9 @@ typedef struct qtm_tree {
     int nlevels;        /* split boxes may exist at levels 0..nlevels-1 */
     qtm_key **split;    /* split[L]: keys of split boxes at level L (sorted after close) */
     size_t *n, *cap;
+    size_t *nsorted;    /* split[L][0..nsorted[L]) is sorted, unique and closed */
     int closed;         /* 1 after qtm_tree_close, 0 after any add */
+    int closed_balance; /* balance mode the sorted prefixes were closed under */
 } qtm_tree;
 
 /* Boxes up to level maxlevel may exist (so splits up to maxlevel-1). Returns 0, or
@@ -36,7 +38,10 @@ static inline int qtm_tree_add_node(qtm_tree *t, int L, qtm_key k)
  * balance == 1, every split box's 2d face neighbours are nodes (2:1 face balance: no
  * leaf shares a face with a box two levels finer); with balance == 2 all 3^d - 1
  * neighbours, faces, edges and corners (strong balance, paper Sec. 4). The result is
- * the coarsest tree that contains the requested nodes. Returns 0 or -1 out of memory. */
+ * the coarsest tree that contains the requested nodes. Incremental: only what was added
+ * since the last close is sorted (then merged) and propagated, so closing again after a
+ * few additions costs little more than a pass over the arrays. Returns 0 or -1 out of
+ * memory. */
 int qtm_tree_close(qtm_tree *t, int balance);
 
 int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k);
