@@ -1,6 +1,7 @@
 /* LSD radix sort of 128-bit keys with 11-bit digits; only the digits that can be
  * non-zero are processed, so coarse levels sort in a few passes. */
 #include "key_sort.h"
+#include <stdlib.h>
 #include <string.h>
 
 #define DIGIT 11
@@ -62,4 +63,33 @@ ptrdiff_t qtm_key_find(const qtm_key *a, size_t n, qtm_key k)
             hi = mid;
     }
     return (lo < n && a[lo] == k) ? (ptrdiff_t)lo : -1;
+}
+
+int qtm_key_sort_index(const qtm_key *key, uint32_t *idx, size_t n, int bits)
+{
+    uint32_t *tmp = malloc((n ? n : 1) * sizeof *tmp);
+    if (!tmp)
+        return -1;
+    size_t count[NBUCKET];
+    uint32_t *src = idx, *dst = tmp;
+    for (int shift = 0; shift < bits; shift += DIGIT) {
+        memset(count, 0, sizeof count);
+        for (size_t i = 0; i < n; i++)
+            count[(unsigned)(key[src[i]] >> shift) & (NBUCKET - 1)]++;
+        size_t sum = 0;
+        for (unsigned b = 0; b < NBUCKET; b++) {
+            size_t c = count[b];
+            count[b] = sum;
+            sum += c;
+        }
+        for (size_t i = 0; i < n; i++)
+            dst[count[(unsigned)(key[src[i]] >> shift) & (NBUCKET - 1)]++] = src[i];
+        uint32_t *t = src;
+        src = dst;
+        dst = t;
+    }
+    if (src != idx)
+        memcpy(idx, src, n * sizeof *idx);
+    free(tmp);
+    return 0;
 }

@@ -274,13 +274,12 @@ int qtm_tree_is_balanced(const qtm_tree *t)
     return 1;
 }
 
-int qtm_walk_is_split(const qtm_walk *w, int L, qtm_key k)
+int qtm_tree_is_split_near(const qtm_tree *t, int L, qtm_key k, size_t *hint)
 {
-    const qtm_tree *t = w->t;
     if (L < 0 || L >= t->nlevels || t->n[L] == 0)
         return 0;
     const qtm_key *a = t->split[L];
-    size_t n = t->n[L], h = w->cur[L] < n ? w->cur[L] : n - 1, lo, hi;
+    size_t n = t->n[L], h = *hint < n ? *hint : n - 1, lo, hi;
     if (a[h] == k)
         return 1;
     if (a[h] < k) { /* gallop right: a[lo] < k, search (lo, hi] */
@@ -301,8 +300,10 @@ int qtm_walk_is_split(const qtm_walk *w, int L, qtm_key k)
         }
         lo = hi >= step ? hi - step : 0;
     }
-    if (lo > hi)
+    if (lo > hi) {
+        *hint = n - 1;
         return 0;
+    }
     while (lo < hi) { /* first index with a[i] >= k in [lo, hi] */
         size_t mid = lo + (hi - lo) / 2;
         if (a[mid] < k)
@@ -310,7 +311,14 @@ int qtm_walk_is_split(const qtm_walk *w, int L, qtm_key k)
         else
             hi = mid;
     }
+    *hint = lo;
     return a[lo] == k;
+}
+
+int qtm_walk_is_split(const qtm_walk *w, int L, qtm_key k)
+{
+    size_t h = L >= 0 && L < 128 ? w->cur[L] : 0;
+    return qtm_tree_is_split_near(w->t, L, k, &h);
 }
 
 static int walk_box(qtm_walk *w, int L, qtm_key k, qtm_leaf_fn fn, void *user)

@@ -45,6 +45,10 @@ static inline int qtm_tree_add_node(qtm_tree *t, int L, qtm_key k)
 int qtm_tree_close(qtm_tree *t, int balance);
 
 int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k);
+/* The same, galloping from *hint (an index into level L's array) and leaving there the
+ * position of k or of the next larger key: O(log distance) for lookups near the
+ * previous one. */
+int qtm_tree_is_split_near(const qtm_tree *t, int L, qtm_key k, size_t *hint);
 int qtm_tree_is_node(const qtm_tree *t, int L, qtm_key k);
 static inline int qtm_tree_is_leaf(const qtm_tree *t, int L, qtm_key k)
 {
