@@ -151,6 +151,7 @@ class Case:
         self.mc = read_json(p("meshcheck.json"))
         rc = read(p("meshcheck_rc"))
         self.mc_rc = int(rc) if rc else None
+        self.check_skip = (read(p("check.skip")) or "").strip() or None
         self.qc = read_json(p("qcheck.json"))
         rc = read(p("qcheck_rc"))
         self.qc_rc = int(rc) if rc else None
@@ -320,7 +321,8 @@ def main():
     P()
 
     # checks
-    checked = [c for c in cases if c.mc is not None or c.qc is not None or c.mc_rc is not None]
+    checked = [c for c in cases if c.mc is not None or c.qc is not None or c.mc_rc is not None
+               or c.check_skip]
     if checked:
         P("### Independent check (meshcheck.py) vs `qtmesh check`")
         P()
@@ -329,8 +331,13 @@ def main():
         P("|---|---|---|---|---:|---:|---:|---:|---|---:|---:|---|")
         for c in checked:
             mc, qc = c.mc, c.qc
+            if c.check_skip and qc is None:
+                P("| %s | %s | %s | | | | | | | | | |" % (c.name, c.guar, c.check_skip))
+                continue
             mvalid = mc.get("valid") if mc else None
-            mstat = ("valid" if mvalid else "INVALID") if mc else ("rc=%s" % c.mc_rc)
+            mstat = ("valid" if mvalid else "INVALID") if mc else (
+                c.check_skip if c.check_skip else
+                "killed (memory limit)" if c.mc_rc == 137 else "rc=%s" % c.mc_rc)
             failed = ", ".join(mc.get("failed_checks", [])) if mc else ""
             q = mc.get("quality", {}) if mc else {}
             qvalid = find_key(qc, ["valid", "ok", "pass"]) if qc else None

@@ -15,7 +15,10 @@
 #   - qtm_generate alone in memory (bench/bench_lib: median of R runs, getrusage peak),
 #   - `qdelaunay Qt i` (Debian qhull-bin) on the same points (median of R runs),
 #   - the CGAL peer bench/cgal_mesh2 (convex hull and the 2x root square), if built,
-#   - meshcheck.py and `qtmesh check` on outputs with <= --check-max input points.
+#   - meshcheck.py and `qtmesh check` on outputs with <= --check-max input points and
+#     <= 1e7 triangles (QTM_BENCH_CHECK_MAX_TRI), each under a 10 GiB address-space
+#     limit (QTM_BENCH_CHECK_VMEM_KIB). Every other program runs under a 14 GiB limit
+#     (QTM_BENCH_VMEM_KIB) and a 900 s timeout (QTM_BENCH_TIMEOUT).
 # Raw results go to OUT/raw/CASE/; bench/report.py turns them into the markdown tables
 # printed on stdout (progress goes to stderr). A case whose option the CLI rejects is
 # reported as "rejected" and skipped; crashes and failed checks are reported as such.
@@ -30,6 +33,9 @@ DO_CGAL=1
 DO_QHULL=1
 DO_CHECK=1
 CHECK_MAX=
+CHECK_MAX_TRI=${QTM_BENCH_CHECK_MAX_TRI:-10000000}
+CHECK_VMEM_KIB=${QTM_BENCH_CHECK_VMEM_KIB:-10485760}
+RUN_VMEM_KIB=${QTM_BENCH_VMEM_KIB:-14680064}
 ONLY=
 SETUP=0
 TIMEOUT=${QTM_BENCH_TIMEOUT:-900}
@@ -156,6 +162,10 @@ gen() { # name args... -> OUT/data/name.{node,poly}
   echo "$f"
 }
 
+# lim KIB CMD...: runs CMD with its address space limited to KIB KiB, so a runaway
+# mesher fails alone (the machine is shared) instead of waking the OOM killer.
+lim() { ( ulimit -v "$1"; shift; exec "$@" ); }
+
 median() { sort -g | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]}'; }
 now_ns() { date +%s%N; }
 
@@ -165,7 +175,7 @@ run_timed() {
   local dir=$1 tag=$2; shift 2
   local t0 t1 rc
   t0=$(now_ns)
-  /usr/bin/time -f "%M" -o "$dir/${tag}_time.tmp" timeout "$TIMEOUT" "$@" \
+  lim "$RUN_VMEM_KIB" /usr/bin/time -f "%M" -o "$dir/${tag}_time.tmp" timeout "$TIMEOUT" "$@" \
     >"$dir/${tag}_stdout" 2>"$dir/${tag}_stderr"
   rc=$?
   t1=$(now_ns)
@@ -214,7 +224,7 @@ run_case() {
   # in memory
   if [ -x "$BLIB" ]; then
     log "$row: bench_lib"
-    timeout "$TIMEOUT" "$BLIB" "$in" --repeat "$REPEAT" --json --guarantee "$guar" \
+    lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$BLIB" "$in" --repeat "$REPEAT" --json --guarantee "$guar" \
       >"$dir/lib.json" 2>"$dir/lib_stderr"
     echo $? >"$dir/lib_rc"
   fi
@@ -235,32 +245,39 @@ run_case() {
     if [ $DO_CGAL = 1 ]; then
       if [ "$kind" = poly ]; then
         log "$row: cgal_mesh2 (PSLG)"
-        timeout "$TIMEOUT" "$CGAL" "$in" --json -o "$OUT/mesh/$row.cgal.ele" \
+        lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$CGAL" "$in" --json -o "$OUT/mesh/$row.cgal.ele" \
           >"$dir/cgal_pslg.json" 2>"$dir/cgal_stderr"
       else
         log "$row: cgal_mesh2 (root square)"
-        timeout "$TIMEOUT" "$CGAL" "$in" --square 2 --json >"$dir/cgal_square.json" 2>"$dir/cgal_stderr"
+        lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$CGAL" "$in" --square 2 --json >"$dir/cgal_square.json" 2>"$dir/cgal_stderr"
         case "$name" in
           graded_a1e[4-9]) echo "skipped: a hull of width 1 and height 500*alpha needs ~500*alpha triangles" \
                              >"$dir/cgal_hull.skip" ;;
           *) log "$row: cgal_mesh2 (convex hull)"
-             timeout "$TIMEOUT" "$CGAL" "$in" --json >"$dir/cgal_hull.json" 2>>"$dir/cgal_stderr" ;;
+             lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$CGAL" "$in" --json >"$dir/cgal_hull.json" 2>>"$dir/cgal_stderr" ;;
         esac
       fi
     fi
   fi
 
-  # checks
-  if [ $DO_CHECK = 1 ] && [ -s "$dir/cli_triangles" ] && [ "$n" -le "$CHECK_MAX" ]; then
-    if [ -f "$MESHCHECK" ]; then
+  # checks: meshcheck.py needs ~600 bytes per triangle (it was OOM-killed at 24 GB on
+  # 41 M triangles), so it runs only up to CHECK_MAX_TRI triangles; both checkers run
+  # under an address-space limit, so they fail alone instead of starving the machine.
+  local ntri=0
+  [ -s "$dir/cli_triangles" ] && ntri=$(cat "$dir/cli_triangles")
+  if [ $DO_CHECK = 1 ] && [ "$ntri" -gt 0 ] && [ "$n" -le "$CHECK_MAX" ]; then
+    if [ "$ntri" -gt "$CHECK_MAX_TRI" ]; then
+      echo "skipped: $ntri triangles > $CHECK_MAX_TRI" >"$dir/check.skip"
+      log "$row: meshcheck.py skipped ($ntri triangles)"
+    elif [ -f "$MESHCHECK" ]; then
       log "$row: meshcheck.py"
-      timeout "$TIMEOUT" /usr/bin/python3 "$MESHCHECK" "$mesh" --input "$in" --json \
+      lim "$CHECK_VMEM_KIB" timeout "$TIMEOUT" /usr/bin/python3 "$MESHCHECK" "$mesh" --input "$in" --json \
         >"$dir/meshcheck.json" 2>"$dir/meshcheck_stderr"
       echo $? >"$dir/meshcheck_rc"
     fi
     if [ $HAVE_QCHECK = 1 ]; then
       log "$row: qtmesh check"
-      timeout "$TIMEOUT" "$QTMESH" check "$mesh" --input "$in" --json \
+      lim "$CHECK_VMEM_KIB" timeout "$TIMEOUT" "$QTMESH" check "$mesh" --input "$in" --json \
         >"$dir/qcheck.json" 2>"$dir/qcheck_stderr"
       echo $? >"$dir/qcheck_rc"
     fi
