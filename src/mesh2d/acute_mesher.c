@@ -1,0 +1,748 @@
+/* Theorem 4 (paper Sec. 4): acute triangulations from a strongly balanced quadtree and
+ * the acute tiles (acute_tiles.h); input points by grid shifting with a local shifted
+ * quadtree per point (docs/theorem4.md).
+ *
+ * Every face of the output is one of the nine tiles of Lemma 5 or the point tile, placed
+ * on a square leaf whose four sides are each labelled a/b/c by the leaf set itself (not
+ * by the tree), so the same code triangulates a plain tree and the tree with the
+ * shifted blocks.  Leaves are squares with integer corners on one lattice (level V of
+ * the root box) and sides 2^e lattice units; they need not be aligned to their own size
+ * (the shifted blocks are not).  A side is
+ *   b  when a leaf of the same size shares it exactly (or it is on the root's boundary),
+ *   a  when two leaves of half the size cover it,
+ *   c  when it is one half of a side of a leaf of twice the size;
+ * anything else is an internal error (the construction guarantees one of the three).
+ * Tiles glue because a side's deformed vertices depend only on its label: a vertex is
+ * named by its undeformed position in units of 1/12 lattice unit and created once (hash
+ * map), so both tiles get the same id and bit-identical coordinates. */
+#include "acute_mesher.h"
+#include "acute_tiles.h"
+#include "../geom/nearest.h"
+#include "../tree/root_box.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- hash map: 128-bit key -> uint32 (open addressing, linear probing) ---- */
+typedef struct kmap {
+    qtm_key *k;
+    uint32_t *v;
+    size_t cap, n; /* cap: power of two or 0 */
+} kmap;
+
+#define KMAP_EMPTY (~(qtm_key)0)
+
+static size_t kmap_hash(qtm_key k)
+{
+    uint64_t a = (uint64_t)k, b = (uint64_t)(k >> 64);
+    uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 29;
+    return (size_t)h;
+}
+
+static void kmap_free(kmap *m)
+{
+    free(m->k);
+    free(m->v);
+    memset(m, 0, sizeof *m);
+}
+
+static int kmap_rehash(kmap *m, size_t cap)
+{
+    qtm_key *k = malloc(cap * sizeof *k);
+    uint32_t *v = malloc(cap * sizeof *v);
+    if (!k || !v) {
+        free(k);
+        free(v);
+        return -1;
+    }
+    for (size_t i = 0; i < cap; i++)
+        k[i] = KMAP_EMPTY;
+    for (size_t i = 0; i < m->cap; i++) {
+        if (m->k[i] == KMAP_EMPTY)
+            continue;
+        size_t j = kmap_hash(m->k[i]) & (cap - 1);
+        while (k[j] != KMAP_EMPTY)
+            j = (j + 1) & (cap - 1);
+        k[j] = m->k[i];
+        v[j] = m->v[i];
+    }
+    free(m->k);
+    free(m->v);
+    m->k = k;
+    m->v = v;
+    m->cap = cap;
+    return 0;
+}
+
+/* Inserts or overwrites. Returns 0 or -1 out of memory. */
+static int kmap_put(kmap *m, qtm_key key, uint32_t val)
+{
+    if (2 * (m->n + 1) > m->cap && kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
+        return -1;
+    size_t j = kmap_hash(key) & (m->cap - 1);
+    while (m->k[j] != KMAP_EMPTY && m->k[j] != key)
+        j = (j + 1) & (m->cap - 1);
+    if (m->k[j] == KMAP_EMPTY) {
+        m->k[j] = key;
+        m->n++;
+    }
+    m->v[j] = val;
+    return 0;
+}
+
+static int kmap_get(const kmap *m, qtm_key key, uint32_t *val)
+{
+    if (!m->cap)
+        return 0;
+    size_t j = kmap_hash(key) & (m->cap - 1);
+    while (m->k[j] != KMAP_EMPTY) {
+        if (m->k[j] == key) {
+            *val = m->v[j];
+            return 1;
+        }
+        j = (j + 1) & (m->cap - 1);
+    }
+    return 0;
+}
+
+static qtm_key pack2(uint64_t x, uint64_t y) { return (qtm_key)x | ((qtm_key)y << 64); }
+
+/* ---- the leaf set ---- */
+#define NO_POINT UINT32_MAX
+
+typedef struct aleaf {
+    uint64_t x, y;  /* lower-left corner, lattice units */
+    uint32_t point; /* input point carried by this leaf's point tile, or NO_POINT */
+    uint8_t e;      /* side 2^e lattice units */
+    uint8_t dead;   /* replaced by a shifted block */
+} aleaf;
+
+typedef struct abuild {
+    qtm_context *ctx;
+    int V;             /* lattice level: unit = side / 2^V */
+    double origin[2];
+    double side;
+    aleaf *leaf;
+    size_t nleaf, capleaf;
+    kmap lmap;         /* corner -> leaf index */
+    kmap vmap;         /* vertex name (12 * undeformed position) -> vertex id */
+    qtm_mesh *m;
+    size_t n;          /* input points (vertices 0..n-1) */
+    const double *pts;
+    size_t max_vertices; /* 0: none (counts Steiner vertices) */
+} abuild;
+
+static qtm_status nomem(abuild *b)
+{
+    return qtm__fail(b->ctx, QTM_ERR_NOMEM, "out of memory in the acute mesher");
+}
+
+static int add_leaf(abuild *b, uint64_t x, uint64_t y, int e, uint32_t point)
+{
+    if (b->nleaf == b->capleaf) {
+        size_t cap = b->capleaf ? 2 * b->capleaf : 4096;
+        aleaf *l = realloc(b->leaf, cap * sizeof *l);
+        if (!l)
+            return -1;
+        b->leaf = l;
+        b->capleaf = cap;
+    }
+    if (b->nleaf >= UINT32_MAX - 1)
+        return -1;
+    aleaf *l = &b->leaf[b->nleaf];
+    l->x = x;
+    l->y = y;
+    l->e = (uint8_t)e;
+    l->point = point;
+    l->dead = 0;
+    if (kmap_put(&b->lmap, pack2(x, y), (uint32_t)b->nleaf))
+        return -1;
+    b->nleaf++;
+    return 0;
+}
+
+/* Is there a live leaf with corner (x, y) and side 2^e?  Coordinates may be out of the
+ * lattice (then no). */
+static int leaf_is(const abuild *b, int64_t x, int64_t y, int e)
+{
+    int64_t N = (int64_t)1 << b->V;
+    if (x < 0 || y < 0 || x >= N || y >= N || e < 0)
+        return 0;
+    uint32_t i;
+    if (!kmap_get(&b->lmap, pack2((uint64_t)x, (uint64_t)y), &i))
+        return 0;
+    return !b->leaf[i].dead && b->leaf[i].e == e;
+}
+
+/* Label of side `side` (0 top, 1 right, 2 bottom, 3 left) of leaf l, or 0 if the
+ * neighbours across it fit none of a, b, c. */
+static char side_label(const abuild *b, const aleaf *l, int side)
+{
+    int e = l->e;
+    int64_t s = (int64_t)1 << e, h = s / 2, x = (int64_t)l->x, y = (int64_t)l->y, N = (int64_t)1 << b->V;
+    switch (side) {
+    case 0: /* top */
+        if (y + s == N || leaf_is(b, x, y + s, e))
+            return 'b';
+        if (e > 0 && leaf_is(b, x, y + s, e - 1) && leaf_is(b, x + h, y + s, e - 1))
+            return 'a';
+        if (leaf_is(b, x, y + s, e + 1) || leaf_is(b, x - s, y + s, e + 1))
+            return 'c';
+        return 0;
+    case 1: /* right */
+        if (x + s == N || leaf_is(b, x + s, y, e))
+            return 'b';
+        if (e > 0 && leaf_is(b, x + s, y, e - 1) && leaf_is(b, x + s, y + h, e - 1))
+            return 'a';
+        if (leaf_is(b, x + s, y, e + 1) || leaf_is(b, x + s, y - s, e + 1))
+            return 'c';
+        return 0;
+    case 2: /* bottom */
+        if (y == 0 || leaf_is(b, x, y - s, e))
+            return 'b';
+        if (e > 0 && leaf_is(b, x, y - h, e - 1) && leaf_is(b, x + h, y - h, e - 1))
+            return 'a';
+        if (leaf_is(b, x, y - 2 * s, e + 1) || leaf_is(b, x - s, y - 2 * s, e + 1))
+            return 'c';
+        return 0;
+    default: /* left */
+        if (x == 0 || leaf_is(b, x - s, y, e))
+            return 'b';
+        if (e > 0 && leaf_is(b, x - h, y, e - 1) && leaf_is(b, x - h, y + h, e - 1))
+            return 'a';
+        if (leaf_is(b, x - 2 * s, y, e + 1) || leaf_is(b, x - 2 * s, y - s, e + 1))
+            return 'c';
+        return 0;
+    }
+}
+
+static double lattice_coord(const abuild *b, int a, double X)
+{
+    return b->origin[a] + X * ldexp(b->side, -b->V);
+}
+
+static int new_vertex(abuild *b, double x, double y, uint32_t *id)
+{
+    qtm_mesh *m = b->m;
+    if (m->nv >= UINT32_MAX - 1 || qtm__mesh_reserve_vertices(m, m->nv + 1))
+        return -1;
+    m->coords[2 * m->nv] = x;
+    m->coords[2 * m->nv + 1] = y;
+    *id = (uint32_t)m->nv++;
+    return 0;
+}
+
+static int emit(abuild *b, uint32_t p, uint32_t q, uint32_t r)
+{
+    qtm_mesh *m = b->m;
+    if (m->ne == m->ne_cap && qtm__mesh_reserve_elements(m, m->ne + 1))
+        return -1;
+    uint32_t *t = m->elems + 3 * m->ne++;
+    t[0] = p;
+    t[1] = q;
+    t[2] = r;
+    return 0;
+}
+
+/* Undeformed position of perimeter key k (units of 1/12 side) in the unit box. */
+static void key_position(int k, int *px, int *py)
+{
+    if (k < 12) {
+        *px = k;
+        *py = 0;
+    } else if (k < 24) {
+        *px = 12;
+        *py = k - 12;
+    } else if (k < 36) {
+        *px = 36 - k;
+        *py = 12;
+    } else {
+        *px = 0;
+        *py = 48 - k;
+    }
+}
+
+static qtm_status emit_leaf(abuild *b, const aleaf *l)
+{
+    char lab[4];
+    for (int side = 0; side < 4; side++) {
+        lab[side] = side_label(b, l, side);
+        if (!lab[side])
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                             "internal error: leaf (%llu, %llu, 2^%d) has no label on side %d (not strongly balanced)",
+                             (unsigned long long)l->x, (unsigned long long)l->y, l->e, side);
+    }
+    qtm_acute_tile_inst t;
+    if (l->point != NO_POINT) {
+        if (memcmp(lab, "bbbb", 4) != 0)
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the box of point %lu is not a bbbb box",
+                             (unsigned long)l->point + 1);
+        qtm_acute_point_tile_get(&t);
+    } else if (qtm_acute_tile_get(lab, &t)) {
+        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no acute tile for labels %c%c%c%c", lab[0],
+                         lab[1], lab[2], lab[3]);
+    }
+    const uint64_t s = (uint64_t)1 << l->e;
+    uint32_t id[QTM_ACUTE_MAX_VERTS];
+    for (int i = 0; i < t.nv; i++) {
+        if (i == t.point_vertex) {
+            /* the input point replaces the centre: check it is within delta */
+            double lsz = ldexp(b->side, l->e - b->V);
+            for (int a = 0; a < 2; a++) {
+                double c = lattice_coord(b, a, (double)(a ? l->y : l->x) + 0.5 * (double)s);
+                if (!(fabs(b->pts[2 * l->point + a] - c) <= t.delta[i] * lsz))
+                    return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                                     "internal error: point %lu is not within delta of its tile's centre",
+                                     (unsigned long)l->point + 1);
+            }
+            id[i] = l->point;
+            continue;
+        }
+        if (i >= t.nb) { /* interior Steiner vertex of this tile */
+            double X = (double)l->x + ldexp(t.v[i][0], l->e), Y = (double)l->y + ldexp(t.v[i][1], l->e);
+            if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
+                return nomem(b);
+            continue;
+        }
+        int px, py;
+        key_position(t.key[i], &px, &py);
+        uint64_t nx = 12 * l->x + s * (uint64_t)px, ny = 12 * l->y + s * (uint64_t)py;
+        qtm_key name = pack2(nx, ny);
+        if (kmap_get(&b->vmap, name, &id[i]))
+            continue;
+        double X, Y;
+        if ((px == 0 || px == 12) && (py == 0 || py == 12)) { /* corner: exact lattice point */
+            X = (double)(l->x + s * (uint64_t)(px / 12));
+            Y = (double)(l->y + s * (uint64_t)(py / 12));
+        } else {
+            X = (double)l->x + ldexp(t.v[i][0], l->e);
+            Y = (double)l->y + ldexp(t.v[i][1], l->e);
+        }
+        if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]) ||
+            kmap_put(&b->vmap, name, id[i]))
+            return nomem(b);
+    }
+    if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
+                         b->max_vertices);
+    for (int k = 0; k < t.nt; k++)
+        if (emit(b, id[t.tri[k][0]], id[t.tri[k][1]], id[t.tri[k][2]]))
+            return nomem(b);
+    return QTM_OK;
+}
+
+static qtm_status emit_all(abuild *b)
+{
+    size_t done = 0;
+    for (size_t i = 0; i < b->nleaf; i++) {
+        if (b->leaf[i].dead)
+            continue;
+        qtm_status st = emit_leaf(b, &b->leaf[i]);
+        if (st != QTM_OK)
+            return st;
+        if ((++done & 0xffff) == 0 &&
+            qtm__progress(b->ctx, "triangulate", 0.5 + 0.5 * (double)i / (double)b->nleaf))
+            return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+    }
+    return QTM_OK;
+}
+
+typedef struct walk_add {
+    abuild *b;
+    int fail;
+} walk_add;
+
+static int add_tree_leaf(void *user, qtm_walk *w, int L, qtm_key k)
+{
+    (void)w;
+    walk_add *wa = user;
+    uint64_t X[2];
+    qtm_key_decode(2, k, X);
+    int sh = wa->b->V - L;
+    if (add_leaf(wa->b, X[0] << sh, X[1] << sh, sh, NO_POINT)) {
+        wa->fail = 1;
+        return 1;
+    }
+    return 0;
+}
+
+static void abuild_free(abuild *b)
+{
+    free(b->leaf);
+    kmap_free(&b->lmap);
+    kmap_free(&b->vmap);
+}
+
+/* Deepest leaf level of a closed tree. */
+static int tree_depth(const qtm_tree *t)
+{
+    int V = 0;
+    for (int L = 0; L < t->nlevels; L++)
+        if (t->n[L])
+            V = L + 1;
+    return V;
+}
+
+qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double origin[2], double side,
+                               qtm_mesh **out)
+{
+    *out = NULL;
+    if (!t || t->d != 2 || !t->closed)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "acute tree mesh: a closed 2D tree is needed");
+    abuild b;
+    memset(&b, 0, sizeof b);
+    b.ctx = ctx;
+    b.V = tree_depth(t);
+    if (b.V > 52)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "acute tree mesh: tree too deep (%d levels)", b.V);
+    b.origin[0] = origin[0];
+    b.origin[1] = origin[1];
+    b.side = side;
+    b.m = qtm__mesh_new(2, 3, 0, 0);
+    qtm_status st = b.m ? QTM_OK : nomem(&b);
+    walk_add wa = {&b, 0};
+    if (st == QTM_OK) {
+        qtm_tree_walk_leaves(t, add_tree_leaf, &wa);
+        if (wa.fail)
+            st = nomem(&b);
+    }
+    if (st == QTM_OK)
+        st = emit_all(&b);
+    abuild_free(&b);
+    if (st != QTM_OK) {
+        qtm_mesh_free(b.m);
+        return st;
+    }
+    *out = b.m;
+    return QTM_OK;
+}
+
+/* ---------------------------------------------------------------------------------
+ * Theorem 4 with input points (docs/theorem4.md).
+ *
+ * Point p of level L (box side l = side/2^L) gets the fine grid of level L+4 (cells
+ * h = l/16).  Its point box P is the square of side l = 16h on that grid whose centre
+ * is the h-grid point + (8h, 8h) nearest p: within h/2 = l/32 <= delta*l (delta = 0.054)
+ * per axis.  P is the l-cell (3,3) of a local quadtree on the square S of side 8l =
+ * 128h (origin = P's corner - 3l per axis, an h-grid point, generally not aligned to
+ * any coarser grid).  The local quadtree is the coarsest strongly balanced tree in
+ * which P and its four side neighbours are leaves of side l and every cell along S's
+ * boundary is a leaf of side h (the same template for every point).  The global tree
+ * is the coarsest strongly balanced tree containing the ring of h-cells just outside S
+ * as nodes; its leaves inside S are replaced by the translated template.  Across S's
+ * boundary both sides are h-cells of the same grid: b labels. */
+
+#define LOCAL_M 7  /* S has side 2^7 h = 8 l */
+#define LOCAL_P 3  /* P is the l-cell (3,3) of S */
+#define SHIFT_BITS 4 /* h = l / 2^4 */
+
+typedef struct tleaf {
+    uint32_t x, y; /* h units inside S */
+    uint8_t e;     /* side 2^e h */
+} tleaf;
+
+/* The local template.  Returns the number of leaves in *out (malloc'ed), -1 out of
+ * memory, -2 when P or a side neighbour is not a leaf of side l. */
+static long local_template(tleaf **out, long *pidx)
+{
+    qtm_tree lt;
+    if (qtm_tree_init(&lt, 2, LOCAL_M))
+        return -1;
+    const int last = (1 << LOCAL_M) - 1, lp = LOCAL_M - SHIFT_BITS; /* level of l-cells */
+    int bad = 0;
+    for (int i = 0; i <= last && !bad; i++) {
+        uint64_t c[4][2] = {{(uint64_t)i, 0}, {(uint64_t)i, (uint64_t)last}, {0, (uint64_t)i}, {(uint64_t)last, (uint64_t)i}};
+        for (int j = 0; j < 4 && !bad; j++)
+            bad = qtm_tree_add_node(&lt, LOCAL_M, qtm_key_encode(2, c[j]));
+    }
+    static const int nb[5][2] = {{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (int j = 0; j < 5 && !bad; j++) {
+        uint64_t c[2] = {(uint64_t)(LOCAL_P + nb[j][0]), (uint64_t)(LOCAL_P + nb[j][1])};
+        bad = qtm_tree_add_node(&lt, lp, qtm_key_encode(2, c));
+    }
+    if (bad || qtm_tree_close(&lt, 2)) {
+        qtm_tree_free(&lt);
+        return -1;
+    }
+    for (int j = 0; j < 5; j++) {
+        uint64_t c[2] = {(uint64_t)(LOCAL_P + nb[j][0]), (uint64_t)(LOCAL_P + nb[j][1])};
+        if (!qtm_tree_is_leaf(&lt, lp, qtm_key_encode(2, c))) {
+            qtm_tree_free(&lt);
+            return -2;
+        }
+    }
+    size_t nl = qtm_tree_num_leaves(&lt);
+    tleaf *tl = malloc(nl * sizeof *tl);
+    if (!tl) {
+        qtm_tree_free(&lt);
+        return -1;
+    }
+    /* enumerate the leaves by a plain recursion over the (small) local tree */
+    long k = 0;
+    *pidx = -1;
+    struct {
+        int L;
+        uint32_t x, y;
+    } stack[4 * LOCAL_M + 8];
+    int sp = 0;
+    stack[sp].L = 0;
+    stack[sp].x = stack[sp].y = 0;
+    sp++;
+    while (sp > 0) {
+        sp--;
+        int L = stack[sp].L;
+        uint32_t x = stack[sp].x, y = stack[sp].y;
+        uint64_t c[2] = {x, y};
+        if (L < LOCAL_M && qtm_tree_is_split(&lt, L, qtm_key_encode(2, c))) {
+            for (uint32_t q = 0; q < 4; q++) {
+                stack[sp].L = L + 1;
+                stack[sp].x = 2 * x + (q & 1);
+                stack[sp].y = 2 * y + (q >> 1);
+                sp++;
+            }
+            continue;
+        }
+        int e = LOCAL_M - L;
+        tl[k].x = x << e;
+        tl[k].y = y << e;
+        tl[k].e = (uint8_t)e;
+        if (L == lp && x == LOCAL_P && y == LOCAL_P)
+            *pidx = k;
+        k++;
+    }
+    qtm_tree_free(&lt);
+    *out = tl;
+    return k;
+}
+
+typedef struct amesher {
+    abuild b;
+    qtm_root root;
+    size_t n;
+    const double *pts;
+    int *level;
+    uint64_t (*sorig)[2]; /* S's origin per point, in h units of its level L+4 */
+    qtm_tree tree;
+} amesher;
+
+/* nn^2 > 512 l^2, i.e. nn > 16 sqrt(2) l (margin 1e-9): the regions S plus their rings
+ * (within 4.6 l of the point per axis) of two points are at least 6.8 max(l1, l2) apart
+ * in the max norm. */
+#define SEP2 512.0
+
+static int required_level(const qtm_root *r, double nn2)
+{
+    int L = 0, e;
+    frexp(r->side, &e);
+    while (L < r->finest) {
+        double l = ldexp(qtm_root_box_side(r, L), -e);
+        if (SEP2 * l * l * (1.0 + 1e-9) < nn2)
+            break;
+        L++;
+    }
+    return L;
+}
+
+/* Marks the global leaves inside S (lattice rectangle [x0,x1) x [y0,y1)) dead. */
+static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const uint64_t S[4])
+{
+    abuild *b = &am->b;
+    int sh = b->V - L;
+    uint64_t x0 = kx << sh, x1 = (kx + 1) << sh, y0 = ky << sh, y1 = (ky + 1) << sh;
+    if (x1 <= S[0] || x0 >= S[2] || y1 <= S[1] || y0 >= S[3])
+        return QTM_OK;
+    uint64_t c[2] = {kx, ky};
+    if (L < am->tree.nlevels && qtm_tree_is_split(&am->tree, L, qtm_key_encode(2, c))) {
+        for (int q = 0; q < 4; q++) {
+            qtm_status st = discard_in(am, L + 1, 2 * kx + (uint64_t)(q & 1), 2 * ky + (uint64_t)(q >> 1), S);
+            if (st != QTM_OK)
+                return st;
+        }
+        return QTM_OK;
+    }
+    uint32_t i;
+    if (x0 < S[0] || x1 > S[2] || y0 < S[1] || y1 > S[3] || !kmap_get(&b->lmap, pack2(x0, y0), &i))
+        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: a tree leaf straddles a shifted block");
+    b->leaf[i].dead = 1;
+    return QTM_OK;
+}
+
+static qtm_status acute_run(amesher *am, const qtm_options *opt)
+{
+    abuild *b = &am->b;
+    const size_t n = am->n;
+    qtm_root *r = &am->root;
+    double *nn2 = malloc(n * sizeof *nn2);
+    double *scaled = malloc(2 * n * sizeof *scaled);
+    am->level = malloc(n * sizeof *am->level);
+    am->sorig = malloc(n * sizeof *am->sorig);
+    if (!nn2 || !scaled || !am->level || !am->sorig) {
+        free(nn2);
+        free(scaled);
+        return nomem(b);
+    }
+    int scale_exp;
+    frexp(r->side, &scale_exp);
+    for (size_t i = 0; i < 2 * n; i++)
+        scaled[i] = ldexp(am->pts[i], -scale_exp);
+    if (qtm_nearest_neighbours(2, n, scaled, nn2, NULL)) {
+        free(nn2);
+        free(scaled);
+        return nomem(b);
+    }
+    free(scaled);
+    int Lmax = 0;
+    qtm_status st = QTM_OK;
+    for (size_t i = 0; i < n; i++) {
+        am->level[i] = required_level(r, nn2[i]);
+        double l = ldexp(qtm_root_box_side(r, am->level[i]), -scale_exp);
+        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) || am->level[i] + SHIFT_BITS > r->finest) {
+            st = qtm__fail(b->ctx, QTM_ERR_INPUT,
+                           "point %zu (%.17g, %.17g) is too close to another point for double precision at "
+                           "this coordinate magnitude (acute mode needs boxes 1/16 of its separation / 23)",
+                           i + 1, am->pts[2 * i], am->pts[2 * i + 1]);
+            break;
+        }
+        Lmax = am->level[i] > Lmax ? am->level[i] : Lmax;
+    }
+    free(nn2);
+    if (st != QTM_OK)
+        return st;
+    b->V = Lmax + SHIFT_BITS;
+    if (b->V > 57)
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "acute mode: the tree would need %d levels (at most 57)", b->V);
+    b->origin[0] = r->origin[0];
+    b->origin[1] = r->origin[1];
+    b->side = r->side;
+    /* P and S per point */
+    for (size_t i = 0; i < n && st == QTM_OK; i++) {
+        int Lh = am->level[i] + SHIFT_BITS;
+        double h = qtm_root_box_side(r, Lh);
+        for (int a = 0; a < 2; a++) {
+            double u = (am->pts[2 * i + a] - r->origin[a]) / h; /* h units */
+            double q = floor(u - 8.0 + 0.5);                     /* P's corner: centre q + 8 nearest u */
+            double o = q - 16.0 * LOCAL_P;
+            double N = ldexp(1.0, Lh);
+            if (!(o >= 1.0 && o + (1 << LOCAL_M) + 1.0 <= N - 1.0))
+                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: shifted block of point %zu leaves the root",
+                               i + 1);
+            am->sorig[i][a] = (uint64_t)o;
+        }
+    }
+    if (st != QTM_OK)
+        return st;
+    /* global tree: the ring of h-cells around each S */
+    int max_size_level = 0;
+    if (opt && opt->max_size > 0.0) {
+        /* every tile edge is shorter than 2 box sides */
+        int L = 0;
+        while (L < r->finest && 2.0 * qtm_root_box_side(r, L) > opt->max_size)
+            L++;
+        if (2.0 * qtm_root_box_side(r, L) > opt->max_size || L > 14)
+            return qtm__fail(b->ctx, QTM_ERR_LIMIT,
+                             "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits",
+                             opt->max_size, L, qtm_root_box_side(r, L));
+        max_size_level = L;
+    }
+    if (qtm_tree_init(&am->tree, 2, b->V > max_size_level ? b->V : max_size_level))
+        return nomem(b);
+    if (max_size_level > b->V)
+        b->V = max_size_level;
+    for (int L = 0; L < max_size_level; L++) /* every box of max_size_level is a node */
+        for (uint64_t y = 0; y < (1ULL << L); y++)
+            for (uint64_t x = 0; x < (1ULL << L); x++) {
+                uint64_t c[2] = {x, y};
+                if (qtm_tree_add_split(&am->tree, L, qtm_key_encode(2, c)))
+                    return nomem(b);
+            }
+    const int64_t W = 1 << LOCAL_M;
+    for (size_t i = 0; i < n; i++) {
+        int Lh = am->level[i] + SHIFT_BITS;
+        int64_t ox = (int64_t)am->sorig[i][0], oy = (int64_t)am->sorig[i][1];
+        for (int64_t t = -1; t <= W; t++) {
+            int64_t c[4][2] = {{ox + t, oy - 1}, {ox + t, oy + W}, {ox - 1, oy + t}, {ox + W, oy + t}};
+            for (int j = 0; j < 4; j++) {
+                uint64_t cc[2] = {(uint64_t)c[j][0], (uint64_t)c[j][1]};
+                if (qtm_tree_add_node(&am->tree, Lh, qtm_key_encode(2, cc)))
+                    return nomem(b);
+            }
+        }
+    }
+    if (qtm__progress(b->ctx, "refine", 0.2))
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+    if (qtm_tree_close(&am->tree, 2))
+        return nomem(b);
+    if (qtm__progress(b->ctx, "triangulate", 0.4))
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+    walk_add wa = {b, 0};
+    qtm_tree_walk_leaves(&am->tree, add_tree_leaf, &wa);
+    if (wa.fail)
+        return nomem(b);
+    /* replace the leaves inside each S by the shifted template */
+    tleaf *tl = NULL;
+    long pidx = -1, nt = local_template(&tl, &pidx);
+    if (nt == -1)
+        return nomem(b);
+    if (nt < 0 || pidx < 0)
+        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no local template");
+    for (size_t i = 0; i < n && st == QTM_OK; i++) {
+        int sh = b->V - (am->level[i] + SHIFT_BITS);
+        uint64_t S[4] = {am->sorig[i][0] << sh, am->sorig[i][1] << sh, (am->sorig[i][0] + (uint64_t)W) << sh,
+                         (am->sorig[i][1] + (uint64_t)W) << sh};
+        st = discard_in(am, 0, 0, 0, S);
+        for (long k = 0; k < nt && st == QTM_OK; k++)
+            if (add_leaf(b, (am->sorig[i][0] + tl[k].x) << sh, (am->sorig[i][1] + tl[k].y) << sh, tl[k].e + sh,
+                         k == pidx ? (uint32_t)i : NO_POINT))
+                st = nomem(b);
+    }
+    free(tl);
+    if (st != QTM_OK)
+        return st;
+    /* vertices 0..n-1: the input points, bit-exact */
+    if (qtm__mesh_reserve_vertices(b->m, n))
+        return nomem(b);
+    memcpy(b->m->coords, am->pts, 2 * n * sizeof(double));
+    b->m->nv = n;
+    return emit_all(b);
+}
+
+qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+{
+    *out = NULL;
+    if (n < 2)
+        return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);
+    if (n >= UINT32_MAX / 4)
+        return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu)", n);
+    amesher am;
+    memset(&am, 0, sizeof am);
+    am.n = n;
+    am.pts = pts;
+    am.b.ctx = ctx;
+    am.b.n = n;
+    am.b.pts = pts;
+    am.b.max_vertices = opt ? opt->max_vertices : 0;
+    int rr = qtm_root_init(&am.root, 2, n, pts, qtm_key_max_level(2));
+    if (rr == -2)
+        return qtm__fail(ctx, QTM_ERR_INPUT,
+                         "the coordinates are too large: the root box (8 to 16 times the bounding square) "
+                         "would overflow double precision; scale the input down");
+    if (rr)
+        return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    am.b.m = qtm__mesh_new(2, 3, 0, 0);
+    qtm_status st = am.b.m ? acute_run(&am, opt) : nomem(&am.b);
+    free(am.level);
+    free(am.sorig);
+    if (am.tree.d)
+        qtm_tree_free(&am.tree);
+    abuild_free(&am.b);
+    if (st != QTM_OK) {
+        qtm_mesh_free(am.b.m);
+        return st;
+    }
+    am.b.m->n_input = n;
+    *out = am.b.m;
+    return QTM_OK;
+}
