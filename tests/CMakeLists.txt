@@ -17,3 +17,12 @@ foreach(script ${QTM_TEST_SCRIPTS})
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:qtmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
+
+# Replays the fuzz corpus of the mesher (fuzz/corpus_generate) with the fuzz target
+# built as a plain program: every input must mesh validly or fail with a message.
+add_executable(fuzz_generate_replay ${CMAKE_SOURCE_DIR}/fuzz/fuzz_generate.c)
+target_compile_definitions(fuzz_generate_replay PRIVATE QTM_FUZZ_MAIN)
+target_include_directories(fuzz_generate_replay PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(fuzz_generate_replay PRIVATE qtmesh_static m)
+add_test(NAME fuzz_generate_replay COMMAND fuzz_generate_replay ${CMAKE_SOURCE_DIR}/fuzz/corpus_generate)
+set_tests_properties(fuzz_generate_replay PROPERTIES TIMEOUT 900)
