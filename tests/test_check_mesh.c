@@ -286,6 +286,59 @@ static void test_random_tjunctions(qtm_context *ctx)
 #undef V
 }
 
+static void test_pslg(qtm_context *ctx)
+{
+    /* square split by the diagonal 0-2 */
+    const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const uint32_t t[] = {0, 1, 2, 0, 2, 3};
+    qtm_mesh *m = make(4, xy, 2, t);
+    const uint32_t segs[] = {0, 1, 2, 0, 1, 3};
+    const double holes[] = {0.75, 0.25, 2.0, 2.0};
+    qtm_check_pslg pg = {segs, 2, holes + 2, 1};
+    qtm_check_report r;
+    EXPECT(qtm_check_mesh_pslg(ctx, m, xy, 4, &pg, &r) == QTM_OK);
+    EXPECT(r.valid && r.num_segments == 2 && r.num_missing_segments == 0 && r.num_holes == 1 &&
+           r.num_covered_holes == 0);
+    pg.nseg = 3; /* 1-3 is the other diagonal: not an edge */
+    pg.holes = holes; /* (0.75, 0.25) is inside triangle 0 */
+    EXPECT(qtm_check_mesh_pslg(ctx, m, xy, 4, &pg, &r) == QTM_OK);
+    EXPECT(!r.valid && r.num_missing_segments == 1 && r.first_missing_segment == 2);
+    EXPECT(r.num_covered_holes == 1 && r.first_covered_hole == 0);
+    qtm_mesh_free(m);
+    /* a long segment through collinear mesh vertices, in a grid with uniform diagonals */
+    size_t n = 20, w = n + 1;
+    m = qtm__mesh_new(2, 3, w * w, 2 * n * n);
+    for (size_t j = 0; j < w; j++)
+        for (size_t i = 0; i < w; i++) {
+            m->coords[2 * (j * w + i)] = 0.1 * (double)i;
+            m->coords[2 * (j * w + i) + 1] = 0.1 * (double)j;
+        }
+    m->nv = w * w;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            uint32_t a = (uint32_t)(j * w + i), b = a + 1, c = a + (uint32_t)w + 1, d = a + (uint32_t)w;
+            uint32_t x[6] = {a, b, c, a, c, d};
+            memcpy(m->elems + 6 * (j * n + i), x, sizeof x);
+        }
+    m->ne = 2 * n * n;
+    /* input: the four corners and the centre; segments: bottom side, main diagonal
+     * (chains of edges), the other diagonal (crosses every diagonal edge: missing) */
+    double in[10];
+    const size_t corner[5] = {0, n, n * w + n, n * w, (n / 2) * w + n / 2};
+    for (int k = 0; k < 5; k++) {
+        in[2 * k] = m->coords[2 * corner[k]];
+        in[2 * k + 1] = m->coords[2 * corner[k] + 1];
+    }
+    const uint32_t s2[] = {0, 1, 0, 2, 4, 2, 1, 3};
+    qtm_check_pslg p2 = {s2, 3, NULL, 0};
+    EXPECT(qtm_check_mesh_pslg(ctx, m, in, 5, &p2, &r) == QTM_OK);
+    EXPECT(r.valid && r.num_missing_segments == 0 && r.num_segments == 3);
+    p2.nseg = 4;
+    EXPECT(qtm_check_mesh_pslg(ctx, m, in, 5, &p2, &r) == QTM_OK);
+    EXPECT(!r.valid && r.num_missing_segments == 1 && r.first_missing_segment == 3);
+    qtm_mesh_free(m);
+}
+
 int main(void)
 {
     qtm_context *ctx = qtm_context_new();
@@ -299,6 +352,7 @@ int main(void)
     test_misc(ctx);
     test_grid(ctx);
     test_random_tjunctions(ctx);
+    test_pslg(ctx);
     qtm_context_free(ctx);
     if (failures)
         fprintf(stderr, "%d check(s) failed\n", failures);

@@ -59,6 +59,17 @@ rc=$(run "$B/mesh_missing_input.ele")
 # an unreadable --input is exit 1 with file:line
 rc=$(run "$T/sq.ele" --input "$B/node_nan.node")
 [ "$rc" = 1 ] && grep -q "node_nan.node:3:" "$T/err" || { echo "FAIL bad --input: $rc"; cat "$T/err"; fail=1; }
+# against a .poly: segments must be chains of mesh edges, hole points uncovered
+printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n' >"$T/sq.poly"
+rc=$(run "$T/sq.ele" --input "$T/sq.poly")
+[ "$rc" = 0 ] || { echo "FAIL square vs poly: exit $rc"; cat "$T/out" "$T/err"; fail=1; }
+has "input_segments +4 +\(4 chains of mesh edges\)"
+printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n2 0\n1 1 2\n2 2 4\n1\n1 0.75 0.25\n' >"$T/bad.poly"
+rc=$(run "$T/sq.ele" --input "$T/bad.poly")
+[ "$rc" = 1 ] || { echo "FAIL square vs bad poly: exit $rc"; cat "$T/out" "$T/err"; fail=1; }
+has "missing_segments +1 +FAIL"
+has "covered_holes +1 +FAIL"
+has "first segment not in the mesh: 1"
 # stats: the same report, exit 0 for a readable invalid mesh, 1 for an unreadable one
 "$Q" stats "$B/mesh_overlap.ele" >"$T/out" 2>"$T/err"
 rc=$?

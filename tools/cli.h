@@ -49,6 +49,10 @@ int cli_is_input_ext(const char *path);
 /* Writes s as a JSON string literal (quoted, escaped). */
 void cli_json_string(FILE *f, const char *s);
 
+/* Checks m against the input (points; segments and holes when the input has them). */
+qtm_status cli_check_against(qtm_context *ctx, const qtm_mesh *m, const qtm_input *in,
+                             qtm_check_report *rep);
+
 /* Prints the check report as text or JSON (stdout). */
 void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
                       const char *mesh_name);

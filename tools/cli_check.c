@@ -95,8 +95,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         goto done;
     }
     qtm_check_report rep;
-    st = qtm_check_mesh(ctx, m, in ? qtm_input_points(in) : NULL,
-                        in ? qtm_input_num_points(in) : 0, &rep);
+    st = cli_check_against(ctx, m, in, &rep);
     if (st) {
         fprintf(stderr, "qtmesh %s: %s: %s\n", cmd, path, qtm_context_message(ctx));
         rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;

@@ -190,7 +190,7 @@ int cli_mesh(int argc, char **argv)
     }
     if (stats) {
         qtm_check_report rep;
-        st = qtm_check_mesh(ctx, m, qtm_input_points(in), qtm_input_num_points(in), &rep);
+        st = cli_check_against(ctx, m, in, &rep);
         if (st) {
             fprintf(stderr, "qtmesh mesh: checking the mesh: %s\n", qtm_context_message(ctx));
             rc = cli_exit_code(st);

@@ -63,6 +63,8 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         {"boundary_crossings", r->num_boundary_crossings, 1},
         {"bad_windings", r->num_winding_bad, 1},
         {"missing_input_points", r->num_missing_input, 1},
+        {"missing_segments", r->num_missing_segments, 1},
+        {"covered_holes", r->num_covered_holes, 1},
         {"unused_vertices", r->num_unused_vertices, 0},
     };
     const size_t nrows = sizeof rows / sizeof rows[0];
@@ -95,6 +97,8 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         fprintf(f, "],\n  \"checks\": {\n");
         for (size_t i = 0; i < nrows; i++)
             fprintf(f, "    \"%s\": %zu,\n", rows[i].name, rows[i].count);
+        fprintf(f, "    \"segments\": %zu,\n    \"holes\": %zu,\n", r->num_segments,
+                r->num_holes);
         fprintf(f, "    \"input_points\": %zu,\n    \"winding_samples\": %zu,\n"
                    "    \"overlap\": %s\n  },\n",
                 r->num_input, r->num_winding_samples, r->overlap ? "true" : "false");
@@ -125,6 +129,12 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
     if (r->num_input)
         fprintf(f, "  %-22s %12zu  (%zu present bit-exact)\n", "input_points", r->num_input,
                 r->num_input - r->num_missing_input);
+    if (r->num_segments)
+        fprintf(f, "  %-22s %12zu  (%zu chains of mesh edges)\n", "input_segments",
+                r->num_segments, r->num_segments - r->num_missing_segments);
+    if (r->num_holes)
+        fprintf(f, "  %-22s %12zu  (%zu empty)\n", "holes", r->num_holes,
+                r->num_holes - r->num_covered_holes);
     fprintf(f, "  %-22s %12zu  (%s)\n", "winding_samples", r->num_winding_samples,
             r->overlap ? "overlap FOUND" : "no overlap");
     if (r->first_inverted >= 0)
@@ -139,6 +149,10 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
     if (r->first_hanging >= 0)
         fprintf(f, "  first hanging vertex: %lld on edge %lld-%lld (0-based)\n", r->first_hanging,
                 r->first_hanging_edge[0], r->first_hanging_edge[1]);
+    if (r->first_missing_segment >= 0)
+        fprintf(f, "  first segment not in the mesh: %lld (0-based)\n", r->first_missing_segment);
+    if (r->first_covered_hole >= 0)
+        fprintf(f, "  first hole point inside a triangle: %lld (0-based)\n", r->first_covered_hole);
     if (r->first_missing_input >= 0)
         fprintf(f, "  first missing input point: %lld (0-based)\n", r->first_missing_input);
     fprintf(f, "meets: aspect4 %s, nonobtuse %s, acute %s\n", r->meets_aspect4 ? "yes" : "no",

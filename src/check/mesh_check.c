@@ -250,10 +250,68 @@ static void init_report(qtm_check_report *rep, const qtm_mesh *m)
     rep->first_folded[0] = rep->first_folded[1] = -1;
     rep->first_hanging = rep->first_hanging_edge[0] = rep->first_hanging_edge[1] = -1;
     rep->first_missing_input = rep->first_duplicate_vertex = -1;
+    rep->first_missing_segment = rep->first_covered_hole = -1;
+}
+
+/* ---- segments and holes ------------------------------------------------------------ */
+
+/* 1 when y is on the closed segment [x, w] and differs from x. */
+static int toward(const double *x, const double *w, const double *y)
+{
+    if (y[0] == x[0] && y[1] == x[1])
+        return 0;
+    if (y[0] == w[0] && y[1] == w[1])
+        return 1;
+    return qtm_check_on_open_segment(x, w, y);
+}
+
+/* Walks mesh edges from vertex u to vertex w along the segment; 1 when it arrives. */
+static int segment_is_chain(const chk *c, uint32_t u, uint32_t w)
+{
+    const double *pw = P(c, w);
+    uint32_t x = u;
+    for (size_t steps = 0; x != w; steps++) {
+        if (steps > c->m->nv)
+            return 0;
+        const double *px = P(c, x);
+        uint32_t next = UINT32_MAX;
+        for (size_t k = c->off[x]; k < c->off[x + 1] && next == UINT32_MAX; k++) {
+            uint32_t h = c->he[k], t3 = 3 * (h / 3);
+            uint32_t y = c->dst[k], z = c->m->elems[t3 + (h % 3 + 2) % 3]; /* next, prev */
+            if (toward(px, pw, P(c, y)))
+                next = y;
+            else if (toward(px, pw, P(c, z)))
+                next = z;
+        }
+        if (next == UINT32_MAX)
+            return 0;
+        x = next;
+    }
+    return 1;
+}
+
+/* 1 when p lies strictly inside triangle t. */
+static int strictly_inside(const chk *c, size_t t, const double *p)
+{
+    const uint32_t *e = c->m->elems + 3 * t;
+    const double *a = P(c, e[0]), *b = P(c, e[1]), *d = P(c, e[2]);
+    if ((p[0] < a[0] && p[0] < b[0] && p[0] < d[0]) || (p[0] > a[0] && p[0] > b[0] && p[0] > d[0]) ||
+        (p[1] < a[1] && p[1] < b[1] && p[1] < d[1]) || (p[1] > a[1] && p[1] > b[1] && p[1] > d[1]))
+        return 0;
+    int o1 = qtm_check_orient2d(a, b, p), o2 = qtm_check_orient2d(b, d, p),
+        o3 = qtm_check_orient2d(d, a, p);
+    return o1 != 0 && o1 == o2 && o2 == o3;
 }
 
 qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
                           size_t n_input, qtm_check_report *rep)
+{
+    return qtm_check_mesh_pslg(ctx, m, input_pts, n_input, NULL, rep);
+}
+
+qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
+                               size_t n_input, const qtm_check_pslg *pslg,
+                               qtm_check_report *rep)
 {
     init_report(rep, m);
     qtm_status st = qtm_mesh_quality(ctx, m, &rep->quality);
@@ -270,6 +328,8 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
     unsigned char *used = calloc(nv ? nv : 1, 1);
     c.off = calloc(nv + 1, sizeof *c.off);
     uint32_t *table = NULL;
+    uint32_t *in_vert = NULL; /* vertex of each input point (segments), or UINT32_MAX */
+    const int want_segs = pslg && pslg->nseg && input_pts;
     qtm_check_bvh ct = {0};
     uint32_t *ids = NULL;
     if (!used || !c.off)
@@ -421,18 +481,27 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
         }
         if (input_pts) {
             rep->num_input = n_input;
+            if (want_segs) {
+                in_vert = malloc((n_input ? n_input : 1) * sizeof *in_vert);
+                if (!in_vert)
+                    goto nomem;
+            }
             for (size_t i = 0; i < n_input; i++) {
                 double qx = input_pts[2 * i], qy = input_pts[2 * i + 1];
                 int found = 0;
+                uint32_t at = UINT32_MAX;
                 if (isfinite(qx) && isfinite(qy))
                     for (size_t h = hash_xy(qx, qy, mask); table[h] != UINT32_MAX;
                          h = (h + 1) & mask) {
                         const double *o = P(&c, table[h]);
                         if (o[0] == qx && o[1] == qy) {
                             found = same_bits(o[0], qx) && same_bits(o[1], qy);
+                            at = found ? table[h] : UINT32_MAX;
                             break;
                         }
                     }
+                if (in_vert)
+                    in_vert[i] = at;
                 if (!found && rep->num_missing_input++ == 0)
                     rep->first_missing_input = (long long)i;
             }
@@ -514,11 +583,37 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *inp
     }
     rep->overlap = rep->num_boundary_crossings > 0 || rep->num_winding_bad > 0;
 
+    /* 6. PSLG: every segment a chain of mesh edges; no hole point covered. */
+    if (pslg && rep->num_nonfinite == 0) {
+        rep->num_segments = want_segs ? pslg->nseg : 0;
+        for (size_t i = 0; want_segs && i < pslg->nseg; i++) {
+            uint32_t a = pslg->segments[2 * i], b = pslg->segments[2 * i + 1];
+            int ok = a < n_input && b < n_input && in_vert[a] != UINT32_MAX &&
+                     in_vert[b] != UINT32_MAX &&
+                     (in_vert[a] == in_vert[b] || segment_is_chain(&c, in_vert[a], in_vert[b]));
+            if (!ok && rep->num_missing_segments++ == 0)
+                rep->first_missing_segment = (long long)i;
+        }
+        rep->num_holes = pslg->nholes;
+        for (size_t i = 0; i < pslg->nholes; i++) {
+            const double *p = pslg->holes + 2 * i;
+            int covered = 0;
+            for (size_t t = 0; t < ne && !covered; t++) {
+                const uint32_t *e = m->elems + 3 * t;
+                if (e[0] < nv && e[1] < nv && e[2] < nv)
+                    covered = strictly_inside(&c, t, p);
+            }
+            if (covered && rep->num_covered_holes++ == 0)
+                rep->first_covered_hole = (long long)i;
+        }
+    }
+
     rep->valid = m->ne > 0 && rep->num_bad_elements == 0 && rep->num_nonfinite == 0 &&
                  rep->num_duplicate_vertices == 0 && rep->num_inverted == 0 &&
                  rep->num_zero_area == 0 && rep->num_nonmanifold_edges == 0 &&
                  rep->num_folded_edges == 0 && rep->num_hanging == 0 && !rep->overlap &&
-                 rep->num_missing_input == 0;
+                 rep->num_missing_input == 0 && rep->num_missing_segments == 0 &&
+                 rep->num_covered_holes == 0;
     qtm_check_requirements(rep);
     st = QTM_OK;
     goto done;
@@ -528,6 +623,7 @@ done:
     qtm_check_bvh_free(&ct);
     free(ids);
     free(table);
+    free(in_vert);
     free(used);
     free(c.off);
     free(c.he);

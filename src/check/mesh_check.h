@@ -19,7 +19,8 @@
  *    triangle next to each boundary edge (up to QTM_CHECK_MAX_SAMPLES of them, fewer
  *    when there are very many boundary edges) is covered exactly once (winding number
  *    of the boundary chain == 1);
- *  - with input points: every input point is a vertex, bit-exact.
+ *  - with input points: every input point is a vertex, bit-exact;
+ *  - with a PSLG (qtm_check_mesh_pslg): segments are chains of edges, holes are empty.
  * Unused vertices are counted but do not make a mesh invalid.
  * Cost: O(n log n) time and about 40 bytes per triangle of extra memory (5e7
  * triangles: under a minute on one core). */
@@ -59,10 +60,15 @@ typedef struct qtm_check_report {
     int meets_nonobtuse;            /* max angle <= 90 + 1e-9 */
     int meets_acute;                /* angles in [36.87-1e-9, 80+1e-9], aspect <= 5/3+1e-12 */
     int meets_aspect4;              /* aspect <= 4 (1 + 1e-12) */
+    size_t num_segments;            /* input segments checked (qtm_check_mesh_pslg) */
+    size_t num_missing_segments;    /* segments that are not a chain of mesh edges */
+    size_t num_holes;               /* hole points checked */
+    size_t num_covered_holes;       /* hole points strictly inside some triangle */
     /* First offender of each kind, for messages (-1: none). */
     long long first_bad_element, first_inverted, first_zero_area;
     long long first_nonmanifold[2], first_folded[2], first_hanging, first_hanging_edge[2];
     long long first_missing_input, first_duplicate_vertex;
+    long long first_missing_segment, first_covered_hole;
 } qtm_check_report;
 
 /* Checks m (2D triangles). input_pts holds n_input points (x,y pairs) that must all be
@@ -72,6 +78,23 @@ typedef struct qtm_check_report {
  * QTM_ERR_LIMIT for more than 2^32-1 half-edges, QTM_ERR_NOMEM out of memory. */
 qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
                           size_t n_input, qtm_check_report *rep);
+
+/* PSLG input for qtm_check_mesh_pslg: segments as pairs of 0-based indices into the
+ * input points, hole points (x, y pairs). */
+typedef struct qtm_check_pslg {
+    const uint32_t *segments;
+    size_t nseg;
+    const double *holes;
+    size_t nholes;
+} qtm_check_pslg;
+
+/* qtm_check_mesh plus, when pslg is not NULL: every segment must be a chain of mesh
+ * edges between the vertices of its two input points (needs input_pts), and no hole
+ * point may lie strictly inside a triangle. Both are part of "valid". Holes cost
+ * O(#holes * #triangles). */
+qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
+                               size_t n_input, const qtm_check_pslg *pslg,
+                               qtm_check_report *rep);
 
 /* Fills the "meets_*" fields of rep from rep->quality (used by qtm_check_mesh). */
 void qtm_check_requirements(qtm_check_report *rep);
