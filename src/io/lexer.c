@@ -196,13 +196,16 @@ qtm_status qtm_io_lex_int(qtm_lexer *lx, const char *what, long long lo, long lo
         return qtm_io_lex_error(lx, "%s: expected an integer, found '%s'", what, c);
     }
     unsigned long long v = 0;
-    int over = 0;
-    for (; *s >= '0' && *s <= '9'; s++) {
+    int over = 0, nd = 0;
+    for (; *s >= '0' && *s <= '9'; s++, nd++) {
         unsigned d = (unsigned)(*s - '0');
-        if (v > (9223372036854775807ULL - d) / 10)
-            over = 1;
-        else
+        if (nd < 18) { /* 18 digits cannot overflow */
             v = v * 10 + d;
+        } else if (over || v > (9223372036854775807ULL - d) / 10) {
+            over = 1;
+        } else {
+            v = v * 10 + d;
+        }
     }
     if (*s) {
         char c[40];
