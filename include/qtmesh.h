@@ -114,6 +114,10 @@ typedef struct qtm_options {
                                  them and record a warning */
     double max_size;          /* user size field, constant part: no element edge longer
                                  than this (0 = off, default) */
+    /* ---- size reduction (src/improve/coarsen.c, docs/coarsening.md) ---- */
+    int coarsen;              /* 0: off (default); 1: remove Steiner vertices while
+                                 keeping the guarantee (aspect and angle bounds,
+                                 input points, the root box, max_size) */
 } qtm_options;
 /* Fills in the documented defaults. */
 QTM_API void qtm_options_init(qtm_options *opt);

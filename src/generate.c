@@ -2,6 +2,8 @@
  * the mesher of the requested guarantee. */
 #include "core.h"
 #include "mesh2d/aspect_mesher.h"
+#include "mesh2d/pslg_mesher.h"
+#include "improve/coarsen.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,7 @@ void qtm_options_init(qtm_options *opt)
     opt->max_vertices = 0;
     opt->strict = 0;
     opt->max_size = 0.0;
+    opt->coarsen = 0;
 }
 
 typedef struct order_ctx {
@@ -133,11 +136,17 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
                              in->pts[i]);
-    if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0)
-        return qtm__fail(ctx, QTM_ERR_USAGE,
-                         "the input has %zu segments, %zu holes and %zu regions: meshing segments and "
-                         "polygons (Theorems 6-8) is not implemented yet; give the points alone",
-                         in->nseg, in->nhole, in->nregion);
+    if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0) {
+        /* Theorems 6-8: polygonal domains (src/mesh2d/pslg_mesher.c) */
+        if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+            return qtm__fail(ctx, QTM_ERR_USAGE,
+                             "the input has segments: only the aspect-ratio guarantee is implemented for "
+                             "polygonal domains (Theorems 6-8)");
+        if (in->nseg == 0)
+            return qtm__fail(ctx, QTM_ERR_INPUT, "the input has %zu holes and %zu regions but no segments",
+                             in->nhole, in->nregion);
+        return qtm_mesh_pslg(ctx, in, opt, out);
+    }
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
     double *uniq = NULL;
@@ -149,6 +158,14 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
     qtm_mesh *m = NULL;
     if (st == QTM_OK)
         st = qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
+    qtm_coarsen_params cp;
+    if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
+        st = qtm_coarsen(ctx, m, &cp, NULL);
+        if (st != QTM_OK) {
+            qtm_mesh_free(m);
+            m = NULL;
+        }
+    }
     free(uniq);
     if (st != QTM_OK) {
         free(map);

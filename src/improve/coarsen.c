@@ -1,0 +1,507 @@
+/* Steiner vertex removal with min-max aspect star re-triangulation, plus improving
+ * edge flips (see coarsen.h and docs/coarsening.md).
+ *
+ * Data: the element array itself (3 corners per triangle, counterclockwise), a
+ * neighbour array nb[3t+e] = triangle across edge e (corner e to corner e+1) or NONE on
+ * the boundary, and vt[v] = one live triangle at v (NONE: removed or unused). Removed
+ * triangles are marked by a first corner of NONE and squeezed out at the end. Work
+ * queue of vertices (FIFO, each vertex at most once in it), so the run is
+ * deterministic: the same mesh gives the same output. */
+#include "coarsen.h"
+#include "../geom/predicates.h"
+#include "../geom/tri_quality.h"
+#include "../mesh2d/polygon_triangulate.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NONE UINT32_MAX
+/* Stars with more triangles than this are not removed (the link polygon of an
+ * interior vertex has one vertex per triangle, a boundary one has one more). */
+#define MAX_STAR (QTM_POLY_MAX)
+
+typedef struct cz {
+    qtm_context *ctx;
+    const qtm_coarsen_params *p;
+    double bound;       /* accepted aspect ratio (qtm_tri_aspect) */
+    double edge2;       /* squared max_edge (0: none) */
+    uint32_t *T;        /* m->elems */
+    uint32_t *nb;
+    uint32_t *vt;
+    const double *X;    /* m->coords */
+    size_t nt, nv, n_input;
+    uint32_t *queue;    /* ring buffer of nv entries */
+    uint8_t *inq;
+    size_t qhead, qlen;
+    qtm_coarsen_stats *st;
+} cz;
+
+static int corner_of(const uint32_t *T, uint32_t t, uint32_t v)
+{
+    return T[3 * t] == v ? 0 : T[3 * t + 1] == v ? 1 : 2;
+}
+
+static void push(cz *c, uint32_t v)
+{
+    if (v < c->n_input || c->inq[v] || c->vt[v] == NONE)
+        return;
+    c->inq[v] = 1;
+    c->queue[(c->qhead + c->qlen) % c->nv] = v;
+    c->qlen++;
+}
+
+/* x = a - b; returns 1 when the subtraction was exact (Shewchuk's Two-Diff tail). */
+static int diff_exact(double a, double b, double *x)
+{
+    double d = a - b, bv = a - d, av = d + bv;
+    *x = d;
+    return (a - av) + (bv - b) == 0.0;
+}
+
+/* 1 when the angle at o of the triangle o, p, q is at most 90 degrees, decided
+ * exactly: the sign of (p - o).(q - o) >= 0. When a coordinate difference is not exact
+ * or a product might leave the safe range, answers 0 (treated as obtuse: the change is
+ * refused, never wrongly accepted). */
+static int angle_not_obtuse(const double *o, const double *p, const double *q)
+{
+    double u[2], v[2];
+    if (!diff_exact(p[0], o[0], &u[0]) || !diff_exact(p[1], o[1], &u[1]) || !diff_exact(q[0], o[0], &v[0]) ||
+        !diff_exact(q[1], o[1], &v[1])) {
+        /* fall back on a filtered floating-point answer */
+        double dot = (p[0] - o[0]) * (q[0] - o[0]) + (p[1] - o[1]) * (q[1] - o[1]);
+        double mag = fabs(p[0] - o[0]) * fabs(q[0] - o[0]) + fabs(p[1] - o[1]) * fabs(q[1] - o[1]);
+        return isfinite(mag) && dot > 1e-12 * mag;
+    }
+    double e[4];
+    int n = 0;
+    for (int k = 0; k < 2; k++) {
+        double a = u[k], b = v[k];
+        if (a == 0.0 || b == 0.0)
+            continue;
+        if (!(fabs(a) >= 1e-140 && fabs(a) <= 1e140 && fabs(b) >= 1e-140 && fabs(b) <= 1e140))
+            return 0;
+        double pr = a * b, err = fma(a, b, -pr);
+        double add[2] = {err, pr};
+        for (int j = 0; j < 2; j++) { /* Grow-Expansion: e += add[j], exactly */
+            double qv = add[j];
+            for (int i = 0; i < n; i++) {
+                double sum = qv + e[i], bvirt = sum - qv, avirt = sum - bvirt;
+                e[i] = (qv - avirt) + (e[i] - bvirt);
+                qv = sum;
+            }
+            e[n++] = qv;
+        }
+    }
+    for (int i = n - 1; i >= 0; i--)
+        if (e[i] != 0.0)
+            return e[i] > 0.0;
+    return 1; /* exactly a right angle */
+}
+
+/* Does the triangle a, b, c meet every requirement of a new triangle? */
+static int tri_ok(const cz *c, const double *a, const double *b, const double *d)
+{
+    if (qtm_pred_orient2d(a, b, d) <= 0)
+        return 0;
+    if (!(qtm_tri_aspect(a, b, d) <= c->bound))
+        return 0;
+    if (c->edge2 > 0.0) {
+        const double *q[3] = {a, b, d};
+        for (int i = 0; i < 3; i++) {
+            double dx = q[(i + 1) % 3][0] - q[i][0], dy = q[(i + 1) % 3][1] - q[i][1];
+            if (!(dx * dx + dy * dy <= c->edge2))
+                return 0;
+        }
+    }
+    if (c->p->nonobtuse &&
+        (!angle_not_obtuse(a, b, d) || !angle_not_obtuse(b, d, a) || !angle_not_obtuse(d, a, b)))
+        return 0;
+    return 1;
+}
+
+static double tri_aspect_idx(const cz *c, uint32_t a, uint32_t b, uint32_t d)
+{
+    return qtm_tri_aspect(&c->X[2 * a], &c->X[2 * b], &c->X[2 * d]);
+}
+
+/* The star of u, counterclockwise: tris[j] with u at corner cor[j], link vertex
+ * link[j] -> link[j+1] opposite u. Returns the number of triangles, or -1 when more
+ * than MAX_STAR. *bnd = 1 for a vertex on the boundary (then link has d+1 entries,
+ * link[0] and link[d] on the boundary), 0 for an interior one (link has d entries). */
+static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MAX_STAR + 1],
+                uint32_t link[MAX_STAR + 2], int *bnd)
+{
+    const uint32_t *T = c->T, *nb = c->nb;
+    uint32_t t0 = c->vt[u], t = t0;
+    *bnd = 0;
+    /* rotate clockwise (across edge u -> a) until the boundary or back at t0 */
+    for (int s = 0;; s++) {
+        if (s > MAX_STAR)
+            return -1;
+        int i = corner_of(T, t, u);
+        uint32_t o = nb[3 * t + i];
+        if (o == NONE) {
+            *bnd = 1;
+            break;
+        }
+        t = o;
+        if (t == t0)
+            break;
+    }
+    uint32_t start = t;
+    int d = 0;
+    for (;;) {
+        if (d >= MAX_STAR)
+            return -1;
+        int i = corner_of(T, t, u);
+        tris[d] = t;
+        cor[d] = i;
+        link[d] = T[3 * t + (i + 1) % 3];
+        d++;
+        uint32_t o = nb[3 * t + (i + 2) % 3]; /* across b -> u: counterclockwise */
+        if (o == NONE) {
+            if (!*bnd)
+                return -1; /* cannot happen in a valid mesh */
+            link[d] = T[3 * t + (i + 2) % 3];
+            return d;
+        }
+        if (*bnd == 0 && o == start)
+            return d;
+        t = o;
+    }
+}
+
+/* Tries to remove vertex u. Returns 1 when removed. */
+static int try_remove(cz *c, uint32_t u)
+{
+    uint32_t tris[MAX_STAR + 1], link[MAX_STAR + 2];
+    int cor[MAX_STAR + 1], bnd;
+    if (u < c->n_input || c->vt[u] == NONE)
+        return 0;
+    c->st->attempts++;
+    int d = star(c, u, tris, cor, link, &bnd);
+    if (d < 0)
+        return 0;
+    int np = bnd ? d + 1 : d;
+    if (np < 3 || np > QTM_POLY_MAX)
+        return 0;
+    const double *X = c->X;
+    if (bnd && qtm_pred_orient2d(&X[2 * link[0]], &X[2 * u], &X[2 * link[d]]) != 0)
+        return 0; /* a corner of the domain */
+    double v[QTM_POLY_MAX][2];
+    for (int j = 0; j < np; j++) {
+        v[j][0] = X[2 * link[j]];
+        v[j][1] = X[2 * link[j] + 1];
+    }
+    int tri[QTM_POLY_MAX][3];
+    double worst = qtm_poly_triangulate(np, (const double(*)[2])v, tri);
+    if (!(worst <= c->bound))
+        return 0;
+    int nnew = np - 2;
+    for (int s = 0; s < nnew; s++)
+        if (!tri_ok(c, v[tri[s][0]], v[tri[s][1]], v[tri[s][2]]))
+            return 0;
+    /* Outer neighbours of the polygon edges j -> j+1 (the closing edge of a boundary
+     * star has none), and the edge of each that points back into the star. */
+    uint32_t outer[QTM_POLY_MAX];
+    int back[QTM_POLY_MAX];
+    for (int j = 0; j < np; j++) {
+        outer[j] = NONE;
+        back[j] = 0;
+        if (j < d) {
+            uint32_t o = c->nb[3 * tris[j] + (cor[j] + 1) % 3];
+            outer[j] = o;
+            if (o != NONE) {
+                int k = 0;
+                while (k < 3 && c->nb[3 * o + k] != tris[j])
+                    k++;
+                if (k == 3)
+                    return 0; /* inconsistent adjacency: cannot happen */
+                back[j] = k;
+            }
+        }
+    }
+    uint32_t *T = c->T, *nb = c->nb;
+    for (int s = 0; s < nnew; s++)
+        for (int e = 0; e < 3; e++)
+            T[3 * tris[s] + e] = link[tri[s][e]];
+    for (int s = 0; s < nnew; s++)
+        for (int e = 0; e < 3; e++) {
+            int x = tri[s][e], y = tri[s][(e + 1) % 3];
+            uint32_t slot = tris[s];
+            if (y == (x + 1) % np) {
+                nb[3 * slot + e] = outer[x];
+                if (outer[x] != NONE)
+                    nb[3 * outer[x] + back[x]] = slot;
+            } else {
+                uint32_t other = NONE;
+                for (int s2 = 0; s2 < nnew && other == NONE; s2++)
+                    for (int e2 = 0; e2 < 3; e2++)
+                        if (tri[s2][e2] == y && tri[s2][(e2 + 1) % 3] == x) {
+                            other = tris[s2];
+                            break;
+                        }
+                nb[3 * slot + e] = other;
+            }
+            c->vt[link[x]] = slot;
+        }
+    for (int s = nnew; s < d; s++) {
+        T[3 * tris[s]] = NONE;
+        nb[3 * tris[s]] = nb[3 * tris[s] + 1] = nb[3 * tris[s] + 2] = NONE;
+    }
+    c->vt[u] = NONE;
+    c->st->removed++;
+    for (int j = 0; j < np; j++)
+        push(c, link[j]);
+    return 1;
+}
+
+/* One sweep of improving flips over all live triangles. Returns the number of flips. */
+static size_t flip_sweep(cz *c)
+{
+    uint32_t *T = c->T, *nb = c->nb;
+    const double *X = c->X;
+    size_t flips = 0;
+    for (uint32_t t1 = 0; t1 < c->nt; t1++) {
+        if (T[3 * t1] == NONE)
+            continue;
+        for (int e = 0; e < 3; e++) {
+            uint32_t t2 = nb[3 * t1 + e];
+            if (t2 == NONE || t2 < t1)
+                continue;
+            uint32_t a = T[3 * t1 + e], b = T[3 * t1 + (e + 1) % 3], d1 = T[3 * t1 + (e + 2) % 3];
+            int f = corner_of(T, t2, b);
+            if (T[3 * t2 + (f + 1) % 3] != a)
+                continue; /* cannot happen */
+            uint32_t d2 = T[3 * t2 + (f + 2) % 3];
+            double old = fmax(tri_aspect_idx(c, a, b, d1), tri_aspect_idx(c, b, a, d2));
+            double nw = fmax(tri_aspect_idx(c, a, d2, d1), tri_aspect_idx(c, b, d1, d2));
+            if (!(nw < old * (1.0 - 1e-9)))
+                continue;
+            if (!tri_ok(c, &X[2 * a], &X[2 * d2], &X[2 * d1]) || !tri_ok(c, &X[2 * b], &X[2 * d1], &X[2 * d2]))
+                continue;
+            uint32_t n1 = nb[3 * t1 + (e + 1) % 3], n2 = nb[3 * t1 + (e + 2) % 3];
+            uint32_t n3 = nb[3 * t2 + (f + 1) % 3], n4 = nb[3 * t2 + (f + 2) % 3];
+            /* t1 = (a, d2, d1), t2 = (b, d1, d2) */
+            T[3 * t1] = a, T[3 * t1 + 1] = d2, T[3 * t1 + 2] = d1;
+            nb[3 * t1] = n3, nb[3 * t1 + 1] = t2, nb[3 * t1 + 2] = n2;
+            T[3 * t2] = b, T[3 * t2 + 1] = d1, T[3 * t2 + 2] = d2;
+            nb[3 * t2] = n1, nb[3 * t2 + 1] = t1, nb[3 * t2 + 2] = n4;
+            if (n3 != NONE)
+                for (int k = 0; k < 3; k++)
+                    if (nb[3 * n3 + k] == t2)
+                        nb[3 * n3 + k] = t1;
+            if (n1 != NONE)
+                for (int k = 0; k < 3; k++)
+                    if (nb[3 * n1 + k] == t1)
+                        nb[3 * n1 + k] = t2;
+            c->vt[a] = t1;
+            c->vt[b] = t2;
+            c->vt[d1] = t1;
+            c->vt[d2] = t1;
+            push(c, a);
+            push(c, b);
+            push(c, d1);
+            push(c, d2);
+            flips++;
+            break; /* t1 changed: go on with the next triangle */
+        }
+    }
+    return flips;
+}
+
+/* Neighbours from the vertex -> triangle incidence (CSR). Returns -1 out of memory,
+ * -2 for a mesh that is not an oriented manifold (an edge used twice the same way or
+ * by three triangles). */
+static int build_adjacency(cz *c)
+{
+    size_t nv = c->nv, nt = c->nt;
+    uint32_t *T = c->T;
+    size_t *start = calloc(nv + 1, sizeof *start);
+    uint32_t *inc = malloc((nt > 0 ? 3 * nt : 1) * sizeof *inc);
+    if (!start || !inc) {
+        free(start);
+        free(inc);
+        return -1;
+    }
+    for (size_t k = 0; k < 3 * nt; k++)
+        start[T[k] + 1]++;
+    for (size_t v = 0; v < nv; v++)
+        start[v + 1] += start[v];
+    for (size_t t = 0; t < nt; t++)
+        for (int e = 0; e < 3; e++)
+            inc[start[T[3 * t + e]]++] = (uint32_t)t;
+    for (size_t v = nv; v > 0; v--)
+        start[v] = start[v - 1];
+    start[0] = 0;
+    int rc = 0;
+    for (size_t v = 0; v < nv; v++)
+        c->vt[v] = start[v] < start[v + 1] ? inc[start[v]] : NONE;
+    for (size_t t = 0; t < nt && !rc; t++)
+        for (int e = 0; e < 3; e++) {
+            uint32_t a = T[3 * t + e], b = T[3 * t + (e + 1) % 3];
+            uint32_t found = NONE;
+            int count = 0;
+            for (size_t k = start[b]; k < start[b + 1]; k++) {
+                uint32_t o = inc[k];
+                if (o == t)
+                    continue;
+                int i = corner_of(T, o, b);
+                if (T[3 * o + (i + 1) % 3] == a) {
+                    found = o;
+                    count++;
+                }
+                if (T[3 * o + (i + 2) % 3] == a)
+                    rc = -2; /* o has edge a -> b too, the same way as t: a fold */
+            }
+            if (count > 1)
+                rc = -2;
+            c->nb[3 * t + e] = found;
+        }
+    free(start);
+    free(inc);
+    return rc;
+}
+
+/* Squeezes out removed triangles and vertices. */
+static void compact(cz *c, qtm_mesh *m, uint32_t *newidx)
+{
+    size_t nv = 0;
+    for (size_t v = 0; v < c->nv; v++) {
+        if (v < c->n_input || c->vt[v] != NONE) {
+            newidx[v] = (uint32_t)nv;
+            if (nv != v) {
+                m->coords[2 * nv] = m->coords[2 * v];
+                m->coords[2 * nv + 1] = m->coords[2 * v + 1];
+                if (m->vert_marker)
+                    m->vert_marker[nv] = m->vert_marker[v];
+            }
+            nv++;
+        } else {
+            newidx[v] = NONE;
+        }
+    }
+    size_t ne = 0;
+    for (size_t t = 0; t < c->nt; t++) {
+        if (c->T[3 * t] == NONE)
+            continue;
+        for (int e = 0; e < 3; e++)
+            c->T[3 * ne + e] = newidx[c->T[3 * t + e]];
+        if (m->elem_attr)
+            m->elem_attr[ne] = m->elem_attr[t];
+        ne++;
+    }
+    m->nv = nv;
+    m->ne = ne;
+}
+
+int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
+{
+    memset(p, 0, sizeof *p);
+    p->max_rounds = 4;
+    p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
+    switch (opt->guarantee) {
+    case QTM_GUARANTEE_ASPECT:
+        /* a hair below 4, so that any checker's rounding still sees <= 4 */
+        p->max_aspect = 4.0 * (1.0 - 1e-12);
+        return 0;
+    case QTM_GUARANTEE_NONOBTUSE:
+        /* exactly 2: the isosceles right triangles of these meshes have aspect ratio
+         * 2 exactly (power-of-two coordinates), and rounding of other triangles is
+         * far inside the 1e-12 the checker allows */
+        p->max_aspect = 2.0;
+        p->nonobtuse = 1;
+        return 0;
+    default:
+        return -1;
+    }
+}
+
+qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *p, qtm_coarsen_stats *stats)
+{
+    qtm_coarsen_stats local;
+    if (!stats)
+        stats = &local;
+    memset(stats, 0, sizeof *stats);
+    if (!m || !p)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: no mesh or no parameters");
+    stats->nv_before = stats->nv_after = m->nv;
+    stats->ne_before = stats->ne_after = m->ne;
+    if (m->dim != 2 || m->npe != 3)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: only 2D triangle meshes can be coarsened");
+    if (!(p->max_aspect >= 1.0) || !(p->max_edge >= 0.0) || p->max_rounds < 1)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: bad parameters (aspect %g, edge %g, rounds %d)", p->max_aspect,
+                         p->max_edge, p->max_rounds);
+    if (m->edges || m->ne == 0 || m->ne >= NONE / 3 || m->nv >= NONE || m->n_input > m->nv)
+        return QTM_OK;
+    for (size_t k = 0; k < 3 * m->ne; k++)
+        if (m->elems[k] >= m->nv)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: element corner %u out of range", m->elems[k]);
+    cz c;
+    memset(&c, 0, sizeof c);
+    c.ctx = ctx;
+    c.p = p;
+    c.st = stats;
+    c.bound = p->max_aspect;
+    c.edge2 = p->max_edge > 0.0 ? p->max_edge * p->max_edge * (1.0 - 1e-12) : 0.0;
+    c.T = m->elems;
+    c.X = m->coords;
+    c.nt = m->ne;
+    c.nv = m->nv;
+    c.n_input = m->n_input;
+    c.nb = malloc(3 * c.nt * sizeof *c.nb);
+    c.vt = malloc(c.nv * sizeof *c.vt);
+    c.queue = malloc(c.nv * sizeof *c.queue);
+    c.inq = calloc(c.nv, 1);
+    qtm_status st = QTM_OK;
+    if (!c.nb || !c.vt || !c.queue || !c.inq) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
+        goto done;
+    }
+    int rc = build_adjacency(&c);
+    if (rc == -1) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
+        goto done;
+    }
+    if (rc == -2)
+        goto done; /* not a manifold mesh: leave it alone */
+    for (uint32_t v = (uint32_t)c.n_input; v < c.nv; v++)
+        push(&c, v);
+    for (int r = 0; r < p->max_rounds; r++) {
+        size_t removed0 = stats->removed;
+        size_t ops = 0;
+        while (c.qlen > 0) {
+            uint32_t u = c.queue[c.qhead];
+            c.qhead = (c.qhead + 1) % c.nv;
+            c.qlen--;
+            c.inq[u] = 0;
+            try_remove(&c, u);
+            if ((++ops & 0xfffff) == 0 && qtm__progress(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
+                st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+                break;
+            }
+        }
+        stats->rounds = r + 1;
+        if (st != QTM_OK)
+            break;
+        if (qtm__progress(ctx, "coarsen", (r + 1.0) / p->max_rounds)) {
+            st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+            break;
+        }
+        if (r + 1 == p->max_rounds || (r > 0 && stats->removed == removed0))
+            break;
+        size_t f = flip_sweep(&c);
+        stats->flips += f;
+        if (f == 0 && stats->removed == removed0)
+            break;
+    }
+    compact(&c, m, c.queue);
+    stats->nv_after = m->nv;
+    stats->ne_after = m->ne;
+done:
+    free(c.nb);
+    free(c.vt);
+    free(c.queue);
+    free(c.inq);
+    return st;
+}

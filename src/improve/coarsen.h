@@ -1,0 +1,50 @@
+/* Mesh size reduction that keeps every guarantee of the mode (docs/coarsening.md).
+ *
+ * Removes Steiner vertices (never the input points 0..n_input-1, never a corner of the
+ * root box) and re-triangulates each removed vertex's star with the min-max aspect
+ * ratio triangulation of its link polygon (src/mesh2d/polygon_triangulate.h); flips
+ * edges when that strictly lowers the larger aspect ratio of the two triangles, which
+ * opens more removals. A change is made only when every new triangle is
+ * counterclockwise by the exact orientation test and meets the quality bound, so the
+ * result is a valid conforming triangulation of the same domain (the root box, whose
+ * sides stay straight: a vertex on a side is removed only when its two neighbours on
+ * the side are collinear with it), with the input points first, unchanged and in order.
+ * Module prefix qtm_coarsen_. No state, thread-safe. */
+#ifndef QTM_IMPROVE_COARSEN_H
+#define QTM_IMPROVE_COARSEN_H
+#include "../core.h"
+
+typedef struct qtm_coarsen_params {
+    double max_aspect;  /* every new triangle: aspect ratio <= this (paper definition) */
+    int nonobtuse;      /* 1: every new triangle also has no angle above 90 degrees */
+    double max_edge;    /* every new edge at most this long (0: no limit) */
+    int max_rounds;     /* rounds of (removals, flip sweep); >= 1 */
+} qtm_coarsen_params;
+
+typedef struct qtm_coarsen_stats {
+    size_t nv_before, ne_before, nv_after, ne_after;
+    size_t removed;     /* vertices removed */
+    size_t flips;       /* edges flipped */
+    size_t attempts;    /* removal attempts */
+    int rounds;         /* rounds run */
+} qtm_coarsen_stats;
+
+/* The parameters that keep the guarantee of opt->guarantee: aspect <= 4 for
+ * QTM_GUARANTEE_ASPECT; aspect <= 2 and no obtuse angle for QTM_GUARANTEE_NONOBTUSE;
+ * max_edge = opt->max_size. Returns 0, or -1 for a guarantee the pass cannot keep
+ * (the caller then leaves the mesh alone). */
+int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p);
+
+/* Coarsens m (2D triangles, counterclockwise, conforming, as made by the meshers) in
+ * place and compacts its arrays: nv and ne shrink, vertices 0..n_input-1 keep their
+ * indices and coordinates, the other surviving vertices keep their relative order;
+ * elem_attr and vert_marker, when present, follow their elements and vertices.
+ * A mesh with boundary edges (m->edges) or more than 2^32-2 elements is left as it is.
+ * stats may be NULL. Returns QTM_OK; QTM_ERR_NOMEM (mesh unchanged) when out of
+ * memory; QTM_ERR_LIMIT when the progress callback cancelled (mesh then valid but only
+ * partly coarsened); QTM_ERR_USAGE for bad parameters or a mesh that is not 2D
+ * triangles. Cost O(k) for k triangles (bounded degree, bounded rounds). */
+qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *p,
+                       qtm_coarsen_stats *stats);
+
+#endif

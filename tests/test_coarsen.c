@@ -1,0 +1,203 @@
+/* Coarsening (src/improve/coarsen.c): with opt.coarsen = 1 every mesh is still valid,
+ * conforming, covers the root box exactly, keeps the input points bit-exact as its
+ * first vertices, has no unused vertex and meets the mode's bound; and it is much
+ * smaller. The reduction floors asserted here are conservative (docs/coarsening.md has
+ * the measured figures, which this test prints). argv[1] (tests/data) is unused. */
+#include "check/mesh_check.h"
+#include "improve/coarsen.h"
+#include "mesh_asserts.h"
+#include "point_sets.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Meshes pts with and without coarsening (both checked) and asserts the reduction. */
+static void pair(const char *name, size_t n, const double *pts, qtm_guarantee g, double bound, double floor_factor)
+{
+    char label[64];
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.guarantee = g;
+    snprintf(label, sizeof label, "%s", name);
+    tma_result a = tma_mesh_and_check(label, n, pts, &opt, bound);
+    opt.coarsen = 1;
+    snprintf(label, sizeof label, "%s coarsened", name);
+    double t0 = now();
+    tma_result b = tma_mesh_and_check(label, n, pts, &opt, bound);
+    double t1 = now();
+    TMA_CHECK(b.ok && b.n_input == a.n_input, "%s", name);
+    double f = b.nt ? (double)a.nt / (double)b.nt : 0.0;
+    printf("  %-26s reduction x%.2f (floor %.2f), generate+coarsen+check %.2fs\n", name, f, floor_factor, t1 - t0);
+    TMA_CHECK(f >= floor_factor, "%s: reduction x%.3f < %.2f", name, f, floor_factor);
+}
+
+static qtm_mesh *gen(size_t n, const double *pts, const qtm_options *opt)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    qtm_mesh *m = NULL;
+    if (ctx && qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, pts) == QTM_OK)
+        TMA_CHECK(qtm_generate(ctx, in, opt, &m) == QTM_OK, "generate: %s", qtm_context_message(ctx));
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+    return m;
+}
+
+/* Same input, same options: the same bytes. */
+static void determinism(void)
+{
+    size_t n = 3000;
+    double *p = tps_make_clusters(n, 5, 7);
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.coarsen = 1;
+    qtm_mesh *a = gen(n, p, &opt), *b = gen(n, p, &opt);
+    TMA_CHECK(a && b, "determinism: generate");
+    if (a && b) {
+        TMA_CHECK(a->nv == b->nv && a->ne == b->ne, "determinism: sizes");
+        if (a->nv == b->nv && a->ne == b->ne) {
+            TMA_CHECK(memcmp(a->coords, b->coords, 2 * a->nv * sizeof(double)) == 0, "determinism: coordinates");
+            TMA_CHECK(memcmp(a->elems, b->elems, 3 * a->ne * sizeof(uint32_t)) == 0, "determinism: elements");
+        }
+    }
+    qtm_mesh_free(a);
+    qtm_mesh_free(b);
+    free(p);
+}
+
+/* max_size: no edge of the coarsened mesh is longer than it. */
+static void max_size(void)
+{
+    size_t n = 800;
+    double *p = tps_make_uniform(n, 11);
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.max_size = 0.05;
+    opt.coarsen = 1;
+    tma_mesh_and_check("uniform max_size 0.05", n, p, &opt, 4.0);
+    qtm_mesh *m = gen(n, p, &opt);
+    TMA_CHECK(m != NULL, "max_size");
+    if (m) {
+        double worst = 0.0;
+        for (size_t t = 0; t < m->ne; t++)
+            for (int e = 0; e < 3; e++) {
+                const double *x = &m->coords[2 * m->elems[3 * t + e]];
+                const double *y = &m->coords[2 * m->elems[3 * t + (e + 1) % 3]];
+                worst = fmax(worst, hypot(y[0] - x[0], y[1] - x[1]));
+            }
+        printf("  max_size 0.05: longest edge %.6g, %zu triangles\n", worst, m->ne);
+        TMA_CHECK(worst <= 0.05, "max_size: edge %.17g > 0.05", worst);
+    }
+    qtm_mesh_free(m);
+    free(p);
+}
+
+/* Duplicates: the input map still points at the (unchanged) first vertices. */
+static void duplicates(void)
+{
+    size_t n = 1000;
+    double *p = tps_make_uniform(n, 5);
+    for (size_t i = 0; i < 100; i++) {
+        p[2 * (900 + i)] = p[2 * i];
+        p[2 * (900 + i) + 1] = p[2 * i + 1];
+    }
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.coarsen = 1;
+    tma_mesh_and_check("uniform with 100 duplicates", n, p, &opt, 4.0);
+    free(p);
+}
+
+/* The pass on its own: stats add up, a second pass keeps everything valid, and a
+ * tighter bound than the mesh has (nothing may change) is honoured. */
+static void direct(void)
+{
+    size_t n = 2000;
+    double *p = tps_make_uniform(n, 3);
+    qtm_options opt;
+    qtm_options_init(&opt);
+    qtm_mesh *m = gen(n, p, &opt);
+    TMA_CHECK(m != NULL, "direct");
+    if (!m) {
+        free(p);
+        return;
+    }
+    qtm_context *ctx = qtm_context_new();
+    qtm_coarsen_params cp;
+    TMA_CHECK(qtm_coarsen_params_for(&opt, &cp) == 0 && cp.max_aspect <= 4.0 && cp.max_aspect > 3.9999, "params");
+    qtm_coarsen_params tight = cp;
+    tight.max_aspect = 1.0; /* no triangle can meet it: nothing is removed */
+    qtm_coarsen_stats s;
+    size_t nv0 = m->nv, ne0 = m->ne;
+    TMA_CHECK(qtm_coarsen(ctx, m, &tight, &s) == QTM_OK && s.removed == 0 && m->nv == nv0 && m->ne == ne0,
+              "tight bound changed the mesh (%zu removed)", s.removed);
+    TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "coarsen: %s", qtm_context_message(ctx));
+    TMA_CHECK(s.nv_before == nv0 && s.ne_before == ne0 && s.nv_after == m->nv && s.ne_after == m->ne, "stats");
+    TMA_CHECK(s.nv_before - s.nv_after == s.removed, "removed %zu vs %zu", s.removed, s.nv_before - s.nv_after);
+    printf("  direct: %zu -> %zu triangles, %zu removed, %zu flips, %zu attempts, %d rounds\n", s.ne_before,
+           s.ne_after, s.removed, s.flips, s.attempts, s.rounds);
+    TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "second coarsen");
+    qtm_check_report rep;
+    TMA_CHECK(qtm_check_mesh(ctx, m, p, n, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+                  rep.num_unused_vertices == 0,
+              "second pass: invalid mesh");
+    printf("  second pass: %zu more removed\n", s.removed);
+    qtm_coarsen_params bad = cp;
+    bad.max_rounds = 0;
+    TMA_CHECK(qtm_coarsen(ctx, m, &bad, &s) == QTM_ERR_USAGE, "bad parameters accepted");
+    qtm_context_free(ctx);
+    qtm_mesh_free(m);
+    free(p);
+}
+
+int main(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    size_t n;
+    double *p;
+
+    p = tps_make_uniform(5000, 42);
+    pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    free(p);
+    p = tps_make_clusters(5000, 8, 9);
+    pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    free(p);
+    p = tps_make_graded_pairs(200, 1000.0);
+    pair("graded pairs 200 a=1000", 200, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    free(p);
+    p = tps_make_circle(2000);
+    pair("circle 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    free(p);
+    p = tps_make_grid(60, &n);
+    pair("grid 60x60", n, p, QTM_GUARANTEE_ASPECT, 4.0, 4.0);
+    free(p);
+    p = tps_make_near_duplicates(2000, 1e-9, 13);
+    pair("near duplicates 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 4.0);
+    free(p);
+
+    tma_max_angle = 90.0;
+    p = tps_make_uniform(2000, 21);
+    pair("nonobtuse uniform 2000", 2000, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 1.8);
+    free(p);
+    p = tps_make_grid(30, &n);
+    pair("nonobtuse grid 30x30", n, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 2.5);
+    free(p);
+    tma_max_angle = 180.0;
+
+    determinism();
+    max_size();
+    duplicates();
+    direct();
+    if (tma_failures)
+        fprintf(stderr, "%d failure(s)\n", tma_failures);
+    return tma_failures ? 1 : 0;
+}
