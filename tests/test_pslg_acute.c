@@ -6,15 +6,8 @@
  * areas sum to the triangle's, every interior edge shared by two triangles with
  * opposite orientations, boundary edges on the boundary, the base subdivision kept).
  *
- * Quality. The target is Theorem 8's: every angle >= min(18.4, beta) and aspect ratio
- * <= max(5, 1/sin beta). The construction meets it for beta <= 5 degrees and in about
- * 98% of the other cases; the rest are counted and printed, not failed (short bases:
- * atan(1/5) = 11.3 degrees at 6 base edges with the exceptional lengths 3l/2, l/2;
- * long bases with beta near 90: 9.74 degrees at worst over 33000 random cases, next
- * to the chords that bound the optimised end windows). What is asserted is the
- * measured floor, so a change that makes things worse fails: angles >= min(beta, 9.5
- * degrees), aspect <= max(7.5, 1/sin beta). docs/pslg-plan.md, section 6, says what
- * is left to do. */
+ * Quality, asserted for every case: Theorem 8's bound, every angle >= min(18.4,
+ * beta) and aspect ratio <= max(5, 1/sin beta) (1e-9 slack for rounding). */
 #include "core.h"
 #include "geom/predicates.h"
 #include "geom/tri_quality.h"
@@ -69,7 +62,6 @@ static double seg_dist(const double *p, const double *a, const double *b)
 }
 
 static double worst_angle_margin = 1e300, worst_aspect_margin = 1e300;
-static long below_target;
 static double worst_angle_beta, worst_aspect_beta;
 
 /* One case: apex angle beta (degrees), base edges len[0..m-2]. */
@@ -150,13 +142,10 @@ static void run_case(qtm_context *ctx, double beta, size_t m, const double *len,
     CHECK(base_edges == (int)m - 1, "beta %g m %zu: %d base edges kept", beta, m, base_edges);
     double sb = sin(beta * 3.14159265358979323846 / 180.0);
     double want_angle = fmin(18.4, beta), want_aspect = fmax(5.0, 1.0 / sb);
-    if (min_angle < want_angle - 1e-9 || max_aspect > want_aspect * (1 + 1e-9))
-        below_target++;
-    double floor_angle = fmin(beta, 9.5), floor_aspect = fmax(7.5, 1.0 / sb);
-    CHECK(min_angle >= floor_angle - 1e-9, "beta %g m %zu: min angle %.6f < floor %.6f", beta,
-          m, min_angle, floor_angle);
-    CHECK(max_aspect <= floor_aspect * (1 + 1e-9), "beta %g m %zu: aspect %.6f > floor %.6f",
-          beta, m, max_aspect, floor_aspect);
+    CHECK(min_angle >= want_angle - 1e-9, "beta %g m %zu: min angle %.6f < %.6f", beta, m,
+          min_angle, want_angle);
+    CHECK(max_aspect <= want_aspect * (1 + 1e-9), "beta %g m %zu: aspect %.6f > %.6f", beta, m,
+          max_aspect, want_aspect);
     if (min_angle - want_angle < worst_angle_margin) {
         worst_angle_margin = min_angle - want_angle;
         worst_angle_beta = beta;
@@ -219,9 +208,9 @@ int main(int argc, char **argv)
         run_case(ctx, beta, m, len, it & 1);
         ncases++;
     }
-    printf("%ld cases; %ld below the Theorem 8 target; worst angle margin %.4f deg (beta %g), "
-           "worst aspect margin %.4f (beta %g)\n", ncases, below_target, worst_angle_margin,
-           worst_angle_beta, worst_aspect_margin, worst_aspect_beta);
+    printf("%ld cases; smallest margins to the Theorem 8 bound: angle %.4f deg (beta %g), "
+           "aspect %.4f (beta %g)\n", ncases, worst_angle_margin, worst_angle_beta,
+           worst_aspect_margin, worst_aspect_beta);
     qtm_context_free(ctx);
     if (failures) {
         fprintf(stderr, "%d failures\n", failures);

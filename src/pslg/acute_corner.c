@@ -56,211 +56,361 @@ static double dist(const double *a, const double *b)
     return hypot(a[0] - b[0], a[1] - b[1]);
 }
 
-static double min_angle(const double *a, const double *b, const double *c)
+/* The targets: smallest angle >= ta degrees and aspect ratio <= tA. */
+typedef struct qual {
+    double ta, tA;
+} qual;
+
+/* Quality of a triangle against the targets: >= 1 when it meets both. */
+static double quality(const qual *Q, const double *a, const double *b, const double *c)
 {
     double deg[3];
     qtm_tri_angles(a, b, c, deg);
-    return fmin(deg[0], fmin(deg[1], deg[2]));
+    double ang = fmin(deg[0], fmin(deg[1], deg[2])) / Q->ta;
+    return fmin(ang, Q->tA / qtm_tri_aspect(a, b, c));
 }
 
-/* Triangulates the strip between the bottom chain B[0..p-1] and the top chain
- * T[0..q-1] (both left to right, the top one towards the apex, B[0]T[0] and
- * B[p-1]T[q-1] the strip's ends) with triangles having two vertices on one chain
- * and one on the other, maximising the smallest angle (dynamic programme over the
- * pairs (i, j) of the current edge B[i]T[j]). The strip is convex, so every such
- * "ladder" triangulation is valid. Stores the smallest angle in *value; adds the
- * triangles only when emit is set. Returns 0 or -1 out of memory. */
-static int ladder(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T, size_t q,
-                  int emit, double *value)
+/* The strip between the base B[0..p-1] and the segment e (from point e0 in unit
+ * direction t, length E, its end points u_start and u_end already made): chooses
+ * e's vertices among candidate positions (across from every base vertex and every
+ * base edge midpoint) and the triangulation together, by dynamic programming over
+ * the states (i, k) = current edge from B[i] to candidate k: a triangle either
+ * advances along the base (B[i], B[i+1], c_k) or along e to a candidate k' at a gap
+ * in [gmin, gmax] (B[i], c_k', c_k). The value is the smallest angle, maximised;
+ * when the next level is the final fan from the apex (final_fan), the fan triangle
+ * (c_k, c_k', apex) of each gap counts too. Gaps in [l, 3l] are tried first (the
+ * range the next level expects, [l'/2, 3l'/2] with l' = 2l), then [l/2, 4l], then
+ * any. Writes e's chosen vertices (new points) to T and their number to *q. */
+typedef struct strip {
+    const uint32_t *B;
+    size_t p;
+    double e0[2], t[2], E;
+    double *cs;        /* candidate positions along e, sorted, cs[0] = 0, cs[K-1] = E */
+    size_t K;
+    int final_fan;
+    const qual *Q;     /* the targets; quality 1 meets them */
+    double *sb;        /* positions of the base vertices projected on e */
+    double W;          /* states with |cs[k] - sb[i]| > W are not considered */
+} strip;
+
+static void cand_xy(const strip *S, size_t k, double xy[2])
 {
-    double *best = malloc(p * q * sizeof *best);
-    unsigned char *step = malloc(p * q);
-    if (!best || !step) {
-        free(best);
-        free(step);
-        return -1;
-    }
-    const double *X = o->xy;
+    xy[0] = S->e0[0] + S->cs[k] * S->t[0];
+    xy[1] = S->e0[1] + S->cs[k] * S->t[1];
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : (x > y);
+}
+
+/* One DP pass with gaps in [gmin, gmax]; fills val/step, returns the value at (0,0). */
+static double strip_dp(const qtm_acute_out *o, const strip *S, double gmin, double gmax,
+                       double *val, int32_t *step)
+{
+    const size_t p = S->p, K = S->K;
+    const double *A = o->xy;
+    const qual *Q = S->Q;
     for (size_t i = p; i-- > 0;)
-        for (size_t j = q; j-- > 0;) {
-            size_t k = i * q + j;
-            if (i == p - 1 && j == q - 1) {
-                best[k] = INFINITY;
-                step[k] = 0;
+        for (size_t k = K; k-- > 0;) {
+            size_t id = i * K + k;
+            if (i == p - 1 && k == K - 1) {
+                val[id] = INFINITY;
+                step[id] = 0;
                 continue;
             }
-            double vb = -1, vt = -1;
-            if (i + 1 < p)
-                vb = fmin(min_angle(X + 2 * B[i], X + 2 * B[i + 1], X + 2 * T[j]), best[k + q]);
-            if (j + 1 < q)
-                vt = fmin(min_angle(X + 2 * B[i], X + 2 * T[j + 1], X + 2 * T[j]), best[k + 1]);
-            best[k] = vb >= vt ? vb : vt;
-            step[k] = vb >= vt ? 1 : 2;
+            if (fabs(S->cs[k] - S->sb[i]) > S->W) { /* too skewed to be any good */
+                val[id] = -1;
+                step[id] = 0;
+                continue;
+            }
+            double best = -1, ck[2];
+            int32_t bs = 0;
+            cand_xy(S, k, ck);
+            const double *bi = o->xy + 2 * S->B[i];
+            if (i + 1 < p && val[id + K] > best) {
+                double v = fmin(quality(Q, bi, o->xy + 2 * S->B[i + 1], ck), val[id + K]);
+                if (v > best) {
+                    best = v;
+                    bs = -1;
+                }
+            }
+            for (size_t k2 = k + 1; k2 < K; k2++) {
+                double g = S->cs[k2] - S->cs[k];
+                if (g < gmin)
+                    continue;
+                if (g > gmax)
+                    break;
+                if (val[i * K + k2] <= best)
+                    continue;
+                double c2[2];
+                cand_xy(S, k2, c2);
+                double v = fmin(quality(Q, bi, c2, ck), val[i * K + k2]);
+                if (S->final_fan)
+                    v = fmin(v, quality(Q, ck, c2, A));
+                if (v > best) {
+                    best = v;
+                    bs = (int32_t)k2;
+                }
+            }
+            val[id] = best;
+            step[id] = bs;
         }
-    size_t i = 0, j = 0;
+    return val[0];
+}
+
+static int lay_strip(qtm_acute_out *o, strip *S, uint32_t u_start, uint32_t u_end, double l,
+                     uint32_t *T, size_t *q, int force_range, double *strict_value)
+{
+    const size_t p = S->p;
+    /* candidates: e's ends, even divisions, across from base vertices and base
+     * edge midpoints */
+    S->cs = malloc((2 * p + 2 + 6) * sizeof *S->cs);
+    if (!S->cs)
+        return -1;
+    size_t K = 0;
+    S->cs[K++] = 0;
+    S->cs[K++] = S->E;
+    /* even divisions of e (halves, thirds, quarters): they fit the gap ranges when
+     * the base's own positions do not */
+    const double frac[6] = {0.5, 1.0 / 3, 2.0 / 3, 0.25, 0.75, 0.5};
+    for (int j = 0; j < 5; j++)
+        S->cs[K++] = frac[j] * S->E;
+    for (size_t i = 0; i < p; i++) {
+        const double *b = o->xy + 2 * S->B[i];
+        double sb = (b[0] - S->e0[0]) * S->t[0] + (b[1] - S->e0[1]) * S->t[1];
+        if (i + 1 < p) {
+            const double *c = o->xy + 2 * S->B[i + 1];
+            double sm = sb + 0.5 * ((c[0] - b[0]) * S->t[0] + (c[1] - b[1]) * S->t[1]);
+            if (sm > 0.25 * l && sm < S->E - 0.25 * l)
+                S->cs[K++] = sm;
+        }
+        if (sb > 0.25 * l && sb < S->E - 0.25 * l)
+            S->cs[K++] = sb;
+    }
+    qsort(S->cs, K, sizeof *S->cs, cmp_double);
+    size_t u = 1;
+    for (size_t k = 1; k < K; k++)
+        if (S->cs[k] > S->cs[u - 1] + 1e-9 * l)
+            S->cs[u++] = S->cs[k];
+    S->cs[u - 1] = S->E; /* the last is e's end exactly */
+    K = S->K = u;
+    double *val = malloc(p * K * sizeof *val);
+    int32_t *step = malloc(p * K * sizeof *step);
+    S->sb = malloc(p * sizeof *S->sb);
+    if (!val || !step || !S->sb) {
+        free(val);
+        free(step);
+        free(S->cs);
+        free(S->sb);
+        return -1;
+    }
+    for (size_t i = 0; i < p; i++) {
+        const double *b = o->xy + 2 * S->B[i];
+        S->sb[i] = (b[0] - S->e0[0]) * S->t[0] + (b[1] - S->e0[1]) * S->t[1];
+    }
+    S->W = 4 * l;
+    /* gaps in [l, 3l] keep the next level regular; wider ranges are used when they
+     * are needed for the target angle (or for any triangulation at all) */
+    const double ranges[3][2] = {{l, 3 * l}, {0.5 * l, 4 * l}, {0, INFINITY}};
+    double best = -2;
+    int best_r = 0;
+    for (int r = 0; r < 3; r++) {
+        double v = strip_dp(o, S, ranges[r][0], ranges[r][1], val, step);
+        if (r == 2 && v < 0 && S->W < INFINITY) { /* nothing within the window */
+            S->W = INFINITY;
+            r = -1;
+            continue;
+        }
+        if (r == 0)
+            *strict_value = v;
+        if (force_range >= 0) { /* a forced range (found infeasible: take the widest) */
+            if (r == force_range && v >= 0) {
+                best_r = r;
+                break;
+            }
+            best_r = 2;
+            continue;
+        }
+        if (v > best + 1e-12) {
+            best = v;
+            best_r = r;
+        }
+        if (best >= 1.0)
+            break;
+    }
+    strip_dp(o, S, ranges[best_r][0], ranges[best_r][1], val, step);
+    /* follow the choices */
+    size_t i = 0, k = 0, n = 0;
+    uint32_t cur_top = u_start;
+    T[n++] = u_start;
     int rc = 0;
-    *value = best[0];
-    while (emit && rc == 0 && !(i == p - 1 && j == q - 1)) {
-        if (step[i * q + j] == 1) {
-            rc = add_tri(o, B[i], B[i + 1], T[j]);
+    while (rc == 0 && !(i == p - 1 && k == K - 1)) {
+        int32_t st = step[i * K + k];
+        if (st < 0) {
+            rc = add_tri(o, S->B[i], S->B[i + 1], cur_top);
             i++;
         } else {
-            rc = add_tri(o, B[i], T[j + 1], T[j]);
-            j++;
+            uint32_t id = u_end;
+            if ((size_t)st != K - 1) {
+                double xy[2];
+                cand_xy(S, (size_t)st, xy);
+                rc = add_point(o, xy[0], xy[1], &id);
+            }
+            if (rc == 0)
+                rc = add_tri(o, S->B[i], id, cur_top);
+            cur_top = id;
+            T[n++] = id;
+            k = (size_t)st;
         }
     }
-    free(best);
+    *q = n;
+    free(val);
     free(step);
+    free(S->cs);
+    free(S->sb);
     return rc;
 }
 
-/* Smallest angle of the fan from the apex (point 0) over the chain T[0..q-1]. */
-static double fan_value(const qtm_acute_out *o, const uint32_t *T, size_t q)
+/* Makes e's end points on the legs, the fraction f of the way from the base ends
+ * cur[0], cur[mc-1] to the apex, and sets the strip's e geometry. */
+static int set_e(qtm_acute_out *out, strip *S, const uint32_t *cur, size_t mc, double f,
+                 uint32_t *u_start, uint32_t *u_end)
+{
+    double A[2] = {out->xy[0], out->xy[1]};
+    double p0[2] = {out->xy[2 * cur[0]], out->xy[2 * cur[0] + 1]};
+    double p1[2] = {out->xy[2 * cur[mc - 1]], out->xy[2 * cur[mc - 1] + 1]};
+    if (add_point(out, p0[0] + (A[0] - p0[0]) * f, p0[1] + (A[1] - p0[1]) * f, u_start) ||
+        add_point(out, p1[0] + (A[0] - p1[0]) * f, p1[1] + (A[1] - p1[1]) * f, u_end))
+        return -1;
+    S->e0[0] = out->xy[2 * *u_start];
+    S->e0[1] = out->xy[2 * *u_start + 1];
+    S->E = dist(out->xy + 2 * *u_start, out->xy + 2 * *u_end);
+    return 0;
+}
+
+/* Worst quality of the triangles from index t0 on. */
+static double tris_quality(const qtm_acute_out *o, const qual *Q, size_t t0)
 {
     double v = INFINITY;
-    for (size_t i = 0; i + 1 < q; i++)
-        v = fmin(v, min_angle(o->xy + 2 * T[i], o->xy + 2 * T[i + 1], o->xy));
+    for (size_t t = t0; t < o->ntri; t++) {
+        const uint32_t *tv = o->tri + 3 * t;
+        v = fmin(v, quality(Q, o->xy + 2 * tv[0], o->xy + 2 * tv[1], o->xy + 2 * tv[2]));
+    }
     return v;
 }
 
-/* Quality of a strip choice: the best ladder's smallest angle and, when the next
- * level is the final fan from the apex, that fan's too. */
-static int strip_value(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
-                       size_t q, int final_fan, double *value)
+/* Triangulates the triangle between the apex (point 0) and the base cur[0..mc-1] of
+ * spacing l, level by level. cur has room for 2*mc + 2 entries. With lookahead, a
+ * level whose regular choice (gaps in [l, 3l]) misses the target angle compares
+ * the three gap ranges by finishing the whole construction with each (without
+ * lookahead) and keeps the best. Returns 0 or -1 out of memory. */
+static int finish(qtm_acute_out *out, uint32_t *cur, size_t mc, double l, const qual *Q,
+                  int lookahead)
 {
-    if (ladder(o, B, p, T, q, 0, value))
+    uint32_t *top = malloc((2 * mc + 2) * sizeof *top);
+    if (!top)
         return -1;
-    if (final_fan)
-        *value = fmin(*value, fan_value(o, T, q));
-    return 0;
-}
-
-/* Moves the top vertices T[k], k in [k0, k1), along e (direction t) to the positions
- * that maximise strip_value: a few rounds of coordinate search over offsets in
- * [-3l/4, 3l/4], keeping the top vertices in order at least 0.4 l apart. The end
- * vertices T[0] and T[q-1] (on the legs) never move. Stores the value reached. */
-static int improve_top(qtm_acute_out *o, const uint32_t *B, size_t p, const uint32_t *T,
-                       size_t q, size_t k0, size_t k1, double l, double tx, double ty,
-                       int final_fan, double *value)
-{
-    double cur_val;
-    if (strip_value(o, B, p, T, q, final_fan, &cur_val))
-        return -1;
-    for (int round = 0; round < 3; round++) {
-        int moved = 0;
-        for (size_t k = k0; k < k1; k++) {
-            double *v = o->xy + 2 * T[k];
-            const double *a = o->xy + 2 * T[k - 1], *b = o->xy + 2 * T[k + 1];
-            double lo = (v[0] - a[0]) * tx + (v[1] - a[1]) * ty; /* distance to the left */
-            double hi = (b[0] - v[0]) * tx + (b[1] - v[1]) * ty; /* ... to the right */
-            double x0 = v[0], y0 = v[1], best_d = 0, val;
-            for (int c = -3; c <= 3; c++) {
-                double d = 0.25 * l * c;
-                if (c == 0 || lo + d < 0.4 * l || hi - d < 0.4 * l)
+    int rc = 0;
+    for (;;) {
+        const double *A = out->xy; /* the apex (index 0); re-read, xy may move */
+        double p0[2] = {out->xy[2 * cur[0]], out->xy[2 * cur[0] + 1]};
+        double p1[2] = {out->xy[2 * cur[mc - 1]], out->xy[2 * cur[mc - 1] + 1]};
+        double tx = p1[0] - p0[0], ty = p1[1] - p0[1], tl = hypot(tx, ty);
+        tx /= tl;
+        ty /= tl;
+        double nx = -ty, ny = tx; /* unit normal towards the apex (it is on the left) */
+        double h = (A[0] - p0[0]) * nx + (A[1] - p0[1]) * ny;
+        int last = mc == 2 || h < MIN_STRIP_RATIO * l;
+        size_t np0 = out->npts, nt0 = out->ntri;
+        double fan = INFINITY;
+        for (size_t i = 0; last && i + 1 < mc; i++)
+            fan = fmin(fan, quality(Q, out->xy + 2 * cur[i], out->xy + 2 * cur[i + 1], A));
+        if (last && (mc == 2 || fan >= 1.0)) {
+            /* the rest is the triangle over the base: a fan from the apex */
+            for (size_t i = 0; i + 1 < mc && rc == 0; i++)
+                rc = add_tri(out, cur[i], cur[i + 1], 0);
+            break;
+        }
+        /* e: parallel to the base at distance l (halfway to the apex when the
+         * triangle is too short and its fan too poor: then e is the last strip, and
+         * the fan over e is kept only if it beats the plain fan), between the legs */
+        double d = last ? 0.5 * h : l;
+        uint32_t u_start, u_end;
+        strip S;
+        S.B = cur;
+        S.p = mc;
+        S.t[0] = tx;
+        S.t[1] = ty;
+        if ((rc = set_e(out, &S, cur, mc, d / h, &u_start, &u_end)))
+            break;
+        /* the next level is the final fan when the rest is too short for a strip */
+        S.final_fan = last || h - l < MIN_STRIP_RATIO * 2 * l;
+        S.Q = Q;
+        size_t nt;
+        double strict;
+        if ((rc = lay_strip(out, &S, u_start, u_end, last ? d : l, top, &nt, -1, &strict)))
+            break;
+        if (last) {
+            double v = tris_quality(out, Q, nt0);
+            for (size_t i = 0; i + 1 < nt; i++) /* the fan over e, as it will be made */
+                v = fmin(v, quality(Q, out->xy + 2 * top[i], out->xy + 2 * top[i + 1], out->xy));
+            if (v <= fan) { /* no better than the plain fan: undo the strip */
+                out->npts = np0;
+                out->ntri = nt0;
+                for (size_t i = 0; i + 1 < mc && rc == 0; i++)
+                    rc = add_tri(out, cur[i], cur[i + 1], 0);
+                break;
+            }
+            for (size_t i = 0; i + 1 < nt && rc == 0; i++)
+                rc = add_tri(out, top[i], top[i + 1], 0);
+            break;
+        }
+        if (lookahead && strict < 1.0) {
+            /* compare strips at distances l/2, l, 3l/2 with the three gap ranges, by
+             * finishing the construction with each (without lookahead) */
+            double best = -1, best_d = l;
+            int best_r = 0;
+            uint32_t *sim = malloc((4 * mc + 8) * sizeof *sim);
+            if (!sim) {
+                rc = -1;
+                break;
+            }
+            for (int k = 0; k < 3 && rc == 0; k++) {
+                double dk = l * (k == 0 ? 1.0 : (k == 1 ? 0.5 : 1.5));
+                if (dk > 0.75 * h)
                     continue;
-                v[0] = x0 + d * tx;
-                v[1] = y0 + d * ty;
-                if (strip_value(o, B, p, T, q, final_fan, &val))
-                    return -1;
-                if (val > cur_val + 1e-12) {
-                    cur_val = val;
-                    best_d = d;
+                for (int r = 0; r < 3 && rc == 0; r++) {
+                    out->npts = np0;
+                    out->ntri = nt0;
+                    size_t ns;
+                    if ((rc = set_e(out, &S, cur, mc, dk / h, &u_start, &u_end)))
+                        break;
+                    rc = lay_strip(out, &S, u_start, u_end, l, sim, &ns, r, &strict);
+                    if (rc == 0)
+                        rc = finish(out, sim, ns, 2 * l, Q, 0);
+                    double v = tris_quality(out, Q, nt0);
+                    if (v > best + 1e-12) {
+                        best = v;
+                        best_r = r;
+                        best_d = dk;
+                    }
                 }
             }
-            v[0] = x0 + best_d * tx;
-            v[1] = y0 + best_d * ty;
-            moved |= best_d != 0;
+            free(sim);
+            out->npts = np0;
+            out->ntri = nt0;
+            if (rc || (rc = set_e(out, &S, cur, mc, best_d / h, &u_start, &u_end)) ||
+                (rc = lay_strip(out, &S, u_start, u_end, l, top, &nt, best_r, &strict)))
+                break;
         }
-        if (!moved)
-            break;
+        memcpy(cur, top, nt * sizeof *top);
+        mc = nt;
+        l *= 2;
     }
-    *value = cur_val;
-    return 0;
-}
-
-/* Lays the strip between the base B[0..p-1] and e's vertices T[0..*q-1]. across[k]
- * is the base index T[k] was placed across from (SIZE_MAX for the others). Long
- * strips are cut along the chords B[across[k]]T[k] at the third such vertex from each
- * end: the middle keeps the paper's regular pattern (chosen by the ladder), the two
- * ends, where the base edges are irregular, get their top vertices moved for the
- * best smallest angle. Short strips: see short_strip. */
-static int lay_strip(qtm_acute_out *o, const uint32_t *B, size_t p, uint32_t *T, size_t *q,
-                     const size_t *across, double l, double tx, double ty, int final_fan)
-{
-    size_t n = *q, left = SIZE_MAX, right = SIZE_MAX, seen = 0;
-    for (size_t k = 0; k < n; k++)
-        if (across[k] != SIZE_MAX && ++seen == 3) {
-            left = k;
-            break;
-        }
-    seen = 0;
-    for (size_t k = n; k-- > 0;)
-        if (across[k] != SIZE_MAX && ++seen == 3) {
-            right = k;
-            break;
-        }
-    double val;
-    if (left == SIZE_MAX || right == SIZE_MAX || left >= right) {
-        if (n > 2 && improve_top(o, B, p, T, n, 1, n - 1, l, tx, ty, final_fan, &val))
-            return -1;
-        if (n == 2 && strip_value(o, B, p, T, n, final_fan, &val))
-            return -1;
-        if (final_fan) {
-            /* alternatives for the last strip: e with its ends only, or with its ends
-             * and one vertex at one of 7 positions; T[1..n-2] are the last points
-             * added, so dropping them shrinks the point list */
-            uint32_t ends[2] = {T[0], T[n - 1]}, id;
-            double best, v;
-            if (strip_value(o, B, p, ends, 2, 1, &best))
-                return -1;
-            int choice = -1; /* -1: ends only, 0..6: one vertex */
-            size_t first = o->npts - (n - 2), keep = o->npts;
-            double x0 = o->xy[2 * T[0]], y0 = o->xy[2 * T[0] + 1];
-            double E = hypot(o->xy[2 * T[n - 1]] - x0, o->xy[2 * T[n - 1] + 1] - y0);
-            if (add_point(o, 0, 0, &id))
-                return -1;
-            uint32_t three[3] = {T[0], id, T[n - 1]};
-            for (int c = 0; c < 7; c++) {
-                double sx = E * (c + 1) / 8.0;
-                o->xy[2 * id] = x0 + sx * tx;
-                o->xy[2 * id + 1] = y0 + sx * ty;
-                if (strip_value(o, B, p, three, 3, 1, &v))
-                    return -1;
-                if (v > best + 1e-12) {
-                    best = v;
-                    choice = c;
-                }
-            }
-            if (n > 2 && val >= best - 1e-12) {
-                o->npts = keep; /* keep T as improved */
-            } else {
-                o->npts = first;
-                if (choice >= 0) {
-                    double sx = E * (choice + 1) / 8.0;
-                    if (add_point(o, x0 + sx * tx, y0 + sx * ty, &id))
-                        return -1;
-                    T[1] = id;
-                    T[2] = ends[1];
-                    n = 3;
-                } else {
-                    T[1] = ends[1];
-                    n = 2;
-                }
-                *q = n;
-            }
-        }
-        return ladder(o, B, p, T, n, 1, &val);
-    }
-    size_t bl = across[left], br = across[right];
-    if (improve_top(o, B, bl + 1, T, left + 1, 1, left, l, tx, ty, 0, &val) ||
-        improve_top(o, B + br, p - br, T + right, n - right, 1, n - right - 1, l, tx, ty, 0,
-                    &val))
-        return -1;
-    if (ladder(o, B, bl + 1, T, left + 1, 1, &val) ||
-        ladder(o, B + bl, br - bl + 1, T + left, right - left + 1, 1, &val) ||
-        ladder(o, B + br, p - br, T + right, n - right, 1, &val))
-        return -1;
-    return 0;
+    free(top);
+    return rc;
 }
 
 qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
@@ -274,9 +424,9 @@ qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
     int o = qtm_pred_orient2d(base, base + 2 * (m - 1), apex);
     if (o == 0)
         return qtm__fail(ctx, QTM_ERR_USAGE, "acute corner: the apex lies on the base line");
-    uint32_t id, *cur = malloc((m + 32) * sizeof *cur), *top = malloc((m + 32) * sizeof *top);
-    size_t *across = malloc((m + 32) * sizeof *across);
-    if (!cur || !top || !across || add_point(out, apex[0], apex[1], &id))
+    /* each level's base has at most one vertex per candidate: 2 per base vertex */
+    uint32_t id, *cur = malloc((2 * m + 2) * sizeof *cur);
+    if (!cur || add_point(out, apex[0], apex[1], &id))
         goto nomem;
     for (size_t i = 0; i < m; i++)
         if (add_point(out, base[2 * i], base[2 * i + 1], &id))
@@ -288,93 +438,19 @@ qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
         const double *b = base;
         l = m >= 6 ? dist(b + 4, b + 6) : dist(b, b + 2 * (m - 1)) / (double)(m - 1);
     }
-    size_t mc = m;
-    for (;;) {
-        const double *A = out->xy; /* the apex (index 0); re-read, xy may move */
-        double p0[2] = {out->xy[2 * cur[0]], out->xy[2 * cur[0] + 1]};
-        double p1[2] = {out->xy[2 * cur[mc - 1]], out->xy[2 * cur[mc - 1] + 1]};
-        double tx = p1[0] - p0[0], ty = p1[1] - p0[1], tl = hypot(tx, ty);
-        tx /= tl;
-        ty /= tl;
-        double nx = -ty, ny = tx; /* unit normal towards the apex (it is on the left) */
-        double h = (A[0] - p0[0]) * nx + (A[1] - p0[1]) * ny;
-        if (mc == 2 || h < MIN_STRIP_RATIO * l) {
-            /* the rest is the triangle over the base: a fan from the apex */
-            for (size_t i = 0; i + 1 < mc; i++)
-                if (add_tri(out, cur[i], cur[i + 1], 0))
-                    goto nomem;
-            break;
-        }
-        /* e: parallel to the base at distance l, between the legs */
-        double f = l / h, ax = A[0], ay = A[1];
-        uint32_t u_start, u_end;
-        if (add_point(out, p0[0] + (ax - p0[0]) * f, p0[1] + (ay - p0[1]) * f, &u_start) ||
-            add_point(out, p1[0] + (ax - p1[0]) * f, p1[1] + (ay - p1[1]) * f, &u_end))
-            goto nomem;
-        /* positions along e, measured from e's start */
-        double e0x = out->xy[2 * u_start], e0y = out->xy[2 * u_start + 1];
-        double E = dist(out->xy + 2 * u_start, out->xy + 2 * u_end);
-        size_t nt = 0;
-        across[nt] = SIZE_MAX;
-        top[nt++] = u_start;
-        /* the paper's vertices: across from the middle members b3, b5, ... of the
-         * groups {b2,b3,b4}, {b4,b5,b6}, ... except the last group; skipped when
-         * closer than l to an end of e (short bases, angles near 90 degrees) */
-        size_t G = mc / 2; /* groups {0,1,2}, {2,3,4}, ...: ceil((mc - 1) / 2) */
-        double prev = 0;
-        for (size_t g = 1; g + 1 < G; g++) {
-            const double *v = out->xy + 2 * cur[2 * g + 1];
-            double x = v[0] + l * nx, y = v[1] + l * ny;
-            double sx = (x - e0x) * tx + (y - e0y) * ty;
-            if (sx < l || E - sx < l)
-                continue;
-            if (nt == 1 && sx > 3 * l) {
-                /* the first gap would exceed 3l: a vertex 2l before this one */
-                if (add_point(out, e0x + (sx - 2 * l) * tx, e0y + (sx - 2 * l) * ty, &id))
-                    goto nomem;
-                across[nt] = SIZE_MAX;
-                top[nt++] = id;
-            }
-            if (add_point(out, x, y, &id))
-                goto nomem;
-            across[nt] = 2 * g + 1;
-            top[nt++] = id;
-            prev = sx;
-        }
-        if (nt == 1) {
-            /* no paper vertex fits: divide e evenly into pieces of at most 2l */
-            size_t k = (size_t)ceil(E / (2 * l) - 1e-9);
-            for (size_t i = 1; i < k; i++) {
-                double sx = E * (double)i / (double)k;
-                if (add_point(out, e0x + sx * tx, e0y + sx * ty, &id))
-                    goto nomem;
-                across[nt] = SIZE_MAX;
-                top[nt++] = id;
-            }
-        } else if (E - prev > 3 * l) {
-            if (add_point(out, e0x + (prev + 2 * l) * tx, e0y + (prev + 2 * l) * ty, &id))
-                goto nomem;
-            across[nt] = SIZE_MAX;
-            top[nt++] = id;
-        }
-        across[nt] = SIZE_MAX;
-        top[nt++] = u_end;
-        /* the next level is the final fan when the rest is too short for a strip */
-        int final_fan = h - l < MIN_STRIP_RATIO * 2 * l;
-        if (lay_strip(out, cur, mc, top, &nt, across, l, tx, ty, final_fan))
-            goto nomem;
-        memcpy(cur, top, nt * sizeof *top);
-        mc = nt;
-        l *= 2;
-    }
+    /* the target min(18.4, beta), beta the apex angle */
+    const double *b0 = out->xy + 2 * cur[0], *b1 = out->xy + 2 * cur[m - 1];
+    double c = ((b0[0] - apex[0]) * (b1[0] - apex[0]) + (b0[1] - apex[1]) * (b1[1] - apex[1])) /
+               (dist(b0, apex) * dist(b1, apex));
+    double beta = acos(fmax(-1.0, fmin(1.0, c))) * (180.0 / 3.14159265358979323846);
+    double sb = sin(beta * (3.14159265358979323846 / 180.0));
+    qual Q = {fmin(18.4, beta), fmax(5.0, 1.0 / sb)};
+    if (finish(out, cur, m, l, &Q, 1))
+        goto nomem;
     free(cur);
-    free(top);
-    free(across);
     return QTM_OK;
 nomem:
     free(cur);
-    free(top);
-    free(across);
     qtm_acute_out_free(out);
     return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory triangulating an acute corner");
 }

@@ -6,26 +6,26 @@
  * b_0 .. b_{m-1}, b_0 and b_{m-1} on the two legs, all edges of length l except the
  * first two and the last two, which are in [l/2, 3l/2].
  *
- * Construction (Fig. 9, with the ends made concrete): the segment e parallel to the
- * base at distance l towards the apex, its ends on the legs; groups of base vertices
- * {b0,b1,b2}, {b2,b3,b4}, ...; one vertex on e across from the middle member of each
- * group except the first and last (dropped when closer than l to an end of e); an
- * extra vertex 2l from the first (last) one when the gap to e's end exceeds 3l; when
- * none fits, e is divided evenly into pieces of at most 2l. The strip between the base
- * and e is triangulated by a "ladder" (every triangle has an edge on the base or on e)
- * chosen by dynamic programming for the largest smallest angle. Where the base is
- * irregular (the first and last groups) the vertices on e are moved along e by a small
- * coordinate search for a better smallest angle; the middle keeps the paper's regular
- * pattern (triangles of angles 45-90 and 53-63 degrees). Then the triangle over e
- * (spacing 2l) is done the same way, until the base is a single edge or the triangle
- * is too short for another strip (height < 1.5 spacings): a fan from the apex. Before
- * that last fan, e may keep only its ends, or its ends and one vertex, if the strip
- * and the fan are better that way.
+ * Construction (Fig. 9, with the ends made concrete). Level by level: the segment e
+ * parallel to the base at distance l towards the apex, its ends on the legs; the
+ * strip between the base and e is triangulated by a "ladder" (every triangle has an
+ * edge on the base or on e), and e's vertices are chosen with it, by one dynamic
+ * programme over candidate positions on e (across from every base vertex and base
+ * edge midpoint, and e's halves, thirds and quarters; the paper's vertices, across
+ * from the middle members of the groups {b0,b1,b2}, {b2,b3,b4}, ..., are among
+ * them) that maximises the worst triangle quality (angle / target, target aspect /
+ * aspect). Gaps on e are kept in [l, 3l] (the next level's [l'/2, 3l'/2], l' = 2l)
+ * when that meets the targets; otherwise a lookahead finishes the construction with
+ * strips at distance l/2, l, 3l/2 and gap ranges [l, 3l], [l/2, 4l], any, and keeps
+ * the best. Then the triangle over e (spacing 2l) is done the same way, until the
+ * base is a single edge or the triangle is too short for another strip (height <
+ * 1.5 spacings): a fan from the apex, or one more strip halfway up if the fan misses
+ * the target and the strip does better.
  *
- * Quality (tests/test_pslg_acute.c): Theorem 8's target (angles >= min(18.4, beta),
- * aspect ratio <= max(5, 1/sin beta)) holds for beta <= 5 degrees and for about 98%
- * of the other cases; the worst measured is 9.7 degrees (see the test). Not yet
- * proven; docs/pslg-plan.md section 6.
+ * Quality (tests/test_pslg_acute.c, about 14000 cases: beta 1..89 degrees, end
+ * lengths l/2, l, 3l/2 on 1..13 base edges, random long bases): every angle >=
+ * min(18.4, beta) and aspect ratio <= max(5, 1/sin beta), Theorem 8's bound. This
+ * is measured on those cases, not proven for all.
  *
  * The only vertices added are on e-lines inside I and on the legs (the endpoints of
  * each e), so the result conforms to the base subdivision and can be glued to the
