@@ -1,6 +1,7 @@
 /* bench_lib: times qtm_generate in memory (no file I/O inside the timing).
  *
- *   bench_lib IN.node|IN.poly [--guarantee aspect|nonobtuse|acute] [--repeat R] [--json]
+ *   bench_lib IN.node|IN.poly [--guarantee aspect|nonobtuse|acute] [--coarsen] [--repeat R]
+ *             [--json]
  *
  * Reads a Triangle .node file (or the points, segments and holes of a .poly) with its
  * own small reader (the library's readers are internal), then runs qtm_generate R times (default 3) and reports the
@@ -125,15 +126,16 @@ bad:
 int main(int argc, char **argv)
 {
     const char *path = NULL, *guar = "aspect";
-    int repeat = 3, json = 0;
+    int repeat = 3, json = 0, coarsen = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--guarantee") && i + 1 < argc) guar = argv[++i];
         else if (!strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--json")) json = 1;
+        else if (!strcmp(argv[i], "--coarsen")) coarsen = 1;
         else if (argv[i][0] != '-' && !path) path = argv[i];
         else {
             fprintf(stderr, "usage: bench_lib IN.node [--guarantee aspect|nonobtuse|acute] "
-                            "[--repeat R] [--json]\n");
+                            "[--coarsen] [--repeat R] [--json]\n");
             return 2;
         }
     }
@@ -154,6 +156,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_lib: unknown guarantee '%s'\n", guar);
         return 2;
     }
+    opt.coarsen = coarsen;
 
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
@@ -206,13 +209,14 @@ int main(int argc, char **argv)
     double bpt_peak = ntri ? (double)rss_after * 1024.0 / (double)ntri : 0.0;
     double bpt_gen = ntri ? (double)(rss_after - rss_before) * 1024.0 / (double)ntri : 0.0;
     if (json) {
-        printf("{\"input_points\": %zu, \"input_segments\": %zu, \"guarantee\": \"%s\", \"vertices\": %zu, "
+        printf("{\"input_points\": %zu, \"input_segments\": %zu, \"guarantee\": \"%s\", "
+               "\"coarsen\": %d, \"vertices\": %zu, "
                "\"triangles\": %zu, \"triangles_per_point\": %.4f, \"repeat\": %d, "
                "\"gen_wall_s_median\": %.6f, \"gen_wall_s_min\": %.6f, "
                "\"gen_cpu_s_median\": %.6f, \"triangles_per_s\": %.1f, "
                "\"ns_per_triangle\": %.3f, \"maxrss_kib\": %ld, \"maxrss_growth_kib\": %ld, "
                "\"bytes_per_triangle_peak\": %.2f, \"bytes_per_triangle_gen\": %.2f",
-               n, nseg, guar, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
+               n, nseg, guar, coarsen, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
                ntri ? 1e9 * wmed / (double)ntri : 0.0, rss_after, rss_after - rss_before,
                bpt_peak, bpt_gen);
         if (have_q)
@@ -223,7 +227,7 @@ int main(int argc, char **argv)
         printf("}\n");
     } else {
         printf("input points        %zu\n", n);
-        printf("guarantee           %s\n", guar);
+        printf("guarantee           %s%s\n", guar, coarsen ? " (coarsened)" : "");
         printf("vertices            %zu\n", nv);
         printf("triangles           %zu (%.2f per input point)\n", ntri,
                (double)ntri / (double)n);

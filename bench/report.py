@@ -187,7 +187,154 @@ def load(out):
             d = os.path.join(raw, e)
             if os.path.isdir(d) and os.path.exists(os.path.join(d, "meta")):
                 cases.append(Case(d))
-    order = {"aspect": 0, "nonobtuse": 1, "acute": 2}
+    order = {"aspect": 0, "aspect+coarsen": 1, "nonobtuse": 2, "nonobtuse+coarsen": 3,
+             "acute": 4, "acute+coarsen": 5}
+
+    def key(c):
+        return (c.kind != "node", order.get(c.guar, 9), re.sub(r"_.*", "", c.name), c.n, c.name)
+    cases.sort(key=key)
+    return cases
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    out = sys.argv[1]
+    env = {}
+    for line in (read(os.path.join(out, "env"), "") or "").splitlines():
+        if "=" in line:
+            k, v = line.split("=", 1)
+            env[k] = v
+    cases = load(out)
+    P = print
+    P("## qtmesh benchmark (%s)" % ("quick subset" if env.get("quick") == "1" else "full"))
+    P()
+    P("- date: %s; commit %s; %s; CPU %s, %s cores" % (env.get("date", "?"), env.get("commit", "?"),
+      env.get("host", "?"), env.get("cpu", "?"), env.get("cores", "?")))
+    P("- every time is the median of %s runs; load average at start %s, at end %s" %
+      (env.get("repeat", "?"), env.get("load_start", "?"), env.get("load_end", "?")))
+    P()
+
+    ours = [c for c in cases]
+    P("### qtmesh: whole process and in-memory generation")
+    P()
+    P("| case | guarantee | points | triangles | tri/point | whole process s | generate s | "
+      "generate cpu s | ns/tri (generate) | M tri/s (generate) | peak RSS MiB (process) | "
+      "B/tri (process) | B/tri (generate peak) | max aspect | min angle |")
+    P("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for c in ours:
+        tri = c.tri
+        status = c.cli_status
+        lib = c.lib if (c.lib and c.lib_rc == 0) else None
+        if status and not lib:
+            P("| %s | %s | %s | %s | | | | | | | | | | | |" % (c.name, c.guar, fint(c.n), status))
+            continue
+        if c.cli_rc is None and not lib:
+            continue
+        gen = lib["gen_wall_s_median"] if lib else None
+        cpu = lib["gen_cpu_s_median"] if lib else None
+        rss = c.rss_kib
+        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            c.name, c.guar, fint(c.n), fint(tri), fmt(tri / c.n if tri and c.n else None, "{:.2f}"),
+            status or fsec(c.whole), fsec(gen), fsec(cpu),
+            fmt(1e9 * gen / tri if gen and tri else None, "{:.1f}"),
+            fmt(tri / gen / 1e6 if gen and tri else None, "{:.2f}"),
+            fmt(rss / 1024 if rss else None, "{:.1f}"),
+            fmt(rss * 1024 / tri if rss and tri else None, "{:.1f}"),
+            fmt(lib["bytes_per_triangle_peak"] if lib else None, "{:.1f}"),
+            fmt(lib.get("max_aspect") if lib else None, "{:.4f}"),
+            fmt(lib.get("min_angle_deg") if lib else None, "{:.2f}")))
+        if lib is None and c.lib_rc not in (None, 0):
+            pass
+    fails = [c for c in cases if c.lib_rc not in (None, 0) and
+             not (c.cli_status or "").startswith("rejected")]
+    if fails:
+        P()
+        P("In-memory generation failures:")
+        for c in fails:
+            P("- `%s` (%s): bench_lib rc=%d: %s" % (c.row, c.guar, c.lib_rc,
+              (c.lib_err.splitlines() or [""])[0][:200]))
+    P()
+
+    # scaling
+    uni = {c.n: c for c in cases if c.name.startswith("uniform_") and c.guar == "aspect"}
+    for variant in ("aspect", "aspect+coarsen", "nonobtuse"):
+        series = {c.n: c for c in cases if c.name.startswith("uniform_") and c.guar == variant
+                  and c.tri}
+        if len(series) < 2:
+            continue
+        P("### Time per output triangle, uniform series (%s)" % variant)
+        P()
+        P("| points | triangles | ns/tri (generate, wall) | vs 1e4 | ns/tri (generate, cpu) | vs 1e4 | "
+          "ns/tri (whole process) | vs 1e4 |")
+        P("|---:|---:|---:|---:|---:|---:|---:|---:|")
+        base_g = base_w = base_c = None
+        for n in sorted(series):
+            c = series[n]
+            tri = c.tri
+            g = 1e9 * c.gen / tri if c.gen and tri else None
+            w = 1e9 * c.whole / tri if c.whole and tri else None
+            cpu = 1e9 * c.lib["gen_cpu_s_median"] / tri if c.lib and c.lib_rc == 0 and tri else None
+            if n == 10000:
+                base_g, base_w, base_c = g, w, cpu
+            P("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                fint(n), fint(tri), fmt(g, "{:.1f}"),
+                fmt(g / base_g if g and base_g else None, "{:.2f}x"), fmt(cpu, "{:.1f}"),
+                fmt(cpu / base_c if cpu and base_c else None, "{:.2f}x"), fmt(w, "{:.1f}"),
+                fmt(w / base_w if w and base_w else None, "{:.2f}x")))
+        P()
+
+    # peers
+        self.qd_times = floats(p("qd_times"))
+        f = floats(p("qd_facets"))
+        self.qd_facets = int(f[0]) if f else None
+        self.cgal_hull = read_json(p("cgal_hull.json"))
+        self.cgal_hull_skip = read(p("cgal_hull.skip"))
+        self.cgal_square = read_json(p("cgal_square.json"))
+        self.cgal_pslg = read_json(p("cgal_pslg.json"))
+        # checks
+        self.mc = read_json(p("meshcheck.json"))
+        rc = read(p("meshcheck_rc"))
+        self.mc_rc = int(rc) if rc else None
+        self.check_skip = (read(p("check.skip")) or "").strip() or None
+        self.qc = read_json(p("qcheck.json"))
+        rc = read(p("qcheck_rc"))
+        self.qc_rc = int(rc) if rc else None
+
+    @property
+    def whole(self):
+        return statistics.median(self.cli_times) if self.cli_times and not self.cli_status else None
+
+    @property
+    def rss_kib(self):
+        return max(self.cli_rss) if self.cli_rss and not self.cli_status else None
+
+    @property
+    def tri(self):
+        if self.lib and self.lib.get("triangles"):
+            return self.lib["triangles"]
+        return self.cli_tri
+
+    @property
+    def gen(self):
+        return self.lib.get("gen_wall_s_median") if self.lib else None
+
+    @property
+    def qd(self):
+        return statistics.median(self.qd_times) if self.qd_times else None
+
+
+def load(out):
+    raw = os.path.join(out, "raw")
+    cases = []
+    if os.path.isdir(raw):
+        for e in os.listdir(raw):
+            d = os.path.join(raw, e)
+            if os.path.isdir(d) and os.path.exists(os.path.join(d, "meta")):
+                cases.append(Case(d))
+    order = {"aspect": 0, "aspect+coarsen": 1, "nonobtuse": 2, "nonobtuse+coarsen": 3,
+             "acute": 4, "acute+coarsen": 5}
 
     def key(c):
         return (c.kind != "node", order.get(c.guar, 9), re.sub(r"_.*", "", c.name), c.n, c.name)
@@ -282,21 +429,26 @@ def main():
     # peers
     P("### Peers: qdelaunay (Delaunay triangulation only) and CGAL (refine_Delaunay_mesh_2, B = 0.125)")
     P()
+    byvar = {(c.name, c.guar): c for c in cases}
     P("| case | points | qdelaunay s | qdelaunay triangles | ours/qdelaunay (whole process) | "
-      "ours/qdelaunay (generate) | ours tri/point | CGAL tri/point (hull) | CGAL tri/point (2x square) | "
+      "ours/qdelaunay (generate) | ours tri/point | ours tri/point (coarsened) | "
+      "CGAL tri/point (hull) | CGAL tri/point (2x square) | "
       "CGAL s (2x square, CDT+refine) | CGAL min angle / max aspect (2x square) |")
-    P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in cases:
         if c.guar != "aspect" or c.kind != "node":
             continue
         qd = c.qd
         tri = c.tri
         h, s = c.cgal_hull, c.cgal_square
-        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        cc = byvar.get((c.name, "aspect+coarsen"))
+        ctri = cc.tri if cc and not (cc.lib_rc not in (None, 0) and cc.cli_status) else None
+        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             c.name, fint(c.n), fsec(qd), fint(c.qd_facets),
             fmt(c.whole / qd if c.whole and qd else None, "{:.2f}"),
             fmt(c.gen / qd if c.gen and qd else None, "{:.2f}"),
             fmt(tri / c.n if tri and c.n else None, "{:.2f}"),
+            fmt(ctri / c.n if ctri and c.n else None, "{:.2f}"),
             fmt(h["triangles_per_point"], "{:.2f}") if h else ("skipped" if c.cgal_hull_skip else "-"),
             fmt(s["triangles_per_point"], "{:.2f}") if s else "-",
             fsec(s["cdt_s"] + s["refine_s"]) if s else "-",

@@ -112,7 +112,11 @@ clusters_1e4|clusters 1e4 20 4
 graded_a1e3|graded 1000 1e3
 circle_1e3|circle 1e3
 grid_100x100|grid 100 100"
-  GUAR_CASES="uniform_1e4 nonobtuse
+  GUAR_CASES="uniform_1e4 aspect+coarsen
+uniform_1e5 aspect+coarsen
+graded_a1e3 aspect+coarsen
+uniform_1e4 nonobtuse
+uniform_1e4 nonobtuse+coarsen
 uniform_1e4 acute"
   POLY_CASES="holes_64|holes 64"
 else
@@ -132,7 +136,21 @@ grid_100x100|grid 100 100
 grid_316x316|grid 316 316"
   # No 1e6-point runs of nonobtuse/acute: at ~400 triangles per point (measured at
   # 1e4) they would need ~16 GB on a shared 24 GB machine.
-  GUAR_CASES="uniform_1e4 nonobtuse
+  GUAR_CASES="uniform_1e4 aspect+coarsen
+uniform_1e5 aspect+coarsen
+uniform_1e6 aspect+coarsen
+clusters_1e5 aspect+coarsen
+graded_a1e1 aspect+coarsen
+graded_a1e2 aspect+coarsen
+graded_a1e3 aspect+coarsen
+graded_a1e4 aspect+coarsen
+graded_a1e5 aspect+coarsen
+graded_a1e6 aspect+coarsen
+circle_1e4 aspect+coarsen
+grid_316x316 aspect+coarsen
+uniform_1e4 nonobtuse
+uniform_1e4 nonobtuse+coarsen
+uniform_1e5 nonobtuse+coarsen
 uniform_1e5 nonobtuse
 clusters_1e5 nonobtuse
 graded_a1e3 nonobtuse
@@ -191,19 +209,20 @@ run_timed() {
 npoints() { awk '!/^[ \t]*(#|$)/ {print $1; exit}' "$1"; }
 
 # ---- one case ---------------------------------------------------------------------
-# run_case NAME INPUT GUARANTEE KIND(node|poly)
+# run_case NAME INPUT VARIANT KIND(node|poly); VARIANT = GUARANTEE[+coarsen]
 run_case() {
   local name=$1 in=$2 guar=$3 kind=$4
   local row=$name
-  [ "$guar" = aspect ] || row=${name}__$guar
+  [ "$guar" = aspect ] || row=${name}__${guar//+/_}
   want "$row" || return 0
   local dir=$OUT/raw/$row
   rm -rf "$dir"; mkdir -p "$dir"
   local n; n=$(npoints "$in")
   printf 'name=%s\ninput=%s\nguarantee=%s\nkind=%s\nn=%s\nrepeat=%s\n' \
     "$name" "$in" "$guar" "$kind" "$n" "$REPEAT" >"$dir/meta"
-  local gopt=()
-  [ "$guar" = aspect ] || gopt=(--guarantee "$guar")
+  local gopt=() lopt=(--guarantee "${guar%%+*}")
+  [ "${guar%%+*}" = aspect ] || gopt=(--guarantee "${guar%%+*}")
+  case "$guar" in *+coarsen) gopt+=(--coarsen); lopt+=(--coarsen) ;; esac
   local mesh=$OUT/mesh/$row.ele
 
   # whole process
@@ -224,7 +243,7 @@ run_case() {
   # in memory
   if [ -x "$BLIB" ]; then
     log "$row: bench_lib"
-    lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$BLIB" "$in" --repeat "$REPEAT" --json --guarantee "$guar" \
+    lim "$RUN_VMEM_KIB" timeout "$TIMEOUT" "$BLIB" "$in" --repeat "$REPEAT" --json "${lopt[@]}" \
       >"$dir/lib.json" 2>"$dir/lib_stderr"
     echo $? >"$dir/lib_rc"
   fi
@@ -309,7 +328,7 @@ done <<<"$POINT_CASES"
 
 while read -r name guar; do
   [ -n "$name" ] || continue
-  want "${name}__$guar" || continue
+  want "${name}__${guar//+/_}" || continue
   f=$OUT/data/$name.node
   [ -s "$f" ] || continue
   run_case "$name" "$f" "$guar" node
