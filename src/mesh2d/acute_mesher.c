@@ -423,45 +423,57 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
 /* ---------------------------------------------------------------------------------
  * Theorem 4 with input points (docs/theorem4.md).
  *
- * Point p of level L (box side l = side/2^L) gets the fine grid of level L+4 (cells
- * h = l/16).  Its point box P is the square of side l = 16h on that grid whose centre
- * is the h-grid point + (8h, 8h) nearest p: within h/2 = l/32 <= delta*l (delta = 0.054)
- * per axis.  P is the l-cell (3,3) of a local quadtree on the square S of side 8l =
- * 128h (origin = P's corner - 3l per axis, an h-grid point, generally not aligned to
- * any coarser grid).  The local quadtree is the coarsest strongly balanced tree in
- * which P and its four side neighbours are leaves of side l and every cell along S's
- * boundary is a leaf of side h (the same template for every point).  The global tree
- * is the coarsest strongly balanced tree containing the ring of h-cells just outside S
- * as nodes; its leaves inside S are replaced by the translated template.  Across S's
- * boundary both sides are h-cells of the same grid: b labels. */
+ * Point p gets a point box P of side l (level Lp) on a shifted grid: P's corner lies on
+ * the grid of cells h = l / 2^k (level Lp + k, k = 0..4), chosen so that P's centre is
+ * within delta * l of p (delta = 0.054; k = 4 always works since h/2 = l/32 < 0.054 l;
+ * smaller k, a coarser seam, when p happens to allow it).  Around P, a local quadtree
+ * (root S of side 8l with P as its l-cell (3,3), aligned to P) restricted to a square
+ * region R of h-cells: P and its 4 side neighbours are leaves of side l, every cell of
+ * R along R's boundary is a leaf of side h, the rest is the coarsest strong balance
+ * (a template per k, the same for every point).  The global tree is the coarsest
+ * strongly balanced tree having the ring of h-cells just outside R as nodes; its
+ * leaves inside R are replaced by the template.  Across R's boundary both sides are
+ * h-cells of the same grid (b labels), so every face is a standard tile and P carries
+ * the point tile. */
 
-#define LOCAL_M 7  /* S has side 2^7 h = 8 l */
+#define LOCAL_M 3  /* S has side 2^3 l = 8 l */
 #define LOCAL_P 3  /* P is the l-cell (3,3) of S */
-#define SHIFT_BITS 4 /* h = l / 2^4 */
+#define MAX_K 4    /* h = l / 2^k, k <= MAX_K */
+#define MAX_J 3    /* P may be up to 2^MAX_J times finer than the separation needs */
+#define POINT_DELTA 0.054
 
 typedef struct tleaf {
     uint32_t x, y; /* h units inside S */
     uint8_t e;     /* side 2^e h */
 } tleaf;
 
-/* The local template.  Returns the number of leaves in *out (malloc'ed), -1 out of
- * memory, -2 when P or a side neighbour is not a leaf of side l. */
-static long local_template(tleaf **out, long *pidx)
+typedef struct templ {
+    tleaf *leaf;
+    long n, pidx;
+    uint32_t r0, r1; /* R = [r0, r1)^2 in h units of S */
+} templ;
+
+/* Template for shift depth k with grading margin g (h units) around the 3l x 3l block of
+ * P and its neighbours.  Returns 0, -1 out of memory, -2 when P or a side neighbour is
+ * not a leaf of side l (g too small). */
+static int local_template(int k, uint32_t g, templ *out)
 {
+    const int M = LOCAL_M + k; /* local levels: S is level 0, h-cells level M */
+    const uint32_t L1 = 1u << k;  /* l in h units */
     qtm_tree lt;
-    if (qtm_tree_init(&lt, 2, LOCAL_M))
+    if (qtm_tree_init(&lt, 2, M))
         return -1;
-    const int last = (1 << LOCAL_M) - 1, lp = LOCAL_M - SHIFT_BITS; /* level of l-cells */
+    uint32_t r0 = LOCAL_P * L1 - L1 - g, r1 = LOCAL_P * L1 + 2 * L1 + g;
     int bad = 0;
-    for (int i = 0; i <= last && !bad; i++) {
-        uint64_t c[4][2] = {{(uint64_t)i, 0}, {(uint64_t)i, (uint64_t)last}, {0, (uint64_t)i}, {(uint64_t)last, (uint64_t)i}};
+    for (uint32_t i = r0; i < r1 && !bad; i++) {
+        uint64_t c[4][2] = {{i, r0}, {i, r1 - 1}, {r0, i}, {r1 - 1, i}};
         for (int j = 0; j < 4 && !bad; j++)
-            bad = qtm_tree_add_node(&lt, LOCAL_M, qtm_key_encode(2, c[j]));
+            bad = qtm_tree_add_node(&lt, M, qtm_key_encode(2, c[j]));
     }
     static const int nb[5][2] = {{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (int j = 0; j < 5 && !bad; j++) {
+    for (int j = 0; j < 5 && !bad && LOCAL_M > 0; j++) {
         uint64_t c[2] = {(uint64_t)(LOCAL_P + nb[j][0]), (uint64_t)(LOCAL_P + nb[j][1])};
-        bad = qtm_tree_add_node(&lt, lp, qtm_key_encode(2, c));
+        bad = qtm_tree_add_node(&lt, LOCAL_M, qtm_key_encode(2, c));
     }
     if (bad || qtm_tree_close(&lt, 2)) {
         qtm_tree_free(&lt);
@@ -469,7 +481,7 @@ static long local_template(tleaf **out, long *pidx)
     }
     for (int j = 0; j < 5; j++) {
         uint64_t c[2] = {(uint64_t)(LOCAL_P + nb[j][0]), (uint64_t)(LOCAL_P + nb[j][1])};
-        if (!qtm_tree_is_leaf(&lt, lp, qtm_key_encode(2, c))) {
+        if (!qtm_tree_is_leaf(&lt, LOCAL_M, qtm_key_encode(2, c))) {
             qtm_tree_free(&lt);
             return -2;
         }
@@ -480,13 +492,13 @@ static long local_template(tleaf **out, long *pidx)
         qtm_tree_free(&lt);
         return -1;
     }
-    /* enumerate the leaves by a plain recursion over the (small) local tree */
-    long k = 0;
-    *pidx = -1;
+    /* the leaves inside R, by a plain recursion over the (small) local tree */
+    long n = 0;
+    out->pidx = -1;
     struct {
         int L;
         uint32_t x, y;
-    } stack[4 * LOCAL_M + 8];
+    } stack[3 * (LOCAL_M + MAX_K) + 4];
     int sp = 0;
     stack[sp].L = 0;
     stack[sp].x = stack[sp].y = 0;
@@ -495,8 +507,11 @@ static long local_template(tleaf **out, long *pidx)
         sp--;
         int L = stack[sp].L;
         uint32_t x = stack[sp].x, y = stack[sp].y;
+        int e = M - L;
+        if ((x + 1) << e <= r0 || x << e >= r1 || (y + 1) << e <= r0 || y << e >= r1)
+            continue; /* outside R */
         uint64_t c[2] = {x, y};
-        if (L < LOCAL_M && qtm_tree_is_split(&lt, L, qtm_key_encode(2, c))) {
+        if (L < M && qtm_tree_is_split(&lt, L, qtm_key_encode(2, c))) {
             for (uint32_t q = 0; q < 4; q++) {
                 stack[sp].L = L + 1;
                 stack[sp].x = 2 * x + (q & 1);
@@ -505,32 +520,63 @@ static long local_template(tleaf **out, long *pidx)
             }
             continue;
         }
-        int e = LOCAL_M - L;
-        tl[k].x = x << e;
-        tl[k].y = y << e;
-        tl[k].e = (uint8_t)e;
-        if (L == lp && x == LOCAL_P && y == LOCAL_P)
-            *pidx = k;
-        k++;
+        if (x << e < r0 || (x + 1) << e > r1 || y << e < r0 || (y + 1) << e > r1) { /* straddles R */
+            free(tl);
+            qtm_tree_free(&lt);
+            return -2;
+        }
+        tl[n].x = x << e;
+        tl[n].y = y << e;
+        tl[n].e = (uint8_t)e;
+        if (L == LOCAL_M && x == LOCAL_P && y == LOCAL_P)
+            out->pidx = n;
+        n++;
     }
     qtm_tree_free(&lt);
-    *out = tl;
-    return k;
+    out->leaf = tl;
+    out->n = n;
+    out->r0 = r0;
+    out->r1 = r1;
+    if (out->pidx < 0) {
+        free(tl);
+        out->leaf = NULL;
+        return -2;
+    }
+    return 0;
 }
+
+/* The template of each k with the smallest grading margin that works. */
+static int build_templates(templ T[MAX_K + 1])
+{
+    for (int k = 0; k <= MAX_K; k++) {
+        int rc = -2;
+        for (uint32_t g = (1u << k) - 1; g <= 4u << k && rc == -2; g++)
+            rc = local_template(k, g, &T[k]);
+        if (rc)
+            return rc;
+    }
+    return 0;
+}
+
+typedef struct apoint {
+    int Lh;        /* level of the h-grid */
+    int k;         /* h = l / 2^k */
+    uint64_t o[2]; /* S's origin, h units at level Lh */
+} apoint;
 
 typedef struct amesher {
     abuild b;
     qtm_root root;
     size_t n;
     const double *pts;
-    int *level;
-    uint64_t (*sorig)[2]; /* S's origin per point, in h units of its level L+4 */
+    apoint *pt;
+    templ T[MAX_K + 1];
     qtm_tree tree;
 } amesher;
 
-/* nn^2 > 512 l^2, i.e. nn > 16 sqrt(2) l (margin 1e-9): the regions S plus their rings
- * (within 4.6 l of the point per axis) of two points are at least 6.8 max(l1, l2) apart
- * in the max norm. */
+/* nn^2 > 512 l^2, i.e. nn > 16 sqrt(2) l (margin 1e-9): the regions R plus their rings
+ * (within 2.6 l of the point per axis) of two points are far apart (> 11 max(l1, l2)
+ * in the max norm). */
 #define SEP2 512.0
 
 static int required_level(const qtm_root *r, double nn2)
@@ -546,7 +592,7 @@ static int required_level(const qtm_root *r, double nn2)
     return L;
 }
 
-/* Marks the global leaves inside S (lattice rectangle [x0,x1) x [y0,y1)) dead. */
+/* Marks the global leaves inside the lattice rectangle [x0,x1) x [y0,y1) dead. */
 static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const uint64_t S[4])
 {
     abuild *b = &am->b;
@@ -570,6 +616,40 @@ static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const
     return QTM_OK;
 }
 
+/* Chooses the point box of point i: the coarsest seam (smallest k), then the coarsest
+ * level (smallest j), such that P's centre is within delta*l of the point.  Returns 0
+ * or -1 when no choice fits double precision. */
+static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
+{
+    const qtm_root *r = &am->root;
+    for (int k = 0; k <= MAX_K; k++)
+        for (int j = 0; j <= MAX_J; j++) {
+            int Lh = L + j + k;
+            if (Lh > r->finest || Lh > 57)
+                return -1;
+            double h = qtm_root_box_side(r, Lh), half = ldexp(1.0, k - 1);
+            /* tolerance in h units, less a margin for the rounding of u */
+            double tol = POINT_DELTA * ldexp(1.0, k) - 0.01;
+            int ok = 1;
+            uint64_t o[2];
+            for (int a = 0; a < 2 && ok; a++) {
+                double u = (am->pts[2 * i + a] - r->origin[a]) / h;
+                double q = floor(u - half + 0.5); /* P's corner: centre q + half nearest u */
+                double os = q - (double)(LOCAL_P << k);
+                ok = fabs(q + half - u) <= tol && os >= 2.0 && os + (double)(8 << k) + 2.0 <= ldexp(1.0, Lh);
+                o[a] = ok ? (uint64_t)os : 0;
+            }
+            if (ok) {
+                ap->Lh = Lh;
+                ap->k = k;
+                ap->o[0] = o[0];
+                ap->o[1] = o[1];
+                return 0;
+            }
+        }
+    return -1;
+}
+
 static qtm_status acute_run(amesher *am, const qtm_options *opt)
 {
     abuild *b = &am->b;
@@ -577,12 +657,17 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     qtm_root *r = &am->root;
     double *nn2 = malloc(n * sizeof *nn2);
     double *scaled = malloc(2 * n * sizeof *scaled);
-    am->level = malloc(n * sizeof *am->level);
-    am->sorig = malloc(n * sizeof *am->sorig);
-    if (!nn2 || !scaled || !am->level || !am->sorig) {
+    am->pt = malloc(n * sizeof *am->pt);
+    if (!nn2 || !scaled || !am->pt) {
         free(nn2);
         free(scaled);
         return nomem(b);
+    }
+    int brc = build_templates(am->T);
+    if (brc) {
+        free(nn2);
+        free(scaled);
+        return brc == -1 ? nomem(b) : qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no local template");
     }
     int scale_exp;
     frexp(r->side, &scale_exp);
@@ -594,47 +679,28 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         return nomem(b);
     }
     free(scaled);
-    int Lmax = 0;
+    int Vmax = 0;
     qtm_status st = QTM_OK;
     for (size_t i = 0; i < n; i++) {
-        am->level[i] = required_level(r, nn2[i]);
-        double l = ldexp(qtm_root_box_side(r, am->level[i]), -scale_exp);
-        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) || am->level[i] + SHIFT_BITS > r->finest) {
+        int L = required_level(r, nn2[i]);
+        double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
+        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) || choose_point_box(am, i, L, &am->pt[i])) {
             st = qtm__fail(b->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) is too close to another point for double precision at "
-                           "this coordinate magnitude (acute mode needs boxes 1/16 of its separation / 23)",
+                           "this coordinate magnitude (the acute mode needs boxes 1/16 of the separation / 23)",
                            i + 1, am->pts[2 * i], am->pts[2 * i + 1]);
             break;
         }
-        Lmax = am->level[i] > Lmax ? am->level[i] : Lmax;
+        Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
     }
     free(nn2);
     if (st != QTM_OK)
         return st;
-    b->V = Lmax + SHIFT_BITS;
-    if (b->V > 57)
-        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "acute mode: the tree would need %d levels (at most 57)", b->V);
+    b->V = Vmax;
     b->origin[0] = r->origin[0];
     b->origin[1] = r->origin[1];
     b->side = r->side;
-    /* P and S per point */
-    for (size_t i = 0; i < n && st == QTM_OK; i++) {
-        int Lh = am->level[i] + SHIFT_BITS;
-        double h = qtm_root_box_side(r, Lh);
-        for (int a = 0; a < 2; a++) {
-            double u = (am->pts[2 * i + a] - r->origin[a]) / h; /* h units */
-            double q = floor(u - 8.0 + 0.5);                     /* P's corner: centre q + 8 nearest u */
-            double o = q - 16.0 * LOCAL_P;
-            double N = ldexp(1.0, Lh);
-            if (!(o >= 1.0 && o + (1 << LOCAL_M) + 1.0 <= N - 1.0))
-                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: shifted block of point %zu leaves the root",
-                               i + 1);
-            am->sorig[i][a] = (uint64_t)o;
-        }
-    }
-    if (st != QTM_OK)
-        return st;
-    /* global tree: the ring of h-cells around each S */
+    /* global tree: the ring of h-cells around each R */
     int max_size_level = 0;
     if (opt && opt->max_size > 0.0) {
         /* every tile edge is shorter than 2 box sides */
@@ -647,10 +713,10 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
                              opt->max_size, L, qtm_root_box_side(r, L));
         max_size_level = L;
     }
-    if (qtm_tree_init(&am->tree, 2, b->V > max_size_level ? b->V : max_size_level))
-        return nomem(b);
     if (max_size_level > b->V)
         b->V = max_size_level;
+    if (qtm_tree_init(&am->tree, 2, b->V))
+        return nomem(b);
     for (int L = 0; L < max_size_level; L++) /* every box of max_size_level is a node */
         for (uint64_t y = 0; y < (1ULL << L); y++)
             for (uint64_t x = 0; x < (1ULL << L); x++) {
@@ -658,15 +724,15 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
                 if (qtm_tree_add_split(&am->tree, L, qtm_key_encode(2, c)))
                     return nomem(b);
             }
-    const int64_t W = 1 << LOCAL_M;
     for (size_t i = 0; i < n; i++) {
-        int Lh = am->level[i] + SHIFT_BITS;
-        int64_t ox = (int64_t)am->sorig[i][0], oy = (int64_t)am->sorig[i][1];
+        const apoint *ap = &am->pt[i];
+        const templ *T = &am->T[ap->k];
+        int64_t x0 = (int64_t)(ap->o[0] + T->r0), y0 = (int64_t)(ap->o[1] + T->r0), W = (int64_t)(T->r1 - T->r0);
         for (int64_t t = -1; t <= W; t++) {
-            int64_t c[4][2] = {{ox + t, oy - 1}, {ox + t, oy + W}, {ox - 1, oy + t}, {ox + W, oy + t}};
+            int64_t c[4][2] = {{x0 + t, y0 - 1}, {x0 + t, y0 + W}, {x0 - 1, y0 + t}, {x0 + W, y0 + t}};
             for (int j = 0; j < 4; j++) {
                 uint64_t cc[2] = {(uint64_t)c[j][0], (uint64_t)c[j][1]};
-                if (qtm_tree_add_node(&am->tree, Lh, qtm_key_encode(2, cc)))
+                if (qtm_tree_add_node(&am->tree, ap->Lh, qtm_key_encode(2, cc)))
                     return nomem(b);
             }
         }
@@ -681,24 +747,19 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     qtm_tree_walk_leaves(&am->tree, add_tree_leaf, &wa);
     if (wa.fail)
         return nomem(b);
-    /* replace the leaves inside each S by the shifted template */
-    tleaf *tl = NULL;
-    long pidx = -1, nt = local_template(&tl, &pidx);
-    if (nt == -1)
-        return nomem(b);
-    if (nt < 0 || pidx < 0)
-        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no local template");
+    /* replace the leaves inside each R by the shifted template */
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
-        int sh = b->V - (am->level[i] + SHIFT_BITS);
-        uint64_t S[4] = {am->sorig[i][0] << sh, am->sorig[i][1] << sh, (am->sorig[i][0] + (uint64_t)W) << sh,
-                         (am->sorig[i][1] + (uint64_t)W) << sh};
-        st = discard_in(am, 0, 0, 0, S);
-        for (long k = 0; k < nt && st == QTM_OK; k++)
-            if (add_leaf(b, (am->sorig[i][0] + tl[k].x) << sh, (am->sorig[i][1] + tl[k].y) << sh, tl[k].e + sh,
-                         k == pidx ? (uint32_t)i : NO_POINT))
+        const apoint *ap = &am->pt[i];
+        const templ *T = &am->T[ap->k];
+        int sh = b->V - ap->Lh;
+        uint64_t R[4] = {(ap->o[0] + T->r0) << sh, (ap->o[1] + T->r0) << sh, (ap->o[0] + T->r1) << sh,
+                         (ap->o[1] + T->r1) << sh};
+        st = discard_in(am, 0, 0, 0, R);
+        for (long k = 0; k < T->n && st == QTM_OK; k++)
+            if (add_leaf(b, (ap->o[0] + T->leaf[k].x) << sh, (ap->o[1] + T->leaf[k].y) << sh, T->leaf[k].e + sh,
+                         k == T->pidx ? (uint32_t)i : NO_POINT))
                 st = nomem(b);
     }
-    free(tl);
     if (st != QTM_OK)
         return st;
     /* vertices 0..n-1: the input points, bit-exact */
@@ -733,8 +794,9 @@ qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const q
         return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
     am.b.m = qtm__mesh_new(2, 3, 0, 0);
     qtm_status st = am.b.m ? acute_run(&am, opt) : nomem(&am.b);
-    free(am.level);
-    free(am.sorig);
+    free(am.pt);
+    for (int k = 0; k <= MAX_K; k++)
+        free(am.T[k].leaf);
     if (am.tree.d)
         qtm_tree_free(&am.tree);
     abuild_free(&am.b);

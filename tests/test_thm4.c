@@ -1,0 +1,165 @@
+/* Theorem 4 on the hard inputs (small sizes: the construction costs about 1e4 triangles
+ * per point, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
+ * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh), input points
+ * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
+ * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
+ * runs whether or not qtm_generate dispatches the acute mode.  With argv[2] = "full",
+ * also the full-size hard-input suite of tests/support/hard_inputs.c through
+ * qtm_generate (slow). */
+#include "check/mesh_check.h"
+#include "hard_inputs.h"
+#include "mesh2d/acute_mesher.h"
+#include "mesh_asserts.h"
+#include "point_sets.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double ANGLE_MIN = 36.869897645844021; /* atan(3/4) */
+static double worst_aspect = 0.0, min_angle = 180.0, max_angle = 0.0;
+
+static size_t run(const char *name, size_t n, double *p)
+{
+    TMA_CHECK(p != NULL, "%s: out of memory", name);
+    if (!p)
+        return 0;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.guarantee = QTM_GUARANTEE_ACUTE;
+    qtm_context *ctx = qtm_context_new();
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_mesh_acute(ctx, n, p, &opt, &m);
+    TMA_CHECK(st == QTM_OK, "%s: mesh failed: %s", name, qtm_context_message(ctx));
+    size_t nt = 0;
+    if (st == QTM_OK) {
+        qtm_check_report rep;
+        TMA_CHECK(qtm_check_mesh(ctx, m, p, n, &rep) == QTM_OK, "%s: check failed", name);
+        TMA_CHECK(rep.valid, "%s: invalid (inverted %zu, zero %zu, nonmanifold %zu, hanging %zu, overlap %d, missing %zu)",
+                  name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_hanging, rep.overlap,
+                  rep.num_missing_input);
+        TMA_CHECK(rep.quality.max_aspect <= 5.0 / 3.0 * (1 + 1e-12), "%s: aspect %.17g", name, rep.quality.max_aspect);
+        TMA_CHECK(rep.quality.min_angle_deg >= ANGLE_MIN - 1e-9, "%s: min angle %.17g", name,
+                  rep.quality.min_angle_deg);
+        TMA_CHECK(rep.quality.max_angle_deg <= 80.0 + 1e-9, "%s: max angle %.17g", name, rep.quality.max_angle_deg);
+        TMA_CHECK(rep.num_unused_vertices == 0, "%s: %zu unused vertices", name, rep.num_unused_vertices);
+        const double *v = qtm_mesh_vertices(m);
+        size_t nv = qtm_mesh_num_vertices(m);
+        nt = qtm_mesh_num_elements(m);
+        TMA_CHECK(qtm_mesh_num_input_vertices(m) == n, "%s: n_input", name);
+        TMA_CHECK(memcmp(v, p, 2 * n * sizeof(double)) == 0, "%s: input points not bit-exact first vertices", name);
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (size_t i = 0; i < nv; i++)
+            for (int a = 0; a < 2; a++) {
+                lo[a] = fmin(lo[a], v[2 * i + a]);
+                hi[a] = fmax(hi[a], v[2 * i + a]);
+            }
+        double box = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+        const uint32_t *e = qtm_mesh_elements(m);
+        double sum = 0.0, comp = 0.0;
+        for (size_t t = 0; t < nt; t++) {
+            const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
+            double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+            double s2 = sum + ar;
+            comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
+            sum = s2;
+        }
+        sum += comp;
+        TMA_CHECK(fabs(sum - box) <= 1e-12 * box, "%s: area %.17g vs root box %.17g", name, sum, box);
+        worst_aspect = fmax(worst_aspect, rep.quality.max_aspect);
+        min_angle = fmin(min_angle, rep.quality.min_angle_deg);
+        max_angle = fmax(max_angle, rep.quality.max_angle_deg);
+        printf("%-28s n=%-6zu vertices=%-9zu triangles=%-9zu tri/pt=%8.1f aspect=%.4f angles=[%.2f, %.2f]\n", name,
+               n, nv, nt, (double)nt / (double)n, rep.quality.max_aspect, rep.quality.min_angle_deg,
+               rep.quality.max_angle_deg);
+        fflush(stdout);
+    }
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+    free(p);
+    return nt;
+}
+
+int main(int argc, char **argv)
+{
+    run("uniform 100", 100, tps_make_uniform(100, 1));
+    run("clusters 100", 100, tps_make_clusters(100, 5, 2));
+    run("circle 64", 64, tps_make_circle(64));
+    size_t ng;
+    run("grid 8x8", 64, tps_make_grid(8, &ng));
+    run("near-duplicates 1e-7", 64, tps_make_near_duplicates(64, 1e-7, 3));
+    {
+        /* 1e-9 apart near 1: the shifted grid (1/16 of the box, boxes 1/23 of the
+         * separation) is finer than the root box's precision allows (root.finest):
+         * refused with a clear message, never a bad mesh. */
+        double *nd = tps_make_near_duplicates(64, 1e-9, 3);
+        qtm_options opt;
+        qtm_options_init(&opt);
+        opt.guarantee = QTM_GUARANTEE_ACUTE;
+        qtm_context *ctx = qtm_context_new();
+        qtm_mesh *m = NULL;
+        qtm_status st = nd ? qtm_mesh_acute(ctx, 64, nd, &opt, &m) : QTM_ERR_NOMEM;
+        TMA_CHECK(st == QTM_ERR_INPUT && m == NULL, "near-duplicates 1e-9: expected a refusal, got %d", (int)st);
+        printf("near-duplicates 1e-9: refused: %s\n", qtm_context_message(ctx));
+        qtm_mesh_free(m);
+        qtm_context_free(ctx);
+        free(nd);
+    }
+    double *u = tps_make_uniform(64, 4);
+    for (size_t i = 0; u && i < 128; i++)
+        u[i] = 1e12 + u[i] * 1e6;
+    run("uniform offset 1e12", 64, u);
+    u = tps_make_uniform(64, 5);
+    for (size_t i = 0; u && i < 128; i++)
+        u[i] *= 1e-12;
+    run("uniform scaled 1e-12", 64, u);
+    u = tps_make_uniform(64, 6);
+    for (size_t i = 0; u && i < 128; i++)
+        u[i] = -1e12 - 1e5 * u[i];
+    run("uniform offset -1e12", 64, u);
+    double two[4] = {0.0, 0.0, 1.0, 0.5};
+    double *t2 = malloc(sizeof two);
+    if (t2)
+        memcpy(t2, two, sizeof two);
+    run("two points", 2, t2);
+
+    /* graded pairs (Corollary 2): triangles per point ~ a + b log(alpha) */
+    const size_t ngp = 20;
+    double la[6], tp[6];
+    int k = 0;
+    for (double alpha = 10; alpha <= 1e6 * 1.01; alpha *= 10, k++) {
+        char name[64];
+        snprintf(name, sizeof name, "graded pairs alpha=%g", alpha);
+        size_t nt = run(name, ngp, tps_make_graded_pairs(ngp, alpha));
+        la[k] = log(alpha);
+        tp[k] = (double)nt / (double)ngp;
+    }
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int i = 0; i < k; i++) {
+        sx += la[i];
+        sy += tp[i];
+        sxx += la[i] * la[i];
+        sxy += la[i] * tp[i];
+    }
+    double b = (k * sxy - sx * sy) / (k * sxx - sx * sx), a = (sy - b * sx) / k, maxres = 0;
+    for (int i = 0; i < k; i++)
+        maxres = fmax(maxres, fabs(tp[i] - (a + b * la[i])));
+    printf("graded pairs fit: triangles/point = %.1f + %.1f ln(alpha), max residual %.1f\n", a, b, maxres);
+    TMA_CHECK(b > 0, "slope %g", b);
+    TMA_CHECK(maxres < 0.15 * (tp[k - 1] - tp[0]), "size does not grow like log(alpha): residual %g", maxres);
+    printf("overall: worst aspect %.6f, angles [%.3f, %.3f]\n", worst_aspect, min_angle, max_angle);
+
+    if (argc > 2 && strcmp(argv[2], "full") == 0) {
+        qtm_options opt;
+        qtm_options_init(&opt);
+        opt.guarantee = QTM_GUARANTEE_ACUTE;
+        tma_min_angle = 36.87;
+        tma_max_angle = 80.0;
+        if (hard_inputs_suite(&opt, 5.0 / 3.0, 1))
+            tma_failures++;
+    }
+    if (tma_failures)
+        fprintf(stderr, "%d failure(s)\n", tma_failures);
+    return tma_failures ? 1 : 0;
+}
