@@ -1,4 +1,4 @@
-/* Theorem 1 (paper Sec. 2): refine, warp the nearest corner of each point's box to the
+/* The point mesher, Theorems 1 and 2 (paper Secs. 2 and 3.1). Theorem 1: refine, warp the nearest corner of each point's box to the
  * point, triangulate every leaf box.
  *
  * Leaves without a warped corner use a table, per pattern of split sides, of the best
@@ -14,66 +14,20 @@
 #include "aspect_mesher.h"
 #include "polygon_triangulate.h"
 #include "grid_vertices.h"
-#include "nonobtuse_gadget.h"
 #include "../tree/key_sort.h"
 #include "../geom/nearest.h"
 #include "../geom/tri_quality.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
+#include "nonobtuse_gadget.h"
+#include "point_mesher.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* Box positions, counterclockwise from the lower-left corner, in half-box units. */
-enum { POS_CENTRE = 8 };
-static const int pos_xy[9][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2},
-                                 {1, 2}, {0, 2}, {0, 1}, {1, 1}};
+const int qtm__pm_pos_xy[9][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}, {1, 1}};
 
-#define ASPECT_BOUND 4.0
-
-typedef struct pattern {
-    int ntri;
-    int centre;               /* uses the box centre */
-    int tri[QTM_POLY_MAX][3]; /* box positions */
-} pattern;
-
-/* Theorem 2: cells taken by the Lemma 3 construction of one point. */
-enum { CLAIM_GADGET = 1, CLAIM_RECT = 2, CLAIM_QUIET = 3 };
-typedef struct claim {
-    qtm_key anchor;     /* key (level G) of the cell's lower-left corner */
-    uint32_t point;
-    uint8_t role;       /* CLAIM_* */
-    uint8_t side;       /* CLAIM_RECT: 0 bottom, 1 right, 2 top, 3 left of G */
-    uint8_t anchor_used;/* the cell's lower-left corner is a vertex of the construction */
-    uint8_t level;
-} claim;
-
-typedef struct mesher {
-    qtm_context *ctx;
-    const qtm_options *opt;
-    size_t n;
-    const double *pts;
-    qtm_root root;
-    int F;          /* finest tree level in use */
-    int G;          /* level of the vertex keys (F + 1: midpoints and centres) */
-    qtm_tree tree;
-    uint64_t *pos;  /* n*2 integer coordinates at level root.finest */
-    int *level;
-    qtm_mesh *m;
-    pattern pat[16];
-    qtm_keylist V;       /* sorted keys (level G) of the grid vertices; vertex n + i */
-    qtm_keylist W;       /* sorted keys of the warped corners ... */
-    uint32_t *wpt;       /* ... and the input point each one moved to */
-    uint8_t *mask;       /* split sides of each leaf, in walk order */
-    size_t nleaves;
-    size_t vcur, wcur, leaf; /* walk-2 cursors */
-    int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
-    int uniform_level;   /* max_size: every box of this level is a node (0: off) */
-    claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
-    size_t nclaims, ccur;
-} mesher;
-
-static qtm_status nomem(mesher *s)
+qtm_status qtm__pm_nomem(mesher *s)
 {
     return qtm__fail(s->ctx, QTM_ERR_NOMEM, "out of memory while meshing %zu points", s->n);
 }
@@ -87,8 +41,8 @@ static qtm_status build_patterns(mesher *s)
         for (int p = 0; p < 8; p++) {
             if ((p & 1) && !(mask & (1 << (p >> 1))))
                 continue;
-            v[nv][0] = pos_xy[p][0] / 2.0;
-            v[nv][1] = pos_xy[p][1] / 2.0;
+            v[nv][0] = qtm__pm_pos_xy[p][0] / 2.0;
+            v[nv][1] = qtm__pm_pos_xy[p][1] / 2.0;
             map[nv++] = p;
         }
         map[nv] = POS_CENTRE;
@@ -156,7 +110,7 @@ static qtm_status refine(mesher *s)
         free(nn2);
         free(nni);
         free(scaled);
-        return nomem(s);
+        return qtm__pm_nomem(s);
     }
     free(scaled);
     const int finest = s->root.finest;
@@ -189,14 +143,14 @@ static qtm_status refine(mesher *s)
         st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
     if (st == QTM_OK) {
         if (qtm_tree_init(&s->tree, 2, finest))
-            st = nomem(s);
+            st = qtm__pm_nomem(s);
     }
     if (st == QTM_OK) {
         size_t bad = 0;
         int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, s->nonobtuse ? 4 : 1, 1, s->uniform_level,
                                    &bad);
         if (rc == -1)
-            st = nomem(s);
+            st = qtm__pm_nomem(s);
         else if (rc == -2)
             st = qtm__fail(s->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) needs boxes finer than double precision allows at "
@@ -219,11 +173,11 @@ static qtm_status refine(mesher *s)
 
 /* Morton key (level G) of box position p of leaf (L, b): the anchor plus dilated
  * offsets of 0, 1/2 or 1 box side per axis. */
-static qtm_key position_key(const mesher *s, int L, qtm_key b, int p)
+qtm_key qtm__pm_position_key(const mesher *s, int L, qtm_key b, int p)
 {
     int e = s->G - L; /* the leaf's side is 2^e vertex-grid units */
     qtm_key k = b << (2 * e);
-    int px = pos_xy[p][0], py = pos_xy[p][1];
+    int px = qtm__pm_pos_xy[p][0], py = qtm__pm_pos_xy[p][1];
     if (px)
         k = qtm_key2_add_x(k, qtm_key2_xunit(e - 2 + px));
     if (py)
@@ -231,7 +185,7 @@ static qtm_key position_key(const mesher *s, int L, qtm_key b, int p)
     return k;
 }
 
-static int emit(mesher *s, uint32_t a, uint32_t b, uint32_t c)
+int qtm__pm_emit(mesher *s, uint32_t a, uint32_t b, uint32_t c)
 {
     qtm_mesh *m = s->m;
     if (m->ne == m->ne_cap && qtm__mesh_reserve_elements(m, m->ne + 1))
@@ -254,108 +208,17 @@ static int cmp_wentry(const void *a, const void *b)
     return x->k < y->k ? -1 : x->k > y->k;
 }
 
-static int cmp_claim(const void *a, const void *b)
-{
-    const claim *x = a, *y = b;
-    return x->anchor < y->anchor ? -1 : x->anchor > y->anchor;
-}
-
-/* Grid shifting (paper Sec. 3.1, Fig. 3b; docs/nonobtuse.md). The point's cell c (side
- * h, at the point's level) is the first or second cell of a square of side 2h in one of
- * the two groupings of cells per axis; we take the grouping in which the point is
- * central to its square, and y, the square's corner nearest the point, lies on an edge
- * of c. The four squares around y form G (4x4 cells), the Lemma 3 gadget; the ring of
- * cells around G is merged in pairs along G's sides into 2h x h rectangles, so that
- * G's boundary keeps only its corners and side midpoints. */
-static void cell_of_point(const mesher *s, size_t i, int64_t y[2], uint64_t c[2])
-{
-    int L = s->level[i];
-    double h = qtm_root_box_side(&s->root, L);
-    for (int a = 0; a < 2; a++) {
-        c[a] = s->pos[2 * i + a] >> (s->root.finest - L);
-        double u = (s->pts[2 * i + a] - qtm_root_coord(&s->root, a, L, c[a])) / h;
-        y[a] = (int64_t)c[a] + (u >= 0.5 ? 0 : 1);
-    }
-}
-
-static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
-{
-    uint64_t X[2] = {(uint64_t)cx << (s->G - L), (uint64_t)cy << (s->G - L)};
-    return qtm_key_encode(2, X);
-}
-
-static qtm_status build_claims(mesher *s)
-{
-    s->claims = malloc(32 * s->n * sizeof *s->claims);
-    if (!s->claims)
-        return nomem(s);
-    size_t k = 0;
-    for (size_t i = 0; i < s->n; i++) {
-        int64_t y[2];
-        uint64_t c[2];
-        cell_of_point(s, i, y, c);
-        int L = s->level[i];
-        /* G: cells y-2 .. y+1 per axis. */
-        for (int j = 0; j < 4; j++)
-            for (int a = 0; a < 4; a++) {
-                claim *cl = &s->claims[k++];
-                cl->anchor = cell_anchor(s, L, y[0] - 2 + a, y[1] - 2 + j);
-                cl->point = (uint32_t)i;
-                cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
-                cl->side = 0;
-                cl->level = (uint8_t)L;
-                cl->anchor_used = (a == 0 && j == 0) || (a == 2 && j == 0) || (a == 0 && j == 2);
-            }
-        /* The ring: for each side of G four cells, merged in pairs. */
-        for (int side = 0; side < 4; side++)
-            for (int t = 0; t < 4; t++) {
-                int64_t cx, cy;
-                int used;
-                switch (side) {
-                case 0: cx = y[0] - 2 + t; cy = y[1] - 3; used = 1; break;        /* anchors on the outer side */
-                case 1: cx = y[0] + 2; cy = y[1] - 2 + t; used = (t % 2) == 0; break; /* on G's right side */
-                case 2: cx = y[0] - 2 + t; cy = y[1] + 2; used = (t % 2) == 0; break; /* on G's top side */
-                default: cx = y[0] - 3; cy = y[1] - 2 + t; used = 1; break;
-                }
-                claim *cl = &s->claims[k++];
-                cl->anchor = cell_anchor(s, L, cx, cy);
-                cl->point = (uint32_t)i;
-                cl->role = (t % 2) == 0 ? CLAIM_RECT : CLAIM_QUIET;
-                cl->side = (uint8_t)side;
-                cl->level = (uint8_t)L;
-                cl->anchor_used = (uint8_t)used;
-            }
-        (void)c;
-    }
-    s->nclaims = k;
-    qsort(s->claims, k, sizeof *s->claims, cmp_claim);
-    for (size_t i = 1; i < k; i++)
-        if (s->claims[i].anchor == s->claims[i - 1].anchor)
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two constructions share a cell");
-    return QTM_OK;
-}
-
-/* The claim of leaf (L, b) if it has one (cursor moves with the walk). */
-static const claim *claim_of(mesher *s, int L, qtm_key anchor)
-{
-    while (s->ccur < s->nclaims && s->claims[s->ccur].anchor < anchor)
-        s->ccur++;
-    if (s->ccur < s->nclaims && s->claims[s->ccur].anchor == anchor && s->claims[s->ccur].level == L)
-        return &s->claims[s->ccur];
-    return NULL;
-}
-
 /* The corner of each point's box nearest the point moves to the point: the sorted list
  * of those corners' keys, with the point each one goes to. */
 static qtm_status warp(mesher *s)
 {
     if (s->nonobtuse)
-        return build_claims(s);
+        return qtm__pm_build_claims(s);
     wentry *w = malloc(s->n * sizeof *w);
     s->wpt = malloc(s->n * sizeof *s->wpt);
     if (!w || !s->wpt) {
         free(w);
-        return nomem(s);
+        return qtm__pm_nomem(s);
     }
     for (size_t i = 0; i < s->n; i++) {
         int L = s->level[i];
@@ -373,7 +236,7 @@ static qtm_status warp(mesher *s)
         if (i > 0 && w[i].k == w[i - 1].k)
             st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two points warp one corner");
         else if (qtm_keylist_push(&s->W, w[i].k))
-            st = nomem(s);
+            st = qtm__pm_nomem(s);
         s->wpt[i] = w[i].i;
     }
     free(w);
@@ -416,9 +279,9 @@ static int count_leaf(void *user, qtm_walk *w, int L, qtm_key b)
     mesher *s = c->s;
     int mask = split_mask(s, w, L, b);
     s->mask[s->nleaves++] = (uint8_t)mask;
-    qtm_key anchor = position_key(s, L, b, 0);
+    qtm_key anchor = qtm__pm_position_key(s, L, b, 0);
     if (s->nonobtuse) {
-        const claim *cl = claim_of(s, L, anchor);
+        const claim *cl = qtm__pm_claim_of(s, L, anchor);
         if (cl) {
             if (mask != 0)
                 return c->fail = 2; /* the construction's cells have unsplit sides */
@@ -433,17 +296,17 @@ static int count_leaf(void *user, qtm_walk *w, int L, qtm_key b)
     c->centres += (size_t)pt->centre;
     if (qtm_keylist_find_fwd(&s->W, &s->wcur, anchor, 1) < 0 && qtm_keylist_push(&s->V, anchor))
         return c->fail = 1;
-    if ((mask & 1) && qtm_keylist_push(&s->V, position_key(s, L, b, 1)))
+    if ((mask & 1) && qtm_keylist_push(&s->V, qtm__pm_position_key(s, L, b, 1)))
         return c->fail = 1;
-    if ((mask & 8) && qtm_keylist_push(&s->V, position_key(s, L, b, 7)))
+    if ((mask & 8) && qtm_keylist_push(&s->V, qtm__pm_position_key(s, L, b, 7)))
         return c->fail = 1;
     uint64_t x[2], last = (1ULL << L) - 1;
     qtm_key_decode(2, b, x);
-    if (x[0] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 2)))
+    if (x[0] == last && qtm_keylist_push(&c->bnd, qtm__pm_position_key(s, L, b, 2)))
         return c->fail = 1;
-    if (x[1] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 6)))
+    if (x[1] == last && qtm_keylist_push(&c->bnd, qtm__pm_position_key(s, L, b, 6)))
         return c->fail = 1;
-    if (x[0] == last && x[1] == last && qtm_keylist_push(&c->bnd, position_key(s, L, b, 4)))
+    if (x[0] == last && x[1] == last && qtm_keylist_push(&c->bnd, qtm__pm_position_key(s, L, b, 4)))
         return c->fail = 1;
     return 0;
 }
@@ -451,7 +314,7 @@ static int count_leaf(void *user, qtm_walk *w, int L, qtm_key b)
 /* Vertex id of box position p (a key >= the current leaf's anchor). */
 static int vertex_id(mesher *s, int L, qtm_key b, int p, uint32_t *out)
 {
-    qtm_key k = position_key(s, L, b, p);
+    qtm_key k = qtm__pm_position_key(s, L, b, p);
     if (!(p & 1) && s->wcur < s->W.n && s->W.k[s->wcur] <= k) { /* a warped corner can only be ahead */
         size_t h = s->wcur;
         ptrdiff_t wi = qtm_keylist_find_fwd(&s->W, &h, k, 0);
@@ -474,126 +337,23 @@ static int new_centre(mesher *s, int L, qtm_key b, uint32_t *out)
     if (qtm__mesh_reserve_vertices(m, m->nv + 1))
         return -1;
     uint64_t X[2];
-    qtm_key_decode(2, position_key(s, L, b, POS_CENTRE), X);
+    qtm_key_decode(2, qtm__pm_position_key(s, L, b, POS_CENTRE), X);
     m->coords[2 * m->nv] = qtm_root_coord(&s->root, 0, s->G, X[0]);
     m->coords[2 * m->nv + 1] = qtm_root_coord(&s->root, 1, s->G, X[1]);
     *out = (uint32_t)m->nv++;
     return 0;
 }
 
-/* Vertex id of the grid point (cx, cy) at level L (cell corners), >= the cursor. */
-static int grid_id(mesher *s, int L, int64_t cx, int64_t cy, uint32_t *out)
-{
-    size_t h = s->vcur;
-    ptrdiff_t vi = qtm_keylist_find_fwd(&s->V, &h, cell_anchor(s, L, cx, cy), 0);
-    if (vi < 0)
-        return -1;
-    *out = (uint32_t)(s->n + (size_t)vi);
-    return 0;
-}
-
-static int new_vertex(mesher *s, double x, double y, uint32_t *out)
-{
-    qtm_mesh *m = s->m;
-    if (qtm__mesh_reserve_vertices(m, m->nv + 1))
-        return -1;
-    m->coords[2 * m->nv] = x;
-    m->coords[2 * m->nv + 1] = y;
-    *out = (uint32_t)m->nv++;
-    return 0;
-}
-
-/* Lemma 3 (Fig. 3a) on G, emitted at G's lower-left cell. */
-static qtm_status emit_gadget(mesher *s, const claim *cl)
-{
-    size_t i = cl->point;
-    int L = cl->level;
-    int64_t y[2];
-    uint64_t c[2];
-    cell_of_point(s, i, y, c);
-    double h = qtm_root_box_side(&s->root, L), lp = 2.0 * h; /* surrounding box side */
-    double yc[2] = {qtm_root_coord(&s->root, 0, L, (uint64_t)y[0]), qtm_root_coord(&s->root, 1, L, (uint64_t)y[1])};
-    double rel[2];
-    for (int a = 0; a < 2; a++) { /* in [1/4, 1/2] up to rounding: clamp for the contract */
-        rel[a] = (s->pts[2 * i + a] - yc[a]) / lp;
-        double m = fabs(rel[a]), sg = rel[a] < 0 ? -1.0 : 1.0;
-        m = m < 0.25 ? 0.25 : m > 0.5 ? 0.5 : m;
-        rel[a] = sg * m;
-    }
-    int quadrant = rel[0] > 0 ? (rel[1] > 0 ? 0 : 3) : (rel[1] > 0 ? 1 : 2);
-    double gp[QTM_NONOBTUSE_NPTS][2];
-    int gt[QTM_NONOBTUSE_NTRIS][3], np, nt;
-    if (qtm_nonobtuse_gadget(rel, quadrant, gp, &np, gt, &nt))
-        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not central after grid shifting", i + 1);
-    uint32_t id[QTM_NONOBTUSE_NPTS];
-    for (int k = 0; k < np; k++) {
-        if (k < QTM_NONOBTUSE_NBOUNDARY) { /* G's corners and side midpoints: grid points */
-            if (grid_id(s, L, y[0] + (int64_t)(2 * gp[k][0]), y[1] + (int64_t)(2 * gp[k][1]), &id[k]))
-                return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing gadget vertex");
-        } else if (k == 8) {
-            id[k] = (uint32_t)i;
-        } else if (new_vertex(s, yc[0] + lp * gp[k][0], yc[1] + lp * gp[k][1], &id[k])) {
-            return nomem(s);
-        }
-    }
-    for (int t = 0; t < nt; t++)
-        if (emit(s, id[gt[t][0]], id[gt[t][1]], id[gt[t][2]]))
-            return nomem(s);
-    return QTM_OK;
-}
-
-/* A 2h x h rectangle of the ring along side cl->side of G: its inner side (on G) has
- * only its endpoints, its outer side also its midpoint; three isosceles right
- * triangles. Emitted at its first cell (b). */
-static qtm_status emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
-{
-    uint64_t x[2];
-    qtm_key_decode(2, b, x);
-    int64_t cx = (int64_t)x[0], cy = (int64_t)x[1];
-    /* corners in cell units relative to (cx, cy), counterclockwise, with the outer
-     * midpoint; inner side = the side on G. */
-    int64_t p[5][2];
-    switch (cl->side) {
-    case 0: /* below G: outer side at the bottom */
-        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 2; p[2][1] = 0; p[3][0] = 2; p[3][1] = 1; p[4][0] = 0; p[4][1] = 1;
-        break;
-    case 2: /* above G: outer side at the top */
-        p[0][0] = 0; p[0][1] = 0; p[1][0] = 2; p[1][1] = 0; p[2][0] = 2; p[2][1] = 1; p[3][0] = 1; p[3][1] = 1; p[4][0] = 0; p[4][1] = 1;
-        break;
-    case 1: /* right of G: outer side at the right */
-        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 1; p[2][1] = 1; p[3][0] = 1; p[3][1] = 2; p[4][0] = 0; p[4][1] = 2;
-        break;
-    default: /* left of G: outer side at the left */
-        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 1; p[2][1] = 2; p[3][0] = 0; p[3][1] = 2; p[4][0] = 0; p[4][1] = 1;
-        break;
-    }
-    uint32_t id[5];
-    for (int k = 0; k < 5; k++)
-        if (grid_id(s, L, cx + p[k][0], cy + p[k][1], &id[k]))
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing ring vertex");
-    /* the outer midpoint is the apex of the middle triangle */
-    static const int tri[4][3][3] = {
-        {{0, 1, 4}, {1, 2, 3}, {1, 3, 4}}, /* bottom: midpoint 1 */
-        {{0, 1, 2}, {2, 3, 4}, {0, 2, 4}}, /* right: midpoint 2 */
-        {{0, 1, 3}, {1, 2, 3}, {0, 3, 4}}, /* top: midpoint 3 */
-        {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}}, /* left: midpoint 4 */
-    };
-    for (int t = 0; t < 3; t++)
-        if (emit(s, id[tri[cl->side][t][0]], id[tri[cl->side][t][1]], id[tri[cl->side][t][2]]))
-            return nomem(s);
-    return QTM_OK;
-}
-
 static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b, int mask)
 {
     /* move the cursors to this leaf's anchor */
-    qtm_key anchor = position_key(s, L, b, 0);
+    qtm_key anchor = qtm__pm_position_key(s, L, b, 0);
     qtm_keylist_find_fwd(&s->V, &s->vcur, anchor, 1);
     qtm_keylist_find_fwd(&s->W, &s->wcur, anchor, 1);
     if (s->nonobtuse) {
-        const claim *cl = claim_of(s, L, anchor);
+        const claim *cl = qtm__pm_claim_of(s, L, anchor);
         if (cl)
-            return cl->role == CLAIM_GADGET ? emit_gadget(s, cl) : cl->role == CLAIM_RECT ? emit_rect(s, L, b, cl) : QTM_OK;
+            return cl->role == CLAIM_GADGET ? qtm__pm_emit_gadget(s, cl) : cl->role == CLAIM_RECT ? qtm__pm_emit_rect(s, L, b, cl) : QTM_OK;
     }
     uint32_t vid[9];
     int warped = 0;
@@ -608,10 +368,10 @@ static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b, int mask)
     if (!warped) {
         const pattern *pt = &s->pat[mask];
         if (pt->centre && new_centre(s, L, b, &vid[POS_CENTRE]))
-            return nomem(s);
+            return qtm__pm_nomem(s);
         for (int t = 0; t < pt->ntri; t++) {
-            if (emit(s, vid[pt->tri[t][0]], vid[pt->tri[t][1]], vid[pt->tri[t][2]]))
-                return nomem(s);
+            if (qtm__pm_emit(s, vid[pt->tri[t][0]], vid[pt->tri[t][1]], vid[pt->tri[t][2]]))
+                return qtm__pm_nomem(s);
         }
         return QTM_OK;
     }
@@ -629,8 +389,8 @@ static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b, int mask)
             v[nv][0] = (s->pts[2 * vid[p]] - x0) / l;
             v[nv][1] = (s->pts[2 * vid[p] + 1] - y0) / l;
         } else {
-            v[nv][0] = pos_xy[p][0] / 2.0;
-            v[nv][1] = pos_xy[p][1] / 2.0;
+            v[nv][0] = qtm__pm_pos_xy[p][0] / 2.0;
+            v[nv][1] = qtm__pm_pos_xy[p][1] / 2.0;
         }
         map[nv++] = p;
     }
@@ -643,10 +403,10 @@ static qtm_status triangulate_leaf(mesher *s, int L, qtm_key b, int mask)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                          "internal error: warped box at level %d has aspect ratio %.6g > 4", L, worst);
     if (centre && new_centre(s, L, b, &vid[POS_CENTRE]))
-        return nomem(s);
+        return qtm__pm_nomem(s);
     for (int t = 0; t < nt; t++)
-        if (emit(s, vid[map[tri[t][0]]], vid[map[tri[t][1]]], vid[map[tri[t][2]]]))
-            return nomem(s);
+        if (qtm__pm_emit(s, vid[map[tri[t][0]]], vid[map[tri[t][1]]], vid[map[tri[t][2]]]))
+            return qtm__pm_nomem(s);
     return QTM_OK;
 }
 
@@ -682,14 +442,14 @@ static qtm_status triangulate(mesher *s)
     cnt.s = s;
     s->mask = malloc(qtm_tree_num_leaves(&s->tree));
     if (!s->mask)
-        return nomem(s);
+        return qtm__pm_nomem(s);
     s->wcur = 0;
     s->ccur = 0;
     qtm_tree_walk_leaves(&s->tree, count_leaf, &cnt);
     if (cnt.fail) {
         qtm_keylist_free(&cnt.bnd);
         return cnt.fail == 2 ? qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a construction cell has a split side")
-                             : nomem(s);
+                             : qtm__pm_nomem(s);
     }
     /* the root's top and right sides: their keys are larger than all others */
     qtm_key *tmp = malloc((cnt.bnd.n ? cnt.bnd.n : 1) * sizeof *tmp);
@@ -702,7 +462,7 @@ static qtm_status triangulate(mesher *s)
     free(tmp);
     qtm_keylist_free(&cnt.bnd);
     if (bad)
-        return nomem(s);
+        return qtm__pm_nomem(s);
     for (size_t i = 1; i < s->V.n; i++)
         if (!(s->V.k[i - 1] < s->V.k[i]))
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: grid vertices out of order");
@@ -716,7 +476,7 @@ static qtm_status triangulate(mesher *s)
     if (vmax >= UINT32_MAX - 1)
         return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh would have more than 2^32 vertices");
     if (qtm__mesh_reserve_vertices(s->m, vmax) || qtm__mesh_reserve_elements(s->m, tmax))
-        return nomem(s);
+        return qtm__pm_nomem(s);
     memcpy(s->m->coords, s->pts, 2 * s->n * sizeof(double));
     double *c = s->m->coords + 2 * s->n;
     for (size_t i = 0; i < s->V.n; i++) {
@@ -762,7 +522,7 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     if (st == QTM_OK) {
         s.m = qtm__mesh_new(2, 3, 0, 0);
         if (!s.m)
-            st = nomem(&s);
+            st = qtm__pm_nomem(&s);
     }
     if (st == QTM_OK)
         st = triangulate(&s);

@@ -69,8 +69,6 @@ int qtm_tree_is_balanced(const qtm_tree *t);
 /* No leaf touches (face, edge or corner) a leaf more than one level finer. */
 int qtm_tree_is_strongly_balanced(const qtm_tree *t);
 
-#endif
-
 /* Depth-first walk of the leaves in Morton (z-) order. The walk keeps one cursor per
  * level into the split arrays, so "is this child split" costs O(1) amortised, and
  * qtm_walk_is_split looks up boxes near the walk (face neighbours) by galloping from
@@ -83,3 +81,5 @@ typedef struct qtm_walk {
 typedef int (*qtm_leaf_fn)(void *user, qtm_walk *w, int level, qtm_key leaf);
 int qtm_tree_walk_leaves(const qtm_tree *t, qtm_leaf_fn fn, void *user);
 int qtm_walk_is_split(const qtm_walk *w, int level, qtm_key k);
+
+#endif

@@ -1,0 +1,201 @@
+/* Theorem 2 (paper Sec. 3.1, Fig. 3): grid shifting of each point into the Lemma 3
+ * gadget and the ring of rectangles around it (docs/theorem2.md). */
+#include "nonobtuse_gadget.h"
+#include "point_mesher.h"
+#include <math.h>
+#include <stdlib.h>
+
+static int cmp_claim(const void *a, const void *b)
+{
+    const claim *x = a, *y = b;
+    return x->anchor < y->anchor ? -1 : x->anchor > y->anchor;
+}
+
+/* Grid shifting (paper Sec. 3.1, Fig. 3b; docs/nonobtuse.md). The point's cell c (side
+ * h, at the point's level) is the first or second cell of a square of side 2h in one of
+ * the two groupings of cells per axis; we take the grouping in which the point is
+ * central to its square, and y, the square's corner nearest the point, lies on an edge
+ * of c. The four squares around y form G (4x4 cells), the Lemma 3 gadget; the ring of
+ * cells around G is merged in pairs along G's sides into 2h x h rectangles, so that
+ * G's boundary keeps only its corners and side midpoints. */
+static void cell_of_point(const mesher *s, size_t i, int64_t y[2], uint64_t c[2])
+{
+    int L = s->level[i];
+    double h = qtm_root_box_side(&s->root, L);
+    for (int a = 0; a < 2; a++) {
+        c[a] = s->pos[2 * i + a] >> (s->root.finest - L);
+        double u = (s->pts[2 * i + a] - qtm_root_coord(&s->root, a, L, c[a])) / h;
+        y[a] = (int64_t)c[a] + (u >= 0.5 ? 0 : 1);
+    }
+}
+
+static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
+{
+    uint64_t X[2] = {(uint64_t)cx << (s->G - L), (uint64_t)cy << (s->G - L)};
+    return qtm_key_encode(2, X);
+}
+
+qtm_status qtm__pm_build_claims(mesher *s)
+{
+    s->claims = malloc(32 * s->n * sizeof *s->claims);
+    if (!s->claims)
+        return qtm__pm_nomem(s);
+    size_t k = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        int64_t y[2];
+        uint64_t c[2];
+        cell_of_point(s, i, y, c);
+        int L = s->level[i];
+        /* G: cells y-2 .. y+1 per axis. */
+        for (int j = 0; j < 4; j++)
+            for (int a = 0; a < 4; a++) {
+                claim *cl = &s->claims[k++];
+                cl->anchor = cell_anchor(s, L, y[0] - 2 + a, y[1] - 2 + j);
+                cl->point = (uint32_t)i;
+                cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
+                cl->side = 0;
+                cl->level = (uint8_t)L;
+                cl->anchor_used = (a == 0 && j == 0) || (a == 2 && j == 0) || (a == 0 && j == 2);
+            }
+        /* The ring: for each side of G four cells, merged in pairs. */
+        for (int side = 0; side < 4; side++)
+            for (int t = 0; t < 4; t++) {
+                int64_t cx, cy;
+                int used;
+                switch (side) {
+                case 0: cx = y[0] - 2 + t; cy = y[1] - 3; used = 1; break;        /* anchors on the outer side */
+                case 1: cx = y[0] + 2; cy = y[1] - 2 + t; used = (t % 2) == 0; break; /* on G's right side */
+                case 2: cx = y[0] - 2 + t; cy = y[1] + 2; used = (t % 2) == 0; break; /* on G's top side */
+                default: cx = y[0] - 3; cy = y[1] - 2 + t; used = 1; break;
+                }
+                claim *cl = &s->claims[k++];
+                cl->anchor = cell_anchor(s, L, cx, cy);
+                cl->point = (uint32_t)i;
+                cl->role = (t % 2) == 0 ? CLAIM_RECT : CLAIM_QUIET;
+                cl->side = (uint8_t)side;
+                cl->level = (uint8_t)L;
+                cl->anchor_used = (uint8_t)used;
+            }
+        (void)c;
+    }
+    s->nclaims = k;
+    qsort(s->claims, k, sizeof *s->claims, cmp_claim);
+    for (size_t i = 1; i < k; i++)
+        if (s->claims[i].anchor == s->claims[i - 1].anchor)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two constructions share a cell");
+    return QTM_OK;
+}
+
+/* The claim of leaf (L, b) if it has one (cursor moves with the walk). */
+const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor)
+{
+    while (s->ccur < s->nclaims && s->claims[s->ccur].anchor < anchor)
+        s->ccur++;
+    if (s->ccur < s->nclaims && s->claims[s->ccur].anchor == anchor && s->claims[s->ccur].level == L)
+        return &s->claims[s->ccur];
+    return NULL;
+}
+
+/* Vertex id of the grid point (cx, cy) at level L (cell corners), >= the cursor. */
+static int grid_id(mesher *s, int L, int64_t cx, int64_t cy, uint32_t *out)
+{
+    size_t h = s->vcur;
+    ptrdiff_t vi = qtm_keylist_find_fwd(&s->V, &h, cell_anchor(s, L, cx, cy), 0);
+    if (vi < 0)
+        return -1;
+    *out = (uint32_t)(s->n + (size_t)vi);
+    return 0;
+}
+
+static int new_vertex(mesher *s, double x, double y, uint32_t *out)
+{
+    qtm_mesh *m = s->m;
+    if (qtm__mesh_reserve_vertices(m, m->nv + 1))
+        return -1;
+    m->coords[2 * m->nv] = x;
+    m->coords[2 * m->nv + 1] = y;
+    *out = (uint32_t)m->nv++;
+    return 0;
+}
+
+/* Lemma 3 (Fig. 3a) on G, emitted at G's lower-left cell. */
+qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
+{
+    size_t i = cl->point;
+    int L = cl->level;
+    int64_t y[2];
+    uint64_t c[2];
+    cell_of_point(s, i, y, c);
+    double h = qtm_root_box_side(&s->root, L), lp = 2.0 * h; /* surrounding box side */
+    double yc[2] = {qtm_root_coord(&s->root, 0, L, (uint64_t)y[0]), qtm_root_coord(&s->root, 1, L, (uint64_t)y[1])};
+    double rel[2];
+    for (int a = 0; a < 2; a++) { /* in [1/4, 1/2] up to rounding: clamp for the contract */
+        rel[a] = (s->pts[2 * i + a] - yc[a]) / lp;
+        double m = fabs(rel[a]), sg = rel[a] < 0 ? -1.0 : 1.0;
+        m = m < 0.25 ? 0.25 : m > 0.5 ? 0.5 : m;
+        rel[a] = sg * m;
+    }
+    int quadrant = rel[0] > 0 ? (rel[1] > 0 ? 0 : 3) : (rel[1] > 0 ? 1 : 2);
+    double gp[QTM_NONOBTUSE_NPTS][2];
+    int gt[QTM_NONOBTUSE_NTRIS][3], np, nt;
+    if (qtm_nonobtuse_gadget(rel, quadrant, gp, &np, gt, &nt))
+        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not central after grid shifting", i + 1);
+    uint32_t id[QTM_NONOBTUSE_NPTS];
+    for (int k = 0; k < np; k++) {
+        if (k < QTM_NONOBTUSE_NBOUNDARY) { /* G's corners and side midpoints: grid points */
+            if (grid_id(s, L, y[0] + (int64_t)(2 * gp[k][0]), y[1] + (int64_t)(2 * gp[k][1]), &id[k]))
+                return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing gadget vertex");
+        } else if (k == 8) {
+            id[k] = (uint32_t)i;
+        } else if (new_vertex(s, yc[0] + lp * gp[k][0], yc[1] + lp * gp[k][1], &id[k])) {
+            return qtm__pm_nomem(s);
+        }
+    }
+    for (int t = 0; t < nt; t++)
+        if (qtm__pm_emit(s, id[gt[t][0]], id[gt[t][1]], id[gt[t][2]]))
+            return qtm__pm_nomem(s);
+    return QTM_OK;
+}
+
+/* A 2h x h rectangle of the ring along side cl->side of G: its inner side (on G) has
+ * only its endpoints, its outer side also its midpoint; three isosceles right
+ * triangles. Emitted at its first cell (b). */
+qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
+{
+    uint64_t x[2];
+    qtm_key_decode(2, b, x);
+    int64_t cx = (int64_t)x[0], cy = (int64_t)x[1];
+    /* corners in cell units relative to (cx, cy), counterclockwise, with the outer
+     * midpoint; inner side = the side on G. */
+    int64_t p[5][2];
+    switch (cl->side) {
+    case 0: /* below G: outer side at the bottom */
+        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 2; p[2][1] = 0; p[3][0] = 2; p[3][1] = 1; p[4][0] = 0; p[4][1] = 1;
+        break;
+    case 2: /* above G: outer side at the top */
+        p[0][0] = 0; p[0][1] = 0; p[1][0] = 2; p[1][1] = 0; p[2][0] = 2; p[2][1] = 1; p[3][0] = 1; p[3][1] = 1; p[4][0] = 0; p[4][1] = 1;
+        break;
+    case 1: /* right of G: outer side at the right */
+        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 1; p[2][1] = 1; p[3][0] = 1; p[3][1] = 2; p[4][0] = 0; p[4][1] = 2;
+        break;
+    default: /* left of G: outer side at the left */
+        p[0][0] = 0; p[0][1] = 0; p[1][0] = 1; p[1][1] = 0; p[2][0] = 1; p[2][1] = 2; p[3][0] = 0; p[3][1] = 2; p[4][0] = 0; p[4][1] = 1;
+        break;
+    }
+    uint32_t id[5];
+    for (int k = 0; k < 5; k++)
+        if (grid_id(s, L, cx + p[k][0], cy + p[k][1], &id[k]))
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing ring vertex");
+    /* the outer midpoint is the apex of the middle triangle */
+    static const int tri[4][3][3] = {
+        {{0, 1, 4}, {1, 2, 3}, {1, 3, 4}}, /* bottom: midpoint 1 */
+        {{0, 1, 2}, {2, 3, 4}, {0, 2, 4}}, /* right: midpoint 2 */
+        {{0, 1, 3}, {1, 2, 3}, {0, 3, 4}}, /* top: midpoint 3 */
+        {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}}, /* left: midpoint 4 */
+    };
+    for (int t = 0; t < 3; t++)
+        if (qtm__pm_emit(s, id[tri[cl->side][t][0]], id[tri[cl->side][t][1]], id[tri[cl->side][t][2]]))
+            return qtm__pm_nomem(s);
+    return QTM_OK;
+}
+
