@@ -1,5 +1,7 @@
-/* The point mesher, Theorems 1 and 2 (paper Secs. 2 and 3.1). Theorem 1: refine, warp the nearest corner of each point's box to the
- * point, triangulate every leaf box.
+/* The point mesher, Theorems 1 and 2 (paper Secs. 2 and 3.1): refinement, vertex
+ * numbering, leaf walks; Theorem 2's construction is in nonobtuse_construction.c.
+ * Theorem 1: refine, warp the nearest corner of each point's box to the point,
+ * triangulate every leaf box.
  *
  * Leaves without a warped corner use a table, per pattern of split sides, of the best
  * triangulation of the box with its side midpoints (worst aspect ratio 2.5; two
