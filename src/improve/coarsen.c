@@ -10,7 +10,7 @@
 #include "coarsen.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
-#include "../mesh2d/polygon_triangulate.h"
+#include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -171,6 +171,62 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MA
     }
 }
 
+/* Min-max aspect triangulation of the link polygon v[0..n-1] (counterclockwise,
+ * simple) by dynamic programming over sub-chains, using only triangles that are
+ * counterclockwise by the exact test and have aspect ratio <= bound (both tested
+ * first, so most candidates cost one aspect ratio). No containment test is needed: a
+ * triangulation of a simple polygon by diagonals whose triangles are all
+ * counterclockwise is a valid one (docs/coarsening.md, "Why the star stays valid").
+ * Writes n-2 triangles and returns their largest aspect ratio, or INFINITY. */
+static double star_triangulate(int n, const double v[][2], double bound, int tri[][3])
+{
+    double best[QTM_POLY_MAX][QTM_POLY_MAX];
+    signed char arg[QTM_POLY_MAX][QTM_POLY_MAX];
+    for (int gap = 1; gap < n; gap++)
+        for (int i = 0; i + gap < n; i++) {
+            int j = i + gap;
+            arg[i][j] = -1;
+            best[i][j] = gap == 1 ? 0.0 : INFINITY;
+            for (int k = i + 1; k < j; k++) {
+                double w = fmax(best[i][k], best[k][j]);
+                if (!(w < best[i][j]))
+                    continue;
+                double a = qtm_tri_aspect(v[i], v[k], v[j]);
+                if (!(a <= bound) || !(a < best[i][j]) || qtm_pred_orient2d(v[i], v[k], v[j]) <= 0)
+                    continue;
+                w = fmax(w, a);
+                if (w < best[i][j]) {
+                    best[i][j] = w;
+                    arg[i][j] = (signed char)k;
+                }
+            }
+        }
+    if (!(best[0][n - 1] <= bound))
+        return INFINITY;
+    int stack[QTM_POLY_MAX][2], sp = 0, nt = 0;
+    stack[sp][0] = 0;
+    stack[sp][1] = n - 1;
+    sp++;
+    while (sp > 0) {
+        sp--;
+        int i = stack[sp][0], j = stack[sp][1];
+        if (j - i < 2)
+            continue;
+        int k = arg[i][j];
+        tri[nt][0] = i;
+        tri[nt][1] = k;
+        tri[nt][2] = j;
+        nt++;
+        stack[sp][0] = i;
+        stack[sp][1] = k;
+        sp++;
+        stack[sp][0] = k;
+        stack[sp][1] = j;
+        sp++;
+    }
+    return best[0][n - 1];
+}
+
 /* Tries to remove vertex u. Returns 1 when removed. */
 static int try_remove(cz *c, uint32_t u)
 {
@@ -194,7 +250,7 @@ static int try_remove(cz *c, uint32_t u)
         v[j][1] = X[2 * link[j] + 1];
     }
     int tri[QTM_POLY_MAX][3];
-    double worst = qtm_poly_triangulate(np, (const double(*)[2])v, tri);
+    double worst = star_triangulate(np, (const double(*)[2])v, c->bound, tri);
     if (!(worst <= c->bound))
         return 0;
     int nnew = np - 2;
