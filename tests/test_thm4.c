@@ -3,9 +3,10 @@
  * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh), input points
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
  * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
- * runs whether or not qtm_generate dispatches the acute mode.  With argv[2] = "full",
- * also the full-size hard-input suite of tests/support/hard_inputs.c through
- * qtm_generate (slow). */
+ * runs whether or not qtm_generate dispatches the acute mode.  Default: the hard inputs
+ * of tests/support/hard_inputs.c at 1/50 of their sizes; with argv[2] = "full" at full
+ * size (minutes, several GB); argv[3] = "generate" then also runs hard_inputs_suite
+ * through qtm_generate. */
 #include "check/mesh_check.h"
 #include "hard_inputs.h"
 #include "mesh2d/acute_mesher.h"
@@ -81,43 +82,37 @@ static size_t run(const char *name, size_t n, double *p)
     return nt;
 }
 
-int main(int argc, char **argv)
+/* The hard inputs of tests/support/hard_inputs.c, sizes divided by `div` (1 = the full
+ * suite, same seeds). */
+static void suite(size_t div)
 {
-    run("uniform 100", 100, tps_make_uniform(100, 1));
-    run("clusters 100", 100, tps_make_clusters(100, 5, 2));
-    run("circle 64", 64, tps_make_circle(64));
-    size_t ng;
-    run("grid 8x8", 64, tps_make_grid(8, &ng));
-    run("near-duplicates 1e-7", 64, tps_make_near_duplicates(64, 1e-7, 3));
-    {
-        /* 1e-9 apart near 1: the shifted grid (1/16 of the box, boxes 1/23 of the
-         * separation) is finer than the root box's precision allows (root.finest):
-         * refused with a clear message, never a bad mesh. */
-        double *nd = tps_make_near_duplicates(64, 1e-9, 3);
-        qtm_options opt;
-        qtm_options_init(&opt);
-        opt.guarantee = QTM_GUARANTEE_ACUTE;
-        qtm_context *ctx = qtm_context_new();
-        qtm_mesh *m = NULL;
-        qtm_status st = nd ? qtm_mesh_acute(ctx, 64, nd, &opt, &m) : QTM_ERR_NOMEM;
-        TMA_CHECK(st == QTM_ERR_INPUT && m == NULL, "near-duplicates 1e-9: expected a refusal, got %d", (int)st);
-        printf("near-duplicates 1e-9: refused: %s\n", qtm_context_message(ctx));
-        qtm_mesh_free(m);
-        qtm_context_free(ctx);
-        free(nd);
-    }
-    double *u = tps_make_uniform(64, 4);
-    for (size_t i = 0; u && i < 128; i++)
+    char name[64];
+    size_t n = 5000 / div;
+    snprintf(name, sizeof name, "uniform %zu", n);
+    run(name, n, tps_make_uniform(n, 1));
+    snprintf(name, sizeof name, "clusters %zu", n);
+    run(name, n, tps_make_clusters(n, div > 1 ? 5 : 20, 2));
+    n = 2000 / div;
+    snprintf(name, sizeof name, "circle %zu", n);
+    run(name, n, tps_make_circle(n));
+    size_t side = div > 1 ? 8 : 60, ng;
+    snprintf(name, sizeof name, "grid %zux%zu", side, side);
+    run(name, side * side, tps_make_grid(side, &ng));
+    n = 2000 / div;
+    run("near-duplicates 1e-9", n, tps_make_near_duplicates(n, 1e-9, 3));
+    n = 3000 / div;
+    double *u = tps_make_uniform(n, 4);
+    for (size_t i = 0; u && i < 2 * n; i++)
         u[i] = 1e12 + u[i] * 1e6;
-    run("uniform offset 1e12", 64, u);
-    u = tps_make_uniform(64, 5);
-    for (size_t i = 0; u && i < 128; i++)
+    run("uniform offset 1e12", n, u);
+    u = tps_make_uniform(n, 5);
+    for (size_t i = 0; u && i < 2 * n; i++)
         u[i] *= 1e-12;
-    run("uniform scaled 1e-12", 64, u);
-    u = tps_make_uniform(64, 6);
-    for (size_t i = 0; u && i < 128; i++)
+    run("uniform scaled 1e-12", n, u);
+    u = tps_make_uniform(n, 6);
+    for (size_t i = 0; u && i < 2 * n; i++)
         u[i] = -1e12 - 1e5 * u[i];
-    run("uniform offset -1e12", 64, u);
+    run("uniform offset -1e12", n, u);
     double two[4] = {0.0, 0.0, 1.0, 0.5};
     double *t2 = malloc(sizeof two);
     if (t2)
@@ -125,11 +120,10 @@ int main(int argc, char **argv)
     run("two points", 2, t2);
 
     /* graded pairs (Corollary 2): triangles per point ~ a + b log(alpha) */
-    const size_t ngp = 20;
+    const size_t ngp = 1000 / (div > 1 ? 50 : 1);
     double la[6], tp[6];
     int k = 0;
     for (double alpha = 10; alpha <= 1e6 * 1.01; alpha *= 10, k++) {
-        char name[64];
         snprintf(name, sizeof name, "graded pairs alpha=%g", alpha);
         size_t nt = run(name, ngp, tps_make_graded_pairs(ngp, alpha));
         la[k] = log(alpha);
@@ -149,8 +143,13 @@ int main(int argc, char **argv)
     TMA_CHECK(b > 0, "slope %g", b);
     TMA_CHECK(maxres < 0.15 * (tp[k - 1] - tp[0]), "size does not grow like log(alpha): residual %g", maxres);
     printf("overall: worst aspect %.6f, angles [%.3f, %.3f]\n", worst_aspect, min_angle, max_angle);
+}
 
-    if (argc > 2 && strcmp(argv[2], "full") == 0) {
+int main(int argc, char **argv)
+{
+    int full = argc > 2 && strcmp(argv[2], "full") == 0;
+    suite(full ? 1 : 50);
+    if (full && argc > 3 && strcmp(argv[3], "generate") == 0) { /* through qtm_generate (after dispatch) */
         qtm_options opt;
         qtm_options_init(&opt);
         opt.guarantee = QTM_GUARANTEE_ACUTE;

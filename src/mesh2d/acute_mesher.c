@@ -439,7 +439,7 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
 #define LOCAL_M 3  /* S has side 2^3 l = 8 l */
 #define LOCAL_P 3  /* P is the l-cell (3,3) of S */
 #define MAX_K 4    /* h = l / 2^k, k <= MAX_K */
-#define MAX_J 3    /* P may be up to 2^MAX_J times finer than the separation needs */
+#define MAX_J 8    /* P may be up to 2^MAX_J times finer than the separation needs */
 #define POINT_DELTA 0.054
 
 typedef struct tleaf {
@@ -574,10 +574,12 @@ typedef struct amesher {
     qtm_tree tree;
 } amesher;
 
-/* nn^2 > 512 l^2, i.e. nn > 16 sqrt(2) l (margin 1e-9): the regions R plus their rings
- * (within 2.6 l of the point per axis) of two points are far apart (> 11 max(l1, l2)
- * in the max norm). */
-#define SEP2 512.0
+/* nn^2 > 128 l^2, i.e. nn > 8 sqrt(2) l (margin 1e-9), l the side of the level the
+ * separation needs (the point box is that size or finer): two points are more than
+ * 8 max(l1, l2) apart in the max norm, and the region R plus its ring of each lies
+ * within 2.5 l + 2h <= 2.6 l of its point per axis, so the two rings are at least
+ * 2.8 max(l1, l2) >= 44 h apart and never touch or force each other's cells finer. */
+#define SEP2 128.0
 
 static int required_level(const qtm_root *r, double nn2)
 {
@@ -616,17 +618,24 @@ static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const
     return QTM_OK;
 }
 
-/* Chooses the point box of point i: the coarsest seam (smallest k), then the coarsest
- * level (smallest j), such that P's centre is within delta*l of the point.  Returns 0
- * or -1 when no choice fits double precision. */
+/* Chooses the point box of point i: among the levels Lp = L + j (j = 0..MAX_J, finer
+ * than the separation needs) and shift depths k (h = l / 2^k) for which P's centre can
+ * be put within delta*l of the point, the one of least estimated size: the template's
+ * leaves twice (inside R and the graded ring outside it) plus about 36 leaves for each
+ * extra level of grading.  k = 4 always fits (h/2 = l/32 < 0.054 l).  Returns 0 or -1
+ * when no choice fits double precision. */
 static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
 {
     const qtm_root *r = &am->root;
-    for (int k = 0; k <= MAX_K; k++)
-        for (int j = 0; j <= MAX_J; j++) {
+    long best = -1;
+    for (int j = 0; j <= MAX_J; j++)
+        for (int k = 0; k <= MAX_K; k++) {
             int Lh = L + j + k;
             if (Lh > r->finest || Lh > 57)
-                return -1;
+                break;
+            long cost = 2 * am->T[k].n + 36 * j;
+            if (best >= 0 && cost >= best)
+                continue;
             double h = qtm_root_box_side(r, Lh), half = ldexp(1.0, k - 1);
             /* tolerance in h units, less a margin for the rounding of u */
             double tol = POINT_DELTA * ldexp(1.0, k) - 0.01;
@@ -640,14 +649,14 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
                 o[a] = ok ? (uint64_t)os : 0;
             }
             if (ok) {
+                best = cost;
                 ap->Lh = Lh;
                 ap->k = k;
                 ap->o[0] = o[0];
                 ap->o[1] = o[1];
-                return 0;
             }
         }
-    return -1;
+    return best >= 0 ? 0 : -1;
 }
 
 static qtm_status acute_run(amesher *am, const qtm_options *opt)
@@ -687,7 +696,7 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) || choose_point_box(am, i, L, &am->pt[i])) {
             st = qtm__fail(b->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) is too close to another point for double precision at "
-                           "this coordinate magnitude (the acute mode needs boxes 1/16 of the separation / 23)",
+                           "this coordinate magnitude (the acute mode needs a grid 1/16 of boxes 1/11 of the separation)",
                            i + 1, am->pts[2 * i], am->pts[2 * i + 1]);
             break;
         }
