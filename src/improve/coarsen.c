@@ -132,24 +132,10 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MA
                 uint32_t link[MAX_STAR + 2], int *bnd)
 {
     const uint32_t *T = c->T, *nb = c->nb;
-    uint32_t t0 = c->vt[u], t = t0;
-    *bnd = 0;
-    /* rotate clockwise (across edge u -> a) until the boundary or back at t0 */
-    for (int s = 0;; s++) {
-        if (s > MAX_STAR)
-            return -1;
-        int i = corner_of(T, t, u);
-        uint32_t o = nb[3 * t + i];
-        if (o == NONE) {
-            *bnd = 1;
-            break;
-        }
-        t = o;
-        if (t == t0)
-            break;
-    }
-    uint32_t start = t;
+    uint32_t t0 = c->vt[u], t = t0, last = NONE;
     int d = 0;
+    *bnd = 0;
+    /* counterclockwise from t0 (across b -> u) until back at t0 or the boundary */
     for (;;) {
         if (d >= MAX_STAR)
             return -1;
@@ -158,17 +144,32 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MA
         cor[d] = i;
         link[d] = T[3 * t + (i + 1) % 3];
         d++;
-        uint32_t o = nb[3 * t + (i + 2) % 3]; /* across b -> u: counterclockwise */
+        uint32_t o = nb[3 * t + (i + 2) % 3];
+        if (o == t0)
+            return d;
         if (o == NONE) {
-            if (!*bnd)
-                return -1; /* cannot happen in a valid mesh */
-            link[d] = T[3 * t + (i + 2) % 3];
-            return d;
+            last = T[3 * t + (i + 2) % 3];
+            break;
         }
-        if (*bnd == 0 && o == start)
-            return d;
         t = o;
     }
+    /* on the boundary: the rest of the star, clockwise from t0 (across u -> a) */
+    *bnd = 1;
+    for (t = nb[3 * t0 + cor[0]]; t != NONE;) {
+        if (d >= MAX_STAR)
+            return -1;
+        int i = corner_of(T, t, u);
+        memmove(tris + 1, tris, (size_t)d * sizeof *tris);
+        memmove(cor + 1, cor, (size_t)d * sizeof *cor);
+        memmove(link + 1, link, (size_t)d * sizeof *link);
+        tris[0] = t;
+        cor[0] = i;
+        link[0] = T[3 * t + (i + 1) % 3];
+        d++;
+        t = nb[3 * t + i];
+    }
+    link[d] = last;
+    return d;
 }
 
 /* Min-max aspect triangulation of the link polygon v[0..n-1] (counterclockwise,
