@@ -145,9 +145,49 @@ static void suite(size_t div)
     printf("overall: worst aspect %.6f, angles [%.3f, %.3f]\n", worst_aspect, min_angle, max_angle);
 }
 
+/* opt.max_size: no edge longer; opt.max_vertices: refused with QTM_ERR_LIMIT. */
+static void options_test(void)
+{
+    double *p = tps_make_uniform(10, 7);
+    TMA_CHECK(p != NULL, "memory");
+    if (!p)
+        return;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.guarantee = QTM_GUARANTEE_ACUTE;
+    opt.max_size = 0.3;
+    qtm_context *ctx = qtm_context_new();
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_mesh_acute(ctx, 10, p, &opt, &m);
+    TMA_CHECK(st == QTM_OK, "max_size: %s", qtm_context_message(ctx));
+    if (st == QTM_OK) {
+        const double *v = qtm_mesh_vertices(m);
+        const uint32_t *e = qtm_mesh_elements(m);
+        double longest = 0;
+        for (size_t t = 0; t < qtm_mesh_num_elements(m); t++)
+            for (int j = 0; j < 3; j++) {
+                const double *a = &v[2 * e[3 * t + j]], *b = &v[2 * e[3 * t + (j + 1) % 3]];
+                longest = fmax(longest, hypot(a[0] - b[0], a[1] - b[1]));
+            }
+        TMA_CHECK(longest <= 0.3, "max_size 0.3: edge %.17g", longest);
+        qtm_check_report rep;
+        TMA_CHECK(qtm_check_mesh(ctx, m, p, 10, &rep) == QTM_OK && rep.valid && rep.meets_acute, "max_size: mesh");
+        printf("max_size 0.3: %zu triangles, longest edge %.4f\n", qtm_mesh_num_elements(m), longest);
+    }
+    qtm_mesh_free(m);
+    m = NULL;
+    opt.max_size = 0;
+    opt.max_vertices = 1000;
+    st = qtm_mesh_acute(ctx, 10, p, &opt, &m);
+    TMA_CHECK(st == QTM_ERR_LIMIT && m == NULL, "max_vertices: got %d", (int)st);
+    qtm_context_free(ctx);
+    free(p);
+}
+
 int main(int argc, char **argv)
 {
     int full = argc > 2 && strcmp(argv[2], "full") == 0;
+    options_test();
     suite(full ? 1 : 50);
     if (full && argc > 3 && strcmp(argv[3], "generate") == 0) { /* through qtm_generate (after dispatch) */
         qtm_options opt;

@@ -577,7 +577,7 @@ typedef struct amesher {
 /* nn^2 > 128 l^2, i.e. nn > 8 sqrt(2) l (margin 1e-9), l the side of the level the
  * separation needs (the point box is that size or finer): two points are more than
  * 8 max(l1, l2) apart in the max norm, and the region R plus its ring of each lies
- * within 2.5 l + 2h <= 2.6 l of its point per axis, so the two rings are at least
+ * within 2.6 l of its point per axis, so the two rings are at least
  * 2.8 max(l1, l2) >= 44 h apart and never touch or force each other's cells finer. */
 #define SEP2 128.0
 
