@@ -336,6 +336,24 @@ static void test_pslg(qtm_context *ctx)
     p2.nseg = 4;
     EXPECT(qtm_check_mesh_pslg(ctx, m, in, 5, &p2, &r) == QTM_OK);
     EXPECT(!r.valid && r.num_missing_segments == 1 && r.first_missing_segment == 3);
+    /* many holes (hierarchy path): centroids of every 7th triangle are covered, points
+     * outside the grid and on edges are not; compare with a direct scan */
+    double hxy[2 * 64];
+    size_t nh = 0, want = 0;
+    for (size_t tt = 0; nh < 60 && tt < m->ne; tt += 7) {
+        const uint32_t *e = m->elems + 3 * tt;
+        for (int d = 0; d < 2; d++)
+            hxy[2 * nh + d] = (m->coords[2 * e[0] + d] + m->coords[2 * e[1] + d] +
+                               m->coords[2 * e[2] + d]) / 3.0;
+        nh++;
+        want++;
+    }
+    hxy[2 * nh] = -1.0; hxy[2 * nh + 1] = 0.5; nh++;           /* outside */
+    hxy[2 * nh] = 0.05; hxy[2 * nh + 1] = 0.0; nh++;           /* on the boundary */
+    hxy[2 * nh] = m->coords[2 * 22]; hxy[2 * nh + 1] = m->coords[2 * 22 + 1]; nh++; /* vertex */
+    qtm_check_pslg p3 = {NULL, 0, hxy, nh};
+    EXPECT(qtm_check_mesh_pslg(ctx, m, in, 5, &p3, &r) == QTM_OK);
+    EXPECT(r.num_holes == nh && r.num_covered_holes == want && r.first_covered_hole == 0);
     qtm_mesh_free(m);
 }
 

@@ -303,6 +303,30 @@ static int strictly_inside(const chk *c, size_t t, const double *p)
     return o1 != 0 && o1 == o2 && o2 == o3;
 }
 
+static void tri_box(const void *user, uint32_t t, double box[4])
+{
+    const chk *c = user;
+    const uint32_t *e = c->m->elems + 3 * (size_t)t;
+    const double *a = P(c, e[0]), *b = P(c, e[1]), *d = P(c, e[2]);
+    box[0] = fmin(a[0], fmin(b[0], d[0]));
+    box[1] = fmin(a[1], fmin(b[1], d[1]));
+    box[2] = fmax(a[0], fmax(b[0], d[0]));
+    box[3] = fmax(a[1], fmax(b[1], d[1]));
+}
+
+typedef struct hole_query {
+    const chk *c;
+    const double *p;
+    int covered;
+} hole_query;
+
+static int hole_item(void *user, uint32_t t)
+{
+    hole_query *q = user;
+    q->covered = strictly_inside(q->c, t, q->p);
+    return q->covered;
+}
+
 qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
                           size_t n_input, qtm_check_report *rep)
 {
@@ -595,16 +619,45 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
                 rep->first_missing_segment = (long long)i;
         }
         rep->num_holes = pslg->nholes;
-        for (size_t i = 0; i < pslg->nholes; i++) {
-            const double *p = pslg->holes + 2 * i;
-            int covered = 0;
-            for (size_t t = 0; t < ne && !covered; t++) {
+        if (pslg->nholes > 4 && ne > 0) {
+            /* many holes: a hierarchy over the triangles, one point query per hole */
+            uint32_t *tids = malloc(ne * sizeof *tids);
+            if (!tids)
+                goto nomem;
+            size_t k = 0;
+            for (size_t t = 0; t < ne; t++) {
                 const uint32_t *e = m->elems + 3 * t;
                 if (e[0] < nv && e[1] < nv && e[2] < nv)
-                    covered = strictly_inside(&c, t, p);
+                    tids[k++] = (uint32_t)t;
             }
-            if (covered && rep->num_covered_holes++ == 0)
-                rep->first_covered_hole = (long long)i;
+            qtm_check_bvh tt;
+            int r = qtm_check_bvh_build(&tt, tids, k, tri_box, &c);
+            free(tids);
+            if (r)
+                goto nomem;
+            for (size_t i = 0; i < pslg->nholes; i++) {
+                hole_query hq = {&c, pslg->holes + 2 * i, 0};
+                double box[4] = {hq.p[0], hq.p[1], hq.p[0], hq.p[1]};
+                if (qtm_check_bvh_query(&tt, box, NULL, hole_item, &hq) < 0) {
+                    qtm_check_bvh_free(&tt);
+                    goto nomem;
+                }
+                if (hq.covered && rep->num_covered_holes++ == 0)
+                    rep->first_covered_hole = (long long)i;
+            }
+            qtm_check_bvh_free(&tt);
+        } else {
+            for (size_t i = 0; i < pslg->nholes; i++) {
+                const double *p = pslg->holes + 2 * i;
+                int covered = 0;
+                for (size_t t = 0; t < ne && !covered; t++) {
+                    const uint32_t *e = m->elems + 3 * t;
+                    if (e[0] < nv && e[1] < nv && e[2] < nv)
+                        covered = strictly_inside(&c, t, p);
+                }
+                if (covered && rep->num_covered_holes++ == 0)
+                    rep->first_covered_hole = (long long)i;
+            }
         }
     }
 

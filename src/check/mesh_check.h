@@ -90,8 +90,7 @@ typedef struct qtm_check_pslg {
 
 /* qtm_check_mesh plus, when pslg is not NULL: every segment must be a chain of mesh
  * edges between the vertices of its two input points (needs input_pts), and no hole
- * point may lie strictly inside a triangle. Both are part of "valid". Holes cost
- * O(#holes * #triangles). */
+ * point may lie strictly inside a triangle. Both are part of "valid". */
 qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
                                size_t n_input, const qtm_check_pslg *pslg,
                                qtm_check_report *rep);
