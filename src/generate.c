@@ -2,6 +2,7 @@
  * the mesher of the requested guarantee. */
 #include "core.h"
 #include "mesh2d/aspect_mesher.h"
+#include "mesh2d/pslg_mesher.h"
 #include "improve/coarsen.h"
 #include <math.h>
 #include <stdlib.h>
@@ -135,11 +136,17 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
                              in->pts[i]);
-    if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0)
-        return qtm__fail(ctx, QTM_ERR_USAGE,
-                         "the input has %zu segments, %zu holes and %zu regions: meshing segments and "
-                         "polygons (Theorems 6-8) is not implemented yet; give the points alone",
-                         in->nseg, in->nhole, in->nregion);
+    if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0) {
+        /* Theorems 6-8: polygonal domains (src/mesh2d/pslg_mesher.c) */
+        if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+            return qtm__fail(ctx, QTM_ERR_USAGE,
+                             "the input has segments: only the aspect-ratio guarantee is implemented for "
+                             "polygonal domains (Theorems 6-8)");
+        if (in->nseg == 0)
+            return qtm__fail(ctx, QTM_ERR_INPUT, "the input has %zu holes and %zu regions but no segments",
+                             in->nhole, in->nregion);
+        return qtm_mesh_pslg(ctx, in, opt, out);
+    }
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
     double *uniq = NULL;

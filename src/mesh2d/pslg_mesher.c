@@ -1,0 +1,1244 @@
+/* Quadtree mesher for polygonal domains (paper Sec. 5, Theorems 6-7). See
+ * pslg_mesher.h and docs/theorem6-8.md.
+ *
+ * Pipeline:
+ *  1. refine: each input vertex's leaf is smaller than its nearest foreign feature
+ *     (C1, Euclidean distance) and surrounded by 24 leaves of its size (5x5 block);
+ *     each leaf meeting a segment is smaller than the distance from the piece inside
+ *     it to the segment's foreign features (C3); a leaf meeting two segments that
+ *     share a vertex v is no larger than v's leaf; 2:1 balance over all 8 neighbours.
+ *  2. warp: the nearest leaf corner of each input vertex moves to it; then, in
+ *     rounds, every crossing of a segment with an edge of the (warped) subdivision
+ *     moves the nearer endpoint of that edge along the edge onto the segment (closest
+ *     crossings first, each vertex moves once). The moved vertex is recorded as lying
+ *     on the segment (symbolically: it is never tested against that segment again).
+ *  3. faces: each leaf polygon gets the crossings that survive as new vertices, is
+ *     cut along the segment pieces inside it (chords between consecutive vertices on
+ *     one segment), each piece is triangulated (best aspect ratio, polygon_triangulate)
+ *     and kept iff the centroid of its largest triangle is inside the domain (exact).
+ *  4. every triangle is checked against the bound as it is made. */
+#include "pslg_mesher.h"
+#include "polygon_triangulate.h"
+#include "../geom/predicates.h"
+#include "../geom/tri_quality.h"
+#include "../pslg/pslg.h"
+#include "../tree/point_refine.h"
+#include "../tree/root_box.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SEP2 8.0         /* C1/C3: nearest foreign > 2 sqrt(2) l */
+#define MAX_CAND 64      /* segments near one leaf */
+#define MAX_PV 64        /* vertices of one leaf polygon */
+#define TAG_FREE (-1)
+#define TAG_INPUT (-2)
+
+static const int pos_xy[8][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+
+typedef struct vstate {
+    double ox, oy;  /* original grid position (exact) */
+    double x, y;    /* current position */
+    int32_t tag;    /* TAG_FREE, TAG_INPUT (input vertex inp), or the segment it moved onto */
+    uint32_t inp;
+} vstate;
+
+/* Open-addressing hash from a point (bit pattern) to an index. */
+typedef struct phash {
+    size_t cap;        /* power of two */
+    size_t n;
+    double *xy;        /* 2*cap */
+    uint32_t *val;     /* cap, UINT32_MAX empty */
+} phash;
+
+typedef struct leaf {
+    int L;
+    qtm_key k;
+    qtm_key anchor;    /* key at level `finest` of the lower-left corner: Morton order */
+    int mask;
+    uint32_t c0, c1;   /* candidate segments: cand[c0 .. c1-1] */
+} leaf;
+
+typedef struct inc {
+    qtm_key anchor;
+    uint32_t s;
+} inc;
+
+typedef struct edge_seg {
+    uint32_t a, b, s;
+} edge_seg;
+
+typedef struct mover {
+    double t;
+    uint32_t v;
+    int32_t s;
+    double x, y;
+} mover;
+
+typedef struct pm {
+    qtm_context *ctx;
+    const qtm_input *in;
+    const qtm_options *opt;
+    qtm_pslg *g;
+    size_t nu;             /* unique points */
+    double *upts;
+    uint32_t *canon_u;     /* raw point -> unique index */
+    uint32_t *u_canon;     /* unique index -> canonical raw index */
+    qtm_root root;
+    int finest;
+    qtm_tree tree;
+    uint64_t *pos;
+    int *level;
+    leaf *lv;
+    size_t nl, lcap;
+    uint32_t *cand;
+    size_t ncand;
+    vstate *vs;
+    size_t nvs, vcap;
+    phash grid;            /* original grid position -> vstate */
+    phash mv;              /* final position -> mesh vertex */
+    qtm_mesh *m;
+    uint32_t *eg;          /* segment edges: 3 per edge (a, b, segment) */
+    size_t neg, egcap;
+    double amax, angmin;   /* the bound */
+    double worst_aspect, worst_angle;
+    int acute;             /* beta < 90 */
+    size_t attr_cap;
+} pm;
+
+static qtm_status nomem(pm *s)
+{
+    return qtm__fail(s->ctx, QTM_ERR_NOMEM, "out of memory meshing %zu segments", s->in->nseg);
+}
+
+/* ---- point hash ------------------------------------------------------------ */
+
+static uint64_t hbits(double x, double y)
+{
+    uint64_t a, b;
+    x = x == 0 ? 0.0 : x; /* -0 == 0 */
+    y = y == 0 ? 0.0 : y;
+    memcpy(&a, &x, 8);
+    memcpy(&b, &y, 8);
+    /* splitmix64 finaliser (grid coordinates have many trailing zero bits) */
+    uint64_t h = a ^ (b << 32 | b >> 32) ^ (b >> 7) ^ 0x9E3779B97F4A7C15ULL;
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+    return h ^ (h >> 31);
+}
+
+static int phash_grow(phash *h)
+{
+    size_t nc = h->cap ? 2 * h->cap : 1024;
+    double *xy = malloc(2 * nc * sizeof *xy);
+    uint32_t *val = malloc(nc * sizeof *val);
+    if (!xy || !val) {
+        free(xy);
+        free(val);
+        return -1;
+    }
+    for (size_t i = 0; i < nc; i++)
+        val[i] = UINT32_MAX;
+    for (size_t i = 0; i < h->cap; i++) {
+        if (h->val[i] == UINT32_MAX)
+            continue;
+        size_t j = hbits(h->xy[2 * i], h->xy[2 * i + 1]) & (nc - 1);
+        while (val[j] != UINT32_MAX)
+            j = (j + 1) & (nc - 1);
+        xy[2 * j] = h->xy[2 * i];
+        xy[2 * j + 1] = h->xy[2 * i + 1];
+        val[j] = h->val[i];
+    }
+    free(h->xy);
+    free(h->val);
+    h->xy = xy;
+    h->val = val;
+    h->cap = nc;
+    return 0;
+}
+
+/* Finds (x, y); when absent and ins != UINT32_MAX inserts it with value ins. Returns the
+ * value, UINT32_MAX when absent (not inserted), UINT32_MAX - 1 out of memory. */
+static uint32_t phash_get(phash *h, double x, double y, uint32_t ins)
+{
+    if ((h->n + 1) * 2 > h->cap && phash_grow(h))
+        return UINT32_MAX - 1;
+    size_t j = hbits(x, y) & (h->cap - 1);
+    while (h->val[j] != UINT32_MAX) {
+        if (h->xy[2 * j] == x && h->xy[2 * j + 1] == y)
+            return h->val[j];
+        j = (j + 1) & (h->cap - 1);
+    }
+    if (ins == UINT32_MAX)
+        return UINT32_MAX;
+    h->xy[2 * j] = x;
+    h->xy[2 * j + 1] = y;
+    h->val[j] = ins;
+    h->n++;
+    return ins;
+}
+
+static void phash_free(phash *h)
+{
+    free(h->xy);
+    free(h->val);
+    memset(h, 0, sizeof *h);
+}
+
+/* ---- geometry helpers ------------------------------------------------------ */
+
+static const double *seg_a(const pm *s, uint32_t e) { return s->g->pts + 2 * (size_t)s->g->seg[2 * e]; }
+static const double *seg_b(const pm *s, uint32_t e) { return s->g->pts + 2 * (size_t)s->g->seg[2 * e + 1]; }
+
+/* Liang-Barsky: does segment ab meet the closed box [x0,x1]x[y0,y1]? Clipped params. */
+static int clip(const double *a, const double *b, double x0, double y0, double x1, double y1, double *t0,
+                double *t1)
+{
+    double u0 = 0, u1 = 1, d[2] = {b[0] - a[0], b[1] - a[1]};
+    double lo[2] = {x0, y0}, hi[2] = {x1, y1};
+    for (int k = 0; k < 2; k++) {
+        if (d[k] == 0) {
+            if (a[k] < lo[k] || a[k] > hi[k])
+                return 0;
+            continue;
+        }
+        double ta = (lo[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
+        if (ta > tb) {
+            double t = ta;
+            ta = tb;
+            tb = t;
+        }
+        u0 = ta > u0 ? ta : u0;
+        u1 = tb < u1 ? tb : u1;
+        if (u0 > u1)
+            return 0;
+    }
+    *t0 = u0;
+    *t1 = u1;
+    return 1;
+}
+
+static void box_of(const pm *s, int L, qtm_key k, double *x0, double *y0, double *h)
+{
+    uint64_t x[2];
+    qtm_key_decode(2, k, x);
+    *x0 = qtm_root_coord(&s->root, 0, L, x[0]);
+    *y0 = qtm_root_coord(&s->root, 1, L, x[1]);
+    *h = qtm_root_box_side(&s->root, L);
+}
+
+static qtm_key anchor_of(const pm *s, int L, qtm_key k) { return k << (2 * (s->finest - L)); }
+
+/* ---- segment / leaf incidence ------------------------------------------------ */
+
+typedef struct inclist {
+    inc *a;
+    size_t n, cap;
+} inclist;
+
+static int inc_push(inclist *l, qtm_key anchor, uint32_t sg)
+{
+    if (l->n == l->cap) {
+        size_t c = l->cap ? 2 * l->cap : 4096;
+        inc *p = realloc(l->a, c * sizeof *p);
+        if (!p)
+            return -1;
+        l->a = p;
+        l->cap = c;
+    }
+    l->a[l->n].anchor = anchor;
+    l->a[l->n++].s = sg;
+    return 0;
+}
+
+/* Leaves whose box, expanded by margin times its side, meets segment sg. Also records
+ * the level in the anchor's low bits? No: anchors of leaves are unique. */
+static int descend(pm *s, uint32_t sg, int L, qtm_key k, double margin, inclist *out, int *lvl_out, size_t *nlvl)
+{
+    double x0, y0, h, t0, t1;
+    box_of(s, L, k, &x0, &y0, &h);
+    double e = margin * h + 1e-9 * h;
+    if (!clip(seg_a(s, sg), seg_b(s, sg), x0 - e, y0 - e, x0 + h + e, y0 + h + e, &t0, &t1))
+        return 0;
+    if (qtm_tree_is_split(&s->tree, L, k)) {
+        for (unsigned c = 0; c < 4; c++)
+            if (descend(s, sg, L + 1, qtm_key_child(2, k, c), margin, out, lvl_out, nlvl))
+                return -1;
+        return 0;
+    }
+    if (inc_push(out, anchor_of(s, L, k), sg))
+        return -1;
+    if (lvl_out) {
+        lvl_out[*nlvl] = L;
+    }
+    if (nlvl)
+        (*nlvl)++;
+    return 0;
+}
+
+static int cmp_inc(const void *a, const void *b)
+{
+    const inc *x = a, *y = b;
+    if (x->anchor != y->anchor)
+        return x->anchor < y->anchor ? -1 : 1;
+    return x->s < y->s ? -1 : x->s > y->s;
+}
+
+/* ---- refinement ------------------------------------------------------------ */
+
+static int required_level(const pm *s, double nn2)
+{
+    int L = 0;
+    while (L < s->finest - 1) {
+        double l = qtm_root_box_side(&s->root, L);
+        if (SEP2 * l * l * (1.0 + 1e-9) < nn2)
+            break;
+        L++;
+    }
+    return L;
+}
+
+static int block_split(qtm_tree *t, int L, qtm_key b, int r, int seed)
+{
+    uint64_t x[2];
+    qtm_key_decode(2, b, x);
+    uint64_t side = 1ULL << L;
+    for (int dy = -r; dy <= r; dy++)
+        for (int dx = -r; dx <= r; dx++) {
+            if ((dx < 0 && x[0] < (uint64_t)(-dx)) || (dy < 0 && x[1] < (uint64_t)(-dy)) ||
+                (dx > 0 && x[0] + (uint64_t)dx >= side) || (dy > 0 && x[1] + (uint64_t)dy >= side))
+                continue;
+            uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
+            qtm_key q = qtm_key_encode(2, y);
+            if (seed) {
+                if (L >= 1 && qtm_tree_add_node(t, L, q))
+                    return -1;
+            } else if (qtm_tree_is_split(t, L, q)) {
+                return 1;
+            }
+        }
+    return 0;
+}
+
+/* The piece of segment e inside the closed box, or 0 when they do not meet. */
+static int piece(const pm *s, uint32_t e, double x0, double y0, double h, double p[2], double q[2])
+{
+    double t0, t1;
+    const double *A = seg_a(s, e), *B = seg_b(s, e);
+    if (!clip(A, B, x0, y0, x0 + h, y0 + h, &t0, &t1))
+        return 0;
+    p[0] = t0 == 0 ? A[0] : A[0] + t0 * (B[0] - A[0]);
+    p[1] = t0 == 0 ? A[1] : A[1] + t0 * (B[1] - A[1]);
+    q[0] = t1 == 1 ? B[0] : A[0] + t1 * (B[0] - A[0]);
+    q[1] = t1 == 1 ? B[1] : A[1] + t1 * (B[1] - A[1]);
+    return 1;
+}
+
+static qtm_status too_fine(pm *s, double x, double y)
+{
+    return qtm__fail(s->ctx, QTM_ERR_INPUT,
+                     "features near (%.17g, %.17g) are too close for double precision at this coordinate "
+                     "magnitude",
+                     x, y);
+}
+
+/* C3: split every box met by segment e whose piece of e is within 2 sqrt(2) l of a
+ * foreign feature; the condition is monotone (a child's piece is part of its parent's
+ * and its side is half), so descending through violating boxes finds them all. */
+static qtm_status c3_descend(pm *s, uint32_t e, int L, qtm_key k)
+{
+    double x0, y0, h, p[2], q[2];
+    box_of(s, L, k, &x0, &y0, &h);
+    double tol = 1e-9 * h;
+    if (!piece(s, e, x0 - tol, y0 - tol, h + 2 * tol, p, q))
+        return QTM_OK;
+    double d2 = qtm_pslg_foreign_dist2_piece(s->g, e, p, q);
+    if (!(d2 <= SEP2 * h * h * (1.0 + 1e-9)))
+        return QTM_OK;
+    if (L + 1 >= s->finest - 1)
+        return too_fine(s, x0, y0);
+    if (!qtm_tree_is_split(&s->tree, L, k) && qtm_tree_add_split(&s->tree, L, k))
+        return nomem(s);
+    for (unsigned c = 0; c < 4; c++) {
+        qtm_status st = c3_descend(s, e, L + 1, qtm_key_child(2, k, c));
+        if (st != QTM_OK)
+            return st;
+    }
+    return QTM_OK;
+}
+
+/* Split every box of level < Lv meeting two of the segments incident to vertex cv. */
+static qtm_status pair_descend(pm *s, uint32_t cv, int Lv, int L, qtm_key k, int *changed)
+{
+    if (L >= Lv)
+        return QTM_OK;
+    double x0, y0, h, p[2], q[2];
+    box_of(s, L, k, &x0, &y0, &h);
+    double tol = 1e-9 * h;
+    const qtm_pslg *g = s->g;
+    int met = 0;
+    for (uint32_t i = g->out_start[cv]; i < g->out_start[cv + 1] && met < 2; i++)
+        met += piece(s, g->out[i] >> 1, x0 - tol, y0 - tol, h + 2 * tol, p, q);
+    if (met < 2)
+        return QTM_OK;
+    if (!qtm_tree_is_split(&s->tree, L, k)) {
+        if (qtm_tree_add_split(&s->tree, L, k))
+            return nomem(s);
+        *changed = 1;
+    }
+    for (unsigned c = 0; c < 4; c++) {
+        qtm_status st = pair_descend(s, cv, Lv, L + 1, qtm_key_child(2, k, c), changed);
+        if (st != QTM_OK)
+            return st;
+    }
+    return QTM_OK;
+}
+
+static qtm_status refine(pm *s)
+{
+    const size_t nu = s->nu;
+    const qtm_pslg *g = s->g;
+    s->level = malloc((nu ? nu : 1) * sizeof *s->level);
+    s->pos = malloc(2 * (nu ? nu : 1) * sizeof *s->pos);
+    if (!s->level || !s->pos || qtm_tree_init(&s->tree, 2, s->finest))
+        return nomem(s);
+    for (size_t u = 0; u < nu; u++) {
+        double nn2 = qtm_pslg_foreign_dist2_vertex(g, s->u_canon[u]);
+        s->level[u] = required_level(s, nn2);
+        double l = qtm_root_box_side(&s->root, s->level[u]);
+        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2))
+            return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
+        qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
+    }
+    qtm_status st = QTM_OK;
+    for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
+        st = c3_descend(s, e, 0, 0);
+    while (st == QTM_OK) {
+        for (size_t u = 0; u < nu; u++)
+            if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2, 1))
+                return nomem(s);
+        if (qtm_tree_close(&s->tree, 2))
+            return nomem(s);
+        int changed = 0;
+        for (size_t u = 0; u < nu && st == QTM_OK; u++)
+            while (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2,
+                               0)) {
+                changed = 1;
+                if (++s->level[u] >= s->finest - 1) {
+                    st = too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
+                    break;
+                }
+            }
+        if (st != QTM_OK || changed)
+            continue;
+        for (size_t u = 0; u < nu && st == QTM_OK; u++) {
+            uint32_t cv = s->u_canon[u];
+            if (g->out_start[cv + 1] - g->out_start[cv] >= 2)
+                st = pair_descend(s, cv, s->level[u], 0, 0, &changed);
+        }
+        if (!changed)
+            break;
+        if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.1))
+            st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+    }
+    if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
+        st = nomem(s);
+    return st;
+}
+
+/* ---- leaves ---------------------------------------------------------------- */
+
+static int split_mask(const qtm_walk *w, int L, qtm_key b)
+{
+    int mask = 0;
+    qtm_key one = qtm_key2_xunit(0);
+    qtm_key kx = b & QTM_KEY2_XMASK, ky = b & QTM_KEY2_YMASK;
+    int x_first = kx == 0, y_first = ky == 0;
+    int x_last = kx == (QTM_KEY2_XMASK & ((((qtm_key)1) << (2 * L)) - 1));
+    int y_last = ky == (QTM_KEY2_YMASK & ((((qtm_key)1) << (2 * L)) - 1));
+    if (!y_first && qtm_walk_is_split(w, L, qtm_key2_sub_y(b, one << 1)))
+        mask |= 1;
+    if (!x_last && qtm_walk_is_split(w, L, qtm_key2_add_x(b, one)))
+        mask |= 2;
+    if (!y_last && qtm_walk_is_split(w, L, qtm_key2_add_y(b, one << 1)))
+        mask |= 4;
+    if (!x_first && qtm_walk_is_split(w, L, qtm_key2_sub_x(b, one)))
+        mask |= 8;
+    return mask;
+}
+
+static int collect_leaf(void *user, qtm_walk *w, int L, qtm_key b)
+{
+    pm *s = user;
+    if (s->nl == s->lcap) {
+        size_t c = s->lcap ? 2 * s->lcap : 4096;
+        leaf *p = realloc(s->lv, c * sizeof *p);
+        if (!p)
+            return 1;
+        s->lv = p;
+        s->lcap = c;
+    }
+    leaf *f = &s->lv[s->nl++];
+    f->L = L;
+    f->k = b;
+    f->anchor = anchor_of(s, L, b);
+    f->mask = split_mask(w, L, b);
+    f->c0 = f->c1 = 0;
+    return 0;
+}
+
+static size_t find_leaf(const pm *s, qtm_key anchor)
+{
+    size_t lo = 0, hi = s->nl;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (s->lv[mid].anchor < anchor)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+static qtm_status build_leaves(pm *s)
+{
+    if (qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
+        return nomem(s);
+    inclist il = {0};
+    for (uint32_t e = 0; e < s->g->nseg; e++)
+        if (descend(s, e, 0, 0, 1.0, &il, NULL, NULL)) {
+            free(il.a);
+            return nomem(s);
+        }
+    qsort(il.a, il.n, sizeof *il.a, cmp_inc);
+    s->cand = malloc((il.n ? il.n : 1) * sizeof *s->cand);
+    if (!s->cand) {
+        free(il.a);
+        return nomem(s);
+    }
+    size_t nc = 0;
+    for (size_t i = 0; i < il.n;) {
+        size_t j = i;
+        while (j < il.n && il.a[j].anchor == il.a[i].anchor)
+            j++;
+        size_t li = find_leaf(s, il.a[i].anchor);
+        if (li >= s->nl || s->lv[li].anchor != il.a[i].anchor) {
+            free(il.a);
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: segment incidence names no leaf");
+        }
+        if (j - i > MAX_CAND) {
+            free(il.a);
+            return qtm__fail(s->ctx, QTM_ERR_LIMIT, "more than %d segments meet the neighbourhood of one box",
+                             MAX_CAND);
+        }
+        s->lv[li].c0 = (uint32_t)nc;
+        for (size_t a = i; a < j; a++)
+            s->cand[nc++] = il.a[a].s;
+        s->lv[li].c1 = (uint32_t)nc;
+        i = j;
+    }
+    s->ncand = nc;
+    free(il.a);
+    return QTM_OK;
+}
+
+/* ---- grid vertices ----------------------------------------------------------- */
+
+/* vstate index of the original grid point (x, y), created when new; UINT32_MAX on OOM. */
+static uint32_t grid_vertex(pm *s, double x, double y)
+{
+    uint32_t id = phash_get(&s->grid, x, y, (uint32_t)s->nvs);
+    if (id >= UINT32_MAX - 1)
+        return UINT32_MAX;
+    if (id == s->nvs) {
+        if (s->nvs == s->vcap) {
+            size_t c = s->vcap ? 2 * s->vcap : 4096;
+            vstate *p = realloc(s->vs, c * sizeof *p);
+            if (!p)
+                return UINT32_MAX;
+            s->vs = p;
+            s->vcap = c;
+        }
+        vstate *v = &s->vs[s->nvs++];
+        v->ox = v->x = x;
+        v->oy = v->y = y;
+        v->tag = TAG_FREE;
+        v->inp = 0;
+    }
+    return id;
+}
+
+/* The leaf's grid vertices, counterclockwise from the lower-left corner (midpoints of
+ * split sides included). Returns their number or -1 (OOM). */
+static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8], int posn[8])
+{
+    uint64_t x[2];
+    qtm_key_decode(2, f->k, x);
+    int n = 0;
+    for (int p = 0; p < 8; p++) {
+        if ((p & 1) && !(f->mask & (1 << (p >> 1))))
+            continue;
+        double gx = qtm_root_coord(&s->root, 0, f->L + 1, 2 * x[0] + (uint64_t)pos_xy[p][0]);
+        double gy = qtm_root_coord(&s->root, 1, f->L + 1, 2 * x[1] + (uint64_t)pos_xy[p][1]);
+        uint32_t v = grid_vertex(s, gx, gy);
+        if (v == UINT32_MAX)
+            return -1;
+        vid[n] = v;
+        posn[n++] = p;
+    }
+    return n;
+}
+
+static int is_endpoint(const pm *s, uint32_t e, uint32_t canon)
+{
+    return s->g->seg[2 * e] == canon || s->g->seg[2 * e + 1] == canon;
+}
+
+/* Does grid vertex v lie on segment e (symbolically or exactly)? */
+static int on_seg(const pm *s, uint32_t v, uint32_t e)
+{
+    const vstate *w = &s->vs[v];
+    if (w->tag == (int32_t)e)
+        return 1;
+    if (w->tag == TAG_INPUT)
+        return is_endpoint(s, e, s->u_canon[w->inp]);
+    double p[2] = {w->x, w->y};
+    return qtm_pred_on_segment(seg_a(s, e), seg_b(s, e), p);
+}
+
+/* Crossing of segment e with the edge between grid vertices a and b (canonical order
+ * by original position, so both leaves sharing the edge get the same bits): returns
+ * 1 for a proper crossing with *t along (first -> second) and the point, 0 none,
+ * -1 for a degenerate contact the construction does not expect. */
+static int crossing(const pm *s, uint32_t a, uint32_t b, uint32_t e, uint32_t *first, double *t, double q[2])
+{
+    if (on_seg(s, a, e) || on_seg(s, b, e))
+        return 0;
+    const vstate *va = &s->vs[a], *vb = &s->vs[b];
+    if (vb->ox < va->ox || (vb->ox == va->ox && vb->oy < va->oy)) {
+        const vstate *tmp = va;
+        va = vb;
+        vb = tmp;
+        uint32_t ti = a;
+        a = b;
+        b = ti;
+    }
+    double P[2] = {va->x, va->y}, Q[2] = {vb->x, vb->y};
+    const double *A = seg_a(s, e), *B = seg_b(s, e);
+    qtm_segx r = qtm_pred_segments(P, Q, A, B);
+    if (r == QTM_SEGX_DISJOINT)
+        return 0;
+    if (r != QTM_SEGX_PROPER)
+        return -1;
+    double dx = Q[0] - P[0], dy = Q[1] - P[1], ex = B[0] - A[0], ey = B[1] - A[1];
+    double den = dx * ey - dy * ex;
+    double tt = ((A[0] - P[0]) * ey - (A[1] - P[1]) * ex) / den;
+    if (!(tt > 0))
+        tt = 1e-12;
+    if (!(tt < 1))
+        tt = 1 - 1e-12;
+    *first = a;
+    *t = tt;
+    q[0] = dx == 0 ? P[0] : P[0] + tt * dx;
+    q[1] = dy == 0 ? P[1] : P[1] + tt * dy;
+    return 1;
+}
+
+static int cmp_mover(const void *a, const void *b)
+{
+    const mover *x = a, *y = b;
+    if (x->t != y->t)
+        return x->t < y->t ? -1 : 1;
+    return x->v < y->v ? -1 : x->v > y->v;
+}
+
+static qtm_status warp(pm *s)
+{
+    /* step 1: the nearest corner of each input vertex's leaf moves to it */
+    for (size_t u = 0; u < s->nu; u++) {
+        int L = s->level[u];
+        uint64_t bx = s->pos[2 * u] >> (s->finest - L), by = s->pos[2 * u + 1] >> (s->finest - L);
+        double l = qtm_root_box_side(&s->root, L);
+        double ux = (s->upts[2 * u] - qtm_root_coord(&s->root, 0, L, bx)) / l;
+        double uy = (s->upts[2 * u + 1] - qtm_root_coord(&s->root, 1, L, by)) / l;
+        uint64_t cx = bx + (ux >= 0.5 ? 1 : 0), cy = by + (uy >= 0.5 ? 1 : 0);
+        uint32_t v = grid_vertex(s, qtm_root_coord(&s->root, 0, L, cx), qtm_root_coord(&s->root, 1, L, cy));
+        if (v == UINT32_MAX)
+            return nomem(s);
+        if (s->vs[v].tag != TAG_FREE)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two input vertices warp one corner");
+        s->vs[v].tag = TAG_INPUT;
+        s->vs[v].inp = (uint32_t)u;
+        s->vs[v].x = s->upts[2 * u];
+        s->vs[v].y = s->upts[2 * u + 1];
+    }
+    /* edges of the leaves near segments, with their candidate segments */
+    edge_seg *es = NULL;
+    size_t nes = 0, escap = 0;
+    for (size_t i = 0; i < s->nl; i++) {
+        const leaf *f = &s->lv[i];
+        if (f->c0 == f->c1)
+            continue;
+        uint32_t vid[8];
+        int posn[8];
+        int n = leaf_grid(s, f, vid, posn);
+        if (n < 0) {
+            free(es);
+            return nomem(s);
+        }
+        for (int k = 0; k < n; k++)
+            for (uint32_t c = f->c0; c < f->c1; c++) {
+                if (nes == escap) {
+                    size_t nc = escap ? 2 * escap : 4096;
+                    edge_seg *p = realloc(es, nc * sizeof *p);
+                    if (!p) {
+                        free(es);
+                        return nomem(s);
+                    }
+                    es = p;
+                    escap = nc;
+                }
+                es[nes].a = vid[k];
+                es[nes].b = vid[(k + 1) % n];
+                es[nes++].s = s->cand[c];
+            }
+    }
+    /* step 2: rounds of moving the nearer endpoint of each crossed edge onto the segment */
+    mover *mv = malloc((nes ? nes : 1) * sizeof *mv);
+    if (!mv) {
+        free(es);
+        return nomem(s);
+    }
+    qtm_status st = QTM_OK;
+    for (int round = 0; round < 8 && st == QTM_OK; round++) {
+        size_t nm = 0;
+        for (size_t i = 0; i < nes; i++) {
+            uint32_t first;
+            double t, q[2];
+            int r = crossing(s, es[i].a, es[i].b, es[i].s, &first, &t, q);
+            if (r < 0) {
+                st = qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                               "internal error: segment %u touches a box edge at a degenerate position near "
+                               "(%.17g, %.17g)",
+                               es[i].s + 1, s->vs[es[i].a].x, s->vs[es[i].a].y);
+                break;
+            }
+            if (r == 0)
+                continue;
+            uint32_t other = first == es[i].a ? es[i].b : es[i].a;
+            uint32_t z = t <= 0.5 ? first : other;
+            if (s->vs[z].tag != TAG_FREE)
+                continue;
+            mv[nm].t = t <= 0.5 ? t : 1 - t;
+            mv[nm].v = z;
+            mv[nm].s = (int32_t)es[i].s;
+            mv[nm].x = q[0];
+            mv[nm++].y = q[1];
+        }
+        if (st != QTM_OK || nm == 0)
+            break;
+        qsort(mv, nm, sizeof *mv, cmp_mover);
+        for (size_t i = 0; i < nm; i++) {
+            vstate *w = &s->vs[mv[i].v];
+            if (w->tag != TAG_FREE)
+                continue;
+            w->tag = mv[i].s;
+            w->x = mv[i].x;
+            w->y = mv[i].y;
+        }
+    }
+    free(mv);
+    free(es);
+    return st;
+}
+
+/* ---- faces and triangles ------------------------------------------------------ */
+
+typedef struct pvert {
+    double x, y;
+    uint64_t on;      /* bit c: on candidate segment f->c0 + c */
+    int32_t grid;     /* vstate index, or -1 for a crossing point */
+    int32_t seg;      /* crossing: its segment */
+} pvert;
+
+static uint32_t mesh_vertex(pm *s, double x, double y)
+{
+    qtm_mesh *m = s->m;
+    uint32_t id = phash_get(&s->mv, x, y, (uint32_t)m->nv);
+    if (id >= UINT32_MAX - 1)
+        return UINT32_MAX;
+    if (id == m->nv) {
+        if (qtm__mesh_reserve_vertices(m, m->nv + 1))
+            return UINT32_MAX;
+        m->coords[2 * m->nv] = x;
+        m->coords[2 * m->nv + 1] = y;
+        m->nv++;
+    }
+    return id;
+}
+
+static int push_edge(pm *s, uint32_t a, uint32_t b, uint32_t e)
+{
+    if (s->neg == s->egcap) {
+        size_t c = s->egcap ? 2 * s->egcap : 4096;
+        uint32_t *p = realloc(s->eg, 3 * c * sizeof *p);
+        if (!p)
+            return -1;
+        s->eg = p;
+        s->egcap = c;
+    }
+    s->eg[3 * s->neg] = a < b ? a : b;
+    s->eg[3 * s->neg + 1] = a < b ? b : a;
+    s->eg[3 * s->neg + 2] = e;
+    s->neg++;
+    return 0;
+}
+
+static int orient(const pvert *a, const pvert *b, const pvert *c)
+{
+    double p[2] = {a->x, a->y}, q[2] = {b->x, b->y}, r[2] = {c->x, c->y};
+    return qtm_pred_orient2d(p, q, r);
+}
+
+/* Is (i, j) a diagonal of the counterclockwise polygon idx[0..n-1] (indices into pv)? */
+static int is_diagonal(const pvert *pv, const int *idx, int n, int i, int j)
+{
+    const pvert *a = &pv[idx[i]], *b = &pv[idx[j]];
+    for (int end = 0; end < 2; end++) {
+        int c = end ? j : i;
+        const pvert *o = end ? a : b, *cur = &pv[idx[c]];
+        const pvert *a0 = &pv[idx[(c + n - 1) % n]], *a1 = &pv[idx[(c + 1) % n]];
+        int incone;
+        if (orient(cur, a1, a0) >= 0)
+            incone = orient(cur, o, a0) > 0 && orient(o, cur, a1) > 0;
+        else
+            incone = !(orient(cur, o, a1) >= 0 && orient(o, cur, a0) >= 0);
+        if (!incone)
+            return 0;
+    }
+    double p[2] = {a->x, a->y}, q[2] = {b->x, b->y};
+    for (int k = 0; k < n; k++) {
+        int k1 = (k + 1) % n;
+        if (k == i || k == j || k1 == i || k1 == j)
+            continue;
+        double c[2] = {pv[idx[k]].x, pv[idx[k]].y}, d[2] = {pv[idx[k1]].x, pv[idx[k1]].y};
+        if (qtm_pred_segments(p, q, c, d) != QTM_SEGX_DISJOINT)
+            return 0;
+    }
+    return 1;
+}
+
+static qtm_status bound_fail(pm *s, const double *a, const double *b, const double *c, double asp, double ang)
+{
+    double cx = (a[0] + b[0] + c[0]) / 3, cy = (a[1] + b[1] + c[1]) / 3;
+    if (s->acute)
+        return qtm__fail(s->ctx, QTM_ERR_INPUT,
+                         "not supported yet: the input has an angle of %.6g degrees at vertex %u (%.17g, %.17g); "
+                         "Theorem 8's acute-corner construction is not implemented in the mesher, and without it "
+                         "a triangle near (%.6g, %.6g) has aspect ratio %.4g and smallest angle %.4g degrees "
+                         "(bound: aspect <= %.4g, angles >= %.4g)",
+                         s->g->min_angle_domain, s->g->min_angle_vertex + 1,
+                         s->g->pts[2 * (size_t)s->g->min_angle_vertex], s->g->pts[2 * (size_t)s->g->min_angle_vertex + 1],
+                         cx, cy, asp, ang, s->amax, s->angmin);
+    return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                     "internal error: a triangle near (%.17g, %.17g) has aspect ratio %.6g and smallest angle %.6g "
+                     "degrees (bound: aspect <= %.4g, angles >= %.4g)",
+                     cx, cy, asp, ang, s->amax, s->angmin);
+}
+
+/* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside. */
+static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *idx, int n, double x0, double y0,
+                             double h)
+{
+    if (n > QTM_POLY_MAX)
+        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a face near (%.17g, %.17g) has %d vertices", x0,
+                         y0, n);
+    double v[QTM_POLY_MAX][2];
+    for (int k = 0; k < n; k++) {
+        v[k][0] = (pv[idx[k]].x - x0) / h;
+        v[k][1] = (pv[idx[k]].y - y0) / h;
+    }
+    int tri[QTM_POLY_MAX][3], centre = 0, nt;
+    double worst;
+    const double c[2] = {0.5, 0.5};
+    nt = qtm_poly_best(n, (const double(*)[2])v, c, tri, &centre, &worst);
+    if (nt == 0)
+        return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                         "internal error: a face near (%.17g, %.17g) (level %d) has no valid triangulation", x0, y0,
+                         f->L);
+    double cxy[2] = {x0 + 0.5 * h, y0 + 0.5 * h};
+    /* classify by the centroid of the largest triangle */
+    int big = 0;
+    double bigA = -1;
+    for (int t = 0; t < nt; t++) {
+        double P[3][2];
+        for (int e = 0; e < 3; e++) {
+            int q = tri[t][e];
+            P[e][0] = q < n ? pv[idx[q]].x : cxy[0];
+            P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
+        }
+        double A = qtm_tri_area2(P[0], P[1], P[2]);
+        if (A > bigA) {
+            bigA = A;
+            big = t;
+        }
+    }
+    double P[3][2];
+    for (int e = 0; e < 3; e++) {
+        int q = tri[big][e];
+        P[e][0] = q < n ? pv[idx[q]].x : cxy[0];
+        P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
+    }
+    double cen[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
+    int in = qtm_pslg_in_domain(s->g, cen);
+    if (in == 2)
+        return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                         "internal error: a face near (%.17g, %.17g) straddles a segment", cen[0], cen[1]);
+    if (in == 0)
+        return QTM_OK;
+    double attr = 0;
+    qtm_pslg_region(s->g, cen, &attr, NULL);
+    uint32_t id[QTM_POLY_MAX + 1];
+    for (int k = 0; k < n; k++)
+        if ((id[k] = mesh_vertex(s, pv[idx[k]].x, pv[idx[k]].y)) == UINT32_MAX)
+            return nomem(s);
+    if (centre && (id[n] = mesh_vertex(s, cxy[0], cxy[1])) == UINT32_MAX)
+        return nomem(s);
+    qtm_mesh *m = s->m;
+    if (qtm__mesh_reserve_elements(m, m->ne + (size_t)nt))
+        return nomem(s);
+    if (s->in->nregion && s->attr_cap < m->ne + (size_t)nt) {
+        size_t ncap = s->attr_cap ? 2 * s->attr_cap : 4096;
+        while (ncap < m->ne + (size_t)nt)
+            ncap *= 2;
+        int32_t *p = realloc(m->elem_attr, ncap * sizeof *p);
+        if (!p)
+            return nomem(s);
+        m->elem_attr = p;
+        s->attr_cap = ncap;
+    }
+    for (int t = 0; t < nt; t++) {
+        const double *a = m->coords + 2 * (size_t)id[tri[t][0]], *b = m->coords + 2 * (size_t)id[tri[t][1]],
+                     *c3 = m->coords + 2 * (size_t)id[tri[t][2]];
+        double asp = qtm_tri_aspect(a, b, c3), ang[3];
+        qtm_tri_angles(a, b, c3, ang);
+        double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+        if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9))
+            return bound_fail(s, a, b, c3, asp, mn);
+        s->worst_aspect = fmax(s->worst_aspect, asp);
+        s->worst_angle = fmin(s->worst_angle, mn);
+        uint32_t *T = m->elems + 3 * m->ne;
+        T[0] = id[tri[t][0]];
+        T[1] = id[tri[t][1]];
+        T[2] = id[tri[t][2]];
+        if (m->elem_attr)
+            m->elem_attr[m->ne] = (int32_t)lround(attr);
+        m->ne++;
+    }
+    /* segment edges on this piece's boundary */
+    for (int k = 0; k < n; k++) {
+        int k1 = (k + 1) % n;
+        uint64_t com = pv[idx[k]].on & pv[idx[k1]].on;
+        if (!com)
+            continue;
+        int bit = 0;
+        while (!(com >> bit & 1))
+            bit++;
+        if (push_edge(s, id[k], id[k1], s->cand[f->c0 + (uint32_t)bit]))
+            return nomem(s);
+    }
+    return QTM_OK;
+}
+
+typedef struct projsort {
+    double t;
+    int i;
+} projsort;
+
+static int cmp_proj(const void *a, const void *b)
+{
+    const projsort *x = a, *y = b;
+    return x->t < y->t ? -1 : x->t > y->t;
+}
+
+static qtm_status mesh_leaf(pm *s, const leaf *f)
+{
+    uint32_t vid[8];
+    int posn[8];
+    int n = leaf_grid(s, f, vid, posn);
+    if (n < 0)
+        return nomem(s);
+    double x0, y0, h;
+    box_of(s, f->L, f->k, &x0, &y0, &h);
+    pvert pv[MAX_PV];
+    int np = 0;
+    uint32_t nc = f->c1 - f->c0;
+    if (nc == 0) {
+        /* no segment near: one face of the PSLG */
+        double c[2] = {x0 + 0.5 * h, y0 + 0.5 * h};
+        if (qtm_pslg_in_domain(s->g, c) != 1)
+            return QTM_OK;
+    }
+    for (int k = 0; k < n; k++) {
+        uint32_t a = vid[k], b = vid[(k + 1) % n];
+        pvert *p = &pv[np++];
+        p->x = s->vs[a].x;
+        p->y = s->vs[a].y;
+        p->grid = (int32_t)a;
+        p->seg = -1;
+        p->on = 0;
+        for (uint32_t c = 0; c < nc; c++)
+            if (on_seg(s, a, s->cand[f->c0 + c]))
+                p->on |= (uint64_t)1 << c;
+        /* crossings on this edge, sorted along a -> b */
+        int first_np = np;
+        for (uint32_t c = 0; c < nc; c++) {
+            uint32_t first;
+            double t, q[2];
+            int r = crossing(s, a, b, s->cand[f->c0 + c], &first, &t, q);
+            if (r < 0)
+                return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                                 "internal error: segment %u touches a box edge at a degenerate position near "
+                                 "(%.17g, %.17g)",
+                                 s->cand[f->c0 + c] + 1, p->x, p->y);
+            if (r == 0)
+                continue;
+            if (np >= MAX_PV)
+                return qtm__fail(s->ctx, QTM_ERR_LIMIT, "too many crossings in one box");
+            pvert *qv = &pv[np++];
+            qv->x = q[0];
+            qv->y = q[1];
+            qv->grid = -1;
+            qv->seg = (int32_t)s->cand[f->c0 + c];
+            qv->on = (uint64_t)1 << c;
+            (void)first;
+        }
+        /* insertion sort by distance from a */
+        for (int i = first_np + 1; i < np; i++)
+            for (int j = i; j > first_np; j--) {
+                double dj = fabs(pv[j].x - p->x) + fabs(pv[j].y - p->y);
+                double dk = fabs(pv[j - 1].x - p->x) + fabs(pv[j - 1].y - p->y);
+                if (dj < dk) {
+                    pvert t = pv[j];
+                    pv[j] = pv[j - 1];
+                    pv[j - 1] = t;
+                }
+            }
+    }
+    /* chords: consecutive vertices along each segment that are not polygon neighbours */
+    int chords[MAX_PV][2], nch = 0;
+    int all[MAX_PV];
+    for (int k = 0; k < np; k++)
+        all[k] = k;
+    for (uint32_t c = 0; c < nc; c++) {
+        projsort ps[MAX_PV];
+        int m = 0;
+        const double *A = seg_a(s, s->cand[f->c0 + c]), *B = seg_b(s, s->cand[f->c0 + c]);
+        for (int k = 0; k < np; k++)
+            if (pv[k].on >> c & 1) {
+                ps[m].t = (pv[k].x - A[0]) * (B[0] - A[0]) + (pv[k].y - A[1]) * (B[1] - A[1]);
+                ps[m++].i = k;
+            }
+        if (m < 2)
+            continue;
+        qsort(ps, (size_t)m, sizeof *ps, cmp_proj);
+        for (int k = 0; k + 1 < m; k++) {
+            int i = ps[k].i, j = ps[k + 1].i;
+            if ((i + 1) % np == j || (j + 1) % np == i)
+                continue;
+            if (!is_diagonal(pv, all, np, i, j))
+                continue;
+            int dup = 0;
+            for (int q = 0; q < nch; q++)
+                if ((chords[q][0] == i && chords[q][1] == j) || (chords[q][0] == j && chords[q][1] == i))
+                    dup = 1;
+            if (!dup && nch < MAX_PV) {
+                chords[nch][0] = i;
+                chords[nch++][1] = j;
+            }
+        }
+    }
+    /* split along the chords */
+    int polys[MAX_PV][MAX_PV], plen[MAX_PV], npoly = 1;
+    memcpy(polys[0], all, (size_t)np * sizeof(int));
+    plen[0] = np;
+    for (int q = 0; q < nch; q++) {
+        int done = 0;
+        for (int P = 0; P < npoly && !done; P++) {
+            int ii = -1, jj = -1;
+            for (int k = 0; k < plen[P]; k++) {
+                if (polys[P][k] == chords[q][0])
+                    ii = k;
+                if (polys[P][k] == chords[q][1])
+                    jj = k;
+            }
+            if (ii < 0 || jj < 0)
+                continue;
+            if (ii > jj) {
+                int t = ii;
+                ii = jj;
+                jj = t;
+            }
+            if (jj - ii < 2 || (ii == 0 && jj == plen[P] - 1))
+                continue;
+            if (npoly >= MAX_PV)
+                return qtm__fail(s->ctx, QTM_ERR_LIMIT, "too many pieces in one box");
+            int a2[MAX_PV], na = 0, b2[MAX_PV], nb = 0;
+            for (int k = ii; k <= jj; k++)
+                a2[na++] = polys[P][k];
+            for (int k = jj; k != ii; k = (k + 1) % plen[P])
+                b2[nb++] = polys[P][k];
+            b2[nb++] = polys[P][ii];
+            memcpy(polys[P], a2, (size_t)na * sizeof(int));
+            plen[P] = na;
+            memcpy(polys[npoly], b2, (size_t)nb * sizeof(int));
+            plen[npoly++] = nb;
+            done = 1;
+        }
+    }
+    for (int P = 0; P < npoly; P++) {
+        qtm_status st = emit_piece(s, f, pv, polys[P], plen[P], x0, y0, h);
+        if (st != QTM_OK)
+            return st;
+    }
+    return QTM_OK;
+}
+
+static int cmp_edge3(const void *a, const void *b)
+{
+    const uint32_t *x = a, *y = b;
+    for (int k = 0; k < 3; k++)
+        if (x[k] != y[k])
+            return x[k] < y[k] ? -1 : 1;
+    return 0;
+}
+
+static qtm_status finish_edges(pm *s)
+{
+    qsort(s->eg, s->neg, 3 * sizeof *s->eg, cmp_edge3);
+    size_t k = 0;
+    for (size_t i = 0; i < s->neg; i++) {
+        if (k > 0 && s->eg[3 * (k - 1)] == s->eg[3 * i] && s->eg[3 * (k - 1) + 1] == s->eg[3 * i + 1])
+            continue;
+        memmove(s->eg + 3 * k, s->eg + 3 * i, 3 * sizeof *s->eg);
+        k++;
+    }
+    qtm_mesh *m = s->m;
+    m->edges = malloc((k ? 2 * k : 1) * sizeof *m->edges);
+    m->edge_marker = malloc((k ? k : 1) * sizeof *m->edge_marker);
+    if (!m->edges || !m->edge_marker)
+        return nomem(s);
+    for (size_t i = 0; i < k; i++) {
+        m->edges[2 * i] = s->eg[3 * i];
+        m->edges[2 * i + 1] = s->eg[3 * i + 1];
+        uint32_t e = s->eg[3 * i + 2];
+        m->edge_marker[i] = s->in->seg_marker ? s->in->seg_marker[e] : 1;
+    }
+    m->nedges = k;
+    return QTM_OK;
+}
+
+static qtm_status run(pm *s)
+{
+    const qtm_pslg *g = s->g;
+    /* unique points in order of first occurrence */
+    s->canon_u = malloc(g->nv * sizeof *s->canon_u);
+    s->u_canon = malloc(g->nv * sizeof *s->u_canon);
+    s->upts = malloc(2 * g->nv * sizeof *s->upts);
+    if (!s->canon_u || !s->u_canon || !s->upts)
+        return nomem(s);
+    for (size_t i = 0; i < g->nv; i++) {
+        if (g->canon[i] == i) {
+            s->u_canon[s->nu] = (uint32_t)i;
+            s->upts[2 * s->nu] = g->pts[2 * i];
+            s->upts[2 * s->nu + 1] = g->pts[2 * i + 1];
+            s->canon_u[i] = (uint32_t)s->nu++;
+        } else {
+            s->canon_u[i] = s->canon_u[g->canon[i]];
+        }
+    }
+    int rr = qtm_root_init(&s->root, 2, s->nu, s->upts, qtm_key_max_level(2));
+    if (rr == -2)
+        return qtm__fail(s->ctx, QTM_ERR_INPUT, "the coordinates are too large for the root box; scale the input down");
+    if (rr)
+        return qtm__fail(s->ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    s->finest = s->root.finest;
+    double beta = g->min_angle_domain;
+    s->acute = beta < 90.0;
+    const double pi = 3.14159265358979323846;
+    s->angmin = fmin(atan(1.0 / 3.0) * 180.0 / pi, beta);
+    s->amax = fmax(5.0, beta < 90.0 ? 1.0 / sin(beta * pi / 180.0) : 5.0);
+    s->worst_aspect = 0;
+    s->worst_angle = 180;
+    qtm_status st = refine(s);
+    if (st != QTM_OK)
+        return st;
+    if (qtm__progress(s->ctx, "warp", 0.4))
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+    st = build_leaves(s);
+    if (st == QTM_OK)
+        st = warp(s);
+    if (st != QTM_OK)
+        return st;
+    s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
+    if (!s->m)
+        return nomem(s);
+    for (size_t u = 0; u < s->nu; u++)
+        if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
+    if (qtm__progress(s->ctx, "triangulate", 0.6))
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+    for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
+        st = mesh_leaf(s, &s->lv[i]);
+    if (st == QTM_OK)
+        st = finish_edges(s);
+    if (st != QTM_OK)
+        return st;
+    qtm_mesh *m = s->m;
+    m->n_input = s->nu;
+    m->input_map = malloc((g->nv ? g->nv : 1) * sizeof *m->input_map);
+    if (!m->input_map)
+        return nomem(s);
+    for (size_t i = 0; i < g->nv; i++)
+        m->input_map[i] = s->canon_u[i];
+    m->n_input_raw = g->nv;
+    m->n_dup = g->nv - s->nu;
+    return QTM_OK;
+}
+
+qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    pm s;
+    memset(&s, 0, sizeof s);
+    s.ctx = ctx;
+    s.in = in;
+    s.opt = opt;
+    *out = NULL;
+    qtm_status st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &s.g);
+    if (st == QTM_OK)
+        st = run(&s);
+    if (st == QTM_OK && s.g->n_isolated_outside)
+        qtm__warn(ctx, "%zu isolated vertices outside the domain are not in any triangle", s.g->n_isolated_outside);
+    if (st == QTM_OK && s.m->n_dup)
+        qtm__warn(ctx, "merged %zu duplicate point%s", s.m->n_dup, s.m->n_dup == 1 ? "" : "s");
+    qtm_pslg_free(s.g);
+    free(s.canon_u);
+    free(s.u_canon);
+    free(s.upts);
+    free(s.pos);
+    free(s.level);
+    free(s.lv);
+    free(s.cand);
+    free(s.vs);
+    free(s.eg);
+    phash_free(&s.grid);
+    phash_free(&s.mv);
+    if (s.tree.split)
+        qtm_tree_free(&s.tree);
+    if (st != QTM_OK) {
+        qtm_mesh_free(s.m);
+        return st;
+    }
+    *out = s.m;
+    return QTM_OK;
+}

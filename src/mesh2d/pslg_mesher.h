@@ -1,0 +1,20 @@
+/* Quadtree mesher for polygonal domains (paper Sec. 5, Theorems 6-7): triangles inside
+ * the domain of a PSLG (Triangle -p semantics: holes, outside of the outer boundary
+ * removed), every input vertex a mesh vertex (bit-exact, the first vertices), every
+ * input segment a chain of mesh edges (listed in m->edges with the segment's marker),
+ * region attributes in m->elem_attr when the input has regions.
+ *
+ * Every triangle is checked as it is made against aspect ratio <= max(5, 1/sin beta)
+ * and angles >= min(18.4 degrees, beta) (beta: the smallest input angle opening into
+ * the domain). A miss is never output: QTM_ERR_INTERNAL when beta >= 90 degrees (the
+ * construction should have reached the bound), QTM_ERR_INPUT "not supported yet" when
+ * beta < 90 (Theorem 8's acute-corner construction is not wired in yet).
+ * How the paper's constructions were realised: docs/theorem6-8.md. */
+#ifndef QTM_PSLG_MESHER_H
+#define QTM_PSLG_MESHER_H
+
+#include "../core.h"
+
+qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+
+#endif
