@@ -4,6 +4,7 @@
  * smaller. The reduction floors asserted here are conservative (docs/coarsening.md has
  * the measured figures, which this test prints). argv[1] (tests/data) is unused. */
 #include "check/mesh_check.h"
+#include "geom/tri_quality.h"
 #include "improve/coarsen.h"
 #include "mesh_asserts.h"
 #include "point_sets.h"
@@ -158,6 +159,104 @@ static void direct(void)
     free(p);
 }
 
+static qtm_mesh *hand_mesh(size_t nv, const double *xy, size_t ne, const uint32_t *tri, size_t n_input)
+{
+    qtm_mesh *m = qtm__mesh_new(2, 3, nv, ne);
+    if (!m)
+        return NULL;
+    memcpy(m->coords, xy, 2 * nv * sizeof(double));
+    memcpy(m->elems, tri, 3 * ne * sizeof(uint32_t));
+    m->nv = nv;
+    m->ne = ne;
+    m->n_input = n_input;
+    return m;
+}
+
+/* A pinch point: the rectangle [0,2]x[0,1] and a triangle above it touch at (1,1),
+ * which is a straight side vertex of the rectangle's fan. Removing it there would cut
+ * the triangle above loose: it must stay. The corners stay too. */
+static void pinch(void)
+{
+    static const double xy[] = {0, 0, 1, 0, 2, 0, 2, 1, 1, 1, 0, 1, 1.5, 2, 0.5, 2};
+    static const uint32_t tri[] = {0, 1, 4, 1, 2, 3, 1, 3, 4, 0, 4, 5, 4, 6, 7};
+    qtm_mesh *m = hand_mesh(8, xy, 5, tri, 0);
+    TMA_CHECK(m != NULL, "pinch");
+    if (!m)
+        return;
+    qtm_context *ctx = qtm_context_new();
+    qtm_coarsen_params cp = {4.0, 0, 0.0, 4};
+    qtm_coarsen_stats s;
+    TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "pinch: coarsen");
+    qtm_check_report rep;
+    TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.num_unused_vertices == 0,
+              "pinch: invalid mesh");
+    int found = 0;
+    for (size_t v = 0; v < m->nv; v++)
+        if (m->coords[2 * v] == 1.0 && m->coords[2 * v + 1] == 1.0)
+            found = 1;
+    TMA_CHECK(found, "pinch: the pinch vertex was removed");
+    double area = 0.0;
+    for (size_t t = 0; t < m->ne; t++)
+        area += 0.5 * qtm_tri_area2(&m->coords[2 * m->elems[3 * t]], &m->coords[2 * m->elems[3 * t + 1]],
+                                    &m->coords[2 * m->elems[3 * t + 2]]);
+    TMA_CHECK(area == 2.5, "pinch: area %.17g != 2.5", area);
+    printf("  pinch: %zu -> %zu triangles, %zu vertices removed, pinch vertex kept\n", s.ne_before, s.ne_after,
+           s.removed);
+    qtm_context_free(ctx);
+    qtm_mesh_free(m);
+}
+
+/* A k x k grid of unit squares, each cut by a diagonal, no input points: the result is
+ * still valid and covers the square; with edges (a PSLG mesh) nothing is touched. */
+static void grid_no_input(void)
+{
+    enum { K = 16 };
+    double xy[2 * (K + 1) * (K + 1)];
+    uint32_t tri[6 * K * K];
+    for (int j = 0; j <= K; j++)
+        for (int i = 0; i <= K; i++) {
+            xy[2 * (j * (K + 1) + i)] = i;
+            xy[2 * (j * (K + 1) + i) + 1] = j;
+        }
+    size_t nt = 0;
+    for (int j = 0; j < K; j++)
+        for (int i = 0; i < K; i++) {
+            uint32_t a = (uint32_t)(j * (K + 1) + i), b = a + 1, c = a + K + 2, d = a + K + 1;
+            int alt = (i + j) % 2;
+            uint32_t t6[6] = {a, b, alt ? c : d, alt ? a : b, alt ? c : c, alt ? d : d};
+            memcpy(&tri[3 * nt], t6, sizeof t6);
+            nt += 2;
+        }
+    qtm_context *ctx = qtm_context_new();
+    qtm_coarsen_params cp = {4.0, 0, 0.0, 4};
+    qtm_coarsen_stats s;
+    qtm_mesh *m = hand_mesh((K + 1) * (K + 1), xy, nt, tri, 0);
+    TMA_CHECK(m && qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "grid: coarsen");
+    if (m) {
+        qtm_check_report rep;
+        TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+                      rep.num_unused_vertices == 0 && rep.quality.area == (double)(K * K),
+                  "grid: invalid mesh (area %.17g)", rep.quality.area);
+        printf("  grid %dx%d, no input: %zu -> %zu triangles, max aspect %.4f\n", K, K, s.ne_before, s.ne_after,
+               rep.quality.max_aspect);
+        TMA_CHECK(s.ne_after < s.ne_before / 4, "grid: only %zu -> %zu", s.ne_before, s.ne_after);
+    }
+    qtm_mesh_free(m);
+    m = hand_mesh((K + 1) * (K + 1), xy, nt, tri, 0);
+    if (m) {
+        m->edges = malloc(2 * sizeof(uint32_t));
+        m->nedges = 1;
+        if (m->edges) {
+            m->edges[0] = 0;
+            m->edges[1] = 1;
+        }
+        TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK && m->ne == nt && s.removed == 0,
+                  "grid with edges was changed");
+    }
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+}
+
 int main(int argc, char **argv)
 {
     (void)argc;
@@ -197,6 +296,8 @@ int main(int argc, char **argv)
     max_size();
     duplicates();
     direct();
+    pinch();
+    grid_no_input();
     if (tma_failures)
         fprintf(stderr, "%d failure(s)\n", tma_failures);
     return tma_failures ? 1 : 0;

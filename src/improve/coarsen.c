@@ -31,7 +31,7 @@ typedef struct cz {
     const double *X;    /* m->coords */
     size_t nt, nv, n_input;
     uint32_t *queue;    /* ring buffer of nv entries */
-    uint8_t *inq;
+    uint8_t *inq;       /* 1: in the queue; 2: locked (never removed) */
     size_t qhead, qlen;
     qtm_coarsen_stats *st;
 } cz;
@@ -415,6 +415,36 @@ static int build_adjacency(cz *c)
                 rc = -2;
             c->nb[3 * t + e] = found;
         }
+    /* Lock every vertex whose triangles are not one fan (a pinch point of the domain,
+     * where two parts touch): walking its star from vt[v] would not see them all. Its
+     * star stays as it is, and removals elsewhere do not change that (they keep the
+     * domain), so checking once is enough. */
+    for (size_t v = 0; v < nv && !rc; v++) {
+        size_t cnt = start[v + 1] - start[v];
+        if (cnt == 0)
+            continue;
+        uint32_t t0 = c->vt[v], t = t0;
+        size_t seen = 0;
+        int closed = 0;
+        while (seen <= cnt) { /* counterclockwise */
+            seen++;
+            uint32_t o = c->nb[3 * t + (corner_of(T, t, (uint32_t)v) + 2) % 3];
+            if (o == t0) {
+                closed = 1;
+                break;
+            }
+            if (o == NONE)
+                break;
+            t = o;
+        }
+        if (!closed)
+            for (t = c->nb[3 * t0 + corner_of(T, t0, (uint32_t)v)]; t != NONE && seen <= cnt;) { /* clockwise */
+                seen++;
+                t = c->nb[3 * t + corner_of(T, t, (uint32_t)v)];
+            }
+        if (seen != cnt)
+            c->inq[v] = 2;
+    }
     free(start);
     free(inc);
     return rc;
@@ -531,7 +561,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
             uint32_t u = c.queue[c.qhead];
             c.qhead = (c.qhead + 1) % c.nv;
             c.qlen--;
-            c.inq[u] = 0;
+            c.inq[u] = 0; /* (locked vertices are never pushed) */
             try_remove(&c, u);
             if ((++ops & 0xfffff) == 0 && qtm__progress(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
                 st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
