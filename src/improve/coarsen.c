@@ -38,7 +38,8 @@ typedef struct cz {
 
 static int corner_of(const uint32_t *T, uint32_t t, uint32_t v)
 {
-    return T[3 * t] == v ? 0 : T[3 * t + 1] == v ? 1 : 2;
+    /* branch-free: which corner holds v is unpredictable */
+    return (T[3 * t + 1] == v) + 2 * (T[3 * t + 2] == v);
 }
 
 static void push(cz *c, uint32_t v)
@@ -394,11 +395,20 @@ static int build_adjacency(cz *c)
     int rc = 0;
     for (size_t v = 0; v < nv; v++)
         c->vt[v] = start[v] < start[v + 1] ? inc[start[v]] : NONE;
-    for (size_t t = 0; t < nt && !rc; t++)
-        for (int e = 0; e < 3; e++) {
+    /* Each edge is matched once, from its first triangle, which sets both sides (an
+     * edge in three or more triangles is always seen from the first one). */
+    const uint32_t unset = NONE - 1; /* triangle indices are below NONE / 3 */
+    for (size_t k = 0; k < 3 * nt; k++)
+        c->nb[k] = unset;
+    for (size_t t = 0; t < nt && !rc; t++) {
+        if (T[3 * t] == T[3 * t + 1] || T[3 * t + 1] == T[3 * t + 2] || T[3 * t + 2] == T[3 * t])
+            rc = -2; /* repeated corner */
+        for (int e = 0; e < 3 && !rc; e++) {
+            if (c->nb[3 * t + e] != unset)
+                continue;
             uint32_t a = T[3 * t + e], b = T[3 * t + (e + 1) % 3];
             uint32_t found = NONE;
-            int count = 0;
+            int found_edge = 0, count = 0;
             for (size_t k = start[b]; k < start[b + 1]; k++) {
                 uint32_t o = inc[k];
                 if (o == t)
@@ -406,15 +416,19 @@ static int build_adjacency(cz *c)
                 int i = corner_of(T, o, b);
                 if (T[3 * o + (i + 1) % 3] == a) {
                     found = o;
+                    found_edge = i; /* o's edge b -> a */
                     count++;
                 }
                 if (T[3 * o + (i + 2) % 3] == a)
                     rc = -2; /* o has edge a -> b too, the same way as t: a fold */
             }
-            if (count > 1)
+            if (count > 1 || (found != NONE && c->nb[3 * found + found_edge] != unset))
                 rc = -2;
             c->nb[3 * t + e] = found;
+            if (found != NONE)
+                c->nb[3 * found + found_edge] = (uint32_t)t;
         }
+    }
     /* Lock every vertex whose triangles are not one fan (a pinch point of the domain,
      * where two parts touch): walking its star from vt[v] would not see them all. Its
      * star stays as it is, and removals elsewhere do not change that (they keep the
