@@ -355,6 +355,20 @@ static void test_pslg(qtm_context *ctx)
     EXPECT(qtm_check_mesh_pslg(ctx, m, in, 5, &p3, &r) == QTM_OK);
     EXPECT(r.num_holes == nh && r.num_covered_holes == want && r.first_covered_hole == 0);
     qtm_mesh_free(m);
+    /* a slanted segment split at a rounded Steiner point: still a chain (within the
+     * 1e-9 tolerance); split at a point 1e-6 off the line: not a chain */
+    for (int off = 0; off < 2; off++) {
+        double q[2] = {1.0 / 3.0, 0.3 / 3.0 + (off ? 1e-6 : 0.0)};
+        const double xy3[] = {0, 0, 1, 0.3, q[0], q[1], 0.5, -1, 0.5, 1};
+        const uint32_t t3[] = {0, 3, 2, 2, 3, 1, 0, 2, 4, 2, 1, 4};
+        qtm_mesh *m3 = make(5, xy3, 4, t3);
+        const uint32_t s3[] = {0, 1};
+        qtm_check_pslg p4 = {s3, 1, NULL, 0};
+        EXPECT(qtm_check_mesh_pslg(ctx, m3, xy3, 5, &p4, &r) == QTM_OK);
+        EXPECT(r.num_segments == 1 && r.num_missing_segments == (size_t)off);
+        EXPECT(r.num_inverted == 0 && r.num_hanging == 0);
+        qtm_mesh_free(m3);
+    }
 }
 
 int main(void)

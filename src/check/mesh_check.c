@@ -255,37 +255,49 @@ static void init_report(qtm_check_report *rep, const qtm_mesh *m)
 
 /* ---- segments and holes ------------------------------------------------------------ */
 
-/* 1 when y is on the closed segment [x, w] and differs from x. */
-static int toward(const double *x, const double *w, const double *y)
+/* Walks mesh edges from vertex u to vertex w along the segment uw: each step goes to
+ * the neighbour with the smallest parameter t > t(current) among those within tol of
+ * the segment's line (Steiner points that split a segment are rounded, so they are
+ * rarely exactly collinear). 1 when the walk arrives at w. */
+static int segment_is_chain(const chk *c, uint32_t u, uint32_t w, double tol)
 {
-    if (y[0] == x[0] && y[1] == x[1])
+    const double *pu = P(c, u), *pw = P(c, w);
+    double dx = pw[0] - pu[0], dy = pw[1] - pu[1], l2 = dx * dx + dy * dy;
+    if (!(l2 > 0.0) || !isfinite(l2))
         return 0;
-    if (y[0] == w[0] && y[1] == w[1])
-        return 1;
-    return qtm_check_on_open_segment(x, w, y);
-}
-
-/* Walks mesh edges from vertex u to vertex w along the segment; 1 when it arrives. */
-static int segment_is_chain(const chk *c, uint32_t u, uint32_t w)
-{
-    const double *pw = P(c, w);
+    double len = sqrt(l2), eps_t = tol / len;
     uint32_t x = u;
+    double tx = 0.0;
     for (size_t steps = 0; x != w; steps++) {
         if (steps > c->m->nv)
             return 0;
-        const double *px = P(c, x);
-        uint32_t next = UINT32_MAX;
-        for (size_t k = c->off[x]; k < c->off[x + 1] && next == UINT32_MAX; k++) {
+        uint32_t best = UINT32_MAX;
+        double bt = INFINITY;
+        for (size_t k = c->off[x]; k < c->off[x + 1]; k++) {
             uint32_t h = c->he[k], t3 = 3 * (h / 3);
-            uint32_t y = c->dst[k], z = c->m->elems[t3 + (h % 3 + 2) % 3]; /* next, prev */
-            if (toward(px, pw, P(c, y)))
-                next = y;
-            else if (toward(px, pw, P(c, z)))
-                next = z;
+            uint32_t cand[2] = {c->dst[k], c->m->elems[t3 + (h % 3 + 2) % 3]}; /* next, prev */
+            for (int j = 0; j < 2; j++) {
+                uint32_t y = cand[j];
+                double t, dist;
+                if (y == w) {
+                    t = 1.0;
+                    dist = 0.0;
+                } else {
+                    const double *py = P(c, y);
+                    double wx = py[0] - pu[0], wy = py[1] - pu[1];
+                    t = (wx * dx + wy * dy) / l2;
+                    dist = fabs(dx * wy - dy * wx) / len;
+                }
+                if (dist <= tol && t > tx + eps_t && t <= 1.0 + eps_t && t < bt) {
+                    bt = t;
+                    best = y;
+                }
+            }
         }
-        if (next == UINT32_MAX)
+        if (best == UINT32_MAX)
             return 0;
-        x = next;
+        x = best;
+        tx = bt;
     }
     return 1;
 }
@@ -610,11 +622,23 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
     /* 6. PSLG: every segment a chain of mesh edges; no hole point covered. */
     if (pslg && rep->num_nonfinite == 0) {
         rep->num_segments = want_segs ? pslg->nseg : 0;
+        /* tolerance as in meshcheck.py: 1e-9 times the diameter of the input points */
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (size_t i = 0; want_segs && i < n_input; i++)
+            for (int d = 0; d < 2; d++) {
+                double v = input_pts[2 * i + (size_t)d];
+                if (isfinite(v)) {
+                    lo[d] = fmin(lo[d], v);
+                    hi[d] = fmax(hi[d], v);
+                }
+            }
+        double seg_tol = want_segs ? QTM_CHECK_SEGMENT_TOL * hypot(hi[0] - lo[0], hi[1] - lo[1]) : 0;
         for (size_t i = 0; want_segs && i < pslg->nseg; i++) {
             uint32_t a = pslg->segments[2 * i], b = pslg->segments[2 * i + 1];
             int ok = a < n_input && b < n_input && in_vert[a] != UINT32_MAX &&
                      in_vert[b] != UINT32_MAX &&
-                     (in_vert[a] == in_vert[b] || segment_is_chain(&c, in_vert[a], in_vert[b]));
+                     (in_vert[a] == in_vert[b] ||
+                      segment_is_chain(&c, in_vert[a], in_vert[b], seg_tol));
             if (!ok && rep->num_missing_segments++ == 0)
                 rep->first_missing_segment = (long long)i;
         }

@@ -20,7 +20,8 @@
  *    when there are very many boundary edges) is covered exactly once (winding number
  *    of the boundary chain == 1);
  *  - with input points: every input point is a vertex, bit-exact;
- *  - with a PSLG (qtm_check_mesh_pslg): segments are chains of edges, holes are empty.
+ *  - with a PSLG (qtm_check_mesh_pslg): every segment is a chain of mesh edges through
+ *    vertices within QTM_CHECK_SEGMENT_TOL * diameter of it; hole points are uncovered.
  * Unused vertices are counted but do not make a mesh invalid.
  * Cost: O(n log n) time and about 40 bytes per triangle of extra memory (5e7
  * triangles: under a minute on one core). */
@@ -31,6 +32,10 @@
 
 #define QTM_CHECK_MAX_SAMPLES 200000
 #define QTM_CHECK_ANGLE_TOL 1e-9 /* degrees */
+/* Segment chains may pass through vertices this far (relative to the diameter of the
+ * input points) from the segment: Steiner points splitting a slanted segment are
+ * rounded to doubles. Same rule and value as meshcheck.py. */
+#define QTM_CHECK_SEGMENT_TOL 1e-9
 
 typedef struct qtm_check_report {
     qtm_quality quality;            /* the qtm_mesh_quality report; its angle histogram
@@ -89,8 +94,10 @@ typedef struct qtm_check_pslg {
 } qtm_check_pslg;
 
 /* qtm_check_mesh plus, when pslg is not NULL: every segment must be a chain of mesh
- * edges between the vertices of its two input points (needs input_pts), and no hole
- * point may lie strictly inside a triangle. Both are part of "valid". */
+ * edges between the vertices of its two input points (needs input_pts), through
+ * vertices within QTM_CHECK_SEGMENT_TOL * (diameter of the input points) of the
+ * segment, and no hole point may lie strictly inside a triangle. Both are part of
+ * "valid". */
 qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
                                size_t n_input, const qtm_check_pslg *pslg,
                                qtm_check_report *rep);
