@@ -18,6 +18,7 @@
 #include "acute_mesher.h"
 #include "acute_tiles.h"
 #include "../geom/nearest.h"
+#include "../geom/predicates.h"
 #include "../tree/root_box.h"
 #include <math.h>
 #include <stdlib.h>
@@ -265,6 +266,8 @@ static void key_position(int k, int *px, int *py)
     }
 }
 
+#define QUALITY_CHECK 1.6665 /* < 5/3 */
+
 static qtm_status emit_leaf(abuild *b, const aleaf *l)
 {
     char lab[4];
@@ -328,9 +331,27 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l)
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
                          b->max_vertices);
-    for (int k = 0; k < t.nt; k++)
+    /* Every triangle is checked as it is made (exact orientation; aspect in floating
+     * point, scale-free): the tiles are exact, this guards the rounding of their
+     * vertices to doubles.  aspect <= QUALITY_CHECK also gives every angle in
+     * [asin(1/1.6665), 2 atan(1.6665/2)] = [36.874, 79.6] degrees. */
+    const double *co = b->m->coords;
+    double scale = ldexp(1.0, -ilogb(ldexp(b->side, l->e - b->V)));
+    for (int k = 0; k < t.nt; k++) {
+        const double *P = &co[2 * id[t.tri[k][0]]], *Q = &co[2 * id[t.tri[k][1]]], *R = &co[2 * id[t.tri[k][2]]];
+        double u0 = (Q[0] - P[0]) * scale, u1 = (Q[1] - P[1]) * scale;
+        double v0 = (R[0] - P[0]) * scale, v1 = (R[1] - P[1]) * scale;
+        double w0 = v0 - u0, w1 = v1 - u1;
+        double cr = u0 * v1 - u1 * v0;
+        double lu = u0 * u0 + u1 * u1, lv = v0 * v0 + v1 * v1, lw = w0 * w0 + w1 * w1;
+        double lmax = lu > lv ? (lu > lw ? lu : lw) : (lv > lw ? lv : lw);
+        if (qtm_pred_orient2d(P, Q, R) <= 0 || !(lmax <= QUALITY_CHECK * cr))
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                             "internal error: acute tile triangle at (%.17g, %.17g) has aspect %.6g (rounding?)", P[0],
+                             P[1], cr > 0 ? lmax / cr : INFINITY);
         if (emit(b, id[t.tri[k][0]], id[t.tri[k][1]], id[t.tri[k][2]]))
             return nomem(b);
+    }
     return QTM_OK;
 }
 
@@ -441,6 +462,9 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
 #define MAX_K 4    /* h = l / 2^k, k <= MAX_K */
 #define MAX_J 8    /* P may be up to 2^MAX_J times finer than the separation needs */
 #define POINT_DELTA 0.054
+#ifndef ACUTE_LEVEL_COST
+#define ACUTE_LEVEL_COST 36 /* leaves per extra level of grading (measured) */
+#endif
 
 typedef struct tleaf {
     uint32_t x, y; /* h units inside S */
@@ -630,10 +654,13 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
     long best = -1;
     for (int j = 0; j <= MAX_J; j++)
         for (int k = 0; k <= MAX_K; k++) {
+            /* The point box must be at least 2^12 ulps wide (root.finest: the point tile
+             * has the least margin), the h-grid at least 2^10 ulps (finest + 2; the
+             * nine tiles have a 6% margin, and every triangle is checked anyway). */
             int Lh = L + j + k;
-            if (Lh > r->finest || Lh > 57)
+            if (L + j > r->finest || Lh > r->finest + 2 || Lh > 57)
                 break;
-            long cost = 2 * am->T[k].n + 36 * j;
+            long cost = 2 * am->T[k].n + ACUTE_LEVEL_COST * (long)j;
             if (best >= 0 && cost >= best)
                 continue;
             double h = qtm_root_box_side(r, Lh), half = ldexp(1.0, k - 1);
