@@ -248,12 +248,12 @@ int main(int argc, char **argv)
     if (getenv("QTM_SLOW_TESTS"))
         run_case(dir, "poly/close_holes.poly", QTM_OK, NULL);
     run_case(dir, "poly/degree6_interface.poly", QTM_OK, NULL);
-    /* known gaps (docs/theorem6-8.md): the construction misses the bound */
-    run_case(dir, "poly/three_airfoils.poly", QTM_ERR_INTERNAL, "internal error: a triangle near");
-    run_case(dir, "naca0012_box.poly", QTM_ERR_INTERNAL, "internal error: a triangle near");
-    /* acute input angles: Theorem 8 not wired in */
-    run_case(dir, "poly/koch4.poly", QTM_ERR_INPUT, "not supported yet");
-    run_case(dir, "poly/star15.poly", QTM_ERR_INPUT, "not supported yet");
+    run_case(dir, "poly/three_airfoils.poly", QTM_OK, NULL);
+    run_case(dir, "naca0012_box.poly", QTM_OK, NULL);
+    /* acute input angles (Theorem 8's bound; met here without the Fig. 9 cut) */
+    run_case(dir, "poly/koch4.poly", QTM_OK, NULL);
+    run_case(dir, "poly/star15.poly", QTM_OK, NULL);
+    /* the 5-degree corner needs the Fig. 9 construction: refused */
     run_case(dir, "poly/sharp5.poly", QTM_ERR_INPUT, "not supported yet");
     if (failures)
         fprintf(stderr, "%d failures\n", failures);

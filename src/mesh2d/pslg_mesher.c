@@ -27,10 +27,16 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef PM_DEBUG
+#include <stdio.h>
+#endif
 
 #define SEP2 8.0         /* C1/C3: nearest foreign > 2 sqrt(2) l */
 #define MAX_CAND 64      /* segments near one leaf */
-#define MAX_PV 64        /* vertices of one leaf polygon */
+#define MAX_PV 64
+#ifndef FAR_MOVE
+#define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
+#endif        /* vertices of one leaf polygon */
 #define TAG_FREE (-1)
 #define TAG_INPUT (-2)
 
@@ -41,6 +47,7 @@ typedef struct vstate {
     double x, y;    /* current position */
     int32_t tag;    /* TAG_FREE, TAG_INPUT (input vertex inp), or the segment it moved onto */
     uint32_t inp;
+    int forbid;     /* must not move onto a segment (set by the repair passes) */
 } vstate;
 
 /* Open-addressing hash from a point (bit pattern) to an index. */
@@ -104,6 +111,8 @@ typedef struct pm {
     double worst_aspect, worst_angle;
     int acute;             /* beta < 90 */
     size_t attr_cap;
+    int collect;           /* repair pass: record misses instead of failing */
+    size_t nfail, nforbid; /* misses seen and vertices newly forbidden in this pass */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -564,6 +573,7 @@ static uint32_t grid_vertex(pm *s, double x, double y)
         v->oy = v->y = y;
         v->tag = TAG_FREE;
         v->inp = 0;
+        v->forbid = 0;
     }
     return id;
 }
@@ -654,6 +664,11 @@ static int cmp_mover(const void *a, const void *b)
 
 static qtm_status warp(pm *s)
 {
+    for (size_t i = 0; i < s->nvs; i++) {
+        s->vs[i].x = s->vs[i].ox;
+        s->vs[i].y = s->vs[i].oy;
+        s->vs[i].tag = TAG_FREE;
+    }
     /* step 1: the nearest corner of each input vertex's leaf moves to it */
     for (size_t u = 0; u < s->nu; u++) {
         int L = s->level[u];
@@ -727,9 +742,16 @@ static qtm_status warp(pm *s)
                 continue;
             uint32_t other = first == es[i].a ? es[i].b : es[i].a;
             uint32_t z = t <= 0.5 ? first : other;
+            double tz = t <= 0.5 ? t : 1 - t;
+            if (s->vs[z].forbid == 1) { /* repair: the far endpoint moves instead */
+                z = z == first ? other : first;
+                tz = 1 - tz;
+                if (s->vs[z].forbid == 1 || tz > FAR_MOVE)
+                    continue;
+            }
             if (s->vs[z].tag != TAG_FREE)
                 continue;
-            mv[nm].t = t <= 0.5 ? t : 1 - t;
+            mv[nm].t = tz;
             mv[nm].v = z;
             mv[nm].s = (int32_t)es[i].s;
             mv[nm].x = q[0];
@@ -759,6 +781,7 @@ typedef struct pvert {
     uint64_t on;      /* bit c: on candidate segment f->c0 + c */
     int32_t grid;     /* vstate index, or -1 for a crossing point */
     int32_t seg;      /* crossing: its segment */
+    uint32_t ea, eb;  /* crossing: the grid vertices of its edge */
 } pvert;
 
 static uint32_t mesh_vertex(pm *s, double x, double y)
@@ -858,15 +881,68 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         v[k][0] = (pv[idx[k]].x - x0) / h;
         v[k][1] = (pv[idx[k]].y - y0) / h;
     }
-    int tri[QTM_POLY_MAX][3], centre = 0, nt;
-    double worst;
-    const double c[2] = {0.5, 0.5};
-    nt = qtm_poly_best(n, (const double(*)[2])v, c, tri, &centre, &worst);
+    int tri[QTM_POLY_MAX][3], centre = 0, nt = 0;
+    /* Candidates for an interior fan point: the box centre, the vertex centroid and
+     * the area centroid of the piece; the first triangulation meeting the bound wins,
+     * else the one closest to it. */
+    enum { NGRID = 9, NCAND = 3 + NGRID * NGRID };
+    double cands[NCAND][2] = {{0.5, 0.5}, {0, 0}, {0, 0}}, A2 = 0;
+    double bx0 = INFINITY, by0 = INFINITY, bx1 = -INFINITY, by1 = -INFINITY;
+    for (int k = 0; k < n; k++) {
+        bx0 = fmin(bx0, v[k][0]);
+        bx1 = fmax(bx1, v[k][0]);
+        by0 = fmin(by0, v[k][1]);
+        by1 = fmax(by1, v[k][1]);
+    }
+    for (int gy = 0; gy < NGRID; gy++) /* then a grid over the bounding box */
+        for (int gx = 0; gx < NGRID; gx++) {
+            cands[3 + gy * NGRID + gx][0] = bx0 + (bx1 - bx0) * (gx + 1) / (NGRID + 1);
+            cands[3 + gy * NGRID + gx][1] = by0 + (by1 - by0) * (gy + 1) / (NGRID + 1);
+        }
+    for (int k = 0; k < n; k++) {
+        int k1 = (k + 1) % n;
+        double cr = v[k][0] * v[k1][1] - v[k1][0] * v[k][1];
+        cands[1][0] += v[k][0] / n;
+        cands[1][1] += v[k][1] / n;
+        cands[2][0] += (v[k][0] + v[k1][0]) * cr;
+        cands[2][1] += (v[k][1] + v[k1][1]) * cr;
+        A2 += cr;
+    }
+    cands[2][0] /= 3 * A2;
+    cands[2][1] /= 3 * A2;
+    double bestscore = -1, cpt[2] = {0.5, 0.5};
+    for (int ci = -1; ci < NCAND && bestscore < 1; ci++) {
+        int tt[QTM_POLY_MAX][3], cen_used = ci >= 0, ntt;
+        if (ci < 0) /* diagonals only */
+            ntt = isfinite(qtm_poly_triangulate(n, (const double(*)[2])v, tt)) ? n - 2 : 0;
+        else
+            ntt = isfinite(qtm_poly_fan(n, (const double(*)[2])v, cands[ci], tt)) ? n : 0;
+        if (ntt == 0)
+            continue;
+        double score = INFINITY;
+        for (int t = 0; t < ntt; t++) {
+            const double *P3[3];
+            for (int e = 0; e < 3; e++)
+                P3[e] = tt[t][e] < n ? v[tt[t][e]] : cands[ci < 0 ? 0 : ci];
+            double ang[3];
+            qtm_tri_angles(P3[0], P3[1], P3[2], ang);
+            double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+            score = fmin(score, fmin(mn / s->angmin, s->amax / qtm_tri_aspect(P3[0], P3[1], P3[2])));
+        }
+        if (score > bestscore) {
+            bestscore = score;
+            nt = ntt;
+            centre = cen_used;
+            memcpy(tri, tt, sizeof tt);
+            cpt[0] = cands[ci < 0 ? 0 : ci][0];
+            cpt[1] = cands[ci < 0 ? 0 : ci][1];
+        }
+    }
     if (nt == 0)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                          "internal error: a face near (%.17g, %.17g) (level %d) has no valid triangulation", x0, y0,
                          f->L);
-    double cxy[2] = {x0 + 0.5 * h, y0 + 0.5 * h};
+    double cxy[2] = {x0 + cpt[0] * h, y0 + cpt[1] * h};
     /* classify by the centroid of the largest triangle */
     int big = 0;
     double bigA = -1;
@@ -923,8 +999,75 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         double asp = qtm_tri_aspect(a, b, c3), ang[3];
         qtm_tri_angles(a, b, c3, ang);
         double mn = fmin(ang[0], fmin(ang[1], ang[2]));
-        if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9))
-            return bound_fail(s, a, b, c3, asp, mn);
+        if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9)) {
+#ifdef PM_DEBUG
+            fprintf(stderr, "leaf L=%d box (%.17g %.17g) h=%g n=%d nt=%d centre=%d\n", f->L, x0, y0, h, n, nt, centre);
+            for (int k = 0; k < n; k++)
+                fprintf(stderr, "  v%d (%.6f %.6f) grid=%d seg=%d on=%llx tag=%d\n", k, v[k][0], v[k][1], pv[idx[k]].grid,
+                        pv[idx[k]].seg, (unsigned long long)pv[idx[k]].on,
+                        pv[idx[k]].grid >= 0 ? s->vs[pv[idx[k]].grid].tag : -9);
+            fprintf(stderr, "  tri %d %d %d\n", tri[t][0], tri[t][1], tri[t][2]);
+            for (int k = 0; k < n; k++) {
+                const pvert *w = &pv[idx[k]];
+                int32_t gg = w->grid;
+                if (gg >= 0)
+                    fprintf(stderr, "  v%d orig (%.6f %.6f) forbid %d\n", k, (s->vs[gg].ox - x0) / h, (s->vs[gg].oy - y0) / h, s->vs[gg].forbid);
+                else
+                    for (int e = 0; e < 2; e++) {
+                        const vstate *z = &s->vs[e ? w->eb : w->ea];
+                        fprintf(stderr, "  v%d edge end orig (%.6f %.6f) now (%.6f %.6f) tag %d forbid %d\n", k, (z->ox - x0) / h, (z->oy - y0) / h, (z->x - x0) / h, (z->y - y0) / h, z->tag, z->forbid);
+                    }
+            }
+#endif
+            if (!s->collect)
+                return bound_fail(s, a, b, c3, asp, mn);
+            /* repair: forbid the snapped vertex of this triangle that moved farthest */
+            s->nfail++;
+            int32_t bestv = -1;
+            double bd = -1;
+            for (int e = 0; e < 3; e++) {
+                int q = tri[t][e];
+                if (q >= n || pv[idx[q]].grid < 0)
+                    continue;
+                vstate *w = &s->vs[pv[idx[q]].grid];
+                if (w->tag < 0 || w->forbid)
+                    continue;
+                /* (a vertex released below is never forbidden again) */
+                double d = fabs(w->x - w->ox) + fabs(w->y - w->oy);
+                if (d > bd) {
+                    bd = d;
+                    bestv = pv[idx[q]].grid;
+                }
+            }
+            if (bestv >= 0) {
+                s->vs[bestv].forbid = 1;
+                s->nforbid++;
+            } else {
+                /* no snapped vertex to blame: release a forbidden one of this
+                 * triangle (an earlier repair kept it off a segment it should be on) */
+                int released = 0;
+                for (int e = 0; e < 3 && !released; e++) {
+                    int q = tri[t][e];
+                    if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].forbid == 1) {
+                        s->vs[pv[idx[q]].grid].forbid = 2;
+                        released = 1;
+                    }
+                }
+                for (int e = 0; e < 3 && !released; e++) {
+                    int q = tri[t][e];
+                    if (q >= n || pv[idx[q]].grid >= 0)
+                        continue;
+                    uint32_t ends[2] = {pv[idx[q]].ea, pv[idx[q]].eb};
+                    for (int k = 0; k < 2 && !released; k++)
+                        if (s->vs[ends[k]].forbid == 1) {
+                            s->vs[ends[k]].forbid = 2;
+                            released = 1;
+                        }
+                }
+                s->nforbid += (size_t)released;
+            }
+            return QTM_OK;
+        }
         s->worst_aspect = fmax(s->worst_aspect, asp);
         s->worst_angle = fmin(s->worst_angle, mn);
         uint32_t *T = m->elems + 3 * m->ne;
@@ -1011,6 +1154,8 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
             qv->grid = -1;
             qv->seg = (int32_t)s->cand[f->c0 + c];
             qv->on = (uint64_t)1 << c;
+            qv->ea = a;
+            qv->eb = b;
             (void)first;
         }
         /* insertion sort by distance from a */
@@ -1176,20 +1321,45 @@ static qtm_status run(pm *s)
     if (qtm__progress(s->ctx, "warp", 0.4))
         return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
     st = build_leaves(s);
-    if (st == QTM_OK)
-        st = warp(s);
     if (st != QTM_OK)
         return st;
-    s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
-    if (!s->m)
-        return nomem(s);
-    for (size_t u = 0; u < s->nu; u++)
-        if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
-    if (qtm__progress(s->ctx, "triangulate", 0.6))
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
-    for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
-        st = mesh_leaf(s, &s->lv[i]);
+    /* Repair passes: a triangle that misses the bound forbids the snapped vertex that
+     * moved farthest (the crossing then moves the other endpoint of its edge), and the
+     * warping and faces are redone; the last pass fails on the first miss. */
+    int strict = 0;
+    for (int pass = 0;; pass++) {
+        s->collect = !strict;
+        s->nfail = s->nforbid = 0;
+        qtm_mesh_free(s->m);
+        s->m = NULL;
+        phash_free(&s->mv);
+        s->neg = 0;
+        s->attr_cap = 0;
+        s->worst_aspect = 0;
+        s->worst_angle = 180;
+        st = warp(s);
+        if (st != QTM_OK)
+            return st;
+        s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
+        if (!s->m)
+            return nomem(s);
+        for (size_t u = 0; u < s->nu; u++)
+            if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
+                return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
+        if (qtm__progress(s->ctx, "triangulate", 0.6))
+            return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
+            st = mesh_leaf(s, &s->lv[i]);
+        if (st != QTM_OK)
+            return st;
+#ifdef PM_DEBUG
+        fprintf(stderr, "pass %d: %zu misses, %zu forbidden\n", pass, s->nfail, s->nforbid);
+#endif
+        if (s->nfail == 0)
+            break;
+        if (s->nforbid == 0 || pass >= 40)
+            strict = 1; /* no progress: the next pass reports the miss */
+    }
     if (st == QTM_OK)
         st = finish_edges(s);
     if (st != QTM_OK)
