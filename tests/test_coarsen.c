@@ -143,8 +143,8 @@ static void direct(void)
     TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "coarsen: %s", qtm_context_message(ctx));
     TMA_CHECK(s.nv_before == nv0 && s.ne_before == ne0 && s.nv_after == m->nv && s.ne_after == m->ne, "stats");
     TMA_CHECK(s.nv_before - s.nv_after == s.removed, "removed %zu vs %zu", s.removed, s.nv_before - s.nv_after);
-    printf("  direct: %zu -> %zu triangles, %zu removed, %zu flips, %zu attempts, %d rounds\n", s.ne_before,
-           s.ne_after, s.removed, s.flips, s.attempts, s.rounds);
+    printf("  direct: %zu -> %zu triangles, %zu removed, %zu flips, %zu moves, %zu attempts, %d rounds\n",
+           s.ne_before, s.ne_after, s.removed, s.flips, s.moved, s.attempts, s.rounds);
     TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "second coarsen");
     qtm_check_report rep;
     TMA_CHECK(qtm_check_mesh(ctx, m, p, n, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
@@ -184,7 +184,7 @@ static void pinch(void)
     if (!m)
         return;
     qtm_context *ctx = qtm_context_new();
-    qtm_coarsen_params cp = {4.0, 0, 0.0, 4};
+    qtm_coarsen_params cp = {.max_aspect = 4.0, .nonobtuse = 0, .max_edge = 0.0, .max_rounds = 4, .smooth = 1};
     qtm_coarsen_stats s;
     TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "pinch: coarsen");
     qtm_check_report rep;
@@ -228,7 +228,7 @@ static void grid_no_input(void)
             nt += 2;
         }
     qtm_context *ctx = qtm_context_new();
-    qtm_coarsen_params cp = {4.0, 0, 0.0, 4};
+    qtm_coarsen_params cp = {.max_aspect = 4.0, .nonobtuse = 0, .max_edge = 0.0, .max_rounds = 4, .smooth = 1};
     qtm_coarsen_stats s;
     qtm_mesh *m = hand_mesh((K + 1) * (K + 1), xy, nt, tri, 0);
     TMA_CHECK(m && qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "grid: coarsen");
@@ -265,22 +265,22 @@ int main(int argc, char **argv)
     double *p;
 
     p = tps_make_uniform(5000, 42);
-    pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
-    pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
     free(p);
     p = tps_make_graded_pairs(200, 1000.0);
-    pair("graded pairs 200 a=1000", 200, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    pair("graded pairs 200 a=1000", 200, p, QTM_GUARANTEE_ASPECT, 4.0, 9.0);
     free(p);
     p = tps_make_circle(2000);
-    pair("circle 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
+    pair("circle 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 10.0);
     free(p);
     p = tps_make_grid(60, &n);
-    pair("grid 60x60", n, p, QTM_GUARANTEE_ASPECT, 4.0, 4.0);
+    pair("grid 60x60", n, p, QTM_GUARANTEE_ASPECT, 4.0, 10.0);
     free(p);
     p = tps_make_near_duplicates(2000, 1e-9, 13);
-    pair("near duplicates 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 4.0);
+    pair("near duplicates 2000", 2000, p, QTM_GUARANTEE_ASPECT, 4.0, 8.0);
     free(p);
 
     tma_max_angle = 90.0;

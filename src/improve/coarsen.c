@@ -28,7 +28,7 @@ typedef struct cz {
     uint32_t *T;        /* m->elems */
     uint32_t *nb;
     uint32_t *vt;
-    const double *X;    /* m->coords */
+    double *X;          /* m->coords (smoothing moves Steiner vertices) */
     size_t nt, nv, n_input;
     uint32_t *queue;    /* ring buffer of nv entries */
     uint8_t *inq;       /* 1: in the queue; 2: locked (never removed) */
@@ -368,6 +368,50 @@ static size_t flip_sweep(cz *c)
     return flips;
 }
 
+/* One sweep of smoothing: each interior Steiner vertex (in index order) moves to the
+ * centroid of its link when that keeps every triangle of its star exactly
+ * counterclockwise and within the requirements, and lowers the star's largest aspect
+ * ratio by a relative 1e-9 or more. Returns the number of moves. */
+static size_t smooth_sweep(cz *c)
+{
+    uint32_t tris[MAX_STAR + 1], link[MAX_STAR + 2];
+    int cor[MAX_STAR + 1], bnd;
+    double *X = c->X;
+    size_t moved = 0;
+    for (uint32_t u = (uint32_t)c->n_input; u < c->nv; u++) {
+        if (c->vt[u] == NONE || c->inq[u] == 2)
+            continue;
+        int d = star(c, u, tris, cor, link, &bnd);
+        if (d < 3 || bnd)
+            continue;
+        double old = 0.0, q[2] = {0.0, 0.0};
+        for (int j = 0; j < d; j++) {
+            const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
+            old = fmax(old, qtm_tri_aspect(&X[2 * u], a, b));
+            q[0] += a[0];
+            q[1] += a[1];
+        }
+        q[0] /= d;
+        q[1] /= d;
+        double nw = 0.0;
+        int ok = 1;
+        for (int j = 0; j < d && ok; j++) {
+            const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
+            ok = tri_ok(c, q, a, b);
+            nw = fmax(nw, qtm_tri_aspect(q, a, b));
+        }
+        if (!ok || !(nw < old * (1.0 - 1e-9)) || !isfinite(q[0]) || !isfinite(q[1]))
+            continue;
+        X[2 * u] = q[0];
+        X[2 * u + 1] = q[1];
+        moved++;
+        push(c, u);
+        for (int j = 0; j < d; j++)
+            push(c, link[j]);
+    }
+    return moved;
+}
+
 /* Neighbours from the vertex -> triangle incidence (CSR). Returns -1 out of memory,
  * -2 for a mesh that is not an oriented manifold (an edge used twice the same way or
  * by three triangles). */
@@ -500,6 +544,7 @@ int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
 {
     memset(p, 0, sizeof *p);
     p->max_rounds = 4;
+    p->smooth = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
     switch (opt->guarantee) {
     case QTM_GUARANTEE_ASPECT:
@@ -593,8 +638,15 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
             break;
         size_t f = flip_sweep(&c);
         stats->flips += f;
-        if (f == 0 && stats->removed == removed0)
+        size_t mv = p->smooth ? smooth_sweep(&c) : 0;
+        stats->moved += mv;
+        if (f == 0 && mv == 0 && stats->removed == removed0)
             break;
+    }
+    if (st == QTM_OK && p->smooth) {
+        /* quality only (no removal follows): improving flips, then smoothing */
+        stats->flips += flip_sweep(&c);
+        stats->moved += smooth_sweep(&c);
     }
     compact(&c, m, c.queue);
     stats->nv_after = m->nv;

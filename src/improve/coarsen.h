@@ -18,13 +18,16 @@ typedef struct qtm_coarsen_params {
     double max_aspect;  /* every new triangle: aspect ratio <= this (paper definition) */
     int nonobtuse;      /* 1: every new triangle also has no angle above 90 degrees */
     double max_edge;    /* every new edge at most this long (0: no limit) */
-    int max_rounds;     /* rounds of (removals, flip sweep); >= 1 */
+    int max_rounds;     /* rounds of (removals, flip sweep, smoothing sweep); >= 1 */
+    int smooth;         /* 1: move Steiner vertices off the boundary to the centroid
+                           of their link when that improves their star */
 } qtm_coarsen_params;
 
 typedef struct qtm_coarsen_stats {
     size_t nv_before, ne_before, nv_after, ne_after;
     size_t removed;     /* vertices removed */
     size_t flips;       /* edges flipped */
+    size_t moved;       /* smoothing moves */
     size_t attempts;    /* removal attempts */
     int rounds;         /* rounds run */
 } qtm_coarsen_stats;
