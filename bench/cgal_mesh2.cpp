@@ -52,6 +52,14 @@ struct Input {
     bool is_poly = false;
 };
 
+static double cpu_s()
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
 static double now_s()
 {
     using namespace std::chrono;
@@ -162,6 +170,7 @@ int main(int argc, char **argv)
     double t_read = now_s() - t0;
     if (inp.pts.size() < 3) fail("need at least 3 points");
 
+    double c0 = cpu_s();
     t0 = now_s();
     CDT cdt;
     if (inp.is_poly) {
@@ -211,6 +220,7 @@ int main(int argc, char **argv)
     else
         CGAL::refine_Delaunay_mesh_2(cdt, inp.holes.begin(), inp.holes.end(), crit, false);
     double t_refine = now_s() - t0;
+    double t_cpu = cpu_s() - c0; // CDT + refine
 
     // Quality of the faces in the domain.
     size_t ntri = 0, nobtuse = 0;
@@ -269,11 +279,11 @@ int main(int argc, char **argv)
     if (json) {
         std::printf("{\"domain\": \"%s\", \"input_points\": %zu, \"input_segments\": %zu, \"vertices\": %zu, "
                     "\"triangles\": %zu, \"triangles_per_point\": %.4f, \"read_s\": %.6f, "
-                    "\"cdt_s\": %.6f, \"refine_s\": %.6f, \"min_angle_deg\": %.6f, "
+                    "\"cdt_s\": %.6f, \"refine_s\": %.6f, \"cpu_s\": %.6f, \"min_angle_deg\": %.6f, "
                     "\"max_angle_deg\": %.6f, \"max_aspect\": %.6f, \"num_obtuse\": %zu, "
                     "\"area\": %.17g, \"maxrss_mib\": %.1f}\n",
                     domain, npts, inp.segs.size(), (size_t)cdt.number_of_vertices(), ntri,
-                    (double)ntri / (double)npts, t_read, t_cdt, t_refine, min_ang, max_ang,
+                    (double)ntri / (double)npts, t_read, t_cdt, t_refine, t_cpu, min_ang, max_ang,
                     max_asp, nobtuse, area, maxrss_mib);
     } else {
         std::printf("input points    %zu (%zu distinct), segments %zu, holes %zu\n", npts,
@@ -286,6 +296,7 @@ int main(int argc, char **argv)
         std::printf("time read       %.4f s\n", t_read);
         std::printf("time CDT        %.4f s\n", t_cdt);
         std::printf("time refine     %.4f s\n", t_refine);
+        std::printf("cpu CDT+refine  %.4f s\n", t_cpu);
         std::printf("min angle       %.4f deg\n", min_ang);
         std::printf("max angle       %.4f deg (%zu obtuse angles)\n", max_ang, nobtuse);
         std::printf("max aspect      %.4f (longest side / altitude)\n", max_asp);

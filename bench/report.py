@@ -92,6 +92,13 @@ def fsec(x):
     return "{:.1f}".format(x)
 
 
+def cgal_time(j):
+    if not j:
+        return "-"
+    w = fsec(j["cdt_s"] + j["refine_s"])
+    return w + (" / " + fsec(j["cpu_s"]) if "cpu_s" in j else "")
+
+
 def fint(x):
     return "-" if x is None else "{:,}".format(int(x)).replace(",", " ")
 
@@ -119,6 +126,7 @@ class Case:
         self.cli_rc = int(self.cli_rc) if self.cli_rc else None
         self.cli_times = floats(p("cli_times"))
         self.cli_rss = floats(p("cli_rss"))
+        self.cli_cpu = floats(p("cli_cpu"))
         self.cli_err = (read(p("cli_stderr"), "") or "").strip()
         t = floats(p("cli_triangles"))
         self.cli_tri = int(t[0]) if t else None
@@ -141,6 +149,7 @@ class Case:
         self.lib_err = (read(p("lib_stderr"), "") or "").strip()
         # peers
         self.qd_times = floats(p("qd_times"))
+        self.qd_cpu_times = floats(p("qd_cpu"))
         f = floats(p("qd_facets"))
         self.qd_facets = int(f[0]) if f else None
         self.cgal_hull = read_json(p("cgal_hull.json"))
@@ -159,6 +168,14 @@ class Case:
     @property
     def whole(self):
         return statistics.median(self.cli_times) if self.cli_times and not self.cli_status else None
+
+    @property
+    def whole_cpu(self):
+        return statistics.median(self.cli_cpu) if self.cli_cpu and not self.cli_status else None
+
+    @property
+    def qd_cpu(self):
+        return statistics.median(self.qd_cpu_times) if self.qd_cpu_times else None
 
     @property
     def rss_kib(self):
@@ -219,25 +236,25 @@ def main():
     ours = [c for c in cases]
     P("### qtmesh: whole process and in-memory generation")
     P()
-    P("| case | guarantee | points | triangles | tri/point | whole process s | generate s | "
-      "generate cpu s | ns/tri (generate) | M tri/s (generate) | peak RSS MiB (process) | "
+    P("| case | guarantee | points | triangles | tri/point | whole process s | whole process cpu s | "
+      "generate s | generate cpu s | ns/tri (generate) | M tri/s (generate) | peak RSS MiB (process) | "
       "B/tri (process) | B/tri (generate peak) | max aspect | min angle |")
-    P("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    P("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in ours:
         tri = c.tri
         status = c.cli_status
         lib = c.lib if (c.lib and c.lib_rc == 0) else None
         if status and not lib:
-            P("| %s | %s | %s | %s | | | | | | | | | | | |" % (c.name, c.guar, fint(c.n), status))
+            P("| %s | %s | %s | %s | | | | | | | | | | | | |" % (c.name, c.guar, fint(c.n), status))
             continue
         if c.cli_rc is None and not lib:
             continue
         gen = lib["gen_wall_s_median"] if lib else None
         cpu = lib["gen_cpu_s_median"] if lib else None
         rss = c.rss_kib
-        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             c.name, c.guar, fint(c.n), fint(tri), fmt(tri / c.n if tri and c.n else None, "{:.2f}"),
-            status or fsec(c.whole), fsec(gen), fsec(cpu),
+            status or fsec(c.whole), fsec(c.whole_cpu) if c.cli_cpu else "-", fsec(gen), fsec(cpu),
             fmt(1e9 * gen / tri if gen and tri else None, "{:.1f}"),
             fmt(tri / gen / 1e6 if gen and tri else None, "{:.2f}"),
             fmt(rss / 1024 if rss else None, "{:.1f}"),
@@ -287,6 +304,7 @@ def main():
 
     # peers
         self.qd_times = floats(p("qd_times"))
+        self.qd_cpu_times = floats(p("qd_cpu"))
         f = floats(p("qd_facets"))
         self.qd_facets = int(f[0]) if f else None
         self.cgal_hull = read_json(p("cgal_hull.json"))
@@ -305,6 +323,14 @@ def main():
     @property
     def whole(self):
         return statistics.median(self.cli_times) if self.cli_times and not self.cli_status else None
+
+    @property
+    def whole_cpu(self):
+        return statistics.median(self.cli_cpu) if self.cli_cpu and not self.cli_status else None
+
+    @property
+    def qd_cpu(self):
+        return statistics.median(self.qd_cpu_times) if self.qd_cpu_times else None
 
     @property
     def rss_kib(self):
@@ -365,25 +391,25 @@ def main():
     ours = [c for c in cases]
     P("### qtmesh: whole process and in-memory generation")
     P()
-    P("| case | guarantee | points | triangles | tri/point | whole process s | generate s | "
-      "generate cpu s | ns/tri (generate) | M tri/s (generate) | peak RSS MiB (process) | "
+    P("| case | guarantee | points | triangles | tri/point | whole process s | whole process cpu s | "
+      "generate s | generate cpu s | ns/tri (generate) | M tri/s (generate) | peak RSS MiB (process) | "
       "B/tri (process) | B/tri (generate peak) | max aspect | min angle |")
-    P("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    P("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in ours:
         tri = c.tri
         status = c.cli_status
         lib = c.lib if (c.lib and c.lib_rc == 0) else None
         if status and not lib:
-            P("| %s | %s | %s | %s | | | | | | | | | | | |" % (c.name, c.guar, fint(c.n), status))
+            P("| %s | %s | %s | %s | | | | | | | | | | | | |" % (c.name, c.guar, fint(c.n), status))
             continue
         if c.cli_rc is None and not lib:
             continue
         gen = lib["gen_wall_s_median"] if lib else None
         cpu = lib["gen_cpu_s_median"] if lib else None
         rss = c.rss_kib
-        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             c.name, c.guar, fint(c.n), fint(tri), fmt(tri / c.n if tri and c.n else None, "{:.2f}"),
-            status or fsec(c.whole), fsec(gen), fsec(cpu),
+            status or fsec(c.whole), fsec(c.whole_cpu) if c.cli_cpu else "-", fsec(gen), fsec(cpu),
             fmt(1e9 * gen / tri if gen and tri else None, "{:.1f}"),
             fmt(tri / gen / 1e6 if gen and tri else None, "{:.2f}"),
             fmt(rss / 1024 if rss else None, "{:.1f}"),
@@ -430,11 +456,12 @@ def main():
     P("### Peers: qdelaunay (Delaunay triangulation only) and CGAL (refine_Delaunay_mesh_2, B = 0.125)")
     P()
     byvar = {(c.name, c.guar): c for c in cases}
-    P("| case | points | qdelaunay s | qdelaunay triangles | ours/qdelaunay (whole process) | "
+    P("| case | points | qdelaunay s | qdelaunay cpu s | qdelaunay triangles | "
+      "ours/qdelaunay (whole process) | ours/qdelaunay (whole process, cpu) | "
       "ours/qdelaunay (generate) | ours tri/point | ours tri/point (coarsened) | "
       "CGAL tri/point (hull) | CGAL tri/point (2x square) | "
-      "CGAL s (2x square, CDT+refine) | CGAL min angle / max aspect (2x square) |")
-    P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+      "CGAL s wall / cpu (2x square, CDT+refine) | CGAL min angle / max aspect (2x square) |")
+    P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in cases:
         if c.guar != "aspect" or c.kind != "node":
             continue
@@ -443,15 +470,17 @@ def main():
         h, s = c.cgal_hull, c.cgal_square
         cc = byvar.get((c.name, "aspect+coarsen"))
         ctri = cc.tri if cc and not (cc.lib_rc not in (None, 0) and cc.cli_status) else None
-        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            c.name, fint(c.n), fsec(qd), fint(c.qd_facets),
+        qc = c.qd_cpu
+        P("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            c.name, fint(c.n), fsec(qd), fsec(qc) if c.qd_cpu_times else "-", fint(c.qd_facets),
             fmt(c.whole / qd if c.whole and qd else None, "{:.2f}"),
+            fmt(c.whole_cpu / qc if c.whole_cpu and qc else None, "{:.2f}"),
             fmt(c.gen / qd if c.gen and qd else None, "{:.2f}"),
             fmt(tri / c.n if tri and c.n else None, "{:.2f}"),
             fmt(ctri / c.n if ctri and c.n else None, "{:.2f}"),
             fmt(h["triangles_per_point"], "{:.2f}") if h else ("skipped" if c.cgal_hull_skip else "-"),
             fmt(s["triangles_per_point"], "{:.2f}") if s else "-",
-            fsec(s["cdt_s"] + s["refine_s"]) if s else "-",
+            cgal_time(s),
             ("%.2f / %.3f" % (s["min_angle_deg"], s["max_aspect"])) if s else "-"))
     poly = [c for c in cases if c.kind == "poly"]
     if poly:
@@ -468,7 +497,7 @@ def main():
                 fmt(c.cli_tri / c.n if c.cli_tri and c.n else None, "{:.2f}"), fsec(c.whole),
                 fint(g["triangles"]) if g else "-",
                 fmt(g["triangles_per_point"], "{:.2f}") if g else "-",
-                fsec(g["cdt_s"] + g["refine_s"]) if g else "-",
+                cgal_time(g),
                 ("%.2f / %.3f" % (g["min_angle_deg"], g["max_aspect"])) if g else "-"))
     P()
 
@@ -523,8 +552,10 @@ def main():
     P("|---|---|---|")
     u6 = uni.get(1000000)
     if u6 and u6.whole:
-        P("| 1e6 uniform, whole process <= %.1f s (half of Triangle -q20's ~5 s) | %s s | %s |" % (
-            TARGET_1E6_WHOLE_S, fsec(u6.whole), "yes" if u6.whole <= TARGET_1E6_WHOLE_S else "no"))
+        P("| 1e6 uniform, whole process <= %.1f s (half of Triangle -q20's ~5 s) | %s s wall%s | %s |" % (
+            TARGET_1E6_WHOLE_S, fsec(u6.whole),
+            (", %s s cpu" % fsec(u6.whole_cpu)) if u6.cli_cpu else "",
+            "yes" if u6.whole <= TARGET_1E6_WHOLE_S else "no"))
     best = None
     for c in cases:
         if c.gen and c.tri and c.guar == "aspect" and c.tri >= 1e6:

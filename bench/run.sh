@@ -188,19 +188,21 @@ median() { sort -g | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]}'; }
 now_ns() { date +%s%N; }
 
 # run_timed DIR TAG CMD... : runs CMD once under /usr/bin/time, appends the wall time
-# (s) to DIR/TAG_times and peak RSS (KiB) to DIR/TAG_rss, writes rc to DIR/TAG_rc.
+# (s) to DIR/TAG_times, user+system CPU time (s, 10 ms resolution) to DIR/TAG_cpu and
+# peak RSS (KiB) to DIR/TAG_rss, writes rc to DIR/TAG_rc.
 run_timed() {
   local dir=$1 tag=$2; shift 2
   local t0 t1 rc
   t0=$(now_ns)
-  lim "$RUN_VMEM_KIB" /usr/bin/time -f "%M" -o "$dir/${tag}_time.tmp" timeout "$TIMEOUT" "$@" \
+  lim "$RUN_VMEM_KIB" /usr/bin/time -f "%M %U %S" -o "$dir/${tag}_time.tmp" timeout "$TIMEOUT" "$@" \
     >"$dir/${tag}_stdout" 2>"$dir/${tag}_stderr"
   rc=$?
   t1=$(now_ns)
   echo "$rc" >"$dir/${tag}_rc"
   if [ $rc = 0 ]; then
     awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.6f\n", (b - a) / 1e9}' >>"$dir/${tag}_times"
-    tail -n 1 "$dir/${tag}_time.tmp" >>"$dir/${tag}_rss"
+    tail -n 1 "$dir/${tag}_time.tmp" | awk '{print $1}' >>"$dir/${tag}_rss"
+    tail -n 1 "$dir/${tag}_time.tmp" | awk '{printf "%.2f\n", $2 + $3}' >>"$dir/${tag}_cpu"
   fi
   rm -f "$dir/${tag}_time.tmp"
   return $rc
