@@ -1,5 +1,5 @@
 /* Steiner vertex removal with min-max aspect star re-triangulation, plus improving
- * edge flips (see coarsen.h and docs/coarsening.md).
+ * edge flips and smoothing moves (see coarsen.h and docs/coarsening.md).
  *
  * Data: the element array itself (3 corners per triangle, counterclockwise), a
  * neighbour array nb[3t+e] = triangle across edge e (corner e to corner e+1) or NONE on

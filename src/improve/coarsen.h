@@ -3,8 +3,10 @@
  * Removes Steiner vertices (never the input points 0..n_input-1, never a corner of the
  * root box) and re-triangulates each removed vertex's star with the min-max aspect
  * ratio triangulation of its link polygon (src/mesh2d/polygon_triangulate.h); flips
- * edges when that strictly lowers the larger aspect ratio of the two triangles, which
- * opens more removals. A change is made only when every new triangle is
+ * edges when that strictly lowers the larger aspect ratio of the two triangles, and
+ * moves Steiner vertices off the boundary to the centroid of their link when that
+ * lowers the worst aspect ratio of their star; both open more removals. Input points
+ * are never moved or removed. A change is made only when every new triangle is
  * counterclockwise by the exact orientation test and meets the quality bound, so the
  * result is a valid conforming triangulation of the same domain (the root box, whose
  * sides stay straight: a vertex on a side is removed only when its two neighbours on
