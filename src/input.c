@@ -20,6 +20,7 @@ void qtm_input_free(qtm_input *in)
 {
     if (!in)
         return;
+    qtm__input_free_pslg(in);
     free(in->pts);
     free(in);
 }
