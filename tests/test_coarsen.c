@@ -89,7 +89,7 @@ static void max_size(void)
     if (m) {
         double worst = 0.0;
         for (size_t t = 0; t < m->ne; t++)
-            for (int e = 0; e < 3; e++) {
+            for (unsigned e = 0; e < 3; e++) {
                 const double *x = &m->coords[2 * m->elems[3 * t + e]];
                 const double *y = &m->coords[2 * m->elems[3 * t + (e + 1) % 3]];
                 worst = fmax(worst, hypot(y[0] - x[0], y[1] - x[1]));

@@ -36,10 +36,10 @@ typedef struct cz {
     qtm_coarsen_stats *st;
 } cz;
 
-static int corner_of(const uint32_t *T, uint32_t t, uint32_t v)
+static unsigned corner_of(const uint32_t *T, uint32_t t, uint32_t v)
 {
     /* branch-free: which corner holds v is unpredictable */
-    return (T[3 * t + 1] == v) + 2 * (T[3 * t + 2] == v);
+    return (unsigned)(T[3 * t + 1] == v) + 2u * (unsigned)(T[3 * t + 2] == v);
 }
 
 static void push(cz *c, uint32_t v)
@@ -129,7 +129,7 @@ static double tri_aspect_idx(const cz *c, uint32_t a, uint32_t b, uint32_t d)
  * link[j] -> link[j+1] opposite u. Returns the number of triangles, or -1 when more
  * than MAX_STAR. *bnd = 1 for a vertex on the boundary (then link has d+1 entries,
  * link[0] and link[d] on the boundary), 0 for an interior one (link has d entries). */
-static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MAX_STAR + 1],
+static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], unsigned cor[MAX_STAR + 1],
                 uint32_t link[MAX_STAR + 2], int *bnd)
 {
     const uint32_t *T = c->T, *nb = c->nb;
@@ -140,7 +140,7 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MA
     for (;;) {
         if (d >= MAX_STAR)
             return -1;
-        int i = corner_of(T, t, u);
+        unsigned i = corner_of(T, t, u);
         tris[d] = t;
         cor[d] = i;
         link[d] = T[3 * t + (i + 1) % 3];
@@ -159,7 +159,7 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], int cor[MA
     for (t = nb[3 * t0 + cor[0]]; t != NONE;) {
         if (d >= MAX_STAR)
             return -1;
-        int i = corner_of(T, t, u);
+        unsigned i = corner_of(T, t, u);
         memmove(tris + 1, tris, (size_t)d * sizeof *tris);
         memmove(cor + 1, cor, (size_t)d * sizeof *cor);
         memmove(link + 1, link, (size_t)d * sizeof *link);
@@ -233,7 +233,8 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
 static int try_remove(cz *c, uint32_t u)
 {
     uint32_t tris[MAX_STAR + 1], link[MAX_STAR + 2];
-    int cor[MAX_STAR + 1], bnd;
+    unsigned cor[MAX_STAR + 1];
+    int bnd;
     if (u < c->n_input || c->vt[u] == NONE)
         return 0;
     c->st->attempts++;
@@ -262,7 +263,7 @@ static int try_remove(cz *c, uint32_t u)
     /* Outer neighbours of the polygon edges j -> j+1 (the closing edge of a boundary
      * star has none), and the edge of each that points back into the star. */
     uint32_t outer[QTM_POLY_MAX];
-    int back[QTM_POLY_MAX];
+    unsigned back[QTM_POLY_MAX];
     for (int j = 0; j < np; j++) {
         outer[j] = NONE;
         back[j] = 0;
@@ -270,7 +271,7 @@ static int try_remove(cz *c, uint32_t u)
             uint32_t o = c->nb[3 * tris[j] + (cor[j] + 1) % 3];
             outer[j] = o;
             if (o != NONE) {
-                int k = 0;
+                unsigned k = 0;
                 while (k < 3 && c->nb[3 * o + k] != tris[j])
                     k++;
                 if (k == 3)
@@ -281,10 +282,10 @@ static int try_remove(cz *c, uint32_t u)
     }
     uint32_t *T = c->T, *nb = c->nb;
     for (int s = 0; s < nnew; s++)
-        for (int e = 0; e < 3; e++)
+        for (unsigned e = 0; e < 3; e++)
             T[3 * tris[s] + e] = link[tri[s][e]];
     for (int s = 0; s < nnew; s++)
-        for (int e = 0; e < 3; e++) {
+        for (unsigned e = 0; e < 3; e++) {
             int x = tri[s][e], y = tri[s][(e + 1) % 3];
             uint32_t slot = tris[s];
             if (y == (x + 1) % np) {
@@ -323,12 +324,12 @@ static size_t flip_sweep(cz *c)
     for (uint32_t t1 = 0; t1 < c->nt; t1++) {
         if (T[3 * t1] == NONE)
             continue;
-        for (int e = 0; e < 3; e++) {
+        for (unsigned e = 0; e < 3; e++) {
             uint32_t t2 = nb[3 * t1 + e];
             if (t2 == NONE || t2 < t1)
                 continue;
             uint32_t a = T[3 * t1 + e], b = T[3 * t1 + (e + 1) % 3], d1 = T[3 * t1 + (e + 2) % 3];
-            int f = corner_of(T, t2, b);
+            unsigned f = corner_of(T, t2, b);
             if (T[3 * t2 + (f + 1) % 3] != a)
                 continue; /* cannot happen */
             uint32_t d2 = T[3 * t2 + (f + 2) % 3];
@@ -346,11 +347,11 @@ static size_t flip_sweep(cz *c)
             T[3 * t2] = b, T[3 * t2 + 1] = d1, T[3 * t2 + 2] = d2;
             nb[3 * t2] = n1, nb[3 * t2 + 1] = t1, nb[3 * t2 + 2] = n4;
             if (n3 != NONE)
-                for (int k = 0; k < 3; k++)
+                for (unsigned k = 0; k < 3; k++)
                     if (nb[3 * n3 + k] == t2)
                         nb[3 * n3 + k] = t1;
             if (n1 != NONE)
-                for (int k = 0; k < 3; k++)
+                for (unsigned k = 0; k < 3; k++)
                     if (nb[3 * n1 + k] == t1)
                         nb[3 * n1 + k] = t2;
             c->vt[a] = t1;
@@ -375,7 +376,8 @@ static size_t flip_sweep(cz *c)
 static size_t smooth_sweep(cz *c)
 {
     uint32_t tris[MAX_STAR + 1], link[MAX_STAR + 2];
-    int cor[MAX_STAR + 1], bnd;
+    unsigned cor[MAX_STAR + 1];
+    int bnd;
     double *X = c->X;
     size_t moved = 0;
     for (uint32_t u = (uint32_t)c->n_input; u < c->nv; u++) {
@@ -431,7 +433,7 @@ static int build_adjacency(cz *c)
     for (size_t v = 0; v < nv; v++)
         start[v + 1] += start[v];
     for (size_t t = 0; t < nt; t++)
-        for (int e = 0; e < 3; e++)
+        for (unsigned e = 0; e < 3; e++)
             inc[start[T[3 * t + e]]++] = (uint32_t)t;
     for (size_t v = nv; v > 0; v--)
         start[v] = start[v - 1];
@@ -447,17 +449,18 @@ static int build_adjacency(cz *c)
     for (size_t t = 0; t < nt && !rc; t++) {
         if (T[3 * t] == T[3 * t + 1] || T[3 * t + 1] == T[3 * t + 2] || T[3 * t + 2] == T[3 * t])
             rc = -2; /* repeated corner */
-        for (int e = 0; e < 3 && !rc; e++) {
+        for (unsigned e = 0; e < 3 && !rc; e++) {
             if (c->nb[3 * t + e] != unset)
                 continue;
             uint32_t a = T[3 * t + e], b = T[3 * t + (e + 1) % 3];
             uint32_t found = NONE;
-            int found_edge = 0, count = 0;
+            unsigned found_edge = 0;
+            int count = 0;
             for (size_t k = start[b]; k < start[b + 1]; k++) {
                 uint32_t o = inc[k];
                 if (o == t)
                     continue;
-                int i = corner_of(T, o, b);
+                unsigned i = corner_of(T, o, b);
                 if (T[3 * o + (i + 1) % 3] == a) {
                     found = o;
                     found_edge = i; /* o's edge b -> a */
@@ -530,7 +533,7 @@ static void compact(cz *c, qtm_mesh *m, uint32_t *newidx)
     for (size_t t = 0; t < c->nt; t++) {
         if (c->T[3 * t] == NONE)
             continue;
-        for (int e = 0; e < 3; e++)
+        for (unsigned e = 0; e < 3; e++)
             c->T[3 * ne + e] = newidx[c->T[3 * t + e]];
         if (m->elem_attr)
             m->elem_attr[ne] = m->elem_attr[t];
