@@ -21,7 +21,10 @@
 static const double ANGLE_MIN = 36.869897645844021; /* atan(3/4) */
 static double worst_aspect = 0.0, min_angle = 180.0, max_angle = 0.0;
 
-static size_t run(const char *name, size_t n, double *p)
+static size_t run_k(const char *name, size_t n, double *p, int force_k);
+static size_t run(const char *name, size_t n, double *p) { return run_k(name, n, p, -1); }
+
+static size_t run_k(const char *name, size_t n, double *p, int force_k)
 {
     TMA_CHECK(p != NULL, "%s: out of memory", name);
     if (!p)
@@ -31,7 +34,7 @@ static size_t run(const char *name, size_t n, double *p)
     opt.guarantee = QTM_GUARANTEE_ACUTE;
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
-    qtm_status st = qtm_mesh_acute(ctx, n, p, &opt, &m);
+    qtm_status st = force_k < 0 ? qtm_mesh_acute(ctx, n, p, &opt, &m) : qtm__mesh_acute_force_k(ctx, n, p, &opt, force_k, &m);
     TMA_CHECK(st == QTM_OK, "%s: mesh failed: %s", name, qtm_context_message(ctx));
     size_t nt = 0;
     if (st == QTM_OK) {
@@ -184,10 +187,33 @@ static void options_test(void)
     free(p);
 }
 
+/* Every shift depth k = 0..4 forced (the size-based choice almost never takes k = 4):
+ * a lattice of points at (16 i + 8.5) / 128, where every k fits, and uniform points with
+ * k = 3 and k = 4 (always fit). */
+static void forced_k_test(void)
+{
+    for (int k = 0; k <= 4; k++) {
+        double *p = malloc(2 * 36 * sizeof *p);
+        for (int i = 0; p && i < 36; i++) {
+            p[2 * i] = (16.0 * (i % 6) + 8.5) / 128.0;
+            p[2 * i + 1] = (16.0 * (i / 6) + 8.5) / 128.0;
+        }
+        char name[64];
+        snprintf(name, sizeof name, "lattice 6x6, k=%d", k);
+        run_k(name, 36, p, k);
+    }
+    for (int k = 3; k <= 4; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "uniform 30, k=%d", k);
+        run_k(name, 30, tps_make_uniform(30, 8), k);
+    }
+}
+
 int main(int argc, char **argv)
 {
     int full = argc > 2 && strcmp(argv[2], "full") == 0;
     options_test();
+    forced_k_test();
     suite(full ? 1 : 50);
     if (full && argc > 3 && strcmp(argv[3], "generate") == 0) { /* through qtm_generate (after dispatch) */
         qtm_options opt;

@@ -596,6 +596,7 @@ typedef struct amesher {
     apoint *pt;
     templ T[MAX_K + 1];
     qtm_tree tree;
+    int force_k; /* tests: only this shift depth (-1: choose) */
 } amesher;
 
 /* nn^2 > 128 l^2, i.e. nn > 8 sqrt(2) l (margin 1e-9), l the side of the level the
@@ -654,6 +655,8 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
     long best = -1;
     for (int j = 0; j <= MAX_J; j++)
         for (int k = 0; k <= MAX_K; k++) {
+            if (am->force_k >= 0 && k != am->force_k)
+                continue;
             /* The point box must be at least 2^12 ulps wide (root.finest: the point tile
              * has the least margin), the h-grid at least 2^10 ulps (finest + 2; the
              * nine tiles have a 6% margin, and every triangle is checked anyway). */
@@ -806,7 +809,8 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     return emit_all(b);
 }
 
-qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+static qtm_status mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int force_k,
+                             qtm_mesh **out)
 {
     *out = NULL;
     if (n < 2)
@@ -821,6 +825,7 @@ qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const q
     am.b.n = n;
     am.b.pts = pts;
     am.b.max_vertices = opt ? opt->max_vertices : 0;
+    am.force_k = force_k;
     int rr = qtm_root_init(&am.root, 2, n, pts, qtm_key_max_level(2));
     if (rr == -2)
         return qtm__fail(ctx, QTM_ERR_INPUT,
@@ -843,4 +848,18 @@ qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const q
     am.b.m->n_input = n;
     *out = am.b.m;
     return QTM_OK;
+}
+
+qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+{
+    return mesh_acute(ctx, n, pts, opt, -1, out);
+}
+
+qtm_status qtm__mesh_acute_force_k(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int k,
+                                   qtm_mesh **out)
+{
+    *out = NULL;
+    if (k < 0 || k > MAX_K)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "shift depth %d out of range", k);
+    return mesh_acute(ctx, n, pts, opt, k, out);
 }

@@ -22,4 +22,10 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
  * by grid shifting (docs/theorem4.md). */
 qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out);
 
+/* For tests: as qtm_mesh_acute, but every point box uses shift depth k (h = l / 2^k,
+ * 0..4; k = 4 always fits, smaller k only at the levels where the point allows it, so
+ * an input may be refused with QTM_ERR_INPUT). */
+qtm_status qtm__mesh_acute_force_k(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int k,
+                                   qtm_mesh **out);
+
 #endif
