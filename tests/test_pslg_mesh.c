@@ -133,6 +133,9 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
 }
 
 /* expect: QTM_OK, or the refusal status with a substring of its message. */
+static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_status expect, const char *msg_part,
+                      int covers_box);
+
 static void run_case(const char *dir, const char *file, qtm_status expect, const char *msg_part)
 {
     char path[1024];
@@ -145,6 +148,15 @@ static void run_case(const char *dir, const char *file, qtm_status expect, const
         qtm_context_free(ctx);
         return;
     }
+    run_input(file, ctx, in, expect, msg_part, 0);
+}
+
+/* covers_box: Theorem 6 input (segments bounding no face): the mesh covers its root
+ * box, so its area is the area of the vertices' bounding box. */
+static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_status expect, const char *msg_part,
+                      int covers_box)
+{
+    qtm_status st;
     qtm_mesh *m = NULL;
     st = qtm_generate(ctx, in, NULL, &m);
     if (expect != QTM_OK) {
@@ -164,7 +176,7 @@ static void run_case(const char *dir, const char *file, qtm_status expect, const
         return;
     }
     qtm_pslg *g = NULL;
-    st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g);
+    st = qtm_pslg_build(ctx, in, covers_box ? 0 : QTM_PSLG_DOMAIN, &g);
     CHECK(st == QTM_OK, "%s: pslg", file);
     /* input vertices: unique points in order */
     double *ip = malloc(2 * m->n_input * sizeof *ip);
@@ -209,10 +221,19 @@ static void run_case(const char *dir, const char *file, qtm_status expect, const
         worst_angle = fmin(worst_angle, fmin(ang[0], fmin(ang[1], ang[2])));
         worst_aspect = fmax(worst_aspect, qtm_tri_aspect(a, b, c));
     }
-    double A = 0.5 * (area.s + area.c);
+    double A = 0.5 * (area.s + area.c), want = g->domain_area;
+    if (covers_box) {
+        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+        for (size_t v = 0; v < m->nv; v++) {
+            x0 = fmin(x0, m->coords[2 * v]);
+            x1 = fmax(x1, m->coords[2 * v]);
+            y0 = fmin(y0, m->coords[2 * v + 1]);
+            y1 = fmax(y1, m->coords[2 * v + 1]);
+        }
+        want = (x1 - x0) * (y1 - y0);
+    }
     CHECK(outside == 0, "%s: %zu triangles outside the domain", file, outside);
-    CHECK(fabs(A - g->domain_area) <= 1e-12 * g->domain_area, "%s: area %.17g, domain %.17g", file, A,
-          g->domain_area);
+    CHECK(fabs(A - want) <= 1e-12 * want, "%s: area %.17g, domain %.17g", file, A, want);
     CHECK(worst_angle >= angmin - 1e-9, "%s: min angle %.6g < %.6g", file, worst_angle, angmin);
     CHECK(worst_aspect <= amax * (1 + 1e-9), "%s: max aspect %.6g > %.6g", file, worst_aspect, amax);
     if (in->nregion)
@@ -237,9 +258,24 @@ static void run_case(const char *dir, const char *file, qtm_status expect, const
     qtm_context_free(ctx);
 }
 
+/* Theorem 6: disjoint segments, an open polyline (120-degree turn) and free points. */
+static void theorem6_case(void)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    const double pts[] = {0, 0, 1, 0.3, 0.2, 0.8, 0.9, 1.1, 1.5, 0.1, 1.7, 0.1, 1.8, 0.27320508075688773, 0.5, 0.5,
+                          1.3, 0.9};
+    const uint32_t seg[] = {0, 1, 2, 3, 4, 5, 5, 6};
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
+    CHECK(qtm_input_add_points(ctx, in, 9, pts) == QTM_OK, "points");
+    CHECK(qtm_input_add_segments(ctx, in, 4, seg, NULL) == QTM_OK, "segments");
+    run_input("theorem6 (in memory)", ctx, in, QTM_OK, NULL, 1);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "tests/data";
+    theorem6_case();
     run_case(dir, "square_holes.poly", QTM_OK, NULL);
     run_case(dir, "poly/square_holes4.poly", QTM_OK, NULL);
     run_case(dir, "poly/comb.poly", QTM_OK, NULL);

@@ -1384,7 +1384,15 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
     s.in = in;
     s.opt = opt;
     *out = NULL;
-    qtm_status st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &s.g);
+    /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
+     * hole or region points are constraints in a point set: the mesh covers the root
+     * box. Anything enclosing a face is a polygonal domain (Triangle -p). */
+    qtm_status st = qtm_pslg_build(ctx, in, 0, &s.g);
+    if (st == QTM_OK && (s.g->nfaces > 1 || in->nhole || in->nregion)) {
+        qtm_pslg_free(s.g);
+        s.g = NULL;
+        st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &s.g);
+    }
     if (st == QTM_OK)
         st = run(&s);
     if (st == QTM_OK && s.g->n_isolated_outside)
