@@ -123,7 +123,8 @@ int cli_is_output_ext(const char *path)
     return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".ele") ||
            qtm_io_has_ext(path, ".msh") || qtm_io_has_ext(path, ".vtu") ||
            qtm_io_has_ext(path, ".svg") || qtm_io_has_ext(path, ".vtk") ||
-           qtm_io_has_ext(path, ".mesh") || qtm_io_has_ext(path, ".off");
+           qtm_io_has_ext(path, ".mesh") || qtm_io_has_ext(path, ".off") ||
+           qtm_io_has_ext(path, ".edge") || qtm_io_has_ext(path, ".poly");
 }
 
 void cli_input_free(qtm_input *in)

@@ -33,4 +33,9 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
 /* OFF: 0-based faces, z = 0 for 2D meshes. */
 qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
+/* Triangle .edge: the mesh's segment edges (m->edges) with their markers, 1-based. */
+qtm_status qtm_io_write_edge(qtm_context *ctx, const qtm_mesh *m, const char *path);
+/* Triangle .poly of the output: all vertices, the segment edges as segments, no holes. */
+qtm_status qtm_io_write_poly(qtm_context *ctx, const qtm_mesh *m, const char *path);
+
 #endif

@@ -19,6 +19,10 @@ qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *pa
         free(base);
         return st;
     }
+    if (qtm_io_has_ext(path, ".edge"))
+        return qtm_io_write_edge(ctx, m, path);
+    if (qtm_io_has_ext(path, ".poly"))
+        return qtm_io_write_poly(ctx, m, path);
     if (qtm_io_has_ext(path, ".msh"))
         return qtm_io_write_msh(ctx, m, path);
     if (qtm_io_has_ext(path, ".vtu"))
@@ -31,8 +35,8 @@ qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *pa
         return qtm_io_write_medit(ctx, m, path);
     if (qtm_io_has_ext(path, ".off"))
         return qtm_io_write_off(ctx, m, path);
-    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown output format (use .node, .ele, .msh, "
-                                         ".vtu, .vtk, .mesh, .off or .svg)", path);
+    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown output format (use .node, .ele, .edge, .poly, "
+                                         ".msh, .vtu, .vtk, .mesh, .off or .svg)", path);
 }
 
 static void write_nodes(qtm_outbuf *ob, const qtm_mesh *m)
@@ -125,6 +129,22 @@ qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char
         st = qtm_io_out_commit(ctx, &nodes);
         if (st)
             unlink(path);
+    }
+    if (st == QTM_OK && m->nedges > 0) { /* with segments: BASE.edge too, or nothing */
+        char *epath = malloc(n + 6);
+        if (!epath) {
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+        } else {
+            memcpy(epath, base, n);
+            memcpy(epath + n, ".edge", 6);
+            st = qtm_io_write_edge(ctx, m, epath);
+            free(epath);
+        }
+        if (st) {
+            unlink(path); /* .ele */
+            memcpy(path + n, ".node", 6);
+            unlink(path);
+        }
     }
     free(path);
     return st;
