@@ -12,6 +12,7 @@
 #include "geom/predicates.h"
 #include "geom/tri_quality.h"
 #include "pslg/acute_corner.h"
+#include "io/poly_reader.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -159,11 +160,66 @@ static void run_case(qtm_context *ctx, double beta, size_t m, const double *len,
     qtm_acute_out_free(&out);
 }
 
+/* Acute wedges of the test inputs, and leg lengths. */
+static void test_wedges(qtm_context *ctx, const char *data)
+{
+    const struct {
+        const char *file;
+        double max_deg;
+        size_t count;
+        double angle;
+    } cases[] = {{"star15.poly", 90, 8, 15}, {"sharp5.poly", 10, 1, 5},
+                 {"degree6_interface.poly", 60, 2, 53.130102354155979},
+                 {"square_holes4.poly", 90, 0, 0}, {"koch4.poly", 59.9, 0, 0}};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        char path[4400];
+        snprintf(path, sizeof path, "%s/poly/%s", data, cases[c].file);
+        qtm_input *in = NULL;
+        qtm_pslg *g = NULL;
+        if (qtm_io_read_poly(ctx, path, &in) || qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g)) {
+            CHECK(0, "%s: %s", cases[c].file, qtm_context_message(ctx));
+        } else {
+            qtm_pslg_wedge *w = NULL;
+            size_t n = 0;
+            CHECK(qtm_pslg_acute_wedges(ctx, g, cases[c].max_deg, &w, &n) == QTM_OK, "wedges");
+            CHECK(n == cases[c].count, "%s: %zu wedges below %g, want %zu", cases[c].file, n,
+                  cases[c].max_deg, cases[c].count);
+            for (size_t i = 0; i < n; i++) {
+                CHECK(fabs(w[i].angle - cases[c].angle) < 1e-9, "%s: wedge angle %.17g",
+                      cases[c].file, w[i].angle);
+                /* the wedge opens into the domain: a point just inside it is inside */
+                const double *o = g->pts + 2 * w[i].v;
+                const double *a = g->pts + 2 * g->seg[w[i].h1 ^ 1];
+                const double *b = g->pts + 2 * g->seg[w[i].h2 ^ 1];
+                double la = hypot(a[0] - o[0], a[1] - o[1]), lb = hypot(b[0] - o[0], b[1] - o[1]);
+                double q[2] = {o[0] + 1e-3 * ((a[0] - o[0]) / la + (b[0] - o[0]) / lb),
+                               o[1] + 1e-3 * ((a[1] - o[1]) / la + (b[1] - o[1]) / lb)};
+                CHECK(qtm_pslg_in_domain(g, q) == 1, "%s: wedge %zu does not open inside",
+                      cases[c].file, i);
+            }
+            free(w);
+        }
+        qtm_pslg_free(g);
+        qtm__input_free_pslg(in);
+        qtm_input_free(in);
+    }
+    /* leg lengths: a 5-degree wedge at the centre of the unit box reaches its side */
+    double v[2] = {0.5, 0.5}, lo[2] = {0, 0}, hi[2] = {1, 1};
+    double a = 2.5 * 3.14159265358979323846 / 180.0;
+    double d1[2] = {cos(a), sin(a)}, d2[2] = {cos(a), -sin(a)};
+    double t = qtm_acute_leg_length(v, d1, d2, lo, hi, INFINITY);
+    CHECK(fabs(t - 0.5 / cos(a)) < 1e-9 && t < 0.5 / cos(a), "leg length %.17g", t);
+    CHECK(qtm_acute_leg_length(v, d1, d2, lo, hi, 0.25) == 0.25, "leg length cap");
+    double corner[2] = {1, 0.5};
+    CHECK(qtm_acute_leg_length(corner, d1, d2, lo, hi, INFINITY) == 0, "apex on the side");
+    printf("acute wedges and leg lengths: ok\n");
+}
+
 int main(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
     qtm_context *ctx = qtm_context_new();
+    if (argc > 1)
+        test_wedges(ctx, argv[1]);
     static const double betas[] = {1, 2, 5, 10, 15, 18.4, 20, 25, 30, 40, 45, 50, 60, 70, 80, 89};
     static const double ends[] = {0.5, 1.0, 1.5};
     double len[200];

@@ -454,3 +454,73 @@ nomem:
     qtm_acute_out_free(out);
     return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory triangulating an acute corner");
 }
+
+/* ---- finding and sizing the cuts ----------------------------------------------- */
+
+qtm_status qtm_pslg_acute_wedges(qtm_context *ctx, const qtm_pslg *g, double max_deg,
+                                 qtm_pslg_wedge **out, size_t *n)
+{
+    *out = NULL;
+    *n = 0;
+    size_t cap = 0;
+    for (size_t v = 0; v < g->nv; v++) {
+        if (g->canon[v] != v)
+            continue;
+        uint32_t a = g->out_start[v], deg = g->out_start[v + 1] - a;
+        if (deg < 2)
+            continue;
+        const double *o = g->pts + 2 * v;
+        for (uint32_t i = 0; i < deg; i++) {
+            uint32_t h1 = g->out[a + i], h2 = g->out[a + (i + 1) % deg];
+            if (!g->face_in_domain[qtm_pslg_he_face(g, h1)])
+                continue;
+            const double *d1 = g->pts + 2 * (size_t)g->seg[h1 ^ 1];
+            const double *d2 = g->pts + 2 * (size_t)g->seg[h2 ^ 1];
+            double ux = d1[0] - o[0], uy = d1[1] - o[1], wx = d2[0] - o[0], wy = d2[1] - o[1];
+            double ang = atan2(ux * wy - uy * wx, ux * wx + uy * wy) * (180.0 / 3.14159265358979323846);
+            if (ang < 0)
+                ang += 360.0;
+            if (!(ang < max_deg))
+                continue;
+            if (*n == cap) {
+                size_t nc = cap ? 2 * cap : 16;
+                qtm_pslg_wedge *w = realloc(*out, nc * sizeof *w);
+                if (!w) {
+                    free(*out);
+                    *out = NULL;
+                    *n = 0;
+                    return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory listing acute wedges");
+                }
+                *out = w;
+                cap = nc;
+            }
+            qtm_pslg_wedge *w = &(*out)[(*n)++];
+            w->v = (uint32_t)v;
+            w->h1 = h1;
+            w->h2 = h2;
+            w->angle = ang;
+        }
+    }
+    return QTM_OK;
+}
+
+/* Distance from v along the unit direction d to the boundary of the box. */
+static double exit_distance(const double v[2], const double d[2], const double lo[2],
+                            const double hi[2])
+{
+    double t = INFINITY;
+    for (int k = 0; k < 2; k++) {
+        if (d[k] > 0)
+            t = fmin(t, (hi[k] - v[k]) / d[k]);
+        else if (d[k] < 0)
+            t = fmin(t, (lo[k] - v[k]) / d[k]);
+    }
+    return t > 0 ? t : 0;
+}
+
+double qtm_acute_leg_length(const double v[2], const double d1[2], const double d2[2],
+                            const double lo[2], const double hi[2], double cap)
+{
+    double t = fmin(exit_distance(v, d1, lo, hi), exit_distance(v, d2, lo, hi));
+    return fmin(t * (1.0 - 1e-9), cap);
+}

@@ -34,6 +34,7 @@
 #define QTM_ACUTE_CORNER_H
 
 #include "../core.h"
+#include "pslg.h"
 
 typedef struct qtm_acute_out {
     size_t npts, pcap;
@@ -50,5 +51,28 @@ typedef struct qtm_acute_out {
 qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
                             const double *base, double l, qtm_acute_out *out);
 void qtm_acute_out_free(qtm_acute_out *out);
+
+/* ---- finding and sizing the cuts (paper Sec. 5.2, before Theorem 8) -------------- */
+
+/* A wedge between consecutive segments at a vertex that opens into the domain. */
+typedef struct qtm_pslg_wedge {
+    uint32_t v;       /* canonical vertex (the apex) */
+    uint32_t h1, h2;  /* outgoing half-edges; h2 follows h1 counterclockwise and the
+                         wedge from h1 to h2 (counterclockwise) is inside the domain */
+    double angle;     /* degrees */
+} qtm_pslg_wedge;
+
+/* All wedges opening into the domain with angle < max_deg (90 for the cuts of
+ * Theorem 8), by vertex, counterclockwise. *out is malloc'ed (NULL when none). */
+qtm_status qtm_pslg_acute_wedges(qtm_context *ctx, const qtm_pslg *g, double max_deg,
+                                 qtm_pslg_wedge **out, size_t *n);
+
+/* Leg length of the largest isosceles triangle with apex v and legs along the unit
+ * directions d1, d2 that fits in the box [lo, hi] (which contains v): the smaller
+ * of the two distances from v to the box boundary along d1 and d2 (a triangle is
+ * inside a box iff its corners are), shortened by a relative 1e-9, and at most cap
+ * (e.g. the shorter leg segment). 0 when v is on the boundary facing a leg. */
+double qtm_acute_leg_length(const double v[2], const double d1[2], const double d2[2],
+                            const double lo[2], const double hi[2], double cap);
 
 #endif
