@@ -71,16 +71,16 @@ static double quality(const qual *Q, const double *a, const double *b, const dou
 }
 
 /* The strip between the base B[0..p-1] and the segment e (from point e0 in unit
- * direction t, length E, its end points u_start and u_end already made): chooses
- * e's vertices among candidate positions (across from every base vertex and every
- * base edge midpoint) and the triangulation together, by dynamic programming over
- * the states (i, k) = current edge from B[i] to candidate k: a triangle either
- * advances along the base (B[i], B[i+1], c_k) or along e to a candidate k' at a gap
- * in [gmin, gmax] (B[i], c_k', c_k). The value is the smallest angle, maximised;
- * when the next level is the final fan from the apex (final_fan), the fan triangle
- * (c_k, c_k', apex) of each gap counts too. Gaps in [l, 3l] are tried first (the
- * range the next level expects, [l'/2, 3l'/2] with l' = 2l), then [l/2, 4l], then
- * any. Writes e's chosen vertices (new points) to T and their number to *q. */
+ * direction t, length E, its end points u_start and u_end already made): e's
+ * vertices are chosen among candidate positions (e's halves, thirds and quarters,
+ * across from every base vertex and every base edge midpoint) together with the
+ * triangulation, by dynamic programming over the states (i, k) = current edge from
+ * B[i] to candidate k: a triangle either advances along the base (B[i], B[i+1], c_k)
+ * or along e to a candidate k' at a gap in [gmin, gmax] (B[i], c_k', c_k). The value
+ * is the worst triangle quality (see quality()), maximised; when the next level is
+ * the final fan from the apex (final_fan), the fan triangle (c_k, c_k', apex) of each
+ * gap counts too. States whose candidate is more than W from the base vertex (along
+ * e) are skipped: such triangles are hopeless, and it keeps the cost near linear. */
 typedef struct strip {
     const uint32_t *B;
     size_t p;
