@@ -257,6 +257,37 @@ static void grid_no_input(void)
     qtm_context_free(ctx);
 }
 
+static int cancel_in_coarsen(void *user, const char *stage, double fraction)
+{
+    (void)fraction;
+    if (strcmp(stage, "coarsen") == 0) {
+        (*(int *)user)++;
+        return 1;
+    }
+    return 0;
+}
+
+/* Cancelling from the progress callback during coarsening: QTM_ERR_LIMIT, no mesh. */
+static void cancel(void)
+{
+    size_t n = 500;
+    double *p = tps_make_uniform(n, 17);
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    qtm_mesh *m = NULL;
+    int calls = 0;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.coarsen = 1;
+    qtm_context_set_progress(ctx, cancel_in_coarsen, &calls);
+    TMA_CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, p) == QTM_OK, "cancel");
+    qtm_status st = qtm_generate(ctx, in, &opt, &m);
+    TMA_CHECK(st == QTM_ERR_LIMIT && m == NULL && calls == 1, "cancel: status %d, %d calls", (int)st, calls);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+    free(p);
+}
+
 int main(int argc, char **argv)
 {
     (void)argc;
@@ -298,6 +329,7 @@ int main(int argc, char **argv)
     direct();
     pinch();
     grid_no_input();
+    cancel();
     if (tma_failures)
         fprintf(stderr, "%d failure(s)\n", tma_failures);
     return tma_failures ? 1 : 0;
