@@ -1,6 +1,7 @@
 /* qtm_generate: validate and normalise the input (finite values, duplicates), then run
  * the mesher of the requested guarantee. */
 #include "core.h"
+#include "mesh2d/acute_mesher.h"
 #include "mesh2d/aspect_mesher.h"
 #include "mesh2d/pslg_mesher.h"
 #include "improve/coarsen.h"
@@ -147,7 +148,8 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
                              in->nhole, in->nregion);
         return qtm_mesh_pslg(ctx, in, opt, out);
     }
-    if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE)
+    if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE &&
+        opt->guarantee != QTM_GUARANTEE_ACUTE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
     double *uniq = NULL;
     uint32_t *map = NULL;
@@ -157,7 +159,8 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         st = qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (the input has %zu)", nu);
     qtm_mesh *m = NULL;
     if (st == QTM_OK)
-        st = qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
+        st = opt->guarantee == QTM_GUARANTEE_ACUTE ? qtm_mesh_acute(ctx, nu, uniq, opt, &m) /* Theorem 4 */
+                                                   : qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
     qtm_coarsen_params cp;
     if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
         st = qtm_coarsen(ctx, m, &cp, NULL);

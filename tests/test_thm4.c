@@ -4,9 +4,9 @@
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
  * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
  * runs whether or not qtm_generate dispatches the acute mode.  Default: the hard inputs
- * of tests/support/hard_inputs.c at 1/50 of their sizes; with argv[2] = "full" at full
- * size (minutes, several GB); argv[3] = "generate" then also runs hard_inputs_suite
- * through qtm_generate. */
+ * of tests/support/hard_inputs.c at 1/50 of their sizes; argv[2] = "full": at full size
+ * (about 10 minutes, 3.5 GB); argv[2] = "generate": hard_inputs_suite (full size)
+ * through qtm_generate, once it dispatches the acute mode. */
 #include "check/mesh_check.h"
 #include "hard_inputs.h"
 #include "mesh2d/acute_mesher.h"
@@ -211,11 +211,8 @@ static void forced_k_test(void)
 
 int main(int argc, char **argv)
 {
-    int full = argc > 2 && strcmp(argv[2], "full") == 0;
-    options_test();
-    forced_k_test();
-    suite(full ? 1 : 50);
-    if (full && argc > 3 && strcmp(argv[3], "generate") == 0) { /* through qtm_generate (after dispatch) */
+    const char *mode = argc > 2 ? argv[2] : "";
+    if (strcmp(mode, "generate") == 0) { /* the full hard-input suite through qtm_generate */
         qtm_options opt;
         qtm_options_init(&opt);
         opt.guarantee = QTM_GUARANTEE_ACUTE;
@@ -223,6 +220,11 @@ int main(int argc, char **argv)
         tma_max_angle = 80.0;
         if (hard_inputs_suite(&opt, 5.0 / 3.0, 1))
             tma_failures++;
+    } else {
+        int full = strcmp(mode, "full") == 0;
+        options_test();
+        forced_k_test();
+        suite(full ? 1 : 50);
     }
     if (tma_failures)
         fprintf(stderr, "%d failure(s)\n", tma_failures);
