@@ -289,8 +289,9 @@ int main(int argc, char **argv)
     /* acute input angles (Theorem 8's bound; met here without the Fig. 9 cut) */
     run_case(dir, "poly/koch4.poly", QTM_OK, NULL);
     run_case(dir, "poly/star15.poly", QTM_OK, NULL);
-    /* the 5-degree corner needs the Fig. 9 construction: refused */
-    run_case(dir, "poly/sharp5.poly", QTM_ERR_INPUT, "not supported yet");
+    /* the 5-degree corner: the plain mesher misses (the apex triangle must be
+     * isosceles), so the Fig. 9 cut is made (pslg_acute.c) */
+    run_case(dir, "poly/sharp5.poly", QTM_OK, NULL);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

@@ -1376,7 +1376,7 @@ static qtm_status run(pm *s)
     return QTM_OK;
 }
 
-qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
     pm s;
     memset(&s, 0, sizeof s);
@@ -1395,6 +1395,7 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
     }
     if (st == QTM_OK)
         st = run(&s);
+    int retry = st == QTM_ERR_INPUT && s.acute && strstr(qtm_context_message(ctx), "not supported yet") != NULL;
     if (st == QTM_OK && s.g->n_isolated_outside)
         qtm__warn(ctx, "%zu isolated vertices outside the domain are not in any triangle", s.g->n_isolated_outside);
     if (st == QTM_OK && s.m->n_dup)
@@ -1415,8 +1416,28 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
         qtm_tree_free(&s.tree);
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
-        return st;
+        return retry ? QTM_ERR_UNSUPPORTED_ACUTE : st;
     }
     *out = s.m;
     return QTM_OK;
+}
+
+qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    qtm_status st = qtm__mesh_pslg_plain(ctx, in, opt, out);
+    if (st != QTM_ERR_UNSUPPORTED_ACUTE)
+        return st;
+    /* Theorem 8: cut the isosceles triangles at the acute corners and mesh them with
+     * the Fig. 9 construction (pslg_acute.c); its failure keeps the first message */
+    char msg[QTM_MSG_LEN];
+    memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
+    st = qtm__mesh_pslg_acute(ctx, in, opt, out);
+    if (st == QTM_OK)
+        return st;
+    if (ctx && st != QTM_ERR_NOMEM) {
+        char m2[QTM_MSG_LEN];
+        memcpy(m2, ctx->msg, sizeof m2);
+        qtm__fail(ctx, QTM_ERR_INPUT, "%s; with the acute-corner cut: %s", msg, m2);
+    }
+    return st == QTM_ERR_NOMEM ? st : QTM_ERR_INPUT;
 }

@@ -17,4 +17,11 @@
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
 
+/* Internal (pslg_acute.c): the mesher without the acute-corner retry; returns
+ * QTM_ERR_UNSUPPORTED_ACUTE (message set) when an acute input misses the bound. */
+#define QTM_ERR_UNSUPPORTED_ACUTE ((qtm_status)100)
+qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+/* Theorem 8 by cutting the isosceles corner triangles (Fig. 9). */
+qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+
 #endif

@@ -1,0 +1,399 @@
+/* Theorem 8 (paper Sec. 5.2, Fig. 9): acute input angles. Used when the plain
+ * mesher misses the bound on an input with an angle < 90 degrees.
+ *
+ * For every vertex v with a domain wedge of angle < ACUTE_CUT degrees, the isosceles
+ * triangle I with apex v and legs of length Lg(v) along the wedge's two segments is cut
+ * off: the legs get new vertices at distance Lg(v) (one Lg per vertex, so a leg shared
+ * by two wedges gets one point), the base becomes a new segment and I a hole. The rest
+ * of the domain has angles 90 + beta/2 at the new vertices and is meshed by the plain
+ * mesher; then each I is triangulated from its apex and the mesh vertices on its base
+ * with qtm_acute_corner and glued along the base. Lg(v) = 0.4 times the smallest of
+ * v's nearest foreign distance and its legs' lengths, so I holds nothing else and two
+ * cuts on one segment do not meet. The base spacing comes from the quadtree (not the
+ * paper's equal spacing); every triangle of I is checked against Theorem 8's bound. */
+#include "pslg_mesher.h"
+#include "../geom/tri_quality.h"
+#include "../pslg/acute_corner.h"
+#include "../pslg/pslg.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ACUTE_CUT 45.0
+
+typedef struct wedge {
+    uint32_t v;        /* canonical vertex */
+    uint32_t sa, sb;   /* the two segments, counterclockwise */
+    uint32_t pa, pb;   /* indices of the leg points in the new input */
+    uint32_t base;     /* the base's segment index in the new input */
+    int32_t face;
+} wedge;
+
+static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
+
+static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, const qtm_pslg *g,
+                              qtm_mesh **out)
+{
+    const double pi = 3.14159265358979323846;
+    size_t nv = in->n, nseg = g->nseg;
+    double beta = g->min_angle_domain;
+    double angmin = fmin(atan(1.0 / 3.0) * 180 / pi, beta), amax = fmax(5.0, 1 / sin(beta * pi / 180));
+    wedge *W = malloc((2 * nseg + 1) * sizeof *W);
+    double *Lg = calloc(nv, sizeof *Lg);
+    /* cut points per segment end: cut[2s + k] = new point index near endpoint k, or -1 */
+    int64_t *cut = malloc(2 * (nseg ? nseg : 1) * sizeof *cut);
+    double *pts = malloc((2 * nv + 8 * nseg + 2) * sizeof *pts);
+    uint32_t *segs = malloc((2 * 3 * nseg + 4 * nseg + 2) * sizeof *segs);
+    int32_t *mk = malloc((3 * nseg + 2 * nseg + 1) * sizeof *mk);
+    double *holes = malloc((2 * in->nhole + 4 * nseg + 2) * sizeof *holes);
+    qtm_input *in2 = NULL;
+    qtm_mesh *m = NULL;
+    qtm_acute_out ao;
+    memset(&ao, 0, sizeof ao);
+    qtm_status st = QTM_OK;
+    size_t nw = 0;
+    if (!W || !Lg || !cut || !pts || !segs || !mk || !holes) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory cutting acute corners");
+        goto done;
+    }
+    for (size_t i = 0; i < 2 * nseg; i++)
+        cut[i] = -1;
+    /* the acute wedges */
+    for (uint32_t v = 0; v < nv; v++) {
+        if (g->canon[v] != v)
+            continue;
+        uint32_t o0 = g->out_start[v], o1 = g->out_start[v + 1];
+        if (o1 - o0 < 2)
+            continue;
+        for (uint32_t i = o0; i < o1; i++) {
+            uint32_t h1 = g->out[i], h2 = g->out[i + 1 < o1 ? i + 1 : o0];
+            int32_t f = qtm_pslg_he_face(g, h1);
+            if (f < 0 || !g->face_in_domain[f])
+                continue;
+            const double *P = g->pts + 2 * (size_t)v, *A = g->pts + 2 * (size_t)other_end(g, h1),
+                         *B = g->pts + 2 * (size_t)other_end(g, h2);
+            double a1 = atan2(A[1] - P[1], A[0] - P[0]), a2 = atan2(B[1] - P[1], B[0] - P[0]);
+            double ang = (a2 - a1) * 180 / pi;
+            while (ang <= 0)
+                ang += 360;
+            if (!(ang < ACUTE_CUT))
+                continue;
+            W[nw].v = v;
+            W[nw].sa = h1 >> 1;
+            W[nw].sb = h2 >> 1;
+            W[nw].face = f;
+            nw++;
+        }
+    }
+    if (nw == 0) {
+        st = qtm__fail(ctx, QTM_ERR_INPUT, "no angle below %g degrees to cut", ACUTE_CUT);
+        goto done;
+    }
+    /* leg length per vertex */
+    for (size_t w = 0; w < nw; w++) {
+        uint32_t v = W[w].v;
+        double L = sqrt(qtm_pslg_foreign_dist2_vertex(g, v));
+        uint32_t ss[2] = {W[w].sa, W[w].sb};
+        for (int k = 0; k < 2; k++) {
+            const double *a = g->pts + 2 * (size_t)g->seg[2 * ss[k]], *b = g->pts + 2 * (size_t)g->seg[2 * ss[k] + 1];
+            L = fmin(L, hypot(b[0] - a[0], b[1] - a[1]));
+        }
+        L *= 0.4;
+        Lg[v] = Lg[v] > 0 ? fmin(Lg[v], L) : L;
+    }
+    /* new points */
+    memcpy(pts, in->pts, 2 * nv * sizeof *pts);
+    size_t np = nv;
+    for (size_t w = 0; w < nw; w++) {
+        uint32_t v = W[w].v;
+        uint32_t ss[2] = {W[w].sa, W[w].sb};
+        uint32_t *pp[2] = {&W[w].pa, &W[w].pb};
+        for (int k = 0; k < 2; k++) {
+            uint32_t e = ss[k];
+            int end = g->seg[2 * e] == v ? 0 : 1;
+            if (cut[2 * e + end] < 0) {
+                const double *a = g->pts + 2 * (size_t)v, *b = g->pts + 2 * (size_t)g->seg[2 * e + 1 - end];
+                double len = hypot(b[0] - a[0], b[1] - a[1]), t = Lg[v] / len;
+                pts[2 * np] = a[0] + t * (b[0] - a[0]);
+                pts[2 * np + 1] = a[1] + t * (b[1] - a[1]);
+                cut[2 * e + end] = (int64_t)np++;
+            }
+            *pp[k] = (uint32_t)cut[2 * e + end];
+        }
+    }
+    /* segments: each original one split at its cuts; then the bases */
+    size_t ns = 0;
+    for (uint32_t e = 0; e < nseg; e++) {
+        uint32_t chain[4], nc = 0;
+        chain[nc++] = g->seg[2 * e];
+        if (cut[2 * e] >= 0)
+            chain[nc++] = (uint32_t)cut[2 * e];
+        if (cut[2 * e + 1] >= 0)
+            chain[nc++] = (uint32_t)cut[2 * e + 1];
+        chain[nc++] = g->seg[2 * e + 1];
+        for (uint32_t k = 0; k + 1 < nc; k++) {
+            segs[2 * ns] = chain[k];
+            segs[2 * ns + 1] = chain[k + 1];
+            mk[ns++] = in->seg_marker ? in->seg_marker[e] : 1;
+        }
+    }
+    if (in->nhole)
+        memcpy(holes, in->holes, 2 * in->nhole * sizeof *holes);
+    size_t nh = in->nhole;
+    for (size_t w = 0; w < nw; w++) {
+        segs[2 * ns] = W[w].pa;
+        segs[2 * ns + 1] = W[w].pb;
+        W[w].base = (uint32_t)ns;
+        mk[ns++] = INT32_MIN;
+        const double *P = pts + 2 * (size_t)W[w].v, *A = pts + 2 * (size_t)W[w].pa, *B = pts + 2 * (size_t)W[w].pb;
+        holes[2 * nh] = (P[0] + A[0] + B[0]) / 3;
+        holes[2 * nh + 1] = (P[1] + A[1] + B[1]) / 3;
+        nh++;
+    }
+    if ((st = qtm_input_new(ctx, 2, &in2)) != QTM_OK || (st = qtm_input_add_points(ctx, in2, np, pts)) != QTM_OK ||
+        (st = qtm_input_add_segments(ctx, in2, ns, segs, mk)) != QTM_OK ||
+        (nh && (st = qtm_input_add_holes(ctx, in2, nh, holes)) != QTM_OK))
+        goto done;
+    if (in->nregion) {
+        double *rxy = malloc(2 * in->nregion * sizeof *rxy), *ra = malloc(in->nregion * sizeof *ra),
+               *rm = malloc(in->nregion * sizeof *rm);
+        if (!rxy || !ra || !rm) {
+            free(rxy);
+            free(ra);
+            free(rm);
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory cutting acute corners");
+            goto done;
+        }
+        for (size_t r = 0; r < in->nregion; r++) {
+            rxy[2 * r] = in->regions[4 * r];
+            rxy[2 * r + 1] = in->regions[4 * r + 1];
+            ra[r] = in->regions[4 * r + 2];
+            rm[r] = in->regions[4 * r + 3];
+        }
+        st = qtm_input_add_regions(ctx, in2, in->nregion, rxy, ra, rm);
+        free(rxy);
+        free(ra);
+        free(rm);
+        if (st != QTM_OK)
+            goto done;
+    }
+    st = qtm__mesh_pslg_plain(ctx, in2, opt, &m);
+    if (st == QTM_ERR_UNSUPPORTED_ACUTE)
+        st = QTM_ERR_INPUT;
+    if (st != QTM_OK)
+        goto done;
+    /* glue the corner triangulations */
+    for (size_t w = 0; w < nw && st == QTM_OK; w++) {
+        uint32_t apex = m->input_map[W[w].v], ea = m->input_map[W[w].pa], eb = m->input_map[W[w].pb];
+        /* the base chain: mesh edges with the base's sentinel marker, from ea to eb */
+        const double *A = m->coords + 2 * (size_t)ea, *B = m->coords + 2 * (size_t)eb;
+        double dx = B[0] - A[0], dy = B[1] - A[1];
+        size_t cap = 16, nb = 0;
+        double *base = malloc(2 * cap * sizeof *base);
+        uint32_t *bid = malloc(cap * sizeof *bid);
+        if (!base || !bid) {
+            free(base);
+            free(bid);
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+            break;
+        }
+        uint32_t cur = ea;
+        double tcur = -1;
+        for (;;) {
+            if (nb == cap) {
+                cap *= 2;
+                double *b2 = realloc(base, 2 * cap * sizeof *b2);
+                uint32_t *i2 = realloc(bid, cap * sizeof *i2);
+                if (b2)
+                    base = b2;
+                if (i2)
+                    bid = i2;
+                if (!b2 || !i2) {
+                    st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+                    break;
+                }
+            }
+            base[2 * nb] = m->coords[2 * (size_t)cur];
+            base[2 * nb + 1] = m->coords[2 * (size_t)cur + 1];
+            bid[nb++] = cur;
+            if (cur == eb)
+                break;
+            uint32_t next = UINT32_MAX;
+            double tn = INFINITY;
+            double tc = (m->coords[2 * (size_t)cur] - A[0]) * dx + (m->coords[2 * (size_t)cur + 1] - A[1]) * dy;
+            (void)tcur;
+            for (size_t i = 0; i < m->nedges; i++) {
+                if (m->edge_marker[i] != INT32_MIN)
+                    continue;
+                uint32_t x = m->edges[2 * i], y = m->edges[2 * i + 1], o;
+                if (x == cur)
+                    o = y;
+                else if (y == cur)
+                    o = x;
+                else
+                    continue;
+                double t = (m->coords[2 * (size_t)o] - A[0]) * dx + (m->coords[2 * (size_t)o + 1] - A[1]) * dy;
+                if (t > tc && t < tn) {
+                    tn = t;
+                    next = o;
+                }
+            }
+            if (next == UINT32_MAX) {
+                st = qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: the base of the corner cut at vertex %u is "
+                                                      "not a chain of mesh edges",
+                               W[w].v + 1);
+                break;
+            }
+            cur = next;
+        }
+        if (st == QTM_OK)
+            st = qtm_acute_corner(ctx, m->coords + 2 * (size_t)apex, nb, base, 0, &ao);
+        if (st == QTM_OK) {
+            /* the corner's new points, then its triangles (checked) */
+            size_t nv0 = m->nv, nnew = ao.npts - 1 - nb;
+            if (qtm__mesh_reserve_vertices(m, m->nv + nnew) || qtm__mesh_reserve_elements(m, m->ne + ao.ntri)) {
+                st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+            } else {
+                memcpy(m->coords + 2 * nv0, ao.xy + 2 * (1 + nb), 2 * nnew * sizeof(double));
+                m->nv += nnew;
+                double attr = 0;
+                const double *P = m->coords + 2 * (size_t)apex;
+                double cen[2] = {(P[0] + A[0] + B[0]) / 3, (P[1] + A[1] + B[1]) / 3};
+                qtm_pslg_region(g, cen, &attr, NULL);
+                if (m->elem_attr) {
+                    int32_t *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
+                    if (!ea2) {
+                        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+                        break;
+                    }
+                    m->elem_attr = ea2;
+                }
+                for (size_t t = 0; t < ao.ntri && st == QTM_OK; t++) {
+                    uint32_t id[3];
+                    for (int k = 0; k < 3; k++) {
+                        uint32_t q = ao.tri[3 * t + k];
+                        id[k] = q == 0 ? apex : q <= nb ? bid[q - 1] : (uint32_t)(nv0 + (q - 1 - nb));
+                    }
+                    const double *a = m->coords + 2 * (size_t)id[0], *b = m->coords + 2 * (size_t)id[1],
+                                 *c = m->coords + 2 * (size_t)id[2];
+                    double asp = qtm_tri_aspect(a, b, c), ang[3];
+                    qtm_tri_angles(a, b, c, ang);
+                    double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+                    if (!(qtm_tri_area2(a, b, c) > 0) || !(asp <= amax * (1 + 1e-9)) || !(mn >= angmin - 1e-9)) {
+                        st = qtm__fail(ctx, QTM_ERR_INPUT,
+                                       "the Fig. 9 triangulation of the corner at vertex %u (angle %.6g) has a "
+                                       "triangle with aspect ratio %.4g and smallest angle %.4g degrees (bound: "
+                                       "aspect <= %.4g, angles >= %.4g)",
+                                       W[w].v + 1, beta, asp, mn, amax, angmin);
+                        break;
+                    }
+                    memcpy(m->elems + 3 * m->ne, id, sizeof id);
+                    if (m->elem_attr)
+                        m->elem_attr[m->ne] = (int32_t)lround(attr);
+                    m->ne++;
+                }
+            }
+        }
+        free(base);
+        free(bid);
+    }
+    if (st != QTM_OK)
+        goto done;
+    /* edges: drop the bases; add the corner edges along the legs */
+    {
+        size_t k = 0;
+        for (size_t i = 0; i < m->nedges; i++)
+            if (m->edge_marker[i] != INT32_MIN) {
+                m->edges[2 * k] = m->edges[2 * i];
+                m->edges[2 * k + 1] = m->edges[2 * i + 1];
+                m->edge_marker[k++] = m->edge_marker[i];
+            }
+        m->nedges = k;
+    }
+    /* triangle edges on a leg (apex to leg point, within rounding of the line) */
+    for (size_t w = 0; w < nw && st == QTM_OK; w++) {
+        uint32_t apex = m->input_map[W[w].v];
+        uint32_t legs[2] = {m->input_map[W[w].pa], m->input_map[W[w].pb]};
+        uint32_t segi[2] = {W[w].sa, W[w].sb};
+        for (int L = 0; L < 2 && st == QTM_OK; L++) {
+            const double *P = m->coords + 2 * (size_t)apex, *Q = m->coords + 2 * (size_t)legs[L];
+            double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
+            /* the vertices on this leg: scan the corner's triangles (the last ones) */
+            for (size_t t = 0; t < m->ne; t++) {
+                for (int e = 0; e < 3; e++) {
+                    uint32_t x = m->elems[3 * t + e], y = m->elems[3 * t + (e + 1) % 3];
+                    int onl = 1;
+                    uint32_t xy[2] = {x, y};
+                    for (int k = 0; k < 2; k++) {
+                        const double *R = m->coords + 2 * (size_t)xy[k];
+                        double tt = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
+                        double off = fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2;
+                        if (!(tt >= -1e-12 && tt <= 1 + 1e-12 && off <= 1e-12))
+                            onl = 0;
+                    }
+                    if (!onl)
+                        continue;
+                    if (x > y) {
+                        uint32_t tmp = x;
+                        x = y;
+                        y = tmp;
+                    }
+                    int seen = 0; /* each edge once (few: a scan is enough) */
+                    for (size_t i = 0; i < m->nedges && !seen; i++)
+                        seen = m->edges[2 * i] == x && m->edges[2 * i + 1] == y;
+                    if (seen)
+                        continue;
+                    uint32_t *ne2 = realloc(m->edges, 2 * (m->nedges + 1) * sizeof *ne2);
+                    int32_t *nm2 = realloc(m->edge_marker, (m->nedges + 1) * sizeof *nm2);
+                    if (ne2)
+                        m->edges = ne2;
+                    if (nm2)
+                        m->edge_marker = nm2;
+                    if (!ne2 || !nm2) {
+                        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+                        break;
+                    }
+                    m->edges[2 * m->nedges] = x;
+                    m->edges[2 * m->nedges + 1] = y;
+                    m->edge_marker[m->nedges++] = in->seg_marker ? in->seg_marker[segi[L]] : 1;
+                }
+            }
+        }
+    }
+    if (st != QTM_OK)
+        goto done;
+    /* the new points are ordinary vertices: the input is the original one */
+    {
+        size_t nu = 0;
+        for (size_t i = 0; i < nv; i++)
+            nu += g->canon[i] == i;
+        m->n_input = nu;
+        m->n_input_raw = nv;
+        m->n_dup = nv - nu;
+    }
+    *out = m;
+    m = NULL;
+done:
+    qtm_acute_out_free(&ao);
+    qtm_mesh_free(m);
+    qtm_input_free(in2);
+    free(W);
+    free(Lg);
+    free(cut);
+    free(pts);
+    free(segs);
+    free(mk);
+    free(holes);
+    return st;
+}
+
+qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    qtm_pslg *g = NULL;
+    *out = NULL;
+    qtm_status st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g);
+    if (st == QTM_OK)
+        st = acute_inner(ctx, in, opt, g, out);
+    qtm_pslg_free(g);
+    return st;
+}
