@@ -138,6 +138,8 @@ typedef struct abuild {
 
 static qtm_status nomem(abuild *b)
 {
+    if (b->m && b->m->nv >= UINT32_MAX - 1)
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh would have more than 2^32 vertices");
     return qtm__fail(b->ctx, QTM_ERR_NOMEM, "out of memory in the acute mesher");
 }
 
