@@ -272,6 +272,22 @@ static void theorem6_case(void)
     run_input("theorem6 (in memory)", ctx, in, QTM_OK, NULL, 1);
 }
 
+/* A quadrilateral with angle deg at the origin (legs 3 and 2). */
+static void wedge_case(double deg)
+{
+    char name[64];
+    snprintf(name, sizeof name, "wedge %g deg (in memory)", deg);
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    double r = deg * 3.14159265358979323846 / 180;
+    const double pts[] = {0, 0, 3, 0, 3, 0.5, 2 * cos(r), 2 * sin(r)};
+    const uint32_t seg[] = {0, 1, 1, 2, 2, 3, 3, 0};
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
+    CHECK(qtm_input_add_points(ctx, in, 4, pts) == QTM_OK, "points");
+    CHECK(qtm_input_add_segments(ctx, in, 4, seg, NULL) == QTM_OK, "segments");
+    run_input(name, ctx, in, QTM_OK, NULL, 0);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "tests/data";
@@ -292,6 +308,9 @@ int main(int argc, char **argv)
     /* the 5-degree corner: the plain mesher misses (the apex triangle must be
      * isosceles), so the Fig. 9 cut is made (pslg_acute.c) */
     run_case(dir, "poly/sharp5.poly", QTM_OK, NULL);
+    const double degs[] = {1, 2, 3, 10, 20, 30, 44, 60, 80};
+    for (size_t i = 0; i < sizeof degs / sizeof degs[0]; i++)
+        wedge_case(degs[i]);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
