@@ -414,15 +414,20 @@ static size_t smooth_sweep(cz *c)
     return moved;
 }
 
-/* Neighbours from the vertex -> triangle incidence (CSR). Returns -1 out of memory,
- * -2 for a mesh that is not an oriented manifold (an edge used twice the same way or
- * by three triangles). */
+/* Neighbours from the vertex -> corner incidence (CSR): the twin of edge v -> a of a
+ * triangle at v is the edge a -> v of another triangle at v, so each vertex matches the
+ * edges leaving it within its own (short, contiguous) list. Also locks every vertex
+ * whose triangles are not one fan (more than one boundary edge leaves it: a pinch point
+ * of the domain, where two parts touch), since walking its star from vt[v] would not
+ * see them all; removals elsewhere keep the domain, so checking once is enough.
+ * Returns -1 out of memory, -2 for a mesh that is not an oriented manifold (a repeated
+ * corner, an edge used twice the same way or by three triangles). */
 static int build_adjacency(cz *c)
 {
     size_t nv = c->nv, nt = c->nt;
-    uint32_t *T = c->T;
+    const uint32_t *T = c->T;
     size_t *start = calloc(nv + 1, sizeof *start);
-    uint32_t *inc = malloc((nt > 0 ? 3 * nt : 1) * sizeof *inc);
+    uint32_t *inc = malloc((nt > 0 ? 3 * nt : 1) * sizeof *inc); /* 3 t + corner */
     if (!start || !inc) {
         free(start);
         free(inc);
@@ -430,82 +435,52 @@ static int build_adjacency(cz *c)
     }
     for (size_t k = 0; k < 3 * nt; k++)
         start[T[k] + 1]++;
-    for (size_t v = 0; v < nv; v++)
+    size_t maxdeg = 0;
+    for (size_t v = 0; v < nv; v++) {
+        if (start[v + 1] > maxdeg)
+            maxdeg = start[v + 1];
         start[v + 1] += start[v];
-    for (size_t t = 0; t < nt; t++)
-        for (unsigned e = 0; e < 3; e++)
-            inc[start[T[3 * t + e]]++] = (uint32_t)t;
+    }
+    for (size_t k = 0; k < 3 * nt; k++)
+        inc[start[T[k]]++] = (uint32_t)k;
     for (size_t v = nv; v > 0; v--)
         start[v] = start[v - 1];
     start[0] = 0;
-    int rc = 0;
-    for (size_t v = 0; v < nv; v++)
-        c->vt[v] = start[v] < start[v + 1] ? inc[start[v]] : NONE;
-    /* Each edge is matched once, from its first triangle, which sets both sides (an
-     * edge in three or more triangles is always seen from the first one). */
-    const uint32_t unset = NONE - 1; /* triangle indices are below NONE / 3 */
-    for (size_t k = 0; k < 3 * nt; k++)
-        c->nb[k] = unset;
-    for (size_t t = 0; t < nt && !rc; t++) {
-        if (T[3 * t] == T[3 * t + 1] || T[3 * t + 1] == T[3 * t + 2] || T[3 * t + 2] == T[3 * t])
-            rc = -2; /* repeated corner */
-        for (unsigned e = 0; e < 3 && !rc; e++) {
-            if (c->nb[3 * t + e] != unset)
-                continue;
-            uint32_t a = T[3 * t + e], b = T[3 * t + (e + 1) % 3];
-            uint32_t found = NONE;
-            unsigned found_edge = 0;
-            int count = 0;
-            for (size_t k = start[b]; k < start[b + 1]; k++) {
-                uint32_t o = inc[k];
-                if (o == t)
-                    continue;
-                unsigned i = corner_of(T, o, b);
-                if (T[3 * o + (i + 1) % 3] == a) {
-                    found = o;
-                    found_edge = i; /* o's edge b -> a */
-                    count++;
-                }
-                if (T[3 * o + (i + 2) % 3] == a)
-                    rc = -2; /* o has edge a -> b too, the same way as t: a fold */
-            }
-            if (count > 1 || (found != NONE && c->nb[3 * found + found_edge] != unset))
-                rc = -2;
-            c->nb[3 * t + e] = found;
-            if (found != NONE)
-                c->nb[3 * found + found_edge] = (uint32_t)t;
-        }
+    uint32_t *nx = malloc((maxdeg ? 2 * maxdeg : 1) * sizeof *nx), *pv = nx + maxdeg;
+    if (!nx) {
+        free(start);
+        free(inc);
+        return -1;
     }
-    /* Lock every vertex whose triangles are not one fan (a pinch point of the domain,
-     * where two parts touch): walking its star from vt[v] would not see them all. Its
-     * star stays as it is, and removals elsewhere do not change that (they keep the
-     * domain), so checking once is enough. */
+    int rc = 0;
     for (size_t v = 0; v < nv && !rc; v++) {
-        size_t cnt = start[v + 1] - start[v];
-        if (cnt == 0)
-            continue;
-        uint32_t t0 = c->vt[v], t = t0;
-        size_t seen = 0;
-        int closed = 0;
-        while (seen <= cnt) { /* counterclockwise */
-            seen++;
-            uint32_t o = c->nb[3 * t + (corner_of(T, t, (uint32_t)v) + 2) % 3];
-            if (o == t0) {
-                closed = 1;
-                break;
-            }
-            if (o == NONE)
-                break;
-            t = o;
+        size_t k0 = start[v], deg = start[v + 1] - k0, open = 0;
+        c->vt[v] = deg ? inc[k0] / 3 : NONE;
+        for (size_t j = 0; j < deg; j++) {
+            uint32_t h = inc[k0 + j], t = h / 3, i = h % 3;
+            nx[j] = T[3 * t + (i + 1) % 3];
+            pv[j] = T[3 * t + (i + 2) % 3];
+            if (nx[j] == v || pv[j] == v || nx[j] == pv[j])
+                rc = -2; /* repeated corner */
         }
-        if (!closed)
-            for (t = c->nb[3 * t0 + corner_of(T, t0, (uint32_t)v)]; t != NONE && seen <= cnt;) { /* clockwise */
-                seen++;
-                t = c->nb[3 * t + corner_of(T, t, (uint32_t)v)];
+        for (size_t j = 0; j < deg && !rc; j++) {
+            uint32_t twin = NONE;
+            for (size_t l = 0; l < deg; l++) {
+                if (pv[l] == nx[j]) {
+                    if (twin != NONE)
+                        rc = -2; /* three triangles on one edge */
+                    twin = inc[k0 + l] / 3;
+                }
+                if (l != j && nx[l] == nx[j])
+                    rc = -2; /* edge v -> a twice the same way: a fold */
             }
-        if (seen != cnt)
+            c->nb[inc[k0 + j]] = twin; /* edge index = corner of v */
+            open += twin == NONE;
+        }
+        if (open > 1)
             c->inq[v] = 2;
     }
+    free(nx);
     free(start);
     free(inc);
     return rc;
