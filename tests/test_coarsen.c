@@ -9,6 +9,7 @@
 #include "mesh_asserts.h"
 #include "point_sets.h"
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -257,6 +258,51 @@ static void grid_no_input(void)
     qtm_context_free(ctx);
 }
 
+typedef struct job {
+    const double *pts;
+    size_t n;
+    qtm_mesh *m;
+} job;
+
+static void *run_job(void *arg)
+{
+    job *j = arg;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.coarsen = 1;
+    j->m = gen(j->n, j->pts, &opt);
+    return NULL;
+}
+
+/* Two threads coarsen the same input at once (no shared state): same bytes as alone. */
+static void threads(void)
+{
+    size_t n = 2000;
+    double *p = tps_make_uniform(n, 23);
+    job a = {p, n, NULL}, b = {p, n, NULL}, c = {p, n, NULL};
+    pthread_t ta, tb;
+    int ok = pthread_create(&ta, NULL, run_job, &a) == 0;
+    ok = ok && pthread_create(&tb, NULL, run_job, &b) == 0;
+    if (ok) {
+        pthread_join(ta, NULL);
+        pthread_join(tb, NULL);
+    }
+    run_job(&c);
+    TMA_CHECK(ok && a.m && b.m && c.m, "threads: generate");
+    if (ok && a.m && b.m && c.m) {
+        int same = a.m->nv == c.m->nv && b.m->nv == c.m->nv && a.m->ne == c.m->ne && b.m->ne == c.m->ne;
+        same = same && memcmp(a.m->coords, c.m->coords, 2 * c.m->nv * sizeof(double)) == 0 &&
+               memcmp(b.m->coords, c.m->coords, 2 * c.m->nv * sizeof(double)) == 0 &&
+               memcmp(a.m->elems, c.m->elems, 3 * c.m->ne * sizeof(uint32_t)) == 0 &&
+               memcmp(b.m->elems, c.m->elems, 3 * c.m->ne * sizeof(uint32_t)) == 0;
+        TMA_CHECK(same, "threads: results differ");
+    }
+    qtm_mesh_free(a.m);
+    qtm_mesh_free(b.m);
+    qtm_mesh_free(c.m);
+    free(p);
+}
+
 static int cancel_in_coarsen(void *user, const char *stage, double fraction)
 {
     (void)fraction;
@@ -330,6 +376,7 @@ int main(int argc, char **argv)
     pinch();
     grid_no_input();
     cancel();
+    threads();
     if (tma_failures)
         fprintf(stderr, "%d failure(s)\n", tma_failures);
     return tma_failures ? 1 : 0;
