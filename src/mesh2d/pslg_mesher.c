@@ -857,8 +857,8 @@ static qtm_status bound_fail(pm *s, const double *a, const double *b, const doub
     if (s->acute)
         return qtm__fail(s->ctx, QTM_ERR_INPUT,
                          "not supported yet: the input has an angle of %.6g degrees at vertex %u (%.17g, %.17g); "
-                         "Theorem 8's acute-corner construction is not implemented in the mesher, and without it "
-                         "a triangle near (%.6g, %.6g) has aspect ratio %.4g and smallest angle %.4g degrees "
+                         "without the corner cut a triangle near (%.6g, %.6g) has aspect ratio %.4g and smallest "
+                         "angle %.4g degrees "
                          "(bound: aspect <= %.4g, angles >= %.4g)",
                          s->g->min_angle_domain, s->g->min_angle_vertex + 1,
                          s->g->pts[2 * (size_t)s->g->min_angle_vertex], s->g->pts[2 * (size_t)s->g->min_angle_vertex + 1],

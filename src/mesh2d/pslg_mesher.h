@@ -8,7 +8,8 @@
  * and angles >= min(18.4 degrees, beta) (beta: the smallest input angle opening into
  * the domain). A miss is never output: QTM_ERR_INTERNAL when beta >= 90 degrees (the
  * construction should have reached the bound), QTM_ERR_INPUT "not supported yet" when
- * beta < 90 (Theorem 8's acute-corner construction is not wired in yet).
+ * beta < 90 and neither the plain construction nor the retry with the Fig. 9 corner
+ * cut (pslg_acute.c, Theorem 8) reaches it.
  * How the paper's constructions were realised: docs/theorem6-8.md. */
 #ifndef QTM_PSLG_MESHER_H
 #define QTM_PSLG_MESHER_H
