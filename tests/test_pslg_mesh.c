@@ -288,10 +288,34 @@ static void wedge_case(double deg)
     run_input(name, ctx, in, QTM_OK, NULL, 0);
 }
 
+/* Options: --max-vertices is honoured, --max-size and nonobtuse are refused. */
+static void options_case(const char *dir)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/square_holes.poly", dir);
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_OK, "read");
+    qtm_options opt;
+    qtm_mesh *m = NULL;
+    qtm_options_init(&opt);
+    opt.max_vertices = 100;
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m, "max_vertices: %s", qtm_context_message(ctx));
+    qtm_options_init(&opt);
+    opt.max_size = 0.1;
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_USAGE && !m, "max_size: %s", qtm_context_message(ctx));
+    qtm_options_init(&opt);
+    opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_USAGE && !m, "nonobtuse: %s", qtm_context_message(ctx));
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "tests/data";
     theorem6_case();
+    options_case(dir);
     run_case(dir, "square_holes.poly", QTM_OK, NULL);
     run_case(dir, "poly/square_holes4.poly", QTM_OK, NULL);
     run_case(dir, "poly/comb.poly", QTM_OK, NULL);

@@ -27,9 +27,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef PM_DEBUG
-#include <stdio.h>
-#endif
 
 #define SEP2 8.0         /* C1/C3: nearest foreign > 2 sqrt(2) l */
 #define MAX_CAND 64      /* segments near one leaf */
@@ -1000,25 +997,6 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         qtm_tri_angles(a, b, c3, ang);
         double mn = fmin(ang[0], fmin(ang[1], ang[2]));
         if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9)) {
-#ifdef PM_DEBUG
-            fprintf(stderr, "leaf L=%d box (%.17g %.17g) h=%g n=%d nt=%d centre=%d\n", f->L, x0, y0, h, n, nt, centre);
-            for (int k = 0; k < n; k++)
-                fprintf(stderr, "  v%d (%.6f %.6f) grid=%d seg=%d on=%llx tag=%d\n", k, v[k][0], v[k][1], pv[idx[k]].grid,
-                        pv[idx[k]].seg, (unsigned long long)pv[idx[k]].on,
-                        pv[idx[k]].grid >= 0 ? s->vs[pv[idx[k]].grid].tag : -9);
-            fprintf(stderr, "  tri %d %d %d\n", tri[t][0], tri[t][1], tri[t][2]);
-            for (int k = 0; k < n; k++) {
-                const pvert *w = &pv[idx[k]];
-                int32_t gg = w->grid;
-                if (gg >= 0)
-                    fprintf(stderr, "  v%d orig (%.6f %.6f) forbid %d\n", k, (s->vs[gg].ox - x0) / h, (s->vs[gg].oy - y0) / h, s->vs[gg].forbid);
-                else
-                    for (int e = 0; e < 2; e++) {
-                        const vstate *z = &s->vs[e ? w->eb : w->ea];
-                        fprintf(stderr, "  v%d edge end orig (%.6f %.6f) now (%.6f %.6f) tag %d forbid %d\n", k, (z->ox - x0) / h, (z->oy - y0) / h, (z->x - x0) / h, (z->y - y0) / h, z->tag, z->forbid);
-                    }
-            }
-#endif
             if (!s->collect)
                 return bound_fail(s, a, b, c3, asp, mn);
             /* repair: forbid the snapped vertex of this triangle that moved farthest */
@@ -1323,6 +1301,9 @@ static qtm_status run(pm *s)
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    if (s->opt && s->opt->max_vertices && s->nl > s->opt->max_vertices) /* about one vertex per leaf */
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs about %zu vertices, more than --max-vertices %zu",
+                         s->nl, s->opt->max_vertices);
     /* Repair passes: a triangle that misses the bound forbids the snapped vertex that
      * moved farthest (the crossing then moves the other endpoint of its edge), and the
      * warping and faces are redone; the last pass fails on the first miss. */
@@ -1352,9 +1333,6 @@ static qtm_status run(pm *s)
             st = mesh_leaf(s, &s->lv[i]);
         if (st != QTM_OK)
             return st;
-#ifdef PM_DEBUG
-        fprintf(stderr, "pass %d: %zu misses, %zu forbidden\n", pass, s->nfail, s->nforbid);
-#endif
         if (s->nfail == 0)
             break;
         if (s->nforbid == 0 || pass >= 40)
@@ -1364,6 +1342,9 @@ static qtm_status run(pm *s)
         st = finish_edges(s);
     if (st != QTM_OK)
         return st;
+    if (s->opt && s->opt->max_vertices && s->m->nv > s->opt->max_vertices)
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs %zu vertices, more than --max-vertices %zu", s->m->nv,
+                         s->opt->max_vertices);
     qtm_mesh *m = s->m;
     m->n_input = s->nu;
     m->input_map = malloc((g->nv ? g->nv : 1) * sizeof *m->input_map);
@@ -1387,6 +1368,8 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
      * hole or region points are constraints in a point set: the mesh covers the root
      * box. Anything enclosing a face is a polygonal domain (Triangle -p). */
+    if (opt && opt->max_size > 0)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "--max-size is not implemented yet for inputs with segments");
     qtm_status st = qtm_pslg_build(ctx, in, 0, &s.g);
     if (st == QTM_OK && (s.g->nfaces > 1 || in->nhole || in->nregion)) {
         qtm_pslg_free(s.g);
