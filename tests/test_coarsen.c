@@ -369,6 +369,25 @@ int main(int argc, char **argv)
     free(p);
     tma_max_angle = 180.0;
 
+    /* acute mode (Theorem 4): the pass cannot keep its angle window yet and is skipped;
+     * the mesh must come out exactly as without the option */
+    tma_max_angle = 80.0;
+    tma_min_angle = 36.87;
+    p = tps_make_uniform(30, 29);
+    {
+        qtm_options o1, o2;
+        qtm_options_init(&o1);
+        o1.guarantee = QTM_GUARANTEE_ACUTE;
+        o2 = o1;
+        o2.coarsen = 1;
+        tma_result r1 = tma_mesh_and_check("acute uniform 30", 30, p, &o1, 5.0 / 3.0);
+        tma_result r2 = tma_mesh_and_check("acute uniform 30 coarsen=1", 30, p, &o2, 5.0 / 3.0);
+        TMA_CHECK(r1.nt == r2.nt && r1.nv == r2.nv, "acute: coarsen changed the mesh");
+    }
+    free(p);
+    tma_max_angle = 180.0;
+    tma_min_angle = 0.0;
+
     determinism();
     max_size();
     duplicates();
