@@ -44,7 +44,8 @@ typedef struct vstate {
     double x, y;    /* current position */
     int32_t tag;    /* TAG_FREE, TAG_INPUT (input vertex inp), or the segment it moved onto */
     uint32_t inp;
-    int forbid;     /* must not move onto a segment (set by the repair passes) */
+    int forbid;     /* repair passes: 1 must not move onto a segment, 2 released (may move,
+                     * never forbidden again), 3 moves first when a crossing is near */
 } vstate;
 
 /* Open-addressing hash from a point (bit pattern) to an index. */
@@ -110,6 +111,7 @@ typedef struct pm {
     size_t attr_cap;
     int collect;           /* repair pass: record misses instead of failing */
     size_t nfail, nforbid; /* misses seen and vertices newly forbidden in this pass */
+    int pass;              /* repair pass (for messages) */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -740,6 +742,11 @@ static qtm_status warp(pm *s)
             uint32_t other = first == es[i].a ? es[i].b : es[i].a;
             uint32_t z = t <= 0.5 ? first : other;
             double tz = t <= 0.5 ? t : 1 - t;
+            uint32_t zf = z == first ? other : first;
+            if (s->vs[zf].forbid == 3 && s->vs[zf].tag == TAG_FREE && 1 - tz <= FAR_MOVE) {
+                z = zf; /* repair: this vertex is to move onto a segment, first */
+                tz = 0;
+            }
             if (s->vs[z].forbid == 1) { /* repair: the far endpoint moves instead */
                 z = z == first ? other : first;
                 tz = 1 - tz;
@@ -862,8 +869,8 @@ static qtm_status bound_fail(pm *s, const double *a, const double *b, const doub
                          cx, cy, asp, ang, s->amax, s->angmin);
     return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                      "internal error: a triangle near (%.17g, %.17g) has aspect ratio %.6g and smallest angle %.6g "
-                     "degrees (bound: aspect <= %.4g, angles >= %.4g)",
-                     cx, cy, asp, ang, s->amax, s->angmin);
+                     "degrees (bound: aspect <= %.4g, angles >= %.4g) after %d repair passes",
+                     cx, cy, asp, ang, s->amax, s->angmin, s->pass);
 }
 
 /* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside. */
@@ -1041,6 +1048,15 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
                             s->vs[ends[k]].forbid = 2;
                             released = 1;
                         }
+                }
+                for (int e = 0; e < 3 && !released; e++) {
+                    /* nothing to release: ask a free corner of it to move onto a segment */
+                    int q = tri[t][e];
+                    if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].tag == TAG_FREE &&
+                        s->vs[pv[idx[q]].grid].forbid == 0) {
+                        s->vs[pv[idx[q]].grid].forbid = 3;
+                        released = 1;
+                    }
                 }
                 s->nforbid += (size_t)released;
             }
@@ -1310,6 +1326,7 @@ static qtm_status run(pm *s)
     int strict = 0;
     for (int pass = 0;; pass++) {
         s->collect = !strict;
+        s->pass = pass;
         s->nfail = s->nforbid = 0;
         qtm_mesh_free(s->m);
         s->m = NULL;
