@@ -10,12 +10,13 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
+    {"coarsen", 0, 0, O_COARSEN},
     {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
@@ -36,6 +37,9 @@ static void mesh_help(FILE *f)
           "  --strict               duplicate input points are an error (default: merged)\n"
           "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
           "  --max-size H           no element edge longer than H\n"
+          "  --coarsen              remove Steiner vertices while every guarantee still holds\n"
+          "                         (aspect and nonobtuse modes; about 25x fewer triangles on\n"
+          "                         uniform points, several times slower)\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
           "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
@@ -95,6 +99,7 @@ int cli_mesh(int argc, char **argv)
         case O_STATS: stats = 1; break;
         case O_JSON: json = 1; break;
         case O_QUIET: quiet = 1; break;
+        case O_COARSEN: opt.coarsen = 1; break;
         case O_STRICT: opt.strict = 1; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
