@@ -117,10 +117,11 @@ uniform_1e5 aspect+coarsen
 graded_a1e3 aspect+coarsen
 uniform_1e4 nonobtuse
 uniform_1e4 nonobtuse+coarsen
-uniform_1e4 acute"
+circle_1e3 acute"
   POLY_CASES="holes_64|holes 64"
 else
-  POINT_CASES="uniform_1e4|uniform 1e4 1
+  POINT_CASES="uniform_1e3|uniform 1e3 5
+uniform_1e4|uniform 1e4 1
 uniform_1e5|uniform 1e5 2
 uniform_1e6|uniform 1e6 3
 clusters_1e5|clusters 1e5 20 4
@@ -134,8 +135,9 @@ circle_1e3|circle 1e3
 circle_1e4|circle 1e4
 grid_100x100|grid 100 100
 grid_316x316|grid 316 316"
-  # No 1e6-point runs of nonobtuse/acute: at ~400 triangles per point (measured at
-  # 1e4) they would need ~16 GB on a shared 24 GB machine.
+  # No 1e6-point runs of nonobtuse: at ~400 triangles per point (measured at 1e4)
+  # they would need ~16 GB on a shared 24 GB machine. Acute only on 1e3 points: it
+  # made 13 212 triangles per point on uniform_1e4 (132 M triangles, 4.4 GiB).
   GUAR_CASES="uniform_1e4 aspect+coarsen
 uniform_1e5 aspect+coarsen
 uniform_1e6 aspect+coarsen
