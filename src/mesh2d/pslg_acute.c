@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define ACUTE_CUT 45.0
+#define ACUTE_CUT 90.0
 
 typedef struct wedge {
     uint32_t v;        /* canonical vertex */
@@ -186,7 +186,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
     for (size_t w = 0; w < nw && st == QTM_OK; w++) {
         uint32_t apex = m->input_map[W[w].v], ea = m->input_map[W[w].pa], eb = m->input_map[W[w].pb];
         /* the base chain: mesh edges with the base's sentinel marker, from ea to eb */
-        const double *A = m->coords + 2 * (size_t)ea, *B = m->coords + 2 * (size_t)eb;
+        /* copies: m->coords moves when vertices are added below */
+        const double A[2] = {m->coords[2 * (size_t)ea], m->coords[2 * (size_t)ea + 1]};
+        const double B[2] = {m->coords[2 * (size_t)eb], m->coords[2 * (size_t)eb + 1]};
         double dx = B[0] - A[0], dy = B[1] - A[1];
         size_t cap = 16, nb = 0;
         double *base = malloc(2 * cap * sizeof *base);
@@ -262,11 +264,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                 qtm_pslg_region(g, cen, &attr, NULL);
                 if (m->elem_attr) {
                     int32_t *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
-                    if (!ea2) {
+                    if (!ea2)
                         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
-                        break;
-                    }
-                    m->elem_attr = ea2;
+                    else
+                        m->elem_attr = ea2;
                 }
                 for (size_t t = 0; t < ao.ntri && st == QTM_OK; t++) {
                     uint32_t id[3];
