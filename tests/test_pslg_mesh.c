@@ -357,6 +357,20 @@ static void random_cases(int count)
     CHECK(ok * 10 >= count * 8, "only %d of %d random stars meshed", ok, count);
 }
 
+/* A 5-degree wedge whose one leg is an interface (both sides inside): the corner cut
+ * is not made there, so it is refused. */
+static void interface_wedge_case(void)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    const double pts[] = {0, 0, 1, 0, 1, 1, 0, 1, 1, 0.087488663525924};
+    const uint32_t seg[] = {0, 1, 1, 4, 4, 2, 2, 3, 3, 0, 0, 4};
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
+    CHECK(qtm_input_add_points(ctx, in, 5, pts) == QTM_OK, "points");
+    CHECK(qtm_input_add_segments(ctx, in, 6, seg, NULL) == QTM_OK, "segments");
+    run_input("interface wedge 5 deg", ctx, in, QTM_ERR_INPUT, "a leg on an interface is not supported yet", 0);
+}
+
 /* Options: --max-vertices is honoured, --max-size and nonobtuse are refused. */
 static void options_case(const char *dir)
 {
@@ -405,6 +419,7 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sizeof degs / sizeof degs[0]; i++)
         wedge_case(degs[i]);
     random_cases(40);
+    interface_wedge_case();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

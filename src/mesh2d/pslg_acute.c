@@ -10,7 +10,9 @@
  * with qtm_acute_corner and glued along the base. Lg(v) = 0.4 times the smallest of
  * v's nearest foreign distance and its legs' lengths, so I holds nothing else and two
  * cuts on one segment do not meet. The base spacing comes from the quadtree (not the
- * paper's equal spacing); every triangle of I is checked against Theorem 8's bound. */
+ * paper's equal spacing); every triangle of I is checked against Theorem 8's bound.
+ * Only wedges whose two legs are domain boundary are cut (an interface leg would be
+ * subdivided differently on its two sides). */
 #include "pslg_mesher.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/acute_corner.h"
@@ -78,6 +80,11 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                 ang += 360;
             if (!(ang < ACUTE_CUT))
                 continue;
+            /* only wedges bounded by the domain's boundary: on an interface leg the
+             * other side would be subdivided differently (not conforming) */
+            int32_t fa = qtm_pslg_he_face(g, h1 ^ 1), fb = qtm_pslg_he_face(g, h2);
+            if ((fa >= 0 && g->face_in_domain[fa]) || (fb >= 0 && g->face_in_domain[fb]))
+                continue;
             W[nw].v = v;
             W[nw].sa = h1 >> 1;
             W[nw].sb = h2 >> 1;
@@ -86,7 +93,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         }
     }
     if (nw == 0) {
-        st = qtm__fail(ctx, QTM_ERR_INPUT, "no angle below %g degrees to cut", ACUTE_CUT);
+        st = qtm__fail(ctx, QTM_ERR_INPUT,
+                       "no corner to cut: the acute angles are not between two boundary segments (a leg on an "
+                       "interface is not supported yet)");
         goto done;
     }
     /* leg length per vertex */
