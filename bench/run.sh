@@ -157,11 +157,9 @@ uniform_1e5 nonobtuse
 clusters_1e5 nonobtuse
 graded_a1e3 nonobtuse
 circle_1e4 nonobtuse
-uniform_1e4 acute
-uniform_1e5 acute
-clusters_1e5 acute
-graded_a1e3 acute
-circle_1e4 acute"
+uniform_1e3 acute
+circle_1e3 acute
+graded_a1e3 acute"
   POLY_CASES="holes_64|holes 64
 holes_1024|holes 1024"
 fi
