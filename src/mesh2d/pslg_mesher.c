@@ -1317,9 +1317,10 @@ static qtm_status run(pm *s)
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
-    if (s->opt && s->opt->max_vertices && s->nl > s->opt->max_vertices) /* about one vertex per leaf */
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs about %zu vertices, more than --max-vertices %zu",
-                         s->nl, s->opt->max_vertices);
+    /* early guard (leaves outside the domain make no vertices, hence the factor) */
+    if (s->opt && s->opt->max_vertices && s->nl / 8 > s->opt->max_vertices)
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs more than %zu vertices, more than --max-vertices %zu",
+                         s->nl / 8, s->opt->max_vertices);
     /* Repair passes: a triangle that misses the bound forbids the snapped vertex that
      * moved farthest (the crossing then moves the other endpoint of its edge), and the
      * warping and faces are redone; the last pass fails on the first miss. */
