@@ -112,6 +112,7 @@ typedef struct pm {
     int collect;           /* repair pass: record misses instead of failing */
     size_t nfail, nforbid; /* misses seen and vertices newly forbidden in this pass */
     int pass;              /* repair pass (for messages) */
+    int acute_miss;        /* bound_fail reported "not supported yet" */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -858,6 +859,7 @@ static int is_diagonal(const pvert *pv, const int *idx, int n, int i, int j)
 static qtm_status bound_fail(pm *s, const double *a, const double *b, const double *c, double asp, double ang)
 {
     double cx = (a[0] + b[0] + c[0]) / 3, cy = (a[1] + b[1] + c[1]) / 3;
+    s->acute_miss = s->acute;
     if (s->acute)
         return qtm__fail(s->ctx, QTM_ERR_INPUT,
                          "not supported yet: the input has an angle of %.6g degrees at vertex %u (%.17g, %.17g); "
@@ -1396,7 +1398,7 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     }
     if (st == QTM_OK)
         st = run(&s);
-    int retry = st == QTM_ERR_INPUT && s.acute && strstr(qtm_context_message(ctx), "not supported yet") != NULL;
+    int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
         qtm__warn(ctx, "%zu isolated vertices outside the domain are not in any triangle", s.g->n_isolated_outside);
     if (st == QTM_OK && s.m->n_dup)
