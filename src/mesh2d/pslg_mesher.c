@@ -28,7 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SEP2 8.0         /* C1/C3: nearest foreign > 2 sqrt(2) l */
+#define SEP2 (s->sep2)   /* C1/C3: nearest foreign > 2 sqrt(2) l (8), or more on the retry */
 #define MAX_CAND 64      /* segments near one leaf */
 #define MAX_PV 64
 #ifndef FAR_MOVE
@@ -113,6 +113,7 @@ typedef struct pm {
     size_t nfail, nforbid; /* misses seen and vertices newly forbidden in this pass */
     int pass;              /* repair pass (for messages) */
     int acute_miss;        /* bound_fail reported "not supported yet" */
+    double sep2;           /* (separation / side)^2 of C1 and C3 */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -1377,10 +1378,12 @@ static qtm_status run(pm *s)
     return QTM_OK;
 }
 
-qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
+                             qtm_mesh **out)
 {
     pm s;
     memset(&s, 0, sizeof s);
+    s.sep2 = sep2;
     s.ctx = ctx;
     s.in = in;
     s.opt = opt;
@@ -1423,6 +1426,24 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     }
     *out = s.m;
     return QTM_OK;
+}
+
+/* The paper's separation 2 sqrt(2) l first; when the bound is missed, once more with
+ * twice the separation (one more level near every feature: other configurations of
+ * segments in boxes). */
+qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    qtm_status st = mesh_plain(ctx, in, opt, 8.0, out);
+    if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
+        return st;
+    char msg[QTM_MSG_LEN];
+    memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
+    qtm_status st2 = mesh_plain(ctx, in, opt, 32.0, out);
+    if (st2 == QTM_OK || st2 == QTM_ERR_NOMEM || st2 == QTM_ERR_LIMIT)
+        return st2;
+    if (ctx)
+        memcpy(ctx->msg, msg, sizeof msg); /* report the first miss */
+    return st;
 }
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
