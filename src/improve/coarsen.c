@@ -10,7 +10,7 @@
 #include "coarsen.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
-#include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX */
+#include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX, qtm_poly_unwind */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -205,27 +205,7 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
         }
     if (!(best[0][n - 1] <= bound))
         return INFINITY;
-    int stack[QTM_POLY_MAX][2], sp = 0, nt = 0;
-    stack[sp][0] = 0;
-    stack[sp][1] = n - 1;
-    sp++;
-    while (sp > 0) {
-        sp--;
-        int i = stack[sp][0], j = stack[sp][1];
-        if (j - i < 2)
-            continue;
-        int k = arg[i][j];
-        tri[nt][0] = i;
-        tri[nt][1] = k;
-        tri[nt][2] = j;
-        nt++;
-        stack[sp][0] = i;
-        stack[sp][1] = k;
-        sp++;
-        stack[sp][0] = k;
-        stack[sp][1] = j;
-        sp++;
-    }
+    qtm_poly_unwind(n, (const signed char(*)[QTM_POLY_MAX])arg, tri);
     return best[0][n - 1];
 }
 

@@ -55,7 +55,13 @@ double qtm_poly_triangulate(int n, const double v[][2], int tri[][3])
         }
     if (!isfinite(best[0][n - 1]))
         return INFINITY;
-    /* Unwind the choices with an explicit stack of chains. */
+    qtm_poly_unwind(n, (const signed char(*)[QTM_POLY_MAX])arg, tri);
+    return best[0][n - 1];
+}
+
+int qtm_poly_unwind(int n, const signed char arg[][QTM_POLY_MAX], int tri[][3])
+{
+    /* an explicit stack of chains (i, j), each cut at its chosen k */
     int stack[QTM_POLY_MAX][2], sp = 0, nt = 0;
     stack[sp][0] = 0;
     stack[sp][1] = n - 1;
@@ -77,7 +83,7 @@ double qtm_poly_triangulate(int n, const double v[][2], int tri[][3])
         stack[sp][1] = j;
         sp++;
     }
-    return best[0][n - 1];
+    return nt;
 }
 
 double qtm_poly_fan(int n, const double v[][2], const double c[2], int tri[][3])

@@ -11,6 +11,11 @@
  * returns their largest aspect ratio, or INFINITY if no valid triangulation exists. */
 double qtm_poly_triangulate(int n, const double v[][2], int tri[][3]);
 
+/* The triangles of a sub-chain dynamic programme: arg[i][j] is the apex k chosen for
+ * the chain i..j (j - i >= 2). Writes the n-2 triangles (i, k, j) of the chain 0..n-1
+ * and returns their number. Shared by the callers that run their own cost function. */
+int qtm_poly_unwind(int n, const signed char arg[][QTM_POLY_MAX], int tri[][3]);
+
 /* Fans the polygon from the interior point c: n triangles (c has index n). Returns the
  * largest aspect ratio, or INFINITY unless every triangle is counterclockwise. */
 double qtm_poly_fan(int n, const double v[][2], const double c[2], int tri[][3]);
