@@ -245,27 +245,6 @@ static qtm_status warp(mesher *s)
     return st;
 }
 
-/* Which sides of leaf (L, b) are split (their neighbour of the same size is split). */
-static int split_mask(const mesher *s, const qtm_walk *w, int L, qtm_key b)
-{
-    (void)s;
-    int mask = 0;
-    qtm_key one = qtm_key2_xunit(0);
-    qtm_key kx = b & QTM_KEY2_XMASK, ky = b & QTM_KEY2_YMASK;
-    int x_first = kx == 0, y_first = ky == 0;
-    /* the box is at the last column/row when its dilated coordinate has all L bits */
-    int x_last = kx == (QTM_KEY2_XMASK & ((((qtm_key)1) << (2 * L)) - 1));
-    int y_last = ky == (QTM_KEY2_YMASK & ((((qtm_key)1) << (2 * L)) - 1));
-    if (!y_first && qtm_walk_is_split(w, L, qtm_key2_sub_y(b, one << 1)))
-        mask |= 1;
-    if (!x_last && qtm_walk_is_split(w, L, qtm_key2_add_x(b, one)))
-        mask |= 2;
-    if (!y_last && qtm_walk_is_split(w, L, qtm_key2_add_y(b, one << 1)))
-        mask |= 4;
-    if (!x_first && qtm_walk_is_split(w, L, qtm_key2_sub_x(b, one)))
-        mask |= 8;
-    return mask;
-}
 
 /* Walk 1: split masks, exact triangle count, and the owned vertex keys in order. */
 typedef struct counter {
@@ -279,7 +258,7 @@ static int count_leaf(void *user, qtm_walk *w, int L, qtm_key b)
 {
     counter *c = user;
     mesher *s = c->s;
-    int mask = split_mask(s, w, L, b);
+    int mask = qtm_walk_split_sides2(w, L, b);
     s->mask[s->nleaves++] = (uint8_t)mask;
     qtm_key anchor = qtm__pm_position_key(s, L, b, 0);
     if (s->nonobtuse) {

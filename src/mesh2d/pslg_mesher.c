@@ -458,24 +458,6 @@ static qtm_status refine(pm *s)
 
 /* ---- leaves ---------------------------------------------------------------- */
 
-static int split_mask(const qtm_walk *w, int L, qtm_key b)
-{
-    int mask = 0;
-    qtm_key one = qtm_key2_xunit(0);
-    qtm_key kx = b & QTM_KEY2_XMASK, ky = b & QTM_KEY2_YMASK;
-    int x_first = kx == 0, y_first = ky == 0;
-    int x_last = kx == (QTM_KEY2_XMASK & ((((qtm_key)1) << (2 * L)) - 1));
-    int y_last = ky == (QTM_KEY2_YMASK & ((((qtm_key)1) << (2 * L)) - 1));
-    if (!y_first && qtm_walk_is_split(w, L, qtm_key2_sub_y(b, one << 1)))
-        mask |= 1;
-    if (!x_last && qtm_walk_is_split(w, L, qtm_key2_add_x(b, one)))
-        mask |= 2;
-    if (!y_last && qtm_walk_is_split(w, L, qtm_key2_add_y(b, one << 1)))
-        mask |= 4;
-    if (!x_first && qtm_walk_is_split(w, L, qtm_key2_sub_x(b, one)))
-        mask |= 8;
-    return mask;
-}
 
 static int collect_leaf(void *user, qtm_walk *w, int L, qtm_key b)
 {
@@ -492,7 +474,7 @@ static int collect_leaf(void *user, qtm_walk *w, int L, qtm_key b)
     f->L = L;
     f->k = b;
     f->anchor = anchor_of(s, L, b);
-    f->mask = split_mask(w, L, b);
+    f->mask = qtm_walk_split_sides2(w, L, b);
     f->c0 = f->c1 = 0;
     return 0;
 }

@@ -387,3 +387,21 @@ int qtm_tree_is_strongly_balanced(const qtm_tree *t)
             }
     return 1;
 }
+
+int qtm_walk_split_sides2(const qtm_walk *w, int L, qtm_key b)
+{
+    int mask = 0;
+    qtm_key one = qtm_key2_xunit(0);
+    qtm_key kx = b & QTM_KEY2_XMASK, ky = b & QTM_KEY2_YMASK;
+    /* the box is in the last column/row when its dilated coordinate has all L bits */
+    qtm_key all = ((qtm_key)1 << (2 * L)) - 1;
+    if (ky != 0 && qtm_walk_is_split(w, L, qtm_key2_sub_y(b, one << 1)))
+        mask |= 1;
+    if (kx != (QTM_KEY2_XMASK & all) && qtm_walk_is_split(w, L, qtm_key2_add_x(b, one)))
+        mask |= 2;
+    if (ky != (QTM_KEY2_YMASK & all) && qtm_walk_is_split(w, L, qtm_key2_add_y(b, one << 1)))
+        mask |= 4;
+    if (kx != 0 && qtm_walk_is_split(w, L, qtm_key2_sub_x(b, one)))
+        mask |= 8;
+    return mask;
+}

@@ -81,5 +81,8 @@ typedef struct qtm_walk {
 typedef int (*qtm_leaf_fn)(void *user, qtm_walk *w, int level, qtm_key leaf);
 int qtm_tree_walk_leaves(const qtm_tree *t, qtm_leaf_fn fn, void *user);
 int qtm_walk_is_split(const qtm_walk *w, int level, qtm_key k);
+/* 2D: which sides of leaf (level, b) have a split same-size neighbour across them:
+ * bit 0 bottom, 1 right, 2 top, 3 left (sides on the root's boundary are unsplit). */
+int qtm_walk_split_sides2(const qtm_walk *w, int level, qtm_key b);
 
 #endif
