@@ -5,6 +5,7 @@
  * argv[1] (test data dir) is unused. */
 #include "check/mesh_check.h"
 #include "mesh2d/acute_mesher.h"
+#include "mesh_asserts.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -58,17 +59,8 @@ static void check_tree(const qtm_tree *t, const double origin[2], double side, c
     CHECK(rep.meets_acute, "%s: meets_acute", name);
     /* compensated area sum == root box */
     const double *v = qtm_mesh_vertices(m);
-    const uint32_t *e = qtm_mesh_elements(m);
     size_t nt = qtm_mesh_num_elements(m), nv = qtm_mesh_num_vertices(m);
-    double sum = 0.0, comp = 0.0;
-    for (size_t k = 0; k < nt; k++) {
-        const double *a = &v[2 * e[3 * k]], *b = &v[2 * e[3 * k + 1]], *c = &v[2 * e[3 * k + 2]];
-        double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-        double s2 = sum + ar;
-        comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
-        sum = s2;
-    }
-    sum += comp;
+    double sum = tma_area_sum(m);
     CHECK(fabs(sum - side * side) <= 1e-12 * side * side, "%s: area %.17g vs %.17g", name, sum, side * side);
     /* the mesh stays inside the root box except for nothing: all vertices within it */
     int inside = 1;

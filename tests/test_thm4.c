@@ -53,23 +53,7 @@ static size_t run_k(const char *name, size_t n, double *p, int force_k)
         nt = qtm_mesh_num_elements(m);
         TMA_CHECK(qtm_mesh_num_input_vertices(m) == n, "%s: n_input", name);
         TMA_CHECK(memcmp(v, p, 2 * n * sizeof(double)) == 0, "%s: input points not bit-exact first vertices", name);
-        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-        for (size_t i = 0; i < nv; i++)
-            for (int a = 0; a < 2; a++) {
-                lo[a] = fmin(lo[a], v[2 * i + a]);
-                hi[a] = fmax(hi[a], v[2 * i + a]);
-            }
-        double box = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-        const uint32_t *e = qtm_mesh_elements(m);
-        double sum = 0.0, comp = 0.0;
-        for (size_t t = 0; t < nt; t++) {
-            const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
-            double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-            double s2 = sum + ar;
-            comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
-            sum = s2;
-        }
-        sum += comp;
+        double box = tma_bbox_area(m), sum = tma_area_sum(m);
         TMA_CHECK(fabs(sum - box) <= 1e-12 * box, "%s: area %.17g vs root box %.17g", name, sum, box);
         worst_aspect = fmax(worst_aspect, rep.quality.max_aspect);
         min_angle = fmin(min_angle, rep.quality.min_angle_deg);

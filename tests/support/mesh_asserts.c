@@ -47,25 +47,7 @@ tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, con
     TMA_CHECK(exact, "%s: input points not bit-exact first vertices", name);
     /* covers the root box: area sum equals the bounding box of the vertices */
     size_t nv = qtm_mesh_num_vertices(m), nt = qtm_mesh_num_elements(m);
-    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-    for (size_t i = 0; i < nv; i++)
-        for (int a = 0; a < 2; a++) {
-            lo[a] = fmin(lo[a], v[2 * i + a]);
-            hi[a] = fmax(hi[a], v[2 * i + a]);
-        }
-    double box = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-    /* Neumaier-compensated sum of signed areas (naive summation of ~1e6 terms of very
-     * different sizes loses more than 1e-12). */
-    const uint32_t *e = qtm_mesh_elements(m);
-    double sum = 0.0, comp = 0.0;
-    for (size_t t = 0; t < nt; t++) {
-        const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
-        double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-        double s2 = sum + ar;
-        comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
-        sum = s2;
-    }
-    sum += comp;
+    double box = tma_bbox_area(m), sum = tma_area_sum(m);
     TMA_CHECK(fabs(sum - box) <= 1e-12 * box, "%s: area %.17g vs root box %.17g", name, sum, box);
     TMA_CHECK(rep.num_boundary_edges > 0 && rep.num_unused_vertices == 0, "%s: unused vertices %zu", name,
               rep.num_unused_vertices);
@@ -83,4 +65,33 @@ tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, con
     qtm_input_free(in);
     qtm_context_free(ctx);
     return r;
+}
+
+double tma_area_sum(const qtm_mesh *m)
+{
+    const double *v = qtm_mesh_vertices(m);
+    const uint32_t *e = qtm_mesh_elements(m);
+    size_t nt = qtm_mesh_num_elements(m);
+    double sum = 0.0, comp = 0.0;
+    for (size_t t = 0; t < nt; t++) {
+        const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
+        double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+        double s2 = sum + ar;
+        comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
+        sum = s2;
+    }
+    return sum + comp;
+}
+
+double tma_bbox_area(const qtm_mesh *m)
+{
+    const double *v = qtm_mesh_vertices(m);
+    size_t nv = qtm_mesh_num_vertices(m);
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (size_t i = 0; i < nv; i++)
+        for (int a = 0; a < 2; a++) {
+            lo[a] = fmin(lo[a], v[2 * i + a]);
+            hi[a] = fmax(hi[a], v[2 * i + a]);
+        }
+    return (hi[0] - lo[0]) * (hi[1] - lo[1]);
 }

@@ -26,6 +26,12 @@ typedef struct tma_result {
  * relative, and aspect ratio <= aspect_bound. Prints one line. */
 tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
                               double aspect_bound);
+/* Sum of the signed triangle areas, Neumaier-compensated (naive summation of ~1e6
+ * terms of very different sizes loses more than 1e-12). */
+double tma_area_sum(const qtm_mesh *m);
+/* Area of the bounding box of the mesh's vertices (the root box for point meshes). */
+double tma_bbox_area(const qtm_mesh *m);
+
 /* Largest angle allowed (degrees, checked with 1e-9 slack); 180 = no bound. Smallest
  * angle required. Set before tma_mesh_and_check; reset by the caller. */
 extern double tma_max_angle, tma_min_angle;
