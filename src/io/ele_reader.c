@@ -86,17 +86,8 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
     unsigned long long header_line = lx->line_no;
     long long lo = nd->base, hi = (long long)nd->n - 1 + nd->base;
     for (size_t i = 0; i < (size_t)ne; i++) {
-        r = qtm_io_lex_next_data_line(lx);
-        if (r < 0) {
-            st = QTM_ERR_INPUT;
+        if ((st = qtm_io_lex_counted_line(lx, header_line, ne, i, "triangles")))
             goto done;
-        }
-        if (r == 0) {
-            lx->line_no++;
-            st = qtm_io_lex_error(lx, "unexpected end of file: the header (line %llu) promised "
-                                      "%lld triangles, found %zu", header_line, ne, i);
-            goto done;
-        }
         long long idx;
         if ((st = qtm_io_lex_int(lx, "triangle index", -9223372036854775807LL,
                                  9223372036854775807LL, &idx)))

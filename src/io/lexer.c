@@ -140,6 +140,20 @@ int qtm_io_lex_has_token(qtm_lexer *lx)
     return *lx->pos != '\0';
 }
 
+qtm_status qtm_io_lex_counted_line(qtm_lexer *lx, unsigned long long header_line, long long count,
+                                   size_t found, const char *what)
+{
+    int r = qtm_io_lex_next_data_line(lx);
+    if (r < 0)
+        return QTM_ERR_INPUT;
+    if (r == 0) {
+        lx->line_no++;
+        return qtm_io_lex_error(lx, "unexpected end of file: the header (line %llu) promised %lld %s, found %zu",
+                                header_line, count, what, found);
+    }
+    return QTM_OK;
+}
+
 int qtm_io_lex_next_data_line(qtm_lexer *lx)
 {
     for (;;) {

@@ -34,6 +34,11 @@ int qtm_io_lex_next_line(qtm_lexer *lx);
 /* Next line that has a token; blank and comment-only lines are skipped. Returns 1, 0 at
  * end of file, -1 on error. */
 int qtm_io_lex_next_data_line(qtm_lexer *lx);
+/* Item `found` (0-based) of `count` promised by the header at `header_line`: the next
+ * data line, or QTM_ERR_INPUT "unexpected end of file ... promised COUNT WHAT, found
+ * FOUND" (a read error is already recorded). */
+qtm_status qtm_io_lex_counted_line(qtm_lexer *lx, unsigned long long header_line, long long count,
+                                   size_t found, const char *what);
 /* Skips spaces; returns 1 if another token is on the line. */
 int qtm_io_lex_has_token(qtm_lexer *lx);
 

@@ -65,17 +65,8 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
     }
     unsigned long long header_line = lx->line_no;
     for (size_t i = 0; i < (size_t)n; i++) {
-        r = qtm_io_lex_next_data_line(lx);
-        if (r < 0) {
-            st = QTM_ERR_INPUT;
+        if ((st = qtm_io_lex_counted_line(lx, header_line, n, i, "points")))
             goto fail;
-        }
-        if (r == 0) {
-            lx->line_no++;
-            st = qtm_io_lex_error(lx, "unexpected end of file: the header (line %llu) promised "
-                                      "%lld points, found %zu", header_line, n, i);
-            goto fail;
-        }
         long long idx;
         if ((st = qtm_io_lex_int(lx, "point index", -9223372036854775807LL, 9223372036854775807LL,
                                  &idx)))
