@@ -52,7 +52,7 @@ typedef struct mesher {
     uint32_t *wpt;       /* ... and the input point each one moved to */
     uint8_t *mask;       /* split sides of each leaf, in walk order */
     size_t nleaves;
-    size_t vcur, wcur, leaf; /* walk-2 cursors */
+    size_t vcur, wcur;     /* walk-2 cursors */
     int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
     claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
