@@ -83,5 +83,8 @@ qtm_mesh *qtm__mesh_new(int dim, int npe, size_t nv, size_t ne);
 /* Grow helpers: return 0 on success, -1 out of memory. */
 int qtm__mesh_reserve_vertices(qtm_mesh *m, size_t nv);
 int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne);
+/* Appends triangle (a, b, c) to a triangle mesh (npe == 3), growing the array when
+ * full. Returns 0, or -1 out of memory. */
+int qtm__mesh_add_triangle(qtm_mesh *m, uint32_t a, uint32_t b, uint32_t c);
 
 #endif

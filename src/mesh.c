@@ -46,6 +46,17 @@ int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne)
     return 0;
 }
 
+int qtm__mesh_add_triangle(qtm_mesh *m, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (m->ne == m->ne_cap && qtm__mesh_reserve_elements(m, m->ne + 1))
+        return -1;
+    uint32_t *t = m->elems + 3 * m->ne++;
+    t[0] = a;
+    t[1] = b;
+    t[2] = c;
+    return 0;
+}
+
 void qtm_mesh_free(qtm_mesh *m)
 {
     if (!m)

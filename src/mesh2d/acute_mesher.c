@@ -240,14 +240,7 @@ static int new_vertex(abuild *b, double x, double y, uint32_t *id)
 
 static int emit(abuild *b, uint32_t p, uint32_t q, uint32_t r)
 {
-    qtm_mesh *m = b->m;
-    if (m->ne == m->ne_cap && qtm__mesh_reserve_elements(m, m->ne + 1))
-        return -1;
-    uint32_t *t = m->elems + 3 * m->ne++;
-    t[0] = p;
-    t[1] = q;
-    t[2] = r;
-    return 0;
+    return qtm__mesh_add_triangle(b->m, p, q, r);
 }
 
 /* Undeformed position of perimeter key k (units of 1/12 side) in the unit box. */

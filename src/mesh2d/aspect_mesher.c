@@ -189,14 +189,7 @@ qtm_key qtm__pm_position_key(const mesher *s, int L, qtm_key b, int p)
 
 int qtm__pm_emit(mesher *s, uint32_t a, uint32_t b, uint32_t c)
 {
-    qtm_mesh *m = s->m;
-    if (m->ne == m->ne_cap && qtm__mesh_reserve_elements(m, m->ne + 1))
-        return -1;
-    uint32_t *t = m->elems + 3 * m->ne++;
-    t[0] = a;
-    t[1] = b;
-    t[2] = c;
-    return 0;
+    return qtm__mesh_add_triangle(s->m, a, b, c);
 }
 
 typedef struct wentry {
