@@ -40,9 +40,6 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_a
 int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out);
 int cli_count(const char *cmd, const char *opt, const char *s, size_t *out);
 
-/* Frees an input with its PSLG part (qtm__input_free_pslg is idempotent, so this stays
- * right once qtm_input_free frees that part itself, as core.h says it should). */
-void cli_input_free(qtm_input *in);
 
 /* Reads an input file (.node or .poly). Returns a library status. */
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);

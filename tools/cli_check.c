@@ -105,7 +105,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     rc = stats_only || cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
 done:
     qtm_mesh_free(m);
-    cli_input_free(in);
+    qtm_input_free(in);
     qtm_context_free(ctx);
     return rc;
 }

@@ -242,7 +242,7 @@ int cli_mesh(int argc, char **argv)
                 qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), t1 - t0, t2 - t1, t4 - t3);
 done:
     qtm_mesh_free(m);
-    cli_input_free(in);
+    qtm_input_free(in);
     qtm_context_free(ctx);
     return rc;
 }

@@ -127,12 +127,6 @@ int cli_is_output_ext(const char *path)
            qtm_io_has_ext(path, ".edge") || qtm_io_has_ext(path, ".poly");
 }
 
-void cli_input_free(qtm_input *in)
-{
-    qtm__input_free_pslg(in);
-    qtm_input_free(in);
-}
-
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)
 {
     *out = NULL;
