@@ -40,7 +40,6 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_a
 int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out);
 int cli_count(const char *cmd, const char *opt, const char *s, size_t *out);
 
-
 /* Reads an input file (.node or .poly). Returns a library status. */
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);
 /* 1 when the extension is one the tool can write / read as input. */
