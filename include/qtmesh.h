@@ -43,6 +43,17 @@ typedef enum qtm_guarantee {
     QTM_GUARANTEE_ACUTE = 2     /* angles in [36.87, 80], aspect <= 5/3 [Thm 4] */
 } qtm_guarantee;
 
+/* What a point set without segments is meshed in (qtm_options.domain). A box or hull
+ * domain is meshed by the polygon mesher (Theorems 6-8, aspect guarantee only) as a
+ * PSLG: the boundary as segments with marker 1 through every input point on it, the
+ * other points as interior vertices (docs/pslg-input.md section 7). */
+typedef enum qtm_domain {
+    QTM_DOMAIN_ROOT = 0,        /* the whole root box of the quadtree (default) */
+    QTM_DOMAIN_BOX = 1,         /* the points' axis-aligned bounding box; its corners
+                                   are added after the input points when needed */
+    QTM_DOMAIN_HULL = 2         /* the points' convex hull (as Triangle meshes them) */
+} qtm_domain;
+
 /* Per-thread state: error message, allocation counters. */
 typedef struct qtm_context qtm_context;
 /* The input: points (and, later, segments and holes). */
@@ -118,6 +129,9 @@ typedef struct qtm_options {
     int coarsen;              /* 0: off (default); 1: remove Steiner vertices while
                                  keeping the guarantee (aspect and angle bounds,
                                  input points, the root box, max_size) */
+    int domain;               /* a qtm_domain, default QTM_DOMAIN_ROOT; box and hull
+                                 need a point set (no segments) and the aspect
+                                 guarantee, else QTM_ERR_USAGE */
 } qtm_options;
 /* Fills in the documented defaults. */
 QTM_API void qtm_options_init(qtm_options *opt);

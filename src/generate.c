@@ -4,6 +4,7 @@
 #include "mesh2d/acute_mesher.h"
 #include "mesh2d/aspect_mesher.h"
 #include "mesh2d/pslg_mesher.h"
+#include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
 #include <math.h>
 #include <stdlib.h>
@@ -17,6 +18,7 @@ void qtm_options_init(qtm_options *opt)
     opt->strict = 0;
     opt->max_size = 0.0;
     opt->coarsen = 0;
+    opt->domain = QTM_DOMAIN_ROOT;
 }
 
 typedef struct order_ctx {
@@ -114,6 +116,51 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     return QTM_OK;
 }
 
+/* A point set in its bounding box or convex hull: the deduplicated points with the
+ * boundary as a PSLG (src/pslg/domain_from_points.c), meshed by the polygon mesher.
+ * The mesh then reports the user's points (added box corners come after them). */
+static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    const char *name = opt->domain == QTM_DOMAIN_BOX ? "box" : "hull";
+    if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+        return qtm__fail(ctx, QTM_ERR_USAGE,
+                         "--domain %s: only the aspect-ratio guarantee is implemented for polygonal domains "
+                         "(Theorems 6-8); use --domain root for the nonobtuse and acute guarantees",
+                         name);
+    double *uniq = NULL;
+    uint32_t *map = NULL;
+    size_t nu = 0, ndup = 0, nadd = 0;
+    qtm_input *pg = NULL;
+    qtm_mesh *m = NULL;
+    qtm_status st = dedupe(ctx, in, opt, &uniq, &nu, &map, &ndup);
+    if (st == QTM_OK)
+        st = qtm_domain_from_points(ctx, opt->domain, nu, uniq, &pg, &nadd);
+    if (st == QTM_OK)
+        st = qtm_mesh_pslg(ctx, pg, opt, &m);
+    qtm_input_free(pg);
+    free(uniq);
+    if (st == QTM_OK && (m->n_input != nu + nadd || m->n_dup != 0)) {
+        st = qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: %zu input vertices in the %s mesh, expected %zu",
+                       m->n_input, name, nu + nadd);
+        qtm_mesh_free(m);
+    }
+    if (st != QTM_OK) {
+        free(map);
+        return st;
+    }
+    free(m->input_map);
+    m->input_map = map;
+    m->n_input = nu;
+    m->n_input_raw = in->n;
+    m->n_dup = ndup;
+    if (ndup)
+        qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
+    if (opt->coarsen)
+        qtm__warn(ctx, "--coarsen is not implemented for polygonal domains (--domain %s): not coarsened", name);
+    *out = m;
+    return QTM_OK;
+}
+
 qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
 {
     qtm_options defaults;
@@ -137,8 +184,12 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
                              in->pts[i]);
+    if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_BOX && opt->domain != QTM_DOMAIN_HULL)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "domain %d is not root (0), box (1) or hull (2)", opt->domain);
     if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0) {
         /* Theorems 6-8: polygonal domains (src/mesh2d/pslg_mesher.c) */
+        if (opt->domain != QTM_DOMAIN_ROOT)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "--domain applies to point sets; a .poly defines its own domain");
         if (opt->guarantee != QTM_GUARANTEE_ASPECT)
             return qtm__fail(ctx, QTM_ERR_USAGE,
                              "the input has segments: only the aspect-ratio guarantee is implemented for "
@@ -151,6 +202,8 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE &&
         opt->guarantee != QTM_GUARANTEE_ACUTE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
+    if (opt->domain != QTM_DOMAIN_ROOT)
+        return mesh_domain(ctx, in, opt, out);
     double *uniq = NULL;
     uint32_t *map = NULL;
     size_t nu = 0, ndup = 0;

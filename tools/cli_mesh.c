@@ -10,13 +10,13 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
-    {"coarsen", 0, 0, O_COARSEN},
+    {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},
     {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
@@ -37,6 +37,11 @@ static void mesh_help(FILE *f)
           "  --strict               duplicate input points are an error (default: merged)\n"
           "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
           "  --max-size H           no element edge longer than H\n"
+          "  --domain KIND          what a point set (.node) is meshed in: root (default: the\n"
+          "                         whole quadtree root box), box (the points' bounding box)\n"
+          "                         or hull (their convex hull, as Triangle does); box and\n"
+          "                         hull write BASE.edge (boundary, marker 1) with .node/.ele\n"
+          "                         and support only --guarantee aspect\n"
           "  --coarsen              remove Steiner vertices while every guarantee still holds\n"
           "                         (aspect and nonobtuse modes; about 25x fewer triangles on\n"
           "                         uniform points, several times slower)\n"
@@ -111,6 +116,18 @@ int cli_mesh(int argc, char **argv)
             else {
                 fprintf(stderr, "qtmesh mesh: --guarantee must be aspect, nonobtuse or acute, "
                                 "got '%s'\n", v);
+                return EXIT_USAGE;
+            }
+            break;
+        case O_DOMAIN:
+            if (strcmp(v, "root") == 0)
+                opt.domain = QTM_DOMAIN_ROOT;
+            else if (strcmp(v, "box") == 0)
+                opt.domain = QTM_DOMAIN_BOX;
+            else if (strcmp(v, "hull") == 0)
+                opt.domain = QTM_DOMAIN_HULL;
+            else {
+                fprintf(stderr, "qtmesh mesh: --domain must be root, box or hull, got '%s'\n", v);
                 return EXIT_USAGE;
             }
             break;

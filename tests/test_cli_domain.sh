@@ -1,0 +1,82 @@
+#!/bin/bash
+# qtmesh mesh --domain root|box|hull on a small point set whose box and hull are known:
+# the lattice points (i, j), i, j >= 0, i + j <= 8 (45 points, 9 on each hull edge,
+# the slanted one exactly) plus two interior points. Each mesh passes `qtmesh check
+# --input`; its area is the box (64) or hull (32) area; box and hull write BASE.edge
+# with marker 1 on every edge and the box corner (8, 8) as vertex 48; bad values and
+# conflicting options exit 2 (a collinear hull 1) and leave no output file.
+# Usage: bash test_cli_domain.sh QTMESH DATA_DIR
+Q=$1
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+say() { echo "FAIL: $*"; fail=1; }
+
+IN=$T/tri.node
+{
+    echo "47 2 0 0"
+    k=1
+    for j in 0 1 2 3 4 5 6 7 8; do
+        for i in 0 1 2 3 4 5 6 7 8; do
+            [ $((i + j)) -le 8 ] && { echo "$k $i $j"; k=$((k + 1)); }
+        done
+    done
+    echo "46 2.25 1.75"
+    echo "47 0.3 0.7"
+} >"$IN"
+
+# mesh area from the .node/.ele pair (awk sums in double precision)
+area() {
+    awk 'FNR == NR { if (FNR > 1 && $1 !~ /^#/) { x[$1] = $2; y[$1] = $3 } next }
+         FNR > 1 && $1 !~ /^#/ { a += (x[$3] - x[$2]) * (y[$4] - y[$2]) - (y[$3] - y[$2]) * (x[$4] - x[$2]) }
+         END { printf "%.12g\n", a / 2 }' "$1.node" "$1.ele"
+}
+
+for d in root box hull; do
+    "$Q" mesh "$IN" -o "$T/$d.ele" --domain $d --quiet 2>"$T/err" || { say "--domain $d"; cat "$T/err"; }
+    "$Q" check "$T/$d.ele" --input "$IN" >"$T/rep" || { say "check --domain $d"; cat "$T/rep"; }
+    grep -q "result: valid" "$T/rep" || say "--domain $d: check report"
+done
+"$Q" mesh "$IN" -o "$T/plain.ele" --quiet
+cmp -s "$T/plain.ele" "$T/root.ele" && cmp -s "$T/plain.node" "$T/root.node" || say "--domain root differs from the default"
+[ ! -e "$T/root.edge" ] || say "--domain root wrote an .edge file"
+A=$(area "$T/box");  [ "$A" = 64 ] || say "box area $A, expected 64"
+A=$(area "$T/hull"); [ "$A" = 32 ] || say "hull area $A, expected 32"
+for d in box hull; do
+    [ -s "$T/$d.edge" ] || { say "--domain $d: no $d.edge"; continue; }
+    awk 'NR == 1 { n = $1; next } $1 !~ /^#/ { c++; if ($4 != 1) bad++ }
+         END { exit !(c == n && c > 0 && bad == 0) }' "$T/$d.edge" || say "--domain $d: .edge markers"
+done
+# the box adds its missing corner (8, 8) right after the 47 input points
+awk '$1 == 48 { exit !($2 == 8 && $3 == 8) }' "$T/box.node" || say "box corner is not vertex 48"
+awk 'NR > 1 && $1 <= 47 { print $2, $3 }' "$T/hull.node" | cmp -s - <(awk 'NR > 1 { print $2, $3 }' "$IN") \
+    || say "hull mesh: input points are not the first vertices"
+# Gmsh output with the hull passes the checker too
+"$Q" mesh "$IN" -o "$T/hull.msh" --domain hull --stats --quiet >"$T/stats" || say "--domain hull .msh --stats"
+grep -q "result: valid" "$T/stats" || say "--stats report with --domain hull"
+
+expect_fail() { # expect_fail STATUS TEXT ARGS...: exit STATUS, TEXT on stderr, no output
+    local want=$1 text=$2
+    shift 2
+    rm -f "$T"/out*
+    "$Q" mesh "$@" -o "$T/out.ele" >/dev/null 2>"$T/err"
+    local rc=$?
+    [ $rc -eq "$want" ] || { say "mesh $*: exit $rc, expected $want"; cat "$T/err"; }
+    grep -q -- "$text" "$T/err" || { say "mesh $*: message lacks '$text'"; cat "$T/err"; }
+    ! ls "$T"/out* >/dev/null 2>&1 || say "mesh $*: output left behind"
+}
+expect_fail 2 "--domain must be root, box or hull" "$IN" --domain disk
+expect_fail 2 "" "$IN" --domain
+expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain hull --guarantee nonobtuse
+expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain box --guarantee acute
+{ echo "4 2 0 0"; echo "1 0 0"; echo "2 1 0"; echo "3 1 1"; echo "4 0 1"
+  echo "4 0"; echo "1 1 2"; echo "2 2 3"; echo "3 3 4"; echo "4 4 1"; echo "0"; } >"$T/sq.poly"
+expect_fail 2 "a .poly defines its own domain" "$T/sq.poly" --domain hull
+{ echo "3 2 0 0"; echo "1 0 0"; echo "2 1 1"; echo "3 2 2"; } >"$T/line.node"
+expect_fail 1 "collinear" "$T/line.node" --domain hull
+{ echo "3 2 0 0"; echo "1 2 0"; echo "2 2 1"; echo "3 2 3"; } >"$T/vline.node"
+expect_fail 1 "the box has no area" "$T/vline.node" --domain box
+"$Q" mesh --help | grep -q -- "--domain KIND" || say "--help lacks --domain"
+
+[ $fail -eq 0 ] && echo "test_cli_domain: all passed"
+exit $fail
