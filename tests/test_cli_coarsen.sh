@@ -13,6 +13,8 @@ for g in aspect nonobtuse; do
   "$bin" check "$tmp/coarse.msh" --input "$data/uniform_1e3.node" --require $req > "$tmp/check.txt" || { echo "FAIL: $g coarsened mesh fails check --require $req"; cat "$tmp/check.txt"; fail=1; }
   a=$(count "$tmp/plain.txt"); b=$(count "$tmp/coarse.txt")
   echo "$g: $a triangles, coarsened $b"
-  if [ -z "$a" ] || [ -z "$b" ] || [ $((b * 2)) -gt "$a" ]; then echo "FAIL: $g: coarsening did not halve the mesh"; fail=1; fi
+  # nonobtuse: the Theorem 2 mesh is already small (docs/theorem2.md), so a third less
+  num=2 den=1; [ $g = nonobtuse ] && num=3 den=2
+  if [ -z "$a" ] || [ -z "$b" ] || [ $((b * num)) -gt $((a * den)) ]; then echo "FAIL: $g: coarsening removed less than 1 - $den/$num of the mesh"; fail=1; fi
 done
 exit $fail

@@ -362,10 +362,11 @@ int main(int argc, char **argv)
 
     tma_max_angle = 90.0;
     p = tps_make_uniform(2000, 21);
-    pair("nonobtuse uniform 2000", 2000, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 1.8);
+    /* (floors relative to the Theorem 2 mesh, 2.3x smaller since its coarse constructions) */
+    pair("nonobtuse uniform 2000", 2000, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 1.5);
     free(p);
     p = tps_make_grid(30, &n);
-    pair("nonobtuse grid 30x30", n, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 2.5);
+    pair("nonobtuse grid 30x30", n, p, QTM_GUARANTEE_NONOBTUSE, 2.0, 2.2);
     free(p);
     tma_max_angle = 180.0;
 

@@ -9,6 +9,7 @@ typedef struct kd {
     const double *p;
     size_t *idx;
     unsigned char *axis; /* split axis per range midpoint */
+    int maxnorm;         /* distance max_a |u_a| instead of the Euclidean one */
 } kd;
 
 static double coord(const kd *t, size_t i, int a) { return t->p[i * (size_t)t->d + (size_t)a]; }
@@ -85,7 +86,7 @@ static void search(const kd *t, size_t lo, size_t hi, query *qu)
             double d2 = 0.0;
             for (int a = 0; a < t->d; a++) {
                 double u = coord(t, i, a) - qu->q[a];
-                d2 += u * u;
+                d2 = t->maxnorm ? (u * u > d2 ? u * u : d2) : d2 + u * u;
             }
             if (d2 < qu->best2 || (d2 == qu->best2 && i < qu->best)) {
                 qu->best2 = d2;
@@ -103,16 +104,16 @@ static void search(const kd *t, size_t lo, size_t hi, query *qu)
             nlo = mid + 1; nhi = hi; flo = lo; fhi = mid;
         }
         search(t, nlo, nhi, qu);
-        if (diff * diff > qu->best2)
+        if (diff * diff > qu->best2) /* a lower bound on both distances */
             return;
         lo = flo;
         hi = fhi;
     }
 }
 
-int qtm_nearest_neighbours(int d, size_t n, const double *pts, double *nn2, size_t *nn_idx)
+static int nearest(int d, size_t n, const double *pts, double *nn2, size_t *nn_idx, int maxnorm)
 {
-    kd t = {d, pts, malloc((n ? n : 1) * sizeof(size_t)), malloc(n ? n : 1)};
+    kd t = {d, pts, malloc((n ? n : 1) * sizeof(size_t)), malloc(n ? n : 1), maxnorm};
     if (!t.idx || !t.axis) {
         free(t.idx);
         free(t.axis);
@@ -132,4 +133,14 @@ int qtm_nearest_neighbours(int d, size_t n, const double *pts, double *nn2, size
     free(t.idx);
     free(t.axis);
     return 0;
+}
+
+int qtm_nearest_neighbours(int d, size_t n, const double *pts, double *nn2, size_t *nn_idx)
+{
+    return nearest(d, n, pts, nn2, nn_idx, 0);
+}
+
+int qtm_nearest_neighbours_max(int d, size_t n, const double *pts, double *nn2, size_t *nn_idx)
+{
+    return nearest(d, n, pts, nn2, nn_idx, 1);
 }

@@ -72,22 +72,24 @@ static qtm_status build_patterns(mesher *s)
 
 /* Required level from C1/C2: the leaf of point i must have side l with
  * nn > 2*sqrt(2)*l (strictly, with a relative margin against rounding, so no two points
- * can ever share a box around their warped corners). */
+ * can ever share a box around their warped corners). Theorem 2 uses the max-norm nn
+ * instead: the shifted construction with cell side h lies within 4h of its point in
+ * each axis, the coarse one with cell side h within 1.5h, and a region within nn/2 of
+ * its point keeps the regions of two points disjoint (docs/theorem2.md). */
 static double separation2(const mesher *s)
 {
-    /* Theorem 1: nn > 2 sqrt(2) l. Theorem 2: nn > 8 sqrt(2) h for the cell side h, so
-     * the construction regions (G and its ring, within 4 cells of the point in each
-     * axis) of two points are disjoint. */
-    return s->nonobtuse ? 128.0 : 8.0;
+    return s->nonobtuse ? 64.0 : 8.0; /* Theorem 2: nn_max > 8h */
 }
 
-static int required_level(const mesher *s, double nn2)
+#define COARSE_SEPARATION2 9.0 /* Theorem 2, coarse construction: nn_max > 3h */
+
+static int required_level(const mesher *s, double nn2, double sep2)
 {
     int L = 0, e;
     frexp(s->root.side, &e);
     while (L < s->root.finest) {
         double l = ldexp(qtm_root_box_side(&s->root, L), -e); /* in the units of nn2 */
-        if (separation2(s) * l * l * (1.0 + 1e-9) < nn2)
+        if (sep2 * l * l * (1.0 + 1e-9) < nn2)
             break;
         L++;
     }
@@ -100,6 +102,10 @@ static qtm_status refine(mesher *s)
     double *nn2 = malloc(n * sizeof *nn2);
     size_t *nni = malloc(n * sizeof *nni);
     s->level = malloc(n * sizeof *s->level);
+    if (s->nonobtuse) {
+        s->shift_from = malloc(n * sizeof *s->shift_from);
+        s->coarse_from = malloc(n * sizeof *s->coarse_from);
+    }
     s->pos = malloc(2 * n * sizeof *s->pos);
     /* Distances in units of the root side (scaling by a power of two is exact), so
      * squares neither overflow for coordinates near 1e300 nor underflow near 1e-300. */
@@ -108,7 +114,8 @@ static qtm_status refine(mesher *s)
     frexp(s->root.side, &scale_exp);
     for (size_t i = 0; scaled && i < 2 * n; i++)
         scaled[i] = ldexp(s->pts[i], -scale_exp);
-    if (!nn2 || !nni || !s->level || !s->pos || !scaled || qtm_nearest_neighbours(2, n, scaled, nn2, nni)) {
+    if (!nn2 || !nni || !s->level || !s->pos || !scaled || (s->nonobtuse && (!s->shift_from || !s->coarse_from)) ||
+        (s->nonobtuse ? qtm_nearest_neighbours_max : qtm_nearest_neighbours)(2, n, scaled, nn2, nni)) {
         free(nn2);
         free(nni);
         free(scaled);
@@ -131,7 +138,7 @@ static qtm_status refine(mesher *s)
         s->uniform_level = L;
     }
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
-        s->level[i] = required_level(s, nn2[i]);
+        s->level[i] = required_level(s, nn2[i], separation2(s));
         double l = ldexp(qtm_root_box_side(&s->root, s->level[i]), -scale_exp);
         if (!(separation2(s) * l * l * (1.0 + 1e-9) < nn2[i]))
             st = qtm__fail(s->ctx, QTM_ERR_INPUT,
@@ -140,6 +147,17 @@ static qtm_status refine(mesher *s)
                            i + 1, s->pts[2 * i], s->pts[2 * i + 1], nni[i] + 1, s->pts[2 * nni[i]],
                            s->pts[2 * nni[i] + 1], ldexp(sqrt(nn2[i]), scale_exp));
         qtm_root_locate(&s->root, s->pts + 2 * i, finest, s->pos + 2 * i);
+        if (st == QTM_OK && s->nonobtuse) {
+            /* Theorem 2: the coarsest level with a construction (qtm__pm_place) */
+            int64_t y[2], c[2];
+            s->shift_from[i] = s->level[i];
+            s->coarse_from[i] = required_level(s, nn2[i], COARSE_SEPARATION2);
+            for (int L = s->coarse_from[i]; L < s->shift_from[i]; L++)
+                if (qtm__pm_place(s, i, L, y, c) >= 0) {
+                    s->level[i] = L;
+                    break;
+                }
+        }
     }
     if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.2))
         st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
@@ -149,8 +167,9 @@ static qtm_status refine(mesher *s)
     }
     if (st == QTM_OK) {
         size_t bad = 0;
-        int rc = qtm_refine_points(&s->tree, n, s->pos, finest, s->level, s->nonobtuse ? 4 : 1, 1, s->uniform_level,
-                                   &bad);
+        int rc = s->nonobtuse ? qtm_refine_points_shaped(&s->tree, n, s->pos, finest, s->level, qtm__pm_block_shape, s,
+                                                         1, s->uniform_level, &bad)
+                              : qtm_refine_points(&s->tree, n, s->pos, finest, s->level, 1, 1, s->uniform_level, &bad);
         if (rc == -1)
             st = qtm__pm_nomem(s);
         else if (rc == -2)
@@ -508,6 +527,8 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     qtm_tree_free(&s.tree);
     free(s.pos);
     free(s.level);
+    free(s.shift_from);
+    free(s.coarse_from);
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
         return st;

@@ -11,22 +11,66 @@ static int cmp_claim(const void *a, const void *b)
     return x->anchor < y->anchor ? -1 : x->anchor > y->anchor;
 }
 
-/* Grid shifting (paper Sec. 3.1, Fig. 3b; docs/nonobtuse.md). The point's cell c (side
- * h, at the point's level) is the first or second cell of a square of side 2h in one of
- * the two groupings of cells per axis; we take the grouping in which the point is
- * central to its square, and y, the square's corner nearest the point, lies on an edge
- * of c. The four squares around y form G (4x4 cells), the Lemma 3 gadget; the ring of
- * cells around G is merged in pairs along G's sides into 2h x h rectangles, so that
- * G's boundary keeps only its corners and side midpoints. */
-static void cell_of_point(const mesher *s, size_t i, int64_t y[2], uint64_t c[2])
+/* Where point i's construction goes at level L (cell side h; docs/theorem2.md). Per
+ * axis u = the point's offset in its cell c, in [0, 1).
+ * Coarse (u in [1/4, 3/4) in both axes): y is the corner of c nearest the point and G is
+ * the 2x2 cells around y, the four surrounding boxes of Lemma 3 with l = h; no ring.
+ * Shifted (grid shifting, Fig. 3b): of the two groupings of cells into pairs per axis
+ * we take the one in which the point is central to its 2h square; y, the square's
+ * corner nearest the point, lies on an edge of c; G is the 4x4 cells around y (l = 2h)
+ * and the ring of cells around G is merged in pairs into 2h x h rectangles, so that G's
+ * boundary keeps only its corners and side midpoints.
+ * u is read from the point's exact integer position (qtm_root_locate), so the point is
+ * in the gadget's accepted region exactly; at the two finest levels, where those bits
+ * do not exist, the construction is shifted and u >= 1/2 is decided in floating point.
+ * The coarse construction is used from level coarse_from[i], the shifted one from
+ * shift_from[i]: the coarsest levels at which the region stays within nn / (2 sqrt 2) of
+ * the point (see refine() in aspect_mesher.c).
+ * Returns 1 for coarse, 0 for shifted, -1 for none at this level; y in level-L cell
+ * units, c the point's cell. */
+int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
 {
-    int L = s->level[i];
-    double h = qtm_root_box_side(&s->root, L);
+    const int fin = s->root.finest;
+    int q[2];
     for (int a = 0; a < 2; a++) {
-        c[a] = s->pos[2 * i + a] >> (s->root.finest - L);
-        double u = (s->pts[2 * i + a] - qtm_root_coord(&s->root, a, L, c[a])) / h;
-        y[a] = (int64_t)c[a] + (u >= 0.5 ? 0 : 1);
+        uint64_t p = s->pos[2 * i + a];
+        c[a] = (int64_t)(p >> (fin - L));
+        if (L + 2 <= fin) {
+            q[a] = (int)((p >> (fin - L - 2)) & 3); /* floor(4u) */
+        } else if (L + 1 <= fin) {
+            q[a] = (int)((p >> (fin - L - 1)) & 1) ? 3 : 0; /* only u >= 1/2 is known */
+        } else {
+            double h = qtm_root_box_side(&s->root, L);
+            double u = (s->pts[2 * i + a] - qtm_root_coord(&s->root, a, L, (uint64_t)c[a])) / h;
+            q[a] = u >= 0.5 ? 3 : 0;
+        }
     }
+    int coarse = (q[0] == 1 || q[0] == 2) && (q[1] == 1 || q[1] == 2) && L >= s->coarse_from[i];
+    if (!coarse && L < s->shift_from[i])
+        return -1;
+    for (int a = 0; a < 2; a++)
+        y[a] = c[a] + (coarse ? (q[a] >= 2) : (q[a] < 2));
+    return coarse;
+}
+
+/* The refinement block (qtm_block_shape) of point i at level L: the construction's
+ * cells are seeded, and they and the cells around them must not be split, so every
+ * construction cell is a leaf of level L with no split side. */
+int qtm__pm_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi)
+{
+    const mesher *s = user;
+    int64_t y[2], c[2];
+    int coarse = qtm__pm_place(s, i, L, y, c);
+    if (coarse < 0)
+        return 1;
+    int r = coarse ? 1 : 3; /* G (and ring): y - r .. y + r - 1 */
+    for (int a = 0; a < 2; a++) {
+        seed_lo[a] = (int)(y[a] - c[a]) - r;
+        seed_hi[a] = (int)(y[a] - c[a]) + r - 1;
+        chk_lo[a] = seed_lo[a] - 1;
+        chk_hi[a] = seed_hi[a] + 1;
+    }
+    return 0;
 }
 
 static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
@@ -37,15 +81,34 @@ static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
 
 qtm_status qtm__pm_build_claims(mesher *s)
 {
-    s->claims = malloc(32 * s->n * sizeof *s->claims);
+    size_t total = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        int64_t y[2], c[2];
+        total += qtm__pm_place(s, i, s->level[i], y, c) == 1 ? 4 : 32;
+    }
+    s->claims = malloc((total ? total : 1) * sizeof *s->claims);
     if (!s->claims)
         return qtm__pm_nomem(s);
     size_t k = 0;
     for (size_t i = 0; i < s->n; i++) {
-        int64_t y[2];
-        uint64_t c[2];
-        cell_of_point(s, i, y, c);
+        int64_t y[2], c[2];
         int L = s->level[i];
+        int coarse = qtm__pm_place(s, i, L, y, c);
+        if (coarse < 0)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no construction", i + 1);
+        if (coarse) { /* G is cells y-1 .. y per axis */
+            for (int j = 0; j < 2; j++)
+                for (int a = 0; a < 2; a++) {
+                    claim *cl = &s->claims[k++];
+                    cl->anchor = cell_anchor(s, L, y[0] - 1 + a, y[1] - 1 + j);
+                    cl->point = (uint32_t)i;
+                    cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
+                    cl->side = 0;
+                    cl->level = (uint8_t)L;
+                    cl->anchor_used = a == 0 || j == 0; /* not y, G's centre */
+                }
+            continue;
+        }
         /* G: cells y-2 .. y+1 per axis. */
         for (int j = 0; j < 4; j++)
             for (int a = 0; a < 4; a++) {
@@ -76,7 +139,6 @@ qtm_status qtm__pm_build_claims(mesher *s)
                 cl->level = (uint8_t)L;
                 cl->anchor_used = (uint8_t)used;
             }
-        (void)c;
     }
     s->nclaims = k;
     qsort(s->claims, k, sizeof *s->claims, cmp_claim);
@@ -123,17 +185,21 @@ qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
 {
     size_t i = cl->point;
     int L = cl->level;
-    int64_t y[2];
-    uint64_t c[2];
-    cell_of_point(s, i, y, c);
-    double h = qtm_root_box_side(&s->root, L), lp = 2.0 * h; /* surrounding box side */
+    int64_t y[2], c[2];
+    int64_t u = qtm__pm_place(s, i, L, y, c) == 1 ? 1 : 2; /* surrounding box side in cells */
+    double h = qtm_root_box_side(&s->root, L), lp = (double)u * h;
     double yc[2] = {qtm_root_coord(&s->root, 0, L, (uint64_t)y[0]), qtm_root_coord(&s->root, 1, L, (uint64_t)y[1])};
     double rel[2];
-    for (int a = 0; a < 2; a++) { /* in [1/4, 1/2] up to rounding: clamp for the contract */
+    for (int a = 0; a < 2; a++) {
+        /* |rel| is in [1/4, 1/2] exactly (qtm__pm_place; rounding is monotone and the
+         * ends are representable), so the gadget refuses only on a bug. At the finest
+         * level the placement was decided in floating point: clamp. */
         rel[a] = (s->pts[2 * i + a] - yc[a]) / lp;
-        double m = fabs(rel[a]), sg = rel[a] < 0 ? -1.0 : 1.0;
-        m = m < 0.25 ? 0.25 : m > 0.5 ? 0.5 : m;
-        rel[a] = sg * m;
+        if (L >= s->root.finest) {
+            double m = fabs(rel[a]), sg = rel[a] < 0 ? -1.0 : 1.0;
+            m = m < 0.25 ? 0.25 : m > 0.5 ? 0.5 : m;
+            rel[a] = sg * m;
+        }
     }
     int quadrant = rel[0] > 0 ? (rel[1] > 0 ? 0 : 3) : (rel[1] > 0 ? 1 : 2);
     double gp[QTM_NONOBTUSE_NPTS][2];
@@ -143,7 +209,7 @@ qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
     uint32_t id[QTM_NONOBTUSE_NPTS];
     for (int k = 0; k < np; k++) {
         if (k < QTM_NONOBTUSE_NBOUNDARY) { /* G's corners and side midpoints: grid points */
-            if (grid_id(s, L, y[0] + (int64_t)(2 * gp[k][0]), y[1] + (int64_t)(2 * gp[k][1]), &id[k]))
+            if (grid_id(s, L, y[0] + u * (int64_t)gp[k][0], y[1] + u * (int64_t)gp[k][1], &id[k]))
                 return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing gadget vertex");
         } else if (k == 8) {
             id[k] = (uint32_t)i;

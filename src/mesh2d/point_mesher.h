@@ -55,6 +55,8 @@ typedef struct mesher {
     size_t vcur, wcur;     /* walk-2 cursors */
     int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
+    int *shift_from;     /* nonobtuse: coarsest level of each point's shifted construction */
+    int *coarse_from;    /* ... and of its coarse construction (qtm__pm_place) */
     claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
     size_t nclaims, ccur;
 } mesher;
@@ -67,6 +69,8 @@ qtm_key qtm__pm_position_key(const mesher *s, int L, qtm_key b, int p);
 int qtm__pm_emit(mesher *s, uint32_t a, uint32_t b, uint32_t c);
 
 /* Theorem 2 (nonobtuse_construction.c). */
+int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2]);
+int qtm__pm_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi);
 qtm_status qtm__pm_build_claims(mesher *s);
 const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor);
 qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl);

@@ -14,23 +14,24 @@ qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L)
     return qtm_key_encode(d, x);
 }
 
-/* Visits the boxes of the (2r+1)^d block around b at level L that lie inside the root:
- * fn returns non-zero to stop (that value is returned). */
+/* Visits the boxes of the block [b + lo, b + hi] (per axis, in boxes of level L) that
+ * lie inside the root: fn returns non-zero to stop (that value is returned). */
 typedef int (*block_fn)(qtm_tree *t, int L, qtm_key q, size_t *hints);
 
-static int for_block(qtm_tree *t, int L, qtm_key b, int r, block_fn fn, size_t *hints)
+static int for_block(qtm_tree *t, int L, qtm_key b, const int *lo, const int *hi, block_fn fn, size_t *hints)
 {
     const int d = t->d;
     uint64_t x[QTM_MAX_DIM], y[QTM_MAX_DIM];
     qtm_key_decode(d, b, x);
     const uint64_t side = L >= 64 ? ~0ULL : (1ULL << L);
-    int w = 2 * r + 1, nb = 1;
+    int nb = 1;
     for (int a = 0; a < d; a++)
-        nb *= w;
+        nb *= hi[a] - lo[a] + 1;
     for (int c = 0; c < nb; c++) {
         int cc = c, inside = 1;
         for (int a = 0; a < d; a++) {
-            int64_t o = cc % w - r;
+            int w = hi[a] - lo[a] + 1;
+            int64_t o = cc % w + lo[a];
             cc /= w;
             if ((o < 0 && x[a] < (uint64_t)(-o)) || (o > 0 && x[a] + (uint64_t)o >= side))
                 inside = 0;
@@ -54,8 +55,44 @@ static int seed_fn(qtm_tree *t, int L, qtm_key q, size_t *hints)
     return L >= 1 && qtm_tree_add_node(t, L, q) ? -1 : 0;
 }
 
+typedef struct radius_shape {
+    int r;
+} radius_shape;
+
+static int radius_block(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi)
+{
+    (void)i;
+    (void)L;
+    const radius_shape *rs = user;
+    for (int a = 0; a < QTM_MAX_DIM; a++) {
+        seed_lo[a] = chk_lo[a] = -rs->r;
+        seed_hi[a] = chk_hi[a] = rs->r;
+    }
+    return 0;
+}
+
 int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
                       int balance, int uniform_level, size_t *bad)
+{
+    radius_shape rs = {radius};
+    return qtm_refine_points_shaped(t, n, pos, finest, level, radius_block, &rs, balance, uniform_level, bad);
+}
+
+/* seed: makes the seed boxes of point i's block at level L nodes (-1 out of memory);
+ * otherwise returns non-zero when one of its checked boxes is split or the point has
+ * no block at level L. */
+static int point_block(qtm_tree *t, const uint64_t *p, int finest, size_t i, int L, qtm_block_shape shape, void *user,
+                       int seed, size_t *hints)
+{
+    int slo[QTM_MAX_DIM], shi[QTM_MAX_DIM], clo[QTM_MAX_DIM], chi[QTM_MAX_DIM];
+    if (shape(user, i, L, slo, shi, clo, chi))
+        return seed ? 0 : 1;
+    qtm_key b = qtm_point_box(t->d, p, finest, L);
+    return seed ? for_block(t, L, b, slo, shi, seed_fn, hints) : for_block(t, L, b, clo, chi, is_split_fn, hints);
+}
+
+int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
+                             void *user, int balance, int uniform_level, size_t *bad)
 {
     const int d = t->d;
     unsigned char *raised = calloc(n ? n : 1, 1);
@@ -75,7 +112,7 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
         for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))) && rc == 0; k++)
             rc = qtm_tree_add_split(t, uniform_level - 1, k);
     for (size_t i = 0; i < n && rc == 0; i++)
-        rc = for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn, hints);
+        rc = point_block(t, pos + i * (size_t)d, finest, i, level[i], shape, user, 1, hints);
     /* Rounds: close (incrementally), raise every point whose block is split, seed the
      * blocks of the raised points, until no point moves. Seeds accumulate, so each
      * tree contains the previous one and levels only grow. */
@@ -88,7 +125,7 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
         for (size_t k = 0; k < n && rc == 0; k++) {
             size_t i = order[k];
             const uint64_t *p = pos + i * (size_t)d;
-            if (!for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn, hints))
+            if (!point_block(t, p, finest, i, level[i], shape, user, 0, hints))
                 continue;
             changed = 1;
             raised[i] = 1;
@@ -101,15 +138,14 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
                     break;
                 }
                 level[i]++;
-            } while (for_block(t, level[i], qtm_point_box(d, p, finest, level[i]), radius, is_split_fn, hints));
+            } while (point_block(t, p, finest, i, level[i], shape, user, 0, hints));
         }
         if (rc || !changed)
             break;
         for (size_t i = 0; i < n && rc == 0; i++)
             if (raised[i]) {
                 raised[i] = 0;
-                rc = for_block(t, level[i], qtm_point_box(d, pos + i * (size_t)d, finest, level[i]), radius, seed_fn,
-                               hints);
+                rc = point_block(t, pos + i * (size_t)d, finest, i, level[i], shape, user, 1, hints);
             }
     }
     free(raised);

@@ -24,6 +24,15 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
 /* uniform_level > 0: additionally every box of that level is a node (a uniform upper
  * bound on box size, for a user size field). */
 
+/* A block of any shape: for point i at level L, shape writes per axis the offsets (in
+ * boxes of level L, relative to the point's box) of the boxes to seed as nodes,
+ * [seed_lo, seed_hi], and of those that must not be split, [chk_lo, chk_hi]; a point is
+ * raised while one of the latter is split, or while shape returns non-zero (no block at
+ * that level). The shape may change with L; the initial levels must have a block. */
+typedef int (*qtm_block_shape)(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi);
+int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
+                             void *user, int balance, int uniform_level, size_t *bad);
+
 /* Key of the level-L box containing point i. */
 qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L);
 
