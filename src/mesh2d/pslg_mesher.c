@@ -114,6 +114,13 @@ typedef struct pm {
     int pass;              /* repair pass (for messages) */
     int acute_miss;        /* bound_fail reported "not supported yet" */
     double sep2;           /* (separation / side)^2 of C1 and C3 */
+    /* repair passes (run): each leaf's grid vertices, found once (lvn[i] = 0: not yet),
+     * and what the evaluation-only passes need to redo only the leaves that change */
+    uint32_t *lvid;        /* 8 per leaf */
+    unsigned char *lvn;
+    int build;             /* this pass makes the mesh (else only checks the bound) */
+    unsigned char *lfail;  /* per leaf: a triangle missed the bound when last evaluated */
+    unsigned char *vdirty; /* per vstate: moved or retagged by this pass's warp */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -562,9 +569,15 @@ static uint32_t grid_vertex(pm *s, double x, double y)
 }
 
 /* The leaf's grid vertices, counterclockwise from the lower-left corner (midpoints of
- * split sides included). Returns their number or -1 (OOM). */
-static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8], int posn[8])
+ * split sides included), looked up once per leaf: vstates are numbered in the order
+ * first seen, which breaks ties in the warp. Returns their number or -1 (OOM). */
+static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8])
 {
+    size_t li = (size_t)(f - s->lv);
+    if (s->lvn[li]) { /* cached (the same vertices every pass) */
+        memcpy(vid, s->lvid + 8 * li, s->lvn[li] * sizeof *vid);
+        return s->lvn[li];
+    }
     uint64_t x[2];
     qtm_key_decode(2, f->k, x);
     int n = 0;
@@ -576,9 +589,10 @@ static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8], int posn[8])
         uint32_t v = grid_vertex(s, gx, gy);
         if (v == UINT32_MAX)
             return -1;
-        vid[n] = v;
-        posn[n++] = p;
+        vid[n++] = v;
     }
+    memcpy(s->lvid + 8 * li, vid, (size_t)n * sizeof *vid);
+    s->lvn[li] = (unsigned char)n;
     return n;
 }
 
@@ -678,8 +692,7 @@ static qtm_status warp(pm *s)
         if (f->c0 == f->c1)
             continue;
         uint32_t vid[8];
-        int posn[8];
-        int n = leaf_grid(s, f, vid, posn);
+        int n = leaf_grid(s, f, vid);
         if (n < 0) {
             free(es);
             return nomem(s);
@@ -858,6 +871,91 @@ static qtm_status bound_fail(pm *s, const double *a, const double *b, const doub
                      cx, cy, asp, ang, s->amax, s->angmin, s->pass);
 }
 
+/* Repair after a triangle (corners tri3, indices into idx) missed the bound: forbid
+ * the snapped vertex of this triangle that moved farthest, or release one. */
+static void repair_blame(pm *s, const pvert *pv, const int *idx, int n, const int tri3[3])
+{
+    /* repair: forbid the snapped vertex of this triangle that moved farthest */
+    int32_t bestv = -1;
+    double bd = -1;
+    for (int e = 0; e < 3; e++) {
+        int q = tri3[e];
+        if (q >= n || pv[idx[q]].grid < 0)
+            continue;
+        vstate *w = &s->vs[pv[idx[q]].grid];
+        if (w->tag < 0 || w->forbid)
+            continue;
+        /* (a vertex released below is never forbidden again) */
+        double d = fabs(w->x - w->ox) + fabs(w->y - w->oy);
+        if (d > bd) {
+            bd = d;
+            bestv = pv[idx[q]].grid;
+        }
+    }
+    if (bestv >= 0) {
+        s->vs[bestv].forbid = 1;
+        s->nforbid++;
+    } else {
+        /* no snapped vertex to blame: release a forbidden one of this
+         * triangle (an earlier repair kept it off a segment it should be on) */
+        int released = 0;
+        for (int e = 0; e < 3 && !released; e++) {
+            int q = tri3[e];
+            if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].forbid == 1) {
+                s->vs[pv[idx[q]].grid].forbid = 2;
+                released = 1;
+            }
+        }
+        for (int e = 0; e < 3 && !released; e++) {
+            int q = tri3[e];
+            if (q >= n || pv[idx[q]].grid >= 0)
+                continue;
+            uint32_t ends[2] = {pv[idx[q]].ea, pv[idx[q]].eb};
+            for (int k = 0; k < 2 && !released; k++)
+                if (s->vs[ends[k]].forbid == 1) {
+                    s->vs[ends[k]].forbid = 2;
+                    released = 1;
+                }
+        }
+        for (int e = 0; e < 3 && !released; e++) {
+            /* nothing to release: ask a free corner of it to move onto a segment */
+            int q = tri3[e];
+            if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].tag == TAG_FREE &&
+                s->vs[pv[idx[q]].grid].forbid == 0) {
+                s->vs[pv[idx[q]].grid].forbid = 3;
+                released = 1;
+            }
+        }
+        s->nforbid += (size_t)released;
+    }
+}
+
+/* Evaluation-only pass: the bound test of emit_piece on the piece's own coordinates
+ * (equal to the mesh vertices' coordinates, which are looked up by them). */
+static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, int (*tri)[3], int nt,
+                              const double cxy[2])
+{
+    for (int t = 0; t < nt; t++) {
+        double P3[3][2];
+        for (int e = 0; e < 3; e++) {
+            int q = tri[t][e];
+            P3[e][0] = q < n ? pv[idx[q]].x : cxy[0];
+            P3[e][1] = q < n ? pv[idx[q]].y : cxy[1];
+        }
+        double asp = qtm_tri_aspect(P3[0], P3[1], P3[2]), ang[3];
+        qtm_tri_angles(P3[0], P3[1], P3[2], ang);
+        double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+        if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9)) {
+            if (!s->collect)
+                return bound_fail(s, P3[0], P3[1], P3[2], asp, mn);
+            s->nfail++;
+            repair_blame(s, pv, idx, n, tri[t]);
+            return QTM_OK;
+        }
+    }
+    return QTM_OK;
+}
+
 /* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside. */
 static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *idx, int n, double x0, double y0,
                              double h)
@@ -961,6 +1059,8 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
                          "internal error: a face near (%.17g, %.17g) straddles a segment", cen[0], cen[1]);
     if (in == 0)
         return QTM_OK;
+    if (!s->build)
+        return check_piece(s, pv, idx, n, tri, nt, cxy);
     double attr = 0;
     qtm_pslg_region(s->g, cen, &attr, NULL);
     uint32_t id[QTM_POLY_MAX + 1];
@@ -991,60 +1091,8 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9)) {
             if (!s->collect)
                 return bound_fail(s, a, b, c3, asp, mn);
-            /* repair: forbid the snapped vertex of this triangle that moved farthest */
             s->nfail++;
-            int32_t bestv = -1;
-            double bd = -1;
-            for (int e = 0; e < 3; e++) {
-                int q = tri[t][e];
-                if (q >= n || pv[idx[q]].grid < 0)
-                    continue;
-                vstate *w = &s->vs[pv[idx[q]].grid];
-                if (w->tag < 0 || w->forbid)
-                    continue;
-                /* (a vertex released below is never forbidden again) */
-                double d = fabs(w->x - w->ox) + fabs(w->y - w->oy);
-                if (d > bd) {
-                    bd = d;
-                    bestv = pv[idx[q]].grid;
-                }
-            }
-            if (bestv >= 0) {
-                s->vs[bestv].forbid = 1;
-                s->nforbid++;
-            } else {
-                /* no snapped vertex to blame: release a forbidden one of this
-                 * triangle (an earlier repair kept it off a segment it should be on) */
-                int released = 0;
-                for (int e = 0; e < 3 && !released; e++) {
-                    int q = tri[t][e];
-                    if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].forbid == 1) {
-                        s->vs[pv[idx[q]].grid].forbid = 2;
-                        released = 1;
-                    }
-                }
-                for (int e = 0; e < 3 && !released; e++) {
-                    int q = tri[t][e];
-                    if (q >= n || pv[idx[q]].grid >= 0)
-                        continue;
-                    uint32_t ends[2] = {pv[idx[q]].ea, pv[idx[q]].eb};
-                    for (int k = 0; k < 2 && !released; k++)
-                        if (s->vs[ends[k]].forbid == 1) {
-                            s->vs[ends[k]].forbid = 2;
-                            released = 1;
-                        }
-                }
-                for (int e = 0; e < 3 && !released; e++) {
-                    /* nothing to release: ask a free corner of it to move onto a segment */
-                    int q = tri[t][e];
-                    if (q < n && pv[idx[q]].grid >= 0 && s->vs[pv[idx[q]].grid].tag == TAG_FREE &&
-                        s->vs[pv[idx[q]].grid].forbid == 0) {
-                        s->vs[pv[idx[q]].grid].forbid = 3;
-                        released = 1;
-                    }
-                }
-                s->nforbid += (size_t)released;
-            }
+            repair_blame(s, pv, idx, n, tri[t]);
             return QTM_OK;
         }
         s->worst_aspect = fmax(s->worst_aspect, asp);
@@ -1086,8 +1134,7 @@ static int cmp_proj(const void *a, const void *b)
 static qtm_status mesh_leaf(pm *s, const leaf *f)
 {
     uint32_t vid[8];
-    int posn[8];
-    int n = leaf_grid(s, f, vid, posn);
+    int n = leaf_grid(s, f, vid);
     if (n < 0)
         return nomem(s);
     double x0, y0, h;
@@ -1262,6 +1309,25 @@ static qtm_status finish_edges(pm *s)
     return QTM_OK;
 }
 
+/* A new empty mesh holding the input vertices (numbered first). */
+static qtm_status begin_mesh(pm *s)
+{
+    qtm_mesh_free(s->m);
+    s->m = NULL;
+    phash_free(&s->mv);
+    s->neg = 0;
+    s->attr_cap = 0;
+    s->worst_aspect = 0;
+    s->worst_angle = 180;
+    s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
+    if (!s->m)
+        return nomem(s);
+    for (size_t u = 0; u < s->nu; u++)
+        if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
+    return QTM_OK;
+}
+
 static qtm_status run(pm *s)
 {
     const qtm_pslg *g = s->g;
@@ -1308,38 +1374,80 @@ static qtm_status run(pm *s)
                          s->nl / 8, s->opt->max_vertices);
     /* Repair passes: a triangle that misses the bound forbids the snapped vertex that
      * moved farthest (the crossing then moves the other endpoint of its edge), and the
-     * warping and faces are redone; the last pass fails on the first miss. */
+     * warping and faces are redone; the last pass fails on the first miss. A leaf's
+     * faces depend only on the positions and tags of its grid vertices, and the
+     * forbid flags only on the misses in leaf order; so after the first pass only the
+     * leaves with a changed vertex or a miss last time are redone, without making the
+     * mesh, and one more pass makes it: the same result as redoing everything. */
+    s->lvid = malloc(8 * (s->nl ? s->nl : 1) * sizeof *s->lvid);
+    s->lvn = calloc(s->nl ? s->nl : 1, 1);
+    s->lfail = calloc(s->nl ? s->nl : 1, 1);
+    if (!s->lvid || !s->lvn || !s->lfail)
+        return nomem(s);
+    double *prev = NULL; /* x, y, tag of each vstate after the previous warp */
     int strict = 0;
     for (int pass = 0;; pass++) {
         s->collect = !strict;
         s->pass = pass;
+        s->build = pass == 0;
         s->nfail = s->nforbid = 0;
-        qtm_mesh_free(s->m);
-        s->m = NULL;
-        phash_free(&s->mv);
-        s->neg = 0;
-        s->attr_cap = 0;
-        s->worst_aspect = 0;
-        s->worst_angle = 180;
+        if (pass > 0) {
+            free(prev);
+            prev = malloc(3 * (s->nvs ? s->nvs : 1) * sizeof *prev);
+            unsigned char *vd = realloc(s->vdirty, s->nvs ? s->nvs : 1);
+            if (!prev || !vd) {
+                free(prev);
+                if (vd)
+                    s->vdirty = vd;
+                return nomem(s);
+            }
+            s->vdirty = vd;
+            for (size_t i = 0; i < s->nvs; i++) {
+                prev[3 * i] = s->vs[i].x;
+                prev[3 * i + 1] = s->vs[i].y;
+                prev[3 * i + 2] = s->vs[i].tag;
+            }
+        }
         st = warp(s);
-        if (st != QTM_OK)
-            return st;
-        s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
-        if (!s->m)
-            return nomem(s);
-        for (size_t u = 0; u < s->nu; u++)
-            if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
-                return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
-        if (qtm__progress(s->ctx, "triangulate", 0.6))
-            return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
-        for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
+        if (st == QTM_OK && pass > 0)
+            for (size_t i = 0; i < s->nvs; i++) {
+                const vstate *w = &s->vs[i];
+                s->vdirty[i] = memcmp(&w->x, prev + 3 * i, sizeof w->x) || memcmp(&w->y, prev + 3 * i + 1, sizeof w->y) ||
+                               w->tag != (int32_t)prev[3 * i + 2];
+            }
+        if (st == QTM_OK)
+            st = pass == 0 ? begin_mesh(s) : QTM_OK;
+        if (st == QTM_OK && qtm__progress(s->ctx, "triangulate", 0.6))
+            st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        for (size_t i = 0; i < s->nl && st == QTM_OK; i++) {
+            int redo = pass == 0 || s->lfail[i] || !s->lvn[i];
+            for (int k = 0; k < s->lvn[i] && !redo; k++)
+                redo = s->vdirty[s->lvid[8 * i + k]];
+            if (!redo)
+                continue;
+            size_t nf = s->nfail;
             st = mesh_leaf(s, &s->lv[i]);
-        if (st != QTM_OK)
+            s->lfail[i] = s->nfail > nf;
+        }
+        if (st != QTM_OK) {
+            free(prev);
             return st;
+        }
         if (s->nfail == 0)
             break;
         if (s->nforbid == 0 || pass >= 40)
             strict = 1; /* no progress: the next pass reports the miss */
+    }
+    free(prev);
+    if (!s->build) {
+        /* the faces of the last evaluation, now with the mesh */
+        s->build = 1;
+        st = begin_mesh(s);
+        for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
+            st = mesh_leaf(s, &s->lv[i]);
+        if (st == QTM_OK && s->nfail)
+            st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: the repair passes disagree on %zu triangles",
+                           s->nfail);
     }
     if (st == QTM_OK)
         st = finish_edges(s);
@@ -1398,6 +1506,10 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     free(s.cand);
     free(s.vs);
     free(s.eg);
+    free(s.lvid);
+    free(s.lvn);
+    free(s.lfail);
+    free(s.vdirty);
     phash_free(&s.grid);
     phash_free(&s.mv);
     if (s.tree.split)
