@@ -176,7 +176,9 @@ static void test_files(qtm_context *ctx, const char *data)
             if (has_angle)
                 CHECK(fabs(g->min_angle_domain - angle) <= 1e-9, "%s: min angle %.17g, "
                       "expected %.17g", e->d_name, g->min_angle_domain, angle);
-            if (strcmp(e->d_name, "degree6_interface.poly") != 0)
+            /* the crossing number counts interface segments: no oracle there */
+            if (strcmp(e->d_name, "degree6_interface.poly") != 0 &&
+                strcmp(e->d_name, "two_regions.poly") != 0)
                 check_locate_oracle(in, g, e->d_name);
             printf("%-22s area %.15g  min domain angle %.4g (all %.4g)  faces %zu\n",
                    e->d_name, g->domain_area, g->min_angle_domain, g->min_angle_all,

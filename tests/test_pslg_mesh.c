@@ -1,20 +1,14 @@
 /* Theorems 6-8 (polygonal domains): qtm_generate on .poly inputs. For each case the
  * mesh is either produced and checked, or refused with the expected status and
- * message (asserted, so a regression in either direction shows):
- *  - qtm_check_mesh: valid, conforming, every input vertex a vertex (bit-exact);
- *  - every input segment is a chain of mesh edges from one endpoint to the other
- *    whose vertices lie on the segment (to 1e-12 of its length: vertices placed on a
- *    slanted segment are rounded to doubles, exact collinearity is not representable)
- *    and every chain edge is in the mesh's edge list with the segment's marker;
- *  - every triangle's centroid strictly inside the domain (exact point location);
- *  - meshed area == domain area to 1e-12 relative (compensated sums);
- *  - angles >= min(18.4, beta) and aspect <= max(5, 1/sin beta).
+ * message (asserted, so a regression in either direction shows). The checks
+ * (support/pslg_checks.h): valid and conforming (independent checker), input vertices
+ * bit-exact, segments as marked edge chains, triangles inside the domain, area ==
+ * domain area to 1e-12, angles >= min(18.4, beta), aspect <= max(5, 1/sin beta),
+ * region attributes and region max_area per triangle.
  * argv[1] = tests/data. */
 #include "core.h"
-#include "check/mesh_check.h"
-#include "geom/tri_quality.h"
 #include "io/poly_reader.h"
-#include "pslg/pslg.h"
+#include "pslg_checks.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,105 +26,6 @@ static int failures;
             }                                                                          \
         }                                                                              \
     } while (0)
-
-typedef struct ksum {
-    double s, c;
-} ksum;
-static void kadd(ksum *k, double x)
-{
-    double t = k->s + x;
-    if (fabs(k->s) >= fabs(x))
-        k->c += (k->s - t) + x;
-    else
-        k->c += (x - t) + k->s;
-    k->s = t;
-}
-
-typedef struct adj {
-    uint32_t *start, *nb;
-} adj;
-
-static int cmp_u64(const void *a, const void *b)
-{
-    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-    return x < y ? -1 : x > y;
-}
-
-/* Segment chains: walk from a towards b along mesh edges whose far vertex is on ab. */
-static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *m)
-{
-    size_t nv = m->nv, ne = m->ne;
-    uint32_t *deg = calloc(nv + 1, sizeof *deg);
-    uint32_t *nb = malloc(6 * ne * sizeof *nb);
-    uint64_t *ek = malloc((m->nedges ? m->nedges : 1) * sizeof *ek);
-    for (size_t t = 0; t < ne; t++)
-        for (int e = 0; e < 3; e++)
-            deg[m->elems[3 * t + e] + 1] += 2;
-    for (size_t v = 0; v < nv; v++)
-        deg[v + 1] += deg[v];
-    uint32_t *fill = malloc((nv + 1) * sizeof *fill);
-    memcpy(fill, deg, (nv + 1) * sizeof *fill);
-    for (size_t t = 0; t < ne; t++)
-        for (int e = 0; e < 3; e++) {
-            uint32_t a = m->elems[3 * t + e], b = m->elems[3 * t + (e + 1) % 3];
-            nb[fill[a]++] = b;
-            nb[fill[b]++] = a;
-        }
-    for (size_t i = 0; i < m->nedges; i++) {
-        uint32_t a = m->edges[2 * i], b = m->edges[2 * i + 1];
-        if (a > b) {
-            uint32_t t = a;
-            a = b;
-            b = t;
-        }
-        ek[i] = (uint64_t)a << 32 | b;
-    }
-    qsort(ek, m->nedges, sizeof *ek, cmp_u64);
-    size_t bad = 0, missing_edge = 0, bad_marker = 0;
-    for (size_t s = 0; s < in->nseg; s++) {
-        uint32_t va = m->input_map[in->seg[2 * s]], vb = m->input_map[in->seg[2 * s + 1]];
-        const double *A = m->coords + 2 * (size_t)va, *B = m->coords + 2 * (size_t)vb;
-        double dx = B[0] - A[0], dy = B[1] - A[1], len2 = dx * dx + dy * dy, len = sqrt(len2);
-        uint32_t cur = va;
-        double tcur = 0;
-        int steps = 0;
-        while (cur != vb && steps < 1000000) {
-            uint32_t best = UINT32_MAX;
-            double bt = INFINITY;
-            for (uint32_t k = deg[cur]; k < deg[cur + 1]; k++) {
-                uint32_t w = nb[k];
-                const double *P = m->coords + 2 * (size_t)w;
-                double t = ((P[0] - A[0]) * dx + (P[1] - A[1]) * dy) / len2;
-                double off = fabs((P[0] - A[0]) * dy - (P[1] - A[1]) * dx) / len;
-                if (t > tcur && t <= 1 + 1e-12 && off <= 1e-12 * len && t < bt) {
-                    bt = t;
-                    best = w;
-                }
-            }
-            if (best == UINT32_MAX)
-                break;
-            uint32_t a = cur < best ? cur : best, b = cur < best ? best : cur;
-            uint64_t key = (uint64_t)a << 32 | b;
-            uint64_t *hit = bsearch(&key, ek, m->nedges, sizeof *ek, cmp_u64);
-            if (!hit)
-                missing_edge++;
-            else if (in->seg_marker && m->edge_marker[hit - ek] != in->seg_marker[s])
-                bad_marker++;
-            cur = best;
-            tcur = bt;
-            steps++;
-        }
-        if (cur != vb)
-            bad++;
-    }
-    CHECK(bad == 0, "%s: %zu of %zu segments are not chains of mesh edges", name, bad, in->nseg);
-    CHECK(missing_edge == 0, "%s: %zu chain edges missing from the edge list", name, missing_edge);
-    CHECK(bad_marker == 0, "%s: %zu chain edges with the wrong marker", name, bad_marker);
-    free(deg);
-    free(nb);
-    free(ek);
-    free(fill);
-}
 
 /* expect: QTM_OK, or the refusal status with a substring of its message. */
 static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_status expect, const char *msg_part,
@@ -175,84 +70,10 @@ static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_sta
         qtm_context_free(ctx);
         return;
     }
-    qtm_pslg *g = NULL;
-    st = qtm_pslg_build(ctx, in, covers_box ? 0 : QTM_PSLG_DOMAIN, &g);
-    CHECK(st == QTM_OK, "%s: pslg", file);
-    /* input vertices: unique points in order */
-    double *ip = malloc(2 * m->n_input * sizeof *ip);
-    for (size_t i = 0; i < in->n; i++) {
-        uint32_t v = m->input_map[i];
-        ip[2 * v] = in->pts[2 * i];
-        ip[2 * v + 1] = in->pts[2 * i + 1];
-    }
-    for (size_t v = 0; v < m->n_input; v++)
-        CHECK(m->coords[2 * v] == ip[2 * v] && m->coords[2 * v + 1] == ip[2 * v + 1], "%s: vertex %zu is not input %zu",
-              file, v, v);
-    qtm_check_report rep;
-    CHECK(qtm_check_mesh(ctx, m, ip, m->n_input, &rep) == QTM_OK, "%s: check", file);
-    CHECK(rep.valid, "%s: invalid mesh (inverted %zu, zero %zu, nonmanifold %zu, folded %zu, hanging %zu, overlap %d, "
-                     "missing %zu, dup %zu)",
-          file, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_folded_edges, rep.num_hanging,
-          rep.overlap, rep.num_missing_input, rep.num_duplicate_vertices);
-    CHECK(rep.num_missing_input == 0, "%s: %zu input vertices missing", file, rep.num_missing_input);
-    check_chains(file, in, m);
-    ksum area = {0, 0};
-    size_t outside = 0;
-    double beta = g->min_angle_domain;
-    const double pi = 3.14159265358979323846;
-    double angmin = fmin(atan(1.0 / 3.0) * 180 / pi, beta);
-    double amax = fmax(5.0, beta < 90 ? 1 / sin(beta * pi / 180) : 5.0);
-    double worst_angle = 180, worst_aspect = 0;
-    for (size_t t = 0; t < m->ne; t++) {
-        const double *a = m->coords + 2 * (size_t)m->elems[3 * t], *b = m->coords + 2 * (size_t)m->elems[3 * t + 1],
-                     *c = m->coords + 2 * (size_t)m->elems[3 * t + 2];
-        double cen[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
-        if (qtm_pslg_in_domain(g, cen) != 1)
-            outside++;
-        /* twice the area with error-free products, translated to a */
-        double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-        double p1 = ux * vy, p2 = uy * vx;
-        kadd(&area, p1);
-        kadd(&area, fma(ux, vy, -p1));
-        kadd(&area, -p2);
-        kadd(&area, -fma(uy, vx, -p2));
-        double ang[3];
-        qtm_tri_angles(a, b, c, ang);
-        worst_angle = fmin(worst_angle, fmin(ang[0], fmin(ang[1], ang[2])));
-        worst_aspect = fmax(worst_aspect, qtm_tri_aspect(a, b, c));
-    }
-    double A = 0.5 * (area.s + area.c), want = g->domain_area;
-    if (covers_box) {
-        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-        for (size_t v = 0; v < m->nv; v++) {
-            x0 = fmin(x0, m->coords[2 * v]);
-            x1 = fmax(x1, m->coords[2 * v]);
-            y0 = fmin(y0, m->coords[2 * v + 1]);
-            y1 = fmax(y1, m->coords[2 * v + 1]);
-        }
-        want = (x1 - x0) * (y1 - y0);
-    }
-    CHECK(outside == 0, "%s: %zu triangles outside the domain", file, outside);
-    CHECK(fabs(A - want) <= 1e-12 * want, "%s: area %.17g, domain %.17g", file, A, want);
-    CHECK(worst_angle >= angmin - 1e-9, "%s: min angle %.6g < %.6g", file, worst_angle, angmin);
-    CHECK(worst_aspect <= amax * (1 + 1e-9), "%s: max aspect %.6g > %.6g", file, worst_aspect, amax);
-    if (in->nregion)
-        CHECK(m->elem_attr != NULL, "%s: no region attributes", file);
-    if (m->elem_attr)
-        for (size_t t = 0; t < m->ne; t++) {
-            const double *a = m->coords + 2 * (size_t)m->elems[3 * t], *b = m->coords + 2 * (size_t)m->elems[3 * t + 1],
-                         *c = m->coords + 2 * (size_t)m->elems[3 * t + 2];
-            double cen[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3}, attr = 0;
-            qtm_pslg_region(g, cen, &attr, NULL);
-            if (m->elem_attr[t] != (int32_t)lround(attr)) {
-                CHECK(0, "%s: triangle %zu has attribute %d, its face %g", file, t, m->elem_attr[t], attr);
-                break;
-            }
-        }
+    tpc_stats ts;
+    failures += tpc_check_pslg_mesh(file, ctx, in, m, covers_box, 0, &ts);
     printf("%-24s %8zu vertices %8zu triangles (%.2f per input vertex)  min angle %.2f  max aspect %.3f  (beta %.2f)\n",
-           file, m->nv, m->ne, (double)m->ne / (double)m->n_input, worst_angle, worst_aspect, beta);
-    free(ip);
-    qtm_pslg_free(g);
+           file, ts.nv, ts.nt, (double)ts.nt / (double)ts.n_input, ts.min_angle, ts.max_aspect, ts.beta);
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
@@ -371,7 +192,8 @@ static void interface_wedge_case(void)
     run_input("interface wedge 5 deg", ctx, in, QTM_ERR_INPUT, "a leg on an interface is not supported yet", 0);
 }
 
-/* Options: --max-vertices is honoured, --max-size and nonobtuse are refused. */
+/* Options: --max-vertices is honoured, nonobtuse is refused (--max-size:
+ * test_pslg_size.c). */
 static void options_case(const char *dir)
 {
     char path[1024];
@@ -384,9 +206,6 @@ static void options_case(const char *dir)
     qtm_options_init(&opt);
     opt.max_vertices = 100;
     CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m, "max_vertices: %s", qtm_context_message(ctx));
-    qtm_options_init(&opt);
-    opt.max_size = 0.1;
-    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_USAGE && !m, "max_size: %s", qtm_context_message(ctx));
     qtm_options_init(&opt);
     opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
     CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_USAGE && !m, "nonobtuse: %s", qtm_context_message(ctx));

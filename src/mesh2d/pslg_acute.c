@@ -29,6 +29,7 @@ typedef struct wedge {
     uint32_t pa, pb;   /* indices of the leg points in the new input */
     uint32_t base;     /* the base's segment index in the new input */
     int32_t face;
+    double ang;        /* degrees */
 } wedge;
 
 static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
@@ -89,6 +90,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             W[nw].sa = h1 >> 1;
             W[nw].sb = h2 >> 1;
             W[nw].face = f;
+            W[nw].ang = ang;
             nw++;
         }
     }
@@ -108,6 +110,13 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             L = fmin(L, hypot(b[0] - a[0], b[1] - a[1]));
         }
         L *= 0.4;
+        /* size field: I's triangles have edges <= its legs (apex angle < 90: the leg is
+         * I's longest side) and areas <= I's area, Lg^2 sin(angle) / 2 */
+        if (opt && opt->max_size > 0)
+            L = fmin(L, opt->max_size);
+        double A = g->face_max_area[W[w].face];
+        if (A > 0)
+            L = fmin(L, sqrt(2 * A / sin(W[w].ang * pi / 180)));
         Lg[v] = Lg[v] > 0 ? fmin(Lg[v], L) : L;
     }
     /* new points */
@@ -267,10 +276,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             } else {
                 memcpy(m->coords + 2 * nv0, ao.xy + 2 * (1 + nb), 2 * nnew * sizeof(double));
                 m->nv += nnew;
-                double attr = 0;
+                double attr = 0, marea = 0;
                 const double *P = m->coords + 2 * (size_t)apex;
                 double cen[2] = {(P[0] + A[0] + B[0]) / 3, (P[1] + A[1] + B[1]) / 3};
-                qtm_pslg_region(g, cen, &attr, NULL);
+                qtm_pslg_region(g, cen, &attr, &marea);
                 if (m->elem_attr) {
                     int32_t *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
                     if (!ea2)
@@ -295,6 +304,17 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                                        "triangle with aspect ratio %.4g and smallest angle %.4g degrees (bound: "
                                        "aspect <= %.4g, angles >= %.4g)",
                                        W[w].v + 1, beta, asp, mn, amax, angmin);
+                        break;
+                    }
+                    double H = opt && opt->max_size > 0 ? opt->max_size : 0;
+                    double emax = fmax(hypot(b[0] - a[0], b[1] - a[1]),
+                                       fmax(hypot(c[0] - b[0], c[1] - b[1]), hypot(a[0] - c[0], a[1] - c[1])));
+                    double ar = 0.5 * fabs(qtm_tri_area2(a, b, c));
+                    if ((H > 0 && !(emax <= H * (1 + 1e-12))) || (marea > 0 && !(ar <= marea * (1 + 1e-12)))) {
+                        st = qtm__fail(ctx, QTM_ERR_INTERNAL,
+                                       "internal error: the corner at vertex %u has a triangle with longest edge "
+                                       "%.17g (max size %g) and area %.17g (region max area %g)",
+                                       W[w].v + 1, emax, H, ar, marea);
                         break;
                     }
                     memcpy(m->elems + 3 * m->ne, id, sizeof id);

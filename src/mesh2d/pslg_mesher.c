@@ -16,7 +16,10 @@
  *     cut along the segment pieces inside it (chords between consecutive vertices on
  *     one segment), each piece is triangulated (best aspect ratio, polygon_triangulate)
  *     and kept iff the centroid of its largest triangle is inside the domain (exact).
- *  4. every triangle is checked against the bound as it is made. */
+ *  4. every triangle is checked against the bound as it is made, and against the size
+ *     field (opt->max_size, region max_area): boxes are first refined to the size
+ *     limits of an unwarped box; leaves whose triangles still miss are split and
+ *     everything is redone (size retry). */
 #include "pslg_mesher.h"
 #include "polygon_triangulate.h"
 #include "../geom/predicates.h"
@@ -34,6 +37,7 @@
 #ifndef FAR_MOVE
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
 #endif        /* vertices of one leaf polygon */
+#define QTM_ERR_SIZE_RETRY ((qtm_status)101) /* internal: split the missed leaves, redo */
 #define TAG_FREE (-1)
 #define TAG_INPUT (-2)
 
@@ -80,6 +84,11 @@ typedef struct mover {
     double x, y;
 } mover;
 
+typedef struct sbox {
+    int L;
+    qtm_key k;
+} sbox;
+
 typedef struct pm {
     qtm_context *ctx;
     const qtm_input *in;
@@ -121,6 +130,14 @@ typedef struct pm {
     int build;             /* this pass makes the mesh (else only checks the bound) */
     unsigned char *lfail;  /* per leaf: a triangle missed the bound when last evaluated */
     unsigned char *vdirty; /* per vstate: moved or retagged by this pass's warp */
+    double max_edge;       /* opt->max_size, 0 none */
+    double *lim;           /* per face: largest box side (INFINITY: no size bound) */
+    uint32_t *sbuf;        /* size descent: stack of item lists */
+    size_t nsbuf, sbcap;
+    const sbox *forced;    /* size retry: boxes to split (leaves that missed before) */
+    size_t nforced;
+    sbox *miss;            /* leaves with a triangle over the size bound in this pass */
+    size_t nmiss, misscap;
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -411,6 +428,188 @@ static qtm_status pair_descend(pm *s, uint32_t cv, int Lv, int L, qtm_key k, int
     return QTM_OK;
 }
 
+/* ---- size field: opt->max_size and region max_area (docs section 7) --------------
+ * A leaf of side l whose grid vertices do not move has its triangles inside its box:
+ * edges <= sqrt 2 l, areas <= l^2 / 2; so boxes are first refined to those limits.
+ * Warping moves a grid vertex at most 2 FAR_MOVE l (a move is along an edge of a leaf
+ * touching this one, <= 2l long by 2:1 balance, capped at FAR_MOVE of that length; an
+ * input vertex's corner moves <= l / sqrt 2), so a warped leaf's triangles have edges
+ * <= NEAR_FACTOR l. A leaf with a triangle over the bound is split and everything is
+ * redone (size retry, mesh_plain); a miss in a leaf with l <= bound / NEAR_FACTOR
+ * contradicts the argument: internal error. */
+#define SQRT2 1.4142135623730951
+#define NEAR_FACTOR (SQRT2 + 4 * FAR_MOVE)
+
+/* Per face box-side limits; returns 1 if any face has one, 0 none, -1 OOM. */
+static int size_limits(pm *s)
+{
+    const qtm_pslg *g = s->g;
+    s->lim = malloc((g->nfaces ? g->nfaces : 1) * sizeof *s->lim);
+    if (!s->lim)
+        return -1;
+    int any = 0;
+    for (size_t f = 0; f < g->nfaces; f++) {
+        double l = INFINITY, A = g->face_max_area[f];
+        if (g->face_in_domain[f] && s->max_edge > 0)
+            l = s->max_edge / SQRT2;
+        if (g->face_in_domain[f] && A > 0)
+            l = fmin(l, sqrt(2 * A));
+        any |= l < INFINITY;
+        s->lim[f] = l;
+    }
+    return any;
+}
+
+static int sbuf_push(pm *s, uint32_t item)
+{
+    if (s->nsbuf == s->sbcap) {
+        size_t c = s->sbcap ? 2 * s->sbcap : 4096;
+        uint32_t *p = realloc(s->sbuf, c * sizeof *p);
+        if (!p)
+            return -1;
+        s->sbuf = p;
+        s->sbcap = c;
+    }
+    s->sbuf[s->nsbuf++] = item;
+    return 0;
+}
+
+/* Splits box (L, k) and all its descendants down to level Lt (a far box: its
+ * descendants are far and in the same face). */
+static qtm_status split_to(pm *s, int L, qtm_key k, int Lt)
+{
+    if (L >= Lt)
+        return QTM_OK;
+    if (!qtm_tree_is_split(&s->tree, L, k) && qtm_tree_add_split(&s->tree, L, k))
+        return nomem(s);
+    for (unsigned c = 0; c < 4; c++) {
+        qtm_status st = split_to(s, L + 1, qtm_key_child(2, k, c), Lt);
+        if (st != QTM_OK)
+            return st;
+    }
+    return QTM_OK;
+}
+
+/* The face of a box that meets no segment (tries the centre, then quarter points,
+ * in case one is an isolated vertex); -1 none. */
+static int32_t box_face(const pm *s, double x0, double y0, double h)
+{
+    static const double fr[5][2] = {{0.5, 0.5}, {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
+    for (int i = 0; i < 5; i++) {
+        double p[2] = {x0 + fr[i][0] * h, y0 + fr[i][1] * h};
+        qtm_pslg_loc loc;
+        qtm_pslg_locate(s->g, p, &loc);
+        if (loc.face >= 0)
+            return loc.face;
+    }
+    return -1;
+}
+
+/* Splits box (L, k) while it is larger than its limit: the smallest over the faces
+ * its box, expanded by 2 l (the reach of the warping), may meet: the sides of the
+ * segments meeting it, or the one face of a box that meets none. Items of the
+ * parent's expanded box: sbuf[i0 .. i1-1] (segment e, or nseg + unique vertex u).
+ * The child's expanded box lies in the parent's, so the lists only shrink; a box with
+ * none is split uniformly. */
+static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
+{
+    double x0, y0, h;
+    box_of(s, L, k, &x0, &y0, &h);
+    double e = 2 * h + 1e-9 * h, X0 = x0 - e, Y0 = y0 - e, X1 = x0 + h + e, Y1 = y0 + h + e;
+    const qtm_pslg *g = s->g;
+    size_t j0 = s->nsbuf;
+    double lim = INFINITY;
+    int nsegs = 0;
+    for (size_t i = i0; i < i1; i++) {
+        uint32_t it = s->sbuf[i];
+        if (it < g->nseg) {
+            double t0, t1;
+            if (!clip(seg_a(s, it), seg_b(s, it), X0, Y0, X1, Y1, &t0, &t1))
+                continue;
+            for (int side = 0; side < 2; side++) {
+                int32_t f = qtm_pslg_he_face(g, 2 * it + (uint32_t)side);
+                if (f >= 0)
+                    lim = fmin(lim, s->lim[f]);
+            }
+            nsegs++;
+        } else {
+            const double *p = s->upts + 2 * (size_t)(it - g->nseg);
+            if (p[0] < X0 || p[0] > X1 || p[1] < Y0 || p[1] > Y1)
+                continue;
+        }
+        if (sbuf_push(s, it))
+            return nomem(s);
+    }
+    size_t j1 = s->nsbuf;
+    int far = j1 == j0;
+    if (!nsegs) {
+        int32_t f = box_face(s, x0, y0, h);
+        if (f < 0)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: no face for a box near (%.17g, %.17g)", x0, y0);
+        lim = s->lim[f];
+    }
+    qtm_status st = QTM_OK;
+    if (h > lim) {
+        int Lt = L + 1;
+        if (far)
+            while (qtm_root_box_side(&s->root, Lt) > lim)
+                Lt++;
+        if (Lt >= s->finest - 1)
+            st = too_fine(s, x0, y0);
+        else if (far)
+            st = split_to(s, L, k, Lt);
+        else {
+            if (!qtm_tree_is_split(&s->tree, L, k) && qtm_tree_add_split(&s->tree, L, k))
+                st = nomem(s);
+            for (unsigned c = 0; c < 4 && st == QTM_OK; c++)
+                st = size_descend(s, L + 1, qtm_key_child(2, k, c), j0, j1);
+        }
+    }
+    s->nsbuf = j0;
+    return st;
+}
+
+/* Refines for the size field before the other rules (which only split further, so
+ * the limits stay met). */
+static qtm_status size_refine(pm *s)
+{
+    int any = size_limits(s);
+    if (any < 0)
+        return nomem(s);
+    if (!any && !s->nforced)
+        return QTM_OK;
+    /* guard: the far limit alone needs domain area / lim^2 boxes */
+    double lmin = INFINITY;
+    for (size_t f = 0; f < s->g->nfaces; f++)
+        lmin = fmin(lmin, s->lim[f]);
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t u = 0; u < s->nu; u++) {
+        x0 = fmin(x0, s->upts[2 * u]);
+        x1 = fmax(x1, s->upts[2 * u]);
+        y0 = fmin(y0, s->upts[2 * u + 1]);
+        y1 = fmax(y1, s->upts[2 * u + 1]);
+    }
+    double need = (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
+    if (need > 1e8 || (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices))
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT,
+                         "the size field (max size %g, smallest region area bound) needs at least %.3g boxes: too "
+                         "many for the limits",
+                         s->max_edge, need);
+    for (uint32_t e = 0; e < s->g->nseg; e++)
+        if (sbuf_push(s, e))
+            return nomem(s);
+    for (size_t u = 0; u < s->nu; u++)
+        if (sbuf_push(s, (uint32_t)(s->g->nseg + u)))
+            return nomem(s);
+    size_t n = s->nsbuf;
+    qtm_status st = size_descend(s, 0, 0, 0, n);
+    s->nsbuf = 0;
+    for (size_t i = 0; i < s->nforced && st == QTM_OK; i++)
+        if (qtm_tree_add_split(&s->tree, s->forced[i].L, s->forced[i].k))
+            st = nomem(s);
+    return st;
+}
+
 static qtm_status refine(pm *s)
 {
     const size_t nu = s->nu;
@@ -427,7 +626,7 @@ static qtm_status refine(pm *s)
             return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
     }
-    qtm_status st = QTM_OK;
+    qtm_status st = size_refine(s);
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
     while (st == QTM_OK) {
@@ -752,6 +951,12 @@ static qtm_status warp(pm *s)
             }
             if (s->vs[z].tag != TAG_FREE)
                 continue;
+            /* no move longer than FAR_MOVE of the edge's original length: bounds the
+             * displacement of every grid vertex (size field, docs section 7) */
+            uint32_t zo = z == es[i].a ? es[i].b : es[i].a;
+            double lam = hypot(s->vs[z].ox - s->vs[zo].ox, s->vs[z].oy - s->vs[zo].oy);
+            if (!(hypot(q[0] - s->vs[z].x, q[1] - s->vs[z].y) <= FAR_MOVE * lam))
+                continue;
             mv[nm].t = tz;
             mv[nm].v = z;
             mv[nm].s = (int32_t)es[i].s;
@@ -956,6 +1161,41 @@ static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, int
     return QTM_OK;
 }
 
+/* The size field, checked per triangle: 1 if the triangle of leaf f meets it, 0 if
+ * not (the leaf is recorded for the size retry), -1 out of memory, -2 a miss the
+ * argument of section 7 excludes (message set). */
+static int size_check(pm *s, const leaf *f, const double *a, const double *b, const double *c, double marea)
+{
+    double e = fmax(hypot(b[0] - a[0], b[1] - a[1]), fmax(hypot(c[0] - b[0], c[1] - b[1]), hypot(a[0] - c[0], a[1] - c[1])));
+    double A = 0.5 * fabs(qtm_tri_area2(a, b, c));
+    int long_e = s->max_edge > 0 && !(e <= s->max_edge * (1 + 1e-12));
+    int big_a = marea > 0 && !(A <= marea * (1 + 1e-12));
+    if (!long_e && !big_a)
+        return 1;
+    double l = qtm_root_box_side(&s->root, f->L);
+    if ((!long_e || l * NEAR_FACTOR <= s->max_edge) &&
+        (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea)) {
+        qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                  "internal error: a triangle near (%.17g, %.17g) in a box of side %.17g has longest edge %.17g "
+                  "(max size %.17g) and area %.17g (region max area %.17g)",
+                  a[0], a[1], l, e, s->max_edge, A, marea);
+        return -2;
+    }
+    if (s->nmiss && s->miss[s->nmiss - 1].L == f->L && s->miss[s->nmiss - 1].k == f->k)
+        return 0;
+    if (s->nmiss == s->misscap) {
+        size_t nc = s->misscap ? 2 * s->misscap : 64;
+        sbox *p = realloc(s->miss, nc * sizeof *p);
+        if (!p)
+            return -1;
+        s->miss = p;
+        s->misscap = nc;
+    }
+    s->miss[s->nmiss].L = f->L;
+    s->miss[s->nmiss++].k = f->k;
+    return 0;
+}
+
 /* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside. */
 static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *idx, int n, double x0, double y0,
                              double h)
@@ -1061,8 +1301,8 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         return QTM_OK;
     if (!s->build)
         return check_piece(s, pv, idx, n, tri, nt, cxy);
-    double attr = 0;
-    qtm_pslg_region(s->g, cen, &attr, NULL);
+    double attr = 0, marea = 0;
+    qtm_pslg_region(s->g, cen, &attr, &marea);
     uint32_t id[QTM_POLY_MAX + 1];
     for (int k = 0; k < n; k++)
         if ((id[k] = mesh_vertex(s, pv[idx[k]].x, pv[idx[k]].y)) == UINT32_MAX)
@@ -1095,6 +1335,11 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
             repair_blame(s, pv, idx, n, tri[t]);
             return QTM_OK;
         }
+        int sz = size_check(s, f, a, b, c3, marea);
+        if (sz == -1)
+            return nomem(s);
+        if (sz == -2)
+            return QTM_ERR_INTERNAL;
         s->worst_aspect = fmax(s->worst_aspect, asp);
         s->worst_angle = fmin(s->worst_angle, mn);
         uint32_t *T = m->elems + 3 * m->ne;
@@ -1319,6 +1564,7 @@ static qtm_status begin_mesh(pm *s)
     s->attr_cap = 0;
     s->worst_aspect = 0;
     s->worst_angle = 180;
+    s->nmiss = 0; /* size misses are recorded while the mesh is made */
     s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
     if (!s->m)
         return nomem(s);
@@ -1449,6 +1695,8 @@ static qtm_status run(pm *s)
             st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: the repair passes disagree on %zu triangles",
                            s->nfail);
     }
+    if (st == QTM_OK && s->nmiss)
+        return QTM_ERR_SIZE_RETRY;
     if (st == QTM_OK)
         st = finish_edges(s);
     if (st != QTM_OK)
@@ -1468,12 +1716,16 @@ static qtm_status run(pm *s)
     return QTM_OK;
 }
 
-static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
-                             qtm_mesh **out)
+/* One construction; the size retry's boxes to split: forced[0 .. nforced-1]; on
+ * QTM_ERR_SIZE_RETRY *miss (malloc'ed) lists the leaves that missed the size field. */
+static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
+                            const sbox *forced, size_t nforced, sbox **miss, size_t *nmiss, qtm_mesh **out)
 {
     pm s;
     memset(&s, 0, sizeof s);
     s.sep2 = sep2;
+    s.forced = forced;
+    s.nforced = nforced;
     s.ctx = ctx;
     s.in = in;
     s.opt = opt;
@@ -1481,8 +1733,7 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
      * hole or region points are constraints in a point set: the mesh covers the root
      * box. Anything enclosing a face is a polygonal domain (Triangle -p). */
-    if (opt && opt->max_size > 0)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "--max-size is not implemented yet for inputs with segments");
+    s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
     qtm_status st = qtm_pslg_build(ctx, in, 0, &s.g);
     if (st == QTM_OK && (s.g->nfaces > 1 || in->nhole || in->nregion)) {
         qtm_pslg_free(s.g);
@@ -1510,6 +1761,14 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     free(s.lvn);
     free(s.lfail);
     free(s.vdirty);
+    free(s.lim);
+    free(s.sbuf);
+    if (st == QTM_ERR_SIZE_RETRY) {
+        *miss = s.miss;
+        *nmiss = s.nmiss;
+    } else {
+        free(s.miss);
+    }
     phash_free(&s.grid);
     phash_free(&s.mv);
     if (s.tree.split)
@@ -1520,6 +1779,39 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     }
     *out = s.m;
     return QTM_OK;
+}
+
+/* Size retry (section 7): the leaves with a triangle over the size field are split
+ * and everything is redone; a leaf of side <= bound / NEAR_FACTOR never misses, so
+ * this ends (in practice after one or two rounds). */
+static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
+                             qtm_mesh **out)
+{
+    sbox *forced = NULL;
+    size_t nforced = 0;
+    qtm_status st;
+    for (int round = 0;; round++) {
+        sbox *miss = NULL;
+        size_t nmiss = 0;
+        st = mesh_once(ctx, in, opt, sep2, forced, nforced, &miss, &nmiss, out);
+        if (st != QTM_ERR_SIZE_RETRY)
+            break;
+        sbox *p = round < 16 ? realloc(forced, (nforced + nmiss) * sizeof *p) : NULL;
+        if (!p) {
+            free(miss);
+            st = round < 16 ? qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory")
+                            : qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: the size field is still missed "
+                                                               "after %d rounds of splitting",
+                                        round);
+            break;
+        }
+        forced = p;
+        memcpy(forced + nforced, miss, nmiss * sizeof *miss);
+        nforced += nmiss;
+        free(miss);
+    }
+    free(forced);
+    return st;
 }
 
 /* The paper's separation 2 sqrt(2) l first; when the bound is missed, once more with

@@ -9,7 +9,9 @@
  * the domain). A miss is never output: QTM_ERR_INTERNAL when beta >= 90 degrees (the
  * construction should have reached the bound), QTM_ERR_INPUT "not supported yet" when
  * beta < 90 and neither the plain construction nor the retry with the Fig. 9 corner
- * cut (pslg_acute.c, Theorem 8) reaches it.
+ * cut (pslg_acute.c, Theorem 8) reaches it. Size fields: with opt->max_size no edge
+ * is longer than it, and every triangle of a region with a max_area has no larger
+ * area (checked per triangle; docs section 7).
  * How the paper's constructions were realised: docs/theorem6-8.md. */
 #ifndef QTM_PSLG_MESHER_H
 #define QTM_PSLG_MESHER_H
