@@ -75,6 +75,7 @@ typedef struct inc {
 
 typedef struct edge_seg {
     uint32_t a, b, s;
+    int half; /* a half of a split side (one end is the side's midpoint) */
 } edge_seg;
 
 typedef struct mover {
@@ -858,6 +859,44 @@ static int cmp_mover(const void *a, const void *b)
     return x->v < y->v ? -1 : x->v > y->v;
 }
 
+/* Paper Sec. 5.1 warping rule 3(b): when a segment crosses one half of a split side
+ * (an edge between the side's midpoint and a corner), both ends of that half move onto
+ * it. Our step 2 moves only the nearer end, which leaves the other one between the
+ * crossing and the rest of the side: a sliver of the large box (the midpoint just past
+ * the crossing and the far corner) or of the small one. The other end moves onto the
+ * segment like the paper's step 2: vertically for slopes in [-1, 1], horizontally
+ * otherwise. We do it only when that move is along the half itself: the other end then
+ * joins the moved one (same bits: one mesh vertex, and the small box's side collapses,
+ * leaving a triangle). Moving across a box could fold a face (tried: a hull input got
+ * a face with no valid triangulation). */
+static void split_side_rule(pm *s, const edge_seg *es, size_t nes)
+{
+    for (size_t i = 0; i < nes; i++) {
+        if (!es[i].half)
+            continue;
+        uint32_t e = es[i].s;
+        vstate *va = &s->vs[es[i].a], *vb = &s->vs[es[i].b];
+        int ona = va->tag == (int32_t)e, onb = vb->tag == (int32_t)e;
+        if (ona == onb)
+            continue;
+        vstate *z = ona ? va : vb, *o = ona ? vb : va;
+        if (o->tag != TAG_FREE || o->forbid == 1)
+            continue;
+        double P[2] = {va->ox, va->oy}, Q[2] = {vb->ox, vb->oy};
+        const double *A = seg_a(s, e), *B = seg_b(s, e);
+        if (qtm_pred_segments(P, Q, A, B) != QTM_SEGX_PROPER)
+            continue; /* the unwarped half was not crossed by e */
+        /* the paper moves o vertically for slopes in [-1, 1], else horizontally;
+         * when that is along the half (z moved along it too) o joins z */
+        int vert = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]);
+        if (vert ? !(z->ox == o->ox && z->x == o->ox) : !(z->oy == o->oy && z->y == o->oy))
+            continue; /* a move across the boxes could fold a face: left to step 2 */
+        o->tag = (int32_t)e;
+        o->x = z->x;
+        o->y = z->y;
+    }
+}
+
 static qtm_status warp(pm *s)
 {
     for (size_t i = 0; i < s->nvs; i++) {
@@ -896,6 +935,7 @@ static qtm_status warp(pm *s)
             free(es);
             return nomem(s);
         }
+        double side = qtm_root_box_side(&s->root, f->L);
         for (int k = 0; k < n; k++)
             for (uint32_t c = f->c0; c < f->c1; c++) {
                 if (nes == escap) {
@@ -910,6 +950,8 @@ static qtm_status warp(pm *s)
                 }
                 es[nes].a = vid[k];
                 es[nes].b = vid[(k + 1) % n];
+                const vstate *ga = &s->vs[vid[k]], *gb = &s->vs[vid[(k + 1) % n]];
+                es[nes].half = fabs(ga->ox - gb->ox) + fabs(ga->oy - gb->oy) < 0.75 * side;
                 es[nes++].s = s->cand[c];
             }
     }
@@ -974,6 +1016,7 @@ static qtm_status warp(pm *s)
             w->x = mv[i].x;
             w->y = mv[i].y;
         }
+        split_side_rule(s, es, nes);
     }
     free(mv);
     free(es);
@@ -1441,6 +1484,22 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
                 }
             }
     }
+    /* rule 3(b) joins both ends of a crossed half side: one vertex (its segment bits) */
+    int nd = 0;
+    for (int k = 0; k < np; k++) {
+        if (nd > 0 && pv[nd - 1].x == pv[k].x && pv[nd - 1].y == pv[k].y) {
+            pv[nd - 1].on |= pv[k].on;
+            continue;
+        }
+        pv[nd++] = pv[k];
+    }
+    while (nd > 1 && pv[nd - 1].x == pv[0].x && pv[nd - 1].y == pv[0].y) {
+        pv[0].on |= pv[nd - 1].on;
+        nd--;
+    }
+    np = nd;
+    if (np < 3)
+        return QTM_OK; /* the box collapsed onto a segment */
     /* chords: consecutive vertices along each segment that are not polygon neighbours */
     int chords[MAX_PV][2], nch = 0;
     int all[MAX_PV];
