@@ -80,6 +80,10 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
         uint32_t va = m->input_map[in->seg[2 * s]], vb = m->input_map[in->seg[2 * s + 1]];
         const double *A = m->coords + 2 * (size_t)va, *B = m->coords + 2 * (size_t)vb;
         double dx = B[0] - A[0], dy = B[1] - A[1], len2 = dx * dx + dy * dy, len = sqrt(len2);
+        /* chain vertices are points of the segment rounded to doubles: a few ulps of the
+         * coordinates off it, which is more than 1e-12 of a segment shorter than ~1e-4 */
+        double mag = fmax(fmax(fabs(A[0]), fabs(A[1])), fmax(fabs(B[0]), fabs(B[1])));
+        double tol = 1e-12 * len + 8 * 0x1p-52 * mag;
         uint32_t cur = va;
         double tcur = 0;
         int steps = 0;
@@ -91,7 +95,7 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
                 const double *P = m->coords + 2 * (size_t)w;
                 double t = ((P[0] - A[0]) * dx + (P[1] - A[1]) * dy) / len2;
                 double off = fabs((P[0] - A[0]) * dy - (P[1] - A[1]) * dx) / len;
-                if (t > tcur && t <= 1 + 1e-12 && off <= 1e-12 * len && t < bt) {
+                if (t > tcur && t <= 1 + 1e-12 && off <= tol && t < bt) {
                     bt = t;
                     best = w;
                 }
