@@ -1,12 +1,14 @@
-/* Theorem 4 on the hard inputs (small sizes: the construction costs about 1e4 triangles
- * per point, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
+/* Theorem 4 on the hard inputs (reduced sizes: the construction costs about 2e3
+ * triangles per point on uniform points, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
  * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh), input points
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
  * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
- * runs whether or not qtm_generate dispatches the acute mode.  Default: the hard inputs
- * of tests/support/hard_inputs.c at 1/50 of their sizes; argv[2] = "full": at full size
- * (about 10 minutes, 3.5 GB); argv[2] = "generate": hard_inputs_suite (full size)
- * through qtm_generate, once it dispatches the acute mode. */
+ * runs whether or not qtm_generate dispatches the acute mode.  The size of the point
+ * block construction is checked too: uniform points below 3000 triangles per point
+ * (the grid-shifted point tile it replaced made 1.3e4).  Default: the hard inputs of
+ * tests/support/hard_inputs.c at 1/20 of their sizes; argv[2] = "full": at full size
+ * (about 2 minutes, 1.5 GB); argv[2] = "generate": hard_inputs_suite (full size)
+ * through qtm_generate. */
 #include "check/mesh_check.h"
 #include "hard_inputs.h"
 #include "mesh2d/acute_mesher.h"
@@ -76,7 +78,9 @@ static void suite(size_t div)
     char name[64];
     size_t n = 5000 / div;
     snprintf(name, sizeof name, "uniform %zu", n);
-    run(name, n, tps_make_uniform(n, 1));
+    size_t nt_uniform = run(name, n, tps_make_uniform(n, 1));
+    TMA_CHECK((double)nt_uniform < 3000.0 * (double)n, "uniform: %.1f triangles per point (point blocks should give ~2100)",
+              (double)nt_uniform / (double)n);
     snprintf(name, sizeof name, "clusters %zu", n);
     run(name, n, tps_make_clusters(n, div > 1 ? 5 : 20, 2));
     n = 2000 / div;
@@ -107,7 +111,7 @@ static void suite(size_t div)
     run("two points", 2, t2);
 
     /* graded pairs (Corollary 2): triangles per point ~ a + b log(alpha) */
-    const size_t ngp = 1000 / (div > 1 ? 50 : 1);
+    const size_t ngp = 1000 / div;
     double la[6], tp[6];
     int k = 0;
     for (double alpha = 10; alpha <= 1e6 * 1.01; alpha *= 10, k++) {
@@ -171,7 +175,8 @@ static void options_test(void)
     free(p);
 }
 
-/* Every shift depth k = 0..4 forced (the size-based choice almost never takes k = 4):
+/* The grid-shifting fallback (docs/theorem4.md, Sec. 3; the default uses point blocks),
+ * with every shift depth k = 0..4 forced:
  * a lattice of points at (16 i + 8.5) / 128, where every k fits, and uniform points with
  * k = 3 and k = 4 (always fit). */
 static void forced_k_test(void)
@@ -208,7 +213,7 @@ int main(int argc, char **argv)
         int full = strcmp(mode, "full") == 0;
         options_test();
         forced_k_test();
-        suite(full ? 1 : 50);
+        suite(full ? 1 : 20);
     }
     if (tma_failures)
         fprintf(stderr, "%d failure(s)\n", tma_failures);

@@ -1,6 +1,8 @@
 /* Theorem 4 (paper Sec. 4): acute triangulations from a strongly balanced quadtree and
- * the acute tiles (acute_tiles.h); input points by grid shifting with a local shifted
- * quadtree per point (docs/theorem4.md).
+ * the acute tiles (acute_tiles.h); each input point is a vertex of a point block, 2x2
+ * boxes of the tree triangulated as one (acute_block.h), or, as a fallback (and in
+ * tests), of a point tile placed by grid shifting with a local shifted quadtree
+ * (docs/theorem4.md).
  *
  * Every face of the output is one of the nine tiles of Lemma 5 or the point tile, placed
  * on a square leaf whose four sides are each labelled a/b/c by the leaf set itself (not
@@ -16,6 +18,7 @@
  * named by its undeformed position in units of 1/12 lattice unit and created once (hash
  * map), so both tiles get the same id and bit-identical coordinates. */
 #include "acute_mesher.h"
+#include "acute_block.h"
 #include "acute_tiles.h"
 #include "../geom/nearest.h"
 #include "../geom/predicates.h"
@@ -119,6 +122,8 @@ typedef struct aleaf {
     uint32_t point; /* input point carried by this leaf's point tile, or NO_POINT */
     uint8_t e;      /* side 2^e lattice units */
     uint8_t dead;   /* replaced by a shifted block */
+    uint8_t part;   /* 0, or in a point block: 1 its lower-left box (emits the block),
+                     * 2 its other boxes (emit nothing; still leaves for the labels) */
 } aleaf;
 
 typedef struct abuild {
@@ -161,6 +166,7 @@ static int add_leaf(abuild *b, uint64_t x, uint64_t y, int e, uint32_t point)
     l->e = (uint8_t)e;
     l->point = point;
     l->dead = 0;
+    l->part = 0;
     if (kmap_put(&b->lmap, pack2(x, y), (uint32_t)b->nleaf))
         return -1;
     b->nleaf++;
@@ -263,6 +269,104 @@ static void key_position(int k, int *px, int *py)
 
 #define QUALITY_CHECK 1.6665 /* < 5/3 */
 
+/* Emits triangles tri[0..nt) over vertex ids id[] of a tile on a square of side 2^e
+ * lattice units.  Every triangle is checked as it is made (exact orientation; aspect in
+ * floating point, scale-free): the tiles are exact, this guards the rounding of their
+ * vertices to doubles and the moved point vertex.  aspect <= QUALITY_CHECK also gives
+ * every angle in [asin(1/1.6665), 2 atan(1.6665/2)] = [36.874, 79.6] degrees. */
+static qtm_status emit_checked(abuild *b, const uint32_t *id, int (*tri)[3], int nt, int e)
+{
+    const double *co = b->m->coords;
+    double scale = ldexp(1.0, -ilogb(ldexp(b->side, e - b->V)));
+    for (int k = 0; k < nt; k++) {
+        const double *P = &co[2 * id[tri[k][0]]], *Q = &co[2 * id[tri[k][1]]], *R = &co[2 * id[tri[k][2]]];
+        double u0 = (Q[0] - P[0]) * scale, u1 = (Q[1] - P[1]) * scale;
+        double v0 = (R[0] - P[0]) * scale, v1 = (R[1] - P[1]) * scale;
+        double w0 = v0 - u0, w1 = v1 - u1;
+        double cr = u0 * v1 - u1 * v0;
+        double lu = u0 * u0 + u1 * u1, lv = v0 * v0 + v1 * v1, lw = w0 * w0 + w1 * w1;
+        double lmax = lu > lv ? (lu > lw ? lu : lw) : (lv > lw ? lv : lw);
+        if (qtm_pred_orient2d(P, Q, R) <= 0 || !(lmax <= QUALITY_CHECK * cr))
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                             "internal error: acute tile triangle at (%.17g, %.17g) has aspect %.6g (rounding?)", P[0],
+                             P[1], cr > 0 ? lmax / cr : INFINITY);
+        if (emit(b, id[tri[k][0]], id[tri[k][1]], id[tri[k][2]]))
+            return nomem(b);
+    }
+    return QTM_OK;
+}
+
+/* The vertex named by undeformed position (nx, ny) (1/12 lattice units): found, or
+ * created at lattice coordinates (X, Y). */
+static int named_vertex(abuild *b, uint64_t nx, uint64_t ny, double X, double Y, uint32_t *id)
+{
+    qtm_key name = pack2(nx, ny);
+    if (kmap_get(&b->vmap, name, id))
+        return 0;
+    return new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), id) || kmap_put(&b->vmap, name, *id) ? -1
+                                                                                                             : 0;
+}
+
+/* The point block whose lower-left box is l (docs/theorem4.md, Sec. 2): a 2x2 block of
+ * boxes of side s = 2^e carrying input point l->point, triangulated by the variant of
+ * acute_block.h whose cell contains the point's offset.  Its four boxes stay in the leaf
+ * set, so the twelve boxes around see b sides; here each of the eight outer sides of
+ * the block must be b as well (every neighbour a box of side s). */
+static qtm_status emit_block(abuild *b, const aleaf *l)
+{
+    static const int outer[4][2] = {{2, 3}, {1, 2}, {0, 3}, {0, 1}}; /* sides to the outside, per box */
+    const uint64_t s = (uint64_t)1 << l->e;
+    for (int q = 0; q < 4; q++) {
+        uint32_t i;
+        uint64_t x = l->x + s * (uint64_t)(q & 1), y = l->y + s * (uint64_t)(q >> 1);
+        if (!kmap_get(&b->lmap, pack2(x, y), &i) || b->leaf[i].dead || b->leaf[i].e != l->e ||
+            side_label(b, &b->leaf[i], outer[q][0]) != 'b' || side_label(b, &b->leaf[i], outer[q][1]) != 'b')
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                             "internal error: the block of point %lu is not four boxes with same-size neighbours",
+                             (unsigned long)l->point + 1);
+    }
+    const double *p = &b->pts[2 * l->point];
+    double side2 = ldexp(b->side, l->e + 1 - b->V); /* block side */
+    double d[2];
+    for (int a = 0; a < 2; a++)
+        d[a] = (p[a] - lattice_coord(b, a, (double)(a ? l->y : l->x) + (double)s)) / side2;
+    qtm_acute_block_inst t;
+    if (qtm_acute_block_get(d[0], d[1], &t))
+        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %lu is too far from its block's centre",
+                         (unsigned long)l->point + 1);
+    uint32_t id[QTM_ACUTE_BLOCK_MAX_VERTS];
+    for (int i = 0; i < t.nv; i++) {
+        double X = (double)l->x + ldexp(2.0 * t.v[i][0], l->e), Y = (double)l->y + ldexp(2.0 * t.v[i][1], l->e);
+        if (i == t.point_vertex) {
+            /* the input point replaces the vertex: check it is within its cell */
+            for (int a = 0; a < 2; a++) {
+                double c = lattice_coord(b, a, a ? Y : X);
+                if (!(fabs(p[a] - c) <= t.r * side2))
+                    return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                                     "internal error: point %lu is not within its cell of the point block",
+                                     (unsigned long)l->point + 1);
+            }
+            id[i] = l->point;
+        } else if (i >= QTM_ACUTE_BLOCK_NB) {
+            if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
+                return nomem(b);
+        } else {
+            /* boundary vertex at a multiple of s/3: named like the b sides around */
+            uint64_t nx = 12 * l->x + 4 * s * (uint64_t)t.six[i][0], ny = 12 * l->y + 4 * s * (uint64_t)t.six[i][1];
+            if (t.six[i][0] % 3 == 0 && t.six[i][1] % 3 == 0) { /* box corner: exact lattice point */
+                X = (double)(l->x + s * (uint64_t)(t.six[i][0] / 3));
+                Y = (double)(l->y + s * (uint64_t)(t.six[i][1] / 3));
+            }
+            if (named_vertex(b, nx, ny, X, Y, &id[i]))
+                return nomem(b);
+        }
+    }
+    if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
+        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
+                         b->max_vertices);
+    return emit_checked(b, id, t.tri, t.nt, l->e);
+}
+
 static qtm_status emit_leaf(abuild *b, const aleaf *l)
 {
     char lab[4];
@@ -326,37 +430,16 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l)
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
                          b->max_vertices);
-    /* Every triangle is checked as it is made (exact orientation; aspect in floating
-     * point, scale-free): the tiles are exact, this guards the rounding of their
-     * vertices to doubles.  aspect <= QUALITY_CHECK also gives every angle in
-     * [asin(1/1.6665), 2 atan(1.6665/2)] = [36.874, 79.6] degrees. */
-    const double *co = b->m->coords;
-    double scale = ldexp(1.0, -ilogb(ldexp(b->side, l->e - b->V)));
-    for (int k = 0; k < t.nt; k++) {
-        const double *P = &co[2 * id[t.tri[k][0]]], *Q = &co[2 * id[t.tri[k][1]]], *R = &co[2 * id[t.tri[k][2]]];
-        double u0 = (Q[0] - P[0]) * scale, u1 = (Q[1] - P[1]) * scale;
-        double v0 = (R[0] - P[0]) * scale, v1 = (R[1] - P[1]) * scale;
-        double w0 = v0 - u0, w1 = v1 - u1;
-        double cr = u0 * v1 - u1 * v0;
-        double lu = u0 * u0 + u1 * u1, lv = v0 * v0 + v1 * v1, lw = w0 * w0 + w1 * w1;
-        double lmax = lu > lv ? (lu > lw ? lu : lw) : (lv > lw ? lv : lw);
-        if (qtm_pred_orient2d(P, Q, R) <= 0 || !(lmax <= QUALITY_CHECK * cr))
-            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
-                             "internal error: acute tile triangle at (%.17g, %.17g) has aspect %.6g (rounding?)", P[0],
-                             P[1], cr > 0 ? lmax / cr : INFINITY);
-        if (emit(b, id[t.tri[k][0]], id[t.tri[k][1]], id[t.tri[k][2]]))
-            return nomem(b);
-    }
-    return QTM_OK;
+    return emit_checked(b, id, t.tri, t.nt, l->e);
 }
 
 static qtm_status emit_all(abuild *b)
 {
     size_t done = 0;
     for (size_t i = 0; i < b->nleaf; i++) {
-        if (b->leaf[i].dead)
+        if (b->leaf[i].dead || b->leaf[i].part == 2)
             continue;
-        qtm_status st = emit_leaf(b, &b->leaf[i]);
+        qtm_status st = b->leaf[i].part == 1 ? emit_block(b, &b->leaf[i]) : emit_leaf(b, &b->leaf[i]);
         if (st != QTM_OK)
             return st;
         if ((++done & 0xffff) == 0 &&
@@ -439,8 +522,16 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
 /* ---------------------------------------------------------------------------------
  * Theorem 4 with input points (docs/theorem4.md).
  *
- * Point p gets a point box P of side l (level Lp) on a shifted grid: P's corner lies on
- * the grid of cells h = l / 2^k (level Lp + k, k = 0..4), chosen so that P's centre is
+ * Point blocks (the default): point p gets the 2x2 block of boxes of side l (the level
+ * its separation needs) centred at the l-grid point nearest p, so p is within l/2 of
+ * the block's centre per axis, which the variants of acute_block.h cover; the global
+ * tree has the 4x4 boxes of side l around that centre as nodes, so the block's four
+ * boxes are leaves with same-size neighbours (b sides all round); they stay in the leaf
+ * set (for the labels of the boxes around) and are triangulated as one by the variant.
+ *
+ * Grid shifting (fallback when no block fits, and qtm__mesh_acute_force_k): point p
+ * gets a point box P of side l (level Lp) on a shifted grid: P's corner lies on the
+ * grid of cells h = l / 2^k (level Lp + k, k = 0..4), chosen so that P's centre is
  * within delta * l of p (delta = 0.054; k = 4 always works since h/2 = l/32 < 0.054 l;
  * smaller k, a coarser seam, when p happens to allow it).  Around P, a local quadtree
  * (root S of side 8l with P as its l-cell (3,3), aligned to P) restricted to a square
@@ -578,6 +669,7 @@ static int build_templates(templ T[MAX_K + 1])
 }
 
 typedef struct apoint {
+    int block;     /* 1: a point block (Lh: level of its boxes; o: its centre, box units) */
     int Lh;        /* level of the h-grid */
     int k;         /* h = l / 2^k */
     uint64_t o[2]; /* S's origin, h units at level Lh */
@@ -684,6 +776,35 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
     return best >= 0 ? 0 : -1;
 }
 
+/* The point block of point i (docs/theorem4.md, Sec. 2): at the first level Lp = L + j
+ * that fits double precision, the 2x2 block of boxes of side l centred at the l-grid
+ * point nearest the point (offset <= l/2 per axis, which the variants of acute_block.h
+ * cover), with the 4x4 boxes around its centre inside the root box.  Returns 0 or -1. */
+static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
+{
+    const qtm_root *r = &am->root;
+    for (int Lp = L; Lp <= L + MAX_J && Lp <= r->finest && Lp <= 57; Lp++) {
+        double l = qtm_root_box_side(r, Lp);
+        int ok = 1;
+        uint64_t g[2];
+        for (int a = 0; a < 2 && ok; a++) {
+            double u = (am->pts[2 * i + a] - r->origin[a]) / l;
+            double c = floor(u + 0.5);
+            ok = c >= 2.0 && c + 2.0 <= ldexp(1.0, Lp) && fabs(u - c) <= 0.5 + 1e-6;
+            g[a] = ok ? (uint64_t)c : 0;
+            ap->o[a] = g[a];
+        }
+        if (ok && qtm_acute_block_get((am->pts[2 * i] - r->origin[0]) / (2 * l) - 0.5 * (double)g[0],
+                                      (am->pts[2 * i + 1] - r->origin[1]) / (2 * l) - 0.5 * (double)g[1], NULL) == 0) {
+            ap->block = 1;
+            ap->Lh = Lp;
+            ap->k = 0;
+            return 0;
+        }
+    }
+    return -1;
+}
+
 static qtm_status acute_run(amesher *am, const qtm_options *opt)
 {
     abuild *b = &am->b;
@@ -718,7 +839,10 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     for (size_t i = 0; i < n; i++) {
         int L = required_level(r, nn2[i]);
         double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
-        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) || choose_point_box(am, i, L, &am->pt[i])) {
+        am->pt[i].block = 0;
+        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
+            ((am->force_k >= 0 || choose_point_block(am, i, L, &am->pt[i])) &&
+             choose_point_box(am, i, L, &am->pt[i]))) {
             st = qtm__fail(b->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) is too close to another point for double precision at "
                            "this coordinate magnitude (the acute mode needs a grid 1/16 of boxes 1/11 of the separation)",
@@ -760,6 +884,15 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
             }
     for (size_t i = 0; i < n; i++) {
         const apoint *ap = &am->pt[i];
+        if (ap->block) { /* the 4x4 boxes of side l around the block's centre */
+            for (uint64_t y = ap->o[1] - 2; y < ap->o[1] + 2; y++)
+                for (uint64_t x = ap->o[0] - 2; x < ap->o[0] + 2; x++) {
+                    uint64_t cc[2] = {x, y};
+                    if (qtm_tree_add_node(&am->tree, ap->Lh, qtm_key_encode(2, cc)))
+                        return nomem(b);
+                }
+            continue;
+        }
         const templ *T = &am->T[ap->k];
         int64_t x0 = (int64_t)(ap->o[0] + T->r0), y0 = (int64_t)(ap->o[1] + T->r0), W = (int64_t)(T->r1 - T->r0);
         for (int64_t t = -1; t <= W; t++) {
@@ -784,8 +917,23 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     /* replace the leaves inside each R by the shifted template */
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
         const apoint *ap = &am->pt[i];
-        const templ *T = &am->T[ap->k];
         int sh = b->V - ap->Lh;
+        if (ap->block) { /* mark the block's four boxes; emit_block checks them again */
+            for (int q = 0; q < 4 && st == QTM_OK; q++) {
+                uint32_t li;
+                uint64_t x = (ap->o[0] - 1 + (uint64_t)(q & 1)) << sh, y = (ap->o[1] - 1 + (uint64_t)(q >> 1)) << sh;
+                if (!kmap_get(&b->lmap, pack2(x, y), &li) || b->leaf[li].dead || b->leaf[li].e != sh ||
+                    b->leaf[li].part)
+                    st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the block of point %zu is not four leaves",
+                                   i + 1);
+                else {
+                    b->leaf[li].part = q ? 2 : 1;
+                    b->leaf[li].point = q ? NO_POINT : (uint32_t)i;
+                }
+            }
+            continue;
+        }
+        const templ *T = &am->T[ap->k];
         uint64_t R[4] = {(ap->o[0] + T->r0) << sh, (ap->o[1] + T->r0) << sh, (ap->o[0] + T->r1) << sh,
                          (ap->o[1] + T->r1) << sh};
         st = discard_in(am, 0, 0, 0, R);

@@ -221,11 +221,15 @@ def canonical_of(labels):
 
 
 # ---------------------------------------------------------------- exact tile check
-def check_tile(labels, interior, tris, verbose=False):
+def check_tile(labels, interior, tris, verbose=False, bpts=None):
     """Exact check of one tile.  interior: list of Fraction points; tris: index triples
-    into boundary+interior.  Returns dict of exact results; raises AssertionError on
-    failure."""
-    bpts, keys = boundary(labels)
+    into boundary+interior.  bpts: another boundary polygon (counterclockwise, exact;
+    labels then only names it and no key is checked), e.g. the point block's.  Returns
+    dict of exact results; raises AssertionError on failure."""
+    if bpts is None:
+        bpts, keys = boundary(labels)
+    else:
+        keys = []
     pts = bpts + list(interior)
     nb = len(bpts)
     errs = []
