@@ -1873,22 +1873,28 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     return st;
 }
 
-/* The paper's separation 2 sqrt(2) l first; when the bound is missed, once more with
- * twice the separation (one more level near every feature: other configurations of
- * segments in boxes). */
+/* Separations of C1 and C3 tried in turn, as (separation / side)^2, while the bound
+ * is missed (section 4b): sqrt 2 l, the least with which no box meets two foreign
+ * features (a box's diameter is sqrt 2 l); the paper's 2 sqrt 2 l; twice that (one
+ * more level near every feature: other configurations of segments in boxes). */
+static const double SEPS[] = {2.0, 8.0, 32.0};
+
 qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
-    qtm_status st = mesh_plain(ctx, in, opt, 8.0, out);
-    if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
-        return st;
     char msg[QTM_MSG_LEN];
-    memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
-    qtm_status st2 = mesh_plain(ctx, in, opt, 32.0, out);
-    if (st2 == QTM_OK || st2 == QTM_ERR_NOMEM || st2 == QTM_ERR_LIMIT)
-        return st2;
+    qtm_status first = QTM_OK;
+    for (size_t i = 0; i < sizeof SEPS / sizeof SEPS[0]; i++) {
+        qtm_status st = mesh_plain(ctx, in, opt, SEPS[i], out);
+        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
+            return i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? st : first;
+        if (i == 0) {
+            first = st;
+            memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
+        }
+    }
     if (ctx)
         memcpy(ctx->msg, msg, sizeof msg); /* report the first miss */
-    return st;
+    return first;
 }
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
