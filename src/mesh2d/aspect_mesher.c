@@ -102,10 +102,8 @@ static qtm_status refine(mesher *s)
     double *nn2 = malloc(n * sizeof *nn2);
     size_t *nni = malloc(n * sizeof *nni);
     s->level = malloc(n * sizeof *s->level);
-    if (s->nonobtuse) {
-        s->shift_from = malloc(n * sizeof *s->shift_from);
-        s->coarse_from = malloc(n * sizeof *s->coarse_from);
-    }
+    if (s->nonobtuse)
+        s->from = malloc(2 * n);
     s->pos = malloc(2 * n * sizeof *s->pos);
     /* Distances in units of the root side (scaling by a power of two is exact), so
      * squares neither overflow for coordinates near 1e300 nor underflow near 1e-300. */
@@ -114,7 +112,7 @@ static qtm_status refine(mesher *s)
     frexp(s->root.side, &scale_exp);
     for (size_t i = 0; scaled && i < 2 * n; i++)
         scaled[i] = ldexp(s->pts[i], -scale_exp);
-    if (!nn2 || !nni || !s->level || !s->pos || !scaled || (s->nonobtuse && (!s->shift_from || !s->coarse_from)) ||
+    if (!nn2 || !nni || !s->level || !s->pos || !scaled || (s->nonobtuse && !s->from) ||
         (s->nonobtuse ? qtm_nearest_neighbours_max : qtm_nearest_neighbours)(2, n, scaled, nn2, nni)) {
         free(nn2);
         free(nni);
@@ -150,9 +148,9 @@ static qtm_status refine(mesher *s)
         if (st == QTM_OK && s->nonobtuse) {
             /* Theorem 2: the coarsest level with a construction (qtm__pm_place) */
             int64_t y[2], c[2];
-            s->shift_from[i] = s->level[i];
-            s->coarse_from[i] = required_level(s, nn2[i], COARSE_SEPARATION2);
-            for (int L = s->coarse_from[i]; L < s->shift_from[i]; L++)
+            s->from[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_SEPARATION2);
+            s->from[2 * i + 1] = (uint8_t)s->level[i]; /* levels <= 63 */
+            for (int L = s->from[2 * i]; L < s->from[2 * i + 1]; L++)
                 if (qtm__pm_place(s, i, L, y, c) >= 0) {
                     s->level[i] = L;
                     break;
@@ -527,8 +525,7 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     qtm_tree_free(&s.tree);
     free(s.pos);
     free(s.level);
-    free(s.shift_from);
-    free(s.coarse_from);
+    free(s.from);
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
         return st;

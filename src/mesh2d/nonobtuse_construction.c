@@ -4,11 +4,42 @@
 #include "point_mesher.h"
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
-static int cmp_claim(const void *a, const void *b)
+static qtm_key claim_anchor(const claim *c) { return (qtm_key)c->anchor_hi << 64 | c->anchor_lo; }
+static void set_anchor(claim *c, qtm_key k)
 {
-    const claim *x = a, *y = b;
-    return x->anchor < y->anchor ? -1 : x->anchor > y->anchor;
+    c->anchor_lo = (uint64_t)k;
+    c->anchor_hi = (uint64_t)(k >> 64);
+}
+
+/* LSD radix sort of the claims by anchor (keys of `bits` bits), stable; 8-bit digits.
+ * (qsort took a tenth of the generation time at 1e6 points.) Returns -1 out of memory. */
+static int sort_claims(claim *a, size_t n, int bits)
+{
+    claim *tmp = malloc((n ? n : 1) * sizeof *tmp), *src = a, *dst = tmp;
+    if (!tmp)
+        return -1;
+    for (int shift = 0; shift < bits; shift += 8) {
+        size_t count[256] = {0};
+        for (size_t i = 0; i < n; i++)
+            count[(unsigned)(claim_anchor(&src[i]) >> shift) & 255]++;
+        size_t sum = 0;
+        for (int b = 0; b < 256; b++) {
+            size_t c = count[b];
+            count[b] = sum;
+            sum += c;
+        }
+        for (size_t i = 0; i < n; i++)
+            dst[count[(unsigned)(claim_anchor(&src[i]) >> shift) & 255]++] = src[i];
+        claim *t = src;
+        src = dst;
+        dst = t;
+    }
+    if (src != a)
+        memcpy(a, src, n * sizeof *a);
+    free(tmp);
+    return 0;
 }
 
 /* Where point i's construction goes at level L (cell side h; docs/theorem2.md). Per
@@ -23,8 +54,8 @@ static int cmp_claim(const void *a, const void *b)
  * u is read from the point's exact integer position (qtm_root_locate), so the point is
  * in the gadget's accepted region exactly; at the two finest levels, where those bits
  * do not exist, the construction is shifted and u >= 1/2 is decided in floating point.
- * The coarse construction is used from level coarse_from[i], the shifted one from
- * shift_from[i]: the coarsest levels at which the region stays within nn / (2 sqrt 2) of
+ * The coarse construction is used from level from[2i], the shifted one from
+ * from[2i + 1]: the coarsest levels at which the region stays within nn / (2 sqrt 2) of
  * the point (see refine() in aspect_mesher.c).
  * Returns 1 for coarse, 0 for shifted, -1 for none at this level; y in level-L cell
  * units, c the point's cell. */
@@ -45,8 +76,8 @@ int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
             q[a] = u >= 0.5 ? 3 : 0;
         }
     }
-    int coarse = (q[0] == 1 || q[0] == 2) && (q[1] == 1 || q[1] == 2) && L >= s->coarse_from[i];
-    if (!coarse && L < s->shift_from[i])
+    int coarse = (q[0] == 1 || q[0] == 2) && (q[1] == 1 || q[1] == 2) && L >= s->from[2 * i];
+    if (!coarse && L < s->from[2 * i + 1])
         return -1;
     for (int a = 0; a < 2; a++)
         y[a] = c[a] + (coarse ? (q[a] >= 2) : (q[a] < 2));
@@ -100,7 +131,7 @@ qtm_status qtm__pm_build_claims(mesher *s)
             for (int j = 0; j < 2; j++)
                 for (int a = 0; a < 2; a++) {
                     claim *cl = &s->claims[k++];
-                    cl->anchor = cell_anchor(s, L, y[0] - 1 + a, y[1] - 1 + j);
+                    set_anchor(cl, cell_anchor(s, L, y[0] - 1 + a, y[1] - 1 + j));
                     cl->point = (uint32_t)i;
                     cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
                     cl->side = 0;
@@ -113,7 +144,7 @@ qtm_status qtm__pm_build_claims(mesher *s)
         for (int j = 0; j < 4; j++)
             for (int a = 0; a < 4; a++) {
                 claim *cl = &s->claims[k++];
-                cl->anchor = cell_anchor(s, L, y[0] - 2 + a, y[1] - 2 + j);
+                set_anchor(cl, cell_anchor(s, L, y[0] - 2 + a, y[1] - 2 + j));
                 cl->point = (uint32_t)i;
                 cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
                 cl->side = 0;
@@ -132,7 +163,7 @@ qtm_status qtm__pm_build_claims(mesher *s)
                 default: cx = y[0] - 3; cy = y[1] - 2 + t; used = 1; break;
                 }
                 claim *cl = &s->claims[k++];
-                cl->anchor = cell_anchor(s, L, cx, cy);
+                set_anchor(cl, cell_anchor(s, L, cx, cy));
                 cl->point = (uint32_t)i;
                 cl->role = (t % 2) == 0 ? CLAIM_RECT : CLAIM_QUIET;
                 cl->side = (uint8_t)side;
@@ -141,9 +172,10 @@ qtm_status qtm__pm_build_claims(mesher *s)
             }
     }
     s->nclaims = k;
-    qsort(s->claims, k, sizeof *s->claims, cmp_claim);
+    if (sort_claims(s->claims, k, 2 * s->G))
+        return qtm__pm_nomem(s);
     for (size_t i = 1; i < k; i++)
-        if (s->claims[i].anchor == s->claims[i - 1].anchor)
+        if (claim_anchor(&s->claims[i]) == claim_anchor(&s->claims[i - 1]))
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two constructions share a cell");
     return QTM_OK;
 }
@@ -151,9 +183,9 @@ qtm_status qtm__pm_build_claims(mesher *s)
 /* The claim of leaf (L, b) if it has one (cursor moves with the walk). */
 const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor)
 {
-    while (s->ccur < s->nclaims && s->claims[s->ccur].anchor < anchor)
+    while (s->ccur < s->nclaims && claim_anchor(&s->claims[s->ccur]) < anchor)
         s->ccur++;
-    if (s->ccur < s->nclaims && s->claims[s->ccur].anchor == anchor && s->claims[s->ccur].level == L)
+    if (s->ccur < s->nclaims && claim_anchor(&s->claims[s->ccur]) == anchor && s->claims[s->ccur].level == L)
         return &s->claims[s->ccur];
     return NULL;
 }

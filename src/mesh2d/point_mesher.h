@@ -26,7 +26,8 @@ typedef struct pattern {
 /* Theorem 2: cells taken by the Lemma 3 construction of one point. */
 enum { CLAIM_GADGET = 1, CLAIM_RECT = 2, CLAIM_QUIET = 3 };
 typedef struct claim {
-    qtm_key anchor;     /* key (level G) of the cell's lower-left corner */
+    uint64_t anchor_lo, anchor_hi; /* key (level G) of the cell's lower-left corner (two
+                                      halves: 24 bytes a claim instead of 32) */
     uint32_t point;
     uint8_t role;       /* CLAIM_* */
     uint8_t side;       /* CLAIM_RECT: 0 bottom, 1 right, 2 top, 3 left of G */
@@ -55,8 +56,8 @@ typedef struct mesher {
     size_t vcur, wcur;     /* walk-2 cursors */
     int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
-    int *shift_from;     /* nonobtuse: coarsest level of each point's shifted construction */
-    int *coarse_from;    /* ... and of its coarse construction (qtm__pm_place) */
+    uint8_t *from;       /* nonobtuse, 2 per point: the coarsest levels of its coarse and of its
+                            shifted construction (qtm__pm_place; one array: one cache miss) */
     claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
     size_t nclaims, ccur;
 } mesher;
