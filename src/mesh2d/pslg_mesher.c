@@ -545,9 +545,11 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
     int far = j1 == j0;
     if (!nsegs) {
         int32_t f = box_face(s, x0, y0, h);
-        if (f < 0)
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: no face for a box near (%.17g, %.17g)", x0, y0);
-        lim = s->lim[f];
+        if (f >= 0)
+            lim = s->lim[f];
+        else /* all five sample points are isolated vertices: the smallest limit */
+            for (size_t ff = 0; ff < g->nfaces; ff++)
+                lim = fmin(lim, s->lim[ff]);
     }
     qtm_status st = QTM_OK;
     if (h > lim) {
