@@ -78,6 +78,11 @@ typedef struct edge_seg {
     int half; /* a half of a split side (one end is the side's midpoint) */
 } edge_seg;
 
+typedef struct sside {
+    uint32_t c1, m, c2; /* a split side of a leaf: corners and midpoint */
+    double h;           /* the leaf's side */
+} sside;
+
 typedef struct mover {
     double t;
     uint32_t v;
@@ -899,6 +904,41 @@ static void split_side_rule(pm *s, const edge_seg *es, size_t nes)
     }
 }
 
+/* Paper Sec. 5.1 warping rule 3(a): when both corners of a split side moved onto one
+ * segment, the midpoint moves onto it too, perpendicular to the side as in the paper's
+ * step 2 (vertically for slopes in [-1, 1] on a horizontal side). Left where it is, the
+ * midpoint makes a sliver with the two corners when the segment passes close to it.
+ * Only a short move (at most a quarter of the leaf's side: within the near half of the
+ * small boxes' common side) is made, so no face folds. */
+static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
+{
+    for (size_t i = 0; i < ntr; i++) {
+        vstate *c1 = &s->vs[tr[i].c1], *m = &s->vs[tr[i].m], *c2 = &s->vs[tr[i].c2];
+        if (c1->tag < 0 || c1->tag != c2->tag || m->tag != TAG_FREE || m->forbid == 1)
+            continue;
+        uint32_t e = (uint32_t)c1->tag;
+        const double *A = seg_a(s, e), *B = seg_b(s, e);
+        double dx = B[0] - A[0], dy = B[1] - A[1], x, y, t;
+        int horiz_side = c1->oy == c2->oy;
+        if (horiz_side != (fabs(dx) >= fabs(dy)))
+            continue; /* the paper's move would be along the side */
+        if (horiz_side) {
+            t = (m->ox - A[0]) / dx;
+            x = m->ox;
+            y = A[1] + t * dy;
+        } else {
+            t = (m->oy - A[1]) / dy;
+            x = A[0] + t * dx;
+            y = m->oy;
+        }
+        if (!(t > 0 && t < 1) || !(fabs(x - m->ox) + fabs(y - m->oy) <= 0.25 * tr[i].h))
+            continue;
+        m->tag = (int32_t)e;
+        m->x = x;
+        m->y = y;
+    }
+}
+
 static qtm_status warp(pm *s)
 {
     for (size_t i = 0; i < s->nvs; i++) {
@@ -927,6 +967,8 @@ static qtm_status warp(pm *s)
     /* edges of the leaves near segments, with their candidate segments */
     edge_seg *es = NULL;
     size_t nes = 0, escap = 0;
+    sside *tr = NULL;
+    size_t ntr = 0, trcap = 0;
     for (size_t i = 0; i < s->nl; i++) {
         const leaf *f = &s->lv[i];
         if (f->c0 == f->c1)
@@ -935,9 +977,31 @@ static qtm_status warp(pm *s)
         int n = leaf_grid(s, f, vid);
         if (n < 0) {
             free(es);
+            free(tr);
             return nomem(s);
         }
         double side = qtm_root_box_side(&s->root, f->L);
+        for (int k = 0; k < n; k++) {
+            const vstate *gp = &s->vs[vid[(k + n - 1) % n]], *gm = &s->vs[vid[k]], *gq = &s->vs[vid[(k + 1) % n]];
+            if (fabs(gp->ox - gm->ox) + fabs(gp->oy - gm->oy) < 0.75 * side &&
+                fabs(gq->ox - gm->ox) + fabs(gq->oy - gm->oy) < 0.75 * side) { /* vid[k] is a midpoint */
+                if (ntr == trcap) {
+                    size_t nc = trcap ? 2 * trcap : 1024;
+                    sside *p = realloc(tr, nc * sizeof *p);
+                    if (!p) {
+                        free(es);
+                        free(tr);
+                        return nomem(s);
+                    }
+                    tr = p;
+                    trcap = nc;
+                }
+                tr[ntr].c1 = vid[(k + n - 1) % n];
+                tr[ntr].m = vid[k];
+                tr[ntr].c2 = vid[(k + 1) % n];
+                tr[ntr++].h = side;
+            }
+        }
         for (int k = 0; k < n; k++)
             for (uint32_t c = f->c0; c < f->c1; c++) {
                 if (nes == escap) {
@@ -945,6 +1009,7 @@ static qtm_status warp(pm *s)
                     edge_seg *p = realloc(es, nc * sizeof *p);
                     if (!p) {
                         free(es);
+                        free(tr);
                         return nomem(s);
                     }
                     es = p;
@@ -961,6 +1026,7 @@ static qtm_status warp(pm *s)
     mover *mv = malloc((nes ? nes : 1) * sizeof *mv);
     if (!mv) {
         free(es);
+        free(tr);
         return nomem(s);
     }
     qtm_status st = QTM_OK;
@@ -1019,9 +1085,11 @@ static qtm_status warp(pm *s)
             w->y = mv[i].y;
         }
         split_side_rule(s, es, nes);
+        midpoint_rule(s, tr, ntr);
     }
     free(mv);
     free(es);
+    free(tr);
     return st;
 }
 
