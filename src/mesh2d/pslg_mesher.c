@@ -144,6 +144,7 @@ typedef struct pm {
     size_t nforced;
     sbox *miss;            /* leaves with a triangle over the size bound in this pass */
     size_t nmiss, misscap;
+    int32_t *lface;        /* per leaf without candidate segments: its face (leaf_faces) */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -706,6 +707,8 @@ static size_t find_leaf(const pm *s, qtm_key anchor)
     return lo;
 }
 
+static qtm_status leaf_faces(pm *s);
+
 static qtm_status build_leaves(pm *s)
 {
     if (qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
@@ -745,7 +748,102 @@ static qtm_status build_leaves(pm *s)
     }
     s->ncand = nc;
     free(il.a);
+    return leaf_faces(s);
+}
+
+/* ---- faces of the leaves far from segments ----------------------------------- */
+
+static uint32_t uf_find(uint32_t *up, uint32_t x)
+{
+    while (up[x] != x) {
+        up[x] = up[up[x]];
+        x = up[x];
+    }
+    return x;
+}
+
+/* The leaf containing the finest cell with this anchor (leaves are in Morton order
+ * and each covers the anchors from its own up to the next leaf's). */
+static size_t leaf_at(const pm *s, qtm_key anchor)
+{
+    size_t i = find_leaf(s, anchor);
+    if (i < s->nl && s->lv[i].anchor == anchor)
+        return i;
+    return i - 1; /* i > 0: the first leaf's anchor is 0 */
+}
+
+/* A leaf without candidate segments has none within its side of its box, so that
+ * expanded box lies in one face, and two such leaves sharing part of a side have
+ * overlapping expanded boxes: the same face. Union-find over those side contacts
+ * (each contact is seen from the smaller leaf, whose side lies in the other's), then
+ * one point location per class instead of one per leaf and piece. */
+static qtm_status leaf_faces(pm *s)
+{
+    uint32_t *up = malloc((s->nl ? s->nl : 1) * sizeof *up);
+    s->lface = malloc((s->nl ? s->nl : 1) * sizeof *s->lface);
+    if (!up || !s->lface) {
+        free(up);
+        return nomem(s);
+    }
+    for (size_t i = 0; i < s->nl; i++)
+        up[i] = (uint32_t)i;
+    static const int dir[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (size_t i = 0; i < s->nl; i++) {
+        const leaf *f = &s->lv[i];
+        if (f->c0 != f->c1)
+            continue;
+        uint64_t x[2], side = 1ULL << f->L;
+        qtm_key_decode(2, f->k, x);
+        for (int d = 0; d < 4; d++) {
+            if ((dir[d][0] < 0 && x[0] == 0) || (dir[d][1] < 0 && x[1] == 0) ||
+                (dir[d][0] > 0 && x[0] + 1 >= side) || (dir[d][1] > 0 && x[1] + 1 >= side))
+                continue;
+            uint64_t y[2] = {x[0] + (uint64_t)(int64_t)dir[d][0], x[1] + (uint64_t)(int64_t)dir[d][1]};
+            size_t j = leaf_at(s, anchor_of(s, f->L, qtm_key_encode(2, y)));
+            if (s->lv[j].c0 != s->lv[j].c1)
+                continue;
+            uint32_t a = uf_find(up, (uint32_t)i), b = uf_find(up, (uint32_t)j);
+            if (a != b)
+                up[a < b ? b : a] = a < b ? a : b;
+        }
+    }
+    for (size_t i = 0; i < s->nl; i++) {
+        s->lface[i] = -1;
+        const leaf *f = &s->lv[i];
+        if (f->c0 != f->c1)
+            continue;
+        uint32_t r = uf_find(up, (uint32_t)i);
+        if (r < i) {
+            s->lface[i] = s->lface[r];
+            continue;
+        }
+        double x0, y0, h; /* the first leaf of its class */
+        box_of(s, f->L, f->k, &x0, &y0, &h);
+        if ((s->lface[i] = box_face(s, x0, y0, h)) < 0) {
+            free(up);
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: no face for the box near (%.17g, %.17g)", x0,
+                             y0);
+        }
+    }
+    free(up);
     return QTM_OK;
+}
+
+/* The face of a piece of leaf f from a point c inside it: the leaf's candidates are
+ * every segment within its side of the box, so a ray from c that hits one of them
+ * inside that margin has its first hit among them; else the global location. -1 when
+ * c is on a segment or vertex. */
+static int32_t piece_face(const pm *s, const leaf *f, const double c[2], double x0, double y0, double h)
+{
+    double lo = -0.5 * h, hi = 1.5 * h; /* half the margin: far above rounding */
+    if (c[0] >= x0 + lo && c[0] <= x0 + hi && c[1] >= y0 + lo && c[1] <= y0 + hi) {
+        int32_t r = qtm_pslg_face_near(s->g, c, s->cand + f->c0, f->c1 - f->c0, x0 + hi);
+        if (r != -2)
+            return r;
+    }
+    qtm_pslg_loc loc;
+    qtm_pslg_locate(s->g, c, &loc);
+    return loc.face;
 }
 
 /* ---- grid vertices ----------------------------------------------------------- */
@@ -1309,9 +1407,10 @@ static int size_check(pm *s, const leaf *f, const double *a, const double *b, co
     return 0;
 }
 
-/* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside. */
-static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *idx, int n, double x0, double y0,
-                             double h)
+/* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside
+ * (face: the leaf's face when no segment is near, else -1: found here). */
+static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv, const int *idx, int n, double x0,
+                             double y0, double h)
 {
     if (n > QTM_POLY_MAX)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a face near (%.17g, %.17g) has %d vertices", x0,
@@ -1406,16 +1505,16 @@ static qtm_status emit_piece(pm *s, const leaf *f, const pvert *pv, const int *i
         P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
     }
     double cen[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
-    int in = qtm_pslg_in_domain(s->g, cen);
-    if (in == 2)
+    if (face < 0)
+        face = piece_face(s, f, cen, x0, y0, h);
+    if (face < 0)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                          "internal error: a face near (%.17g, %.17g) straddles a segment", cen[0], cen[1]);
-    if (in == 0)
+    if (!s->g->face_in_domain[face])
         return QTM_OK;
     if (!s->build)
         return check_piece(s, pv, idx, n, tri, nt, cxy);
-    double attr = 0, marea = 0;
-    qtm_pslg_region(s->g, cen, &attr, &marea);
+    double attr = s->g->face_attr[face], marea = s->g->face_max_area[face];
     uint32_t id[QTM_POLY_MAX + 1];
     for (int k = 0; k < n; k++)
         if ((id[k] = mesh_vertex(s, pv[idx[k]].x, pv[idx[k]].y)) == UINT32_MAX)
@@ -1500,10 +1599,11 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     pvert pv[MAX_PV];
     int np = 0;
     uint32_t nc = f->c1 - f->c0;
+    int32_t face = -1;
     if (nc == 0) {
         /* no segment near: one face of the PSLG */
-        double c[2] = {x0 + 0.5 * h, y0 + 0.5 * h};
-        if (qtm_pslg_in_domain(s->g, c) != 1)
+        face = s->lface[f - s->lv];
+        if (!s->g->face_in_domain[face])
             return QTM_OK;
     }
     for (int k = 0; k < n; k++) {
@@ -1642,7 +1742,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
         }
     }
     for (int P = 0; P < npoly; P++) {
-        qtm_status st = emit_piece(s, f, pv, polys[P], plen[P], x0, y0, h);
+        qtm_status st = emit_piece(s, f, face, pv, polys[P], plen[P], x0, y0, h);
         if (st != QTM_OK)
             return st;
     }
@@ -1890,6 +1990,7 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_opt
     free(s.lvn);
     free(s.lfail);
     free(s.vdirty);
+    free(s.lface);
     free(s.lim);
     free(s.sbuf);
     if (st == QTM_ERR_SIZE_RETRY) {

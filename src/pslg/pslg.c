@@ -300,36 +300,42 @@ typedef struct ray {
     double bx;         /* approximate translated x of the best hit */
 } ray;
 
+/* Segment s against the best hit so far. */
+static void ray_seg(ray *r, uint32_t s)
+{
+    const qtm_pslg *g = r->g;
+    if (s == r->best)
+        return;
+    const double *a = P(g, g->seg[2 * s]), *b = P(g, g->seg[2 * s + 1]);
+    if (a[1] == b[1])
+        return; /* horizontal: never crosses the line at height y + eps */
+    const double *lo = a[1] < b[1] ? a : b, *hi = a[1] < b[1] ? b : a;
+    if (!(lo[1] <= r->p[1] && r->p[1] < hi[1]))
+        return;
+    int o = qtm_pred_orient2d(lo, hi, r->p);
+    if (r->dir > 0 ? o <= 0 : o >= 0)
+        return; /* crosses on the other side of p */
+    if (r->best != NONE) {
+        int c = qtm_pred_cmp_xcross(lo, hi, r->blo, r->bhi, r->p[1]);
+        if (r->dir > 0 ? c >= 0 : c <= 0)
+            return;
+    }
+    r->best = s;
+    r->blo = lo;
+    r->bhi = hi;
+    double t = (r->p[1] - lo[1]) / (hi[1] - lo[1]);
+    double x = lo[0] + t * (hi[0] - lo[0]);
+    x = fmin(fmax(x, fmin(lo[0], hi[0])), fmax(lo[0], hi[0]));
+    r->bx = x - g->cx;
+}
+
 static void ray_leaf(ray *r, const qtm_pslg_node *nd)
 {
     const qtm_pslg *g = r->g;
     const uint32_t *it = g->items + nd->first;
-    for (uint32_t i = 0; i < nd->count; i++) {
-        uint32_t s = it[i];
-        if (s >= g->nseg || s == r->best)
-            continue;
-        const double *a = P(g, g->seg[2 * s]), *b = P(g, g->seg[2 * s + 1]);
-        if (a[1] == b[1])
-            continue; /* horizontal: never crosses the line at height y + eps */
-        const double *lo = a[1] < b[1] ? a : b, *hi = a[1] < b[1] ? b : a;
-        if (!(lo[1] <= r->p[1] && r->p[1] < hi[1]))
-            continue;
-        int o = qtm_pred_orient2d(lo, hi, r->p);
-        if (r->dir > 0 ? o <= 0 : o >= 0)
-            continue; /* crosses on the other side of p */
-        if (r->best != NONE) {
-            int c = qtm_pred_cmp_xcross(lo, hi, r->blo, r->bhi, r->p[1]);
-            if (r->dir > 0 ? c >= 0 : c <= 0)
-                continue;
-        }
-        r->best = s;
-        r->blo = lo;
-        r->bhi = hi;
-        double t = (r->p[1] - lo[1]) / (hi[1] - lo[1]);
-        double x = lo[0] + t * (hi[0] - lo[0]);
-        x = fmin(fmax(x, fmin(lo[0], hi[0])), fmax(lo[0], hi[0]));
-        r->bx = x - g->cx;
-    }
+    for (uint32_t i = 0; i < nd->count; i++)
+        if (it[i] < g->nseg)
+            ray_seg(r, it[i]);
 }
 
 static void ray_node(ray *r, int32_t ni)
@@ -357,6 +363,16 @@ static void ray_node(ray *r, int32_t ni)
         ray_node(r, nd->child + ord[k]);
 }
 
+/* The half-edge of the ray's best hit with p on its left. */
+static uint32_t hit_half_edge(const ray *r)
+{
+    const qtm_pslg *g = r->g;
+    uint32_t s = r->best;
+    int first_is_lo = P(g, g->seg[2 * s]) == r->blo;
+    /* dir > 0: p is left of lo->hi; dir < 0: p is left of hi->lo */
+    return r->dir > 0 ? (first_is_lo ? 2 * s : 2 * s + 1) : (first_is_lo ? 2 * s + 1 : 2 * s);
+}
+
 /* The half-edge first hit by the ray from p + (0, eps) in direction dir (p must not
  * lie on a segment hit that way), oriented so p is on its left; NONE if no hit. */
 static uint32_t shoot(const qtm_pslg *g, const double p[2], int dir)
@@ -367,10 +383,21 @@ static uint32_t shoot(const qtm_pslg *g, const double p[2], int dir)
     ray_node(&r, 0);
     if (r.best == NONE)
         return NONE;
-    uint32_t s = r.best;
-    int first_is_lo = P(g, g->seg[2 * s]) == r.blo;
-    /* dir > 0: p is left of lo->hi; dir < 0: p is left of hi->lo */
-    return dir > 0 ? (first_is_lo ? 2 * s : 2 * s + 1) : (first_is_lo ? 2 * s + 1 : 2 * s);
+    return hit_half_edge(&r);
+}
+
+int32_t qtm_pslg_face_near(const qtm_pslg *g, const double p[2], const uint32_t *segs, size_t n, double xmax)
+{
+    ray r = {g, p, p[0] - g->cx, p[1] - g->cy, +1, NONE, NULL, NULL, 0};
+    for (size_t i = 0; i < n; i++) {
+        const double *a = P(g, g->seg[2 * segs[i]]), *b = P(g, g->seg[2 * segs[i] + 1]);
+        if (qtm_pred_on_segment(a, b, p))
+            return -1;
+        ray_seg(&r, segs[i]);
+    }
+    if (r.best == NONE || !(r.bx + g->cx <= xmax))
+        return -2;
+    return qtm_pslg_he_face(g, hit_half_edge(&r));
 }
 
 int32_t qtm_pslg_he_face(const qtm_pslg *g, uint32_t h)

@@ -88,6 +88,14 @@ int qtm_pslg_in_domain(const qtm_pslg *g, const double p[2]);
 int32_t qtm_pslg_region(const qtm_pslg *g, const double p[2], double *attr,
                         double *max_area);
 
+/* The face containing p found from the listed segments alone (the first of them hit
+ * by the ray from p + (0, eps) towards +x, exactly as qtm_pslg_locate does), for a
+ * caller who knows that every segment meeting the ray from p to x = xmax (plus a
+ * rounding margin) is listed: -1 when p is on a listed segment, -2 when no listed
+ * segment is hit by x = xmax (then use qtm_pslg_locate). Does not notice isolated
+ * vertices at p (qtm_pslg_locate reports those as on a vertex). O(n). */
+int32_t qtm_pslg_face_near(const qtm_pslg *g, const double p[2], const uint32_t *segs, size_t n, double xmax);
+
 /* The face on the left of half-edge h. */
 int32_t qtm_pslg_he_face(const qtm_pslg *g, uint32_t h);
 
