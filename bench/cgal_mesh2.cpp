@@ -194,7 +194,11 @@ int main(int argc, char **argv)
             if (square > 0.0) {
                 double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
                 double h = 0.5 * square * std::max(x1 - x0, y1 - y0);
-                x0 = cx - h; x1 = cx + h; y0 = cy - h; y1 = cy + h;
+                // Rounding can put cx - h an ulp inside x0 when F = 1: keep every point
+                // in the domain (an extreme point just outside would leave a vertex
+                // outside and make the box edges cross the mesh).
+                x0 = std::min(x0, cx - h); x1 = std::max(x1, cx + h);
+                y0 = std::min(y0, cy - h); y1 = std::max(y1, cy + h);
             }
             Point c[4] = {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
             Vertex_handle v[4];

@@ -1,0 +1,257 @@
+#!/usr/bin/env python3
+"""Markdown tables from the raw results of bench/size_tables.sh (OUT/raw/CASE/...).
+
+    python3 bench/size_report.py OUT
+
+Standard library only. Shows only what was measured: "-" for a missing figure, the exit
+status or reason for a run that failed. MIT licence, see LICENSE.
+"""
+import json
+import os
+import sys
+
+# the bound each mode promises for point sets (qtmesh check's "meets" keys)
+MEETS = {"aspect": "aspect4", "nonobtuse": "nonobtuse", "acute": "acute"}
+CGAL_MIN_ANGLE = 20.7048  # asin(sqrt(0.125)) in degrees, minus rounding
+
+
+def read(path):
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError:
+        return None
+
+
+def read_json(path):
+    s = read(path)
+    if not s:
+        return None
+    i = s.find("{")
+    try:
+        return json.loads(s[i:]) if i >= 0 else None
+    except ValueError:
+        return None
+
+
+def read_meta(path):
+    meta = {}
+    for line in (read(path) or "").splitlines():
+        k, _, v = line.partition("=")
+        meta[k] = v
+    return meta
+
+
+def num(x, digits=2):
+    if x is None:
+        return "-"
+    if isinstance(x, int):
+        return "{:,}".format(x).replace(",", " ")
+    if abs(x) >= 1000:
+        return "{:,.0f}".format(x).replace(",", " ")
+    return "%.*f" % (digits, x)
+
+
+def secs(x):
+    if x is None:
+        return "-"
+    return "%.2f" % x if x >= 0.1 else "%.4f" % x
+
+
+class Run:
+    """One program run (qtmesh in one mode, or cgal_mesh2) and the checks of its output."""
+
+    def __init__(self, d, tag):
+        self.tag = tag
+        self.rc = read(os.path.join(d, tag + ".rc"))
+        self.rc = int(self.rc) if self.rc and self.rc.strip().lstrip("-").isdigit() else None
+        self.out = read_json(os.path.join(d, tag + ".out"))
+        self.err = (read(os.path.join(d, tag + ".err")) or "").strip()
+        t = (read(os.path.join(d, tag + ".time")) or "").split("\n")
+        t = [line for line in t if line.strip() and line.split()[0].replace(".", "").isdigit()]
+        self.cpu = self.rss_mib = None
+        if t and self.rc == 0:
+            u, s, m = t[-1].split()[:3]
+            self.cpu, self.rss_mib = float(u) + float(s), int(m) / 1024.0
+        self.qc = read_json(os.path.join(d, tag + ".qcheck.out"))
+        self.qc_rc = read(os.path.join(d, tag + ".qcheck.rc"))
+        self.mc = read_json(os.path.join(d, tag + ".mc.out"))
+        self.mc_rc = read(os.path.join(d, tag + ".mc.rc"))
+        self.mc_skip = (read(os.path.join(d, tag + ".mc.skip")) or "").strip()
+
+    @property
+    def ran(self):
+        return self.rc is not None
+
+    @property
+    def ok(self):
+        return self.rc == 0 and self.out is not None
+
+    @property
+    def triangles(self):
+        if self.qc and "triangles" in self.qc:
+            return self.qc["triangles"]
+        return self.out.get("triangles") if self.out else None
+
+    def quality(self, key):
+        """min_angle_deg / max_aspect from qtmesh check, else the program's own report."""
+        for src in (self.qc, self.out):
+            if src and isinstance(src.get(key), (int, float)):
+                return float(src[key])
+        return None
+
+    def failure(self):
+        if self.rc is None:
+            return "not run"
+        if self.rc == 124:
+            return "timeout"
+        first = self.err.splitlines()[0] if self.err else ""
+        if "out of memory" in self.err or "Cannot allocate" in self.err or self.rc in (134, 137, 139):
+            return "rc %d (memory limit?) %s" % (self.rc, first[:80])
+        return "rc %d: %s" % (self.rc, first[:100])
+
+    def verdict(self):
+        """'qtmesh check verdict / meshcheck verdict'."""
+        if not self.ok:
+            return "-"
+        if self.qc is None:
+            q = "check failed (rc %s)" % (self.qc_rc or "?").strip()
+        else:
+            q = "valid" if self.qc.get("valid") else "INVALID"
+        if self.mc_skip:
+            m = self.mc_skip.replace("skipped: ", "skipped, ")
+        elif self.mc is None:
+            m = "meshcheck error (rc %s)" % (self.mc_rc or "?").strip()
+        elif self.mc.get("valid"):
+            m = "valid"
+        else:
+            m = "INVALID: " + ", ".join(self.mc.get("failed_checks") or [])
+        return "%s / %s" % (q, m)
+
+    def meets(self, mode):
+        key = MEETS.get(mode.split("_")[0])
+        if not (self.qc and key and "meets" in self.qc):
+            return "-"
+        return "yes" if self.qc["meets"].get(key) else "NO"
+
+
+def per(a, n):
+    return a / n if a is not None and n else None
+
+
+def ratio(a, b):
+    return a / b if a is not None and b else None
+
+
+def mode_name(tag):
+    base = tag.replace("_box", "").replace("_coarsen", "+coarsen")
+    return base + (" --domain box" if tag.endswith("_box") else "")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: size_report.py OUT")
+    out = sys.argv[1]
+    env = read_meta(os.path.join(out, "env"))
+    raw = os.path.join(out, "raw")
+    cases = []
+    for name in os.listdir(raw) if os.path.isdir(raw) else []:
+        d = os.path.join(raw, name)
+        meta = read_meta(os.path.join(d, "meta"))
+        if not meta.get("kind"):
+            continue
+        tags = [m.replace("+", "_") for m in meta.get("modes", "").split()]
+        tags += [t + "_box" for t in tags if t.startswith("aspect") and
+                 os.path.exists(os.path.join(d, t + "_box.rc"))]
+        runs = {t: Run(d, t) for t in tags}
+        cases.append((meta, name, runs, Run(d, "cgal")))
+    order = [l.split("|")[0] for l in (read(os.path.join(out, "order")) or "").split()]
+    cases.sort(key=lambda c: (c[1] not in order, order.index(c[1]) if c[1] in order else 0,
+                              int(c[0].get("n") or 0), c[1]))
+
+    P = print
+    P("- date: %s; commit %s; %s; CPU %s" % (env.get("date"), env.get("commit"),
+                                             env.get("host"), env.get("cpu")))
+    P("- load average at start %s, at end %s" % (env.get("load_start"), env.get("load_end")))
+    P("- qtmesh: `%s`; CGAL peer: `%s`; qtmesh `--domain`: %s" %
+      (env.get("qtmesh"), env.get("cgal"), "yes" if env.get("have_domain") == "1" else "not in this build"))
+    if env.get("mc_note"):
+        P("- meshcheck.py: %s" % env.get("mc_note"))
+    P("")
+
+    pslg = [c for c in cases if c[0]["kind"] == "pslg"]
+    if pslg:
+        P("#### PSLGs (issue 3): qtmesh default mode vs CGAL Delaunay_mesher_2 (20.7 degrees)")
+        P("")
+        P("| case | input vertices | qtmesh triangles | tri/vertex | min angle | max aspect | "
+          "CPU s | `--coarsen` triangles | CGAL triangles | CGAL tri/vertex | CGAL min angle | "
+          "CGAL max aspect | CGAL CPU s | qtmesh / CGAL | check qtmesh (qtmesh check / meshcheck) | "
+          "check CGAL |")
+        P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|")
+        for meta, name, runs, cg in pslg:
+            n = int(meta["n"])
+            q, qc = runs.get("aspect"), runs.get("aspect_coarsen")
+            row = [name, num(n)]
+            if q and q.ok:
+                row += [num(q.triangles), num(per(q.triangles, n)), num(q.quality("min_angle_deg")),
+                        num(q.quality("max_aspect"), 3), secs(q.cpu)]
+            else:
+                row += [q.failure() if q else "not run", "-", "-", "-", "-"]
+            row.append(num(qc.triangles) if qc and qc.ok else (qc.failure() if qc else "-"))
+            if cg.ok:
+                row += [num(cg.triangles), num(per(cg.triangles, n)), num(cg.quality("min_angle_deg")),
+                        num(cg.quality("max_aspect"), 3), secs(cg.cpu)]
+            else:
+                row += [cg.failure(), "-", "-", "-", "-"]
+            row.append(num(ratio(q.triangles if q and q.ok else None,
+                                 cg.triangles if cg.ok else None), 1))
+            row += [q.verdict() if q else "-", cg.verdict()]
+            P("| " + " | ".join(row) + " |")
+        P("")
+
+    pts = [c for c in cases if c[0]["kind"] == "points"]
+    if pts:
+        P("#### Point sets (issue 4): every mode vs the Theorem 1 mode and CGAL (20.7 degrees, bounding square)")
+        P("")
+        P("| case | points | mode | triangles | tri/point | min angle | max aspect | bound met | "
+          "CPU s | / Theorem 1 | CGAL tri/point | / CGAL | check (qtmesh check / meshcheck) |")
+        P("|---|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|")
+        for meta, name, runs, cg in pts:
+            n = int(meta["n"])
+            base = runs.get("aspect")
+            base_t = base.triangles if base and base.ok else None
+            cg_t = cg.triangles if cg.ok else None
+            for tag, r in runs.items():
+                row = [name, num(n), mode_name(tag)]
+                if r.ok:
+                    t = r.triangles
+                    row += [num(t), num(per(t, n)), num(r.quality("min_angle_deg")),
+                            num(r.quality("max_aspect"), 3), r.meets(tag), secs(r.cpu),
+                            num(ratio(t, base_t), 3), num(per(cg_t, n)), num(ratio(t, cg_t), 1),
+                            r.verdict()]
+                else:
+                    row += [r.failure()] + ["-"] * 9
+                P("| " + " | ".join(row) + " |")
+        P("")
+        P("#### CGAL on the point sets (the points and their bounding square, `cgal_mesh2 --square 1`)")
+        P("")
+        P("| case | points | CGAL triangles | tri/point | min angle | max aspect | CPU s (process) | "
+          "CPU s (CDT + refine) | domain area | qtmesh (aspect) meshed area / CGAL's | check (qtmesh check / meshcheck) |")
+        P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+        for meta, name, runs, cg in pts:
+            n = int(meta["n"])
+            base = runs.get("aspect")
+            if not cg.ok:
+                P("| %s | %s | %s |%s" % (name, num(n), cg.failure(), " - |" * 8))
+                continue
+            qa = base.qc.get("area") if base and base.qc else None
+            ca = cg.qc.get("area") if cg.qc else cg.out.get("area")
+            P("| " + " | ".join([name, num(n), num(cg.triangles), num(per(cg.triangles, n)),
+                                 num(cg.quality("min_angle_deg")), num(cg.quality("max_aspect"), 3),
+                                 secs(cg.cpu), secs(cg.out.get("cpu_s")), "%.4g" % ca if ca else "-",
+                                 num(ratio(qa, ca), 1), cg.verdict()]) + " |")
+        P("")
+
+
+if __name__ == "__main__":
+    main()
