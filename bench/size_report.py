@@ -106,9 +106,13 @@ class Run:
         if self.rc == 124:
             return "timeout"
         first = self.err.splitlines()[0] if self.err else ""
+        # "qtmesh mesh: /path/IN.node: message" -> "message"
+        parts = first.split(": ")
+        if len(parts) > 2 and "/" in parts[1]:
+            first = ": ".join(parts[2:])
         if "out of memory" in self.err or "Cannot allocate" in self.err or self.rc in (134, 137, 139):
             return "rc %d (memory limit?) %s" % (self.rc, first[:80])
-        return "rc %d: %s" % (self.rc, first[:100])
+        return "rc %d: %s" % (self.rc, first[:160])
 
     def verdict(self):
         """'qtmesh check verdict / meshcheck verdict'."""
@@ -144,8 +148,10 @@ def ratio(a, b):
 
 
 def mode_name(tag):
-    base = tag.replace("_box", "").replace("_coarsen", "+coarsen")
-    return base + (" --domain box" if tag.endswith("_box") else "")
+    return "aspect, `--domain box`" if tag == "box" else tag.replace("_coarsen", "+coarsen")
+
+
+DOMAIN = {"bbox": "bounding box", "square": "bounding square", "pslg": "PSLG"}
 
 
 def main():
@@ -161,8 +167,6 @@ def main():
         if not meta.get("kind"):
             continue
         tags = [m.replace("+", "_") for m in meta.get("modes", "").split()]
-        tags += [t + "_box" for t in tags if t.startswith("aspect") and
-                 os.path.exists(os.path.join(d, t + "_box.rc"))]
         runs = {t: Run(d, t) for t in tags}
         cases.append((meta, name, runs, Run(d, "cgal")))
     order = [l.split("|")[0] for l in (read(os.path.join(out, "order")) or "").split()]
@@ -211,7 +215,10 @@ def main():
 
     pts = [c for c in cases if c[0]["kind"] == "points"]
     if pts:
-        P("#### Point sets (issue 4): every mode vs the Theorem 1 mode and CGAL (20.7 degrees, bounding square)")
+        P("#### Point sets (issue 4): every mode vs the Theorem 1 mode and CGAL (20.7 degrees)")
+        P("")
+        P("qtmesh meshes its root box unless the mode says `--domain box`; CGAL meshes the "
+          "domain named in the next table (the bounding box; for the graded pairs the bounding square).")
         P("")
         P("| case | points | mode | triangles | tri/point | min angle | max aspect | bound met | "
           "CPU s | / Theorem 1 | CGAL tri/point | / CGAL | check (qtmesh check / meshcheck) |")
@@ -233,20 +240,21 @@ def main():
                     row += [r.failure()] + ["-"] * 9
                 P("| " + " | ".join(row) + " |")
         P("")
-        P("#### CGAL on the point sets (the points and their bounding square, `cgal_mesh2 --square 1`)")
+        P("#### CGAL on the point sets (`cgal_mesh2 --bbox`, or `--square 1` for the bounding square)")
         P("")
-        P("| case | points | CGAL triangles | tri/point | min angle | max aspect | CPU s (process) | "
-          "CPU s (CDT + refine) | domain area | qtmesh (aspect) meshed area / CGAL's | check (qtmesh check / meshcheck) |")
-        P("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+        P("| case | points | CGAL domain | CGAL triangles | tri/point | min angle | max aspect | CPU s (process) | "
+          "CPU s (CDT + refine) | domain area | qtmesh (aspect, root box) meshed area / CGAL's | check (qtmesh check / meshcheck) |")
+        P("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         for meta, name, runs, cg in pts:
             n = int(meta["n"])
             base = runs.get("aspect")
             if not cg.ok:
-                P("| %s | %s | %s |%s" % (name, num(n), cg.failure(), " - |" * 8))
+                P("| %s | %s | %s | %s |%s" % (name, num(n), DOMAIN.get(meta.get("cgal_domain"), "-"),
+                                              cg.failure(), " - |" * 8))
                 continue
             qa = base.qc.get("area") if base and base.qc else None
             ca = cg.qc.get("area") if cg.qc else cg.out.get("area")
-            P("| " + " | ".join([name, num(n), num(cg.triangles), num(per(cg.triangles, n)),
+            P("| " + " | ".join([name, num(n), DOMAIN.get(meta.get("cgal_domain"), "-"), num(cg.triangles), num(per(cg.triangles, n)),
                                  num(cg.quality("min_angle_deg")), num(cg.quality("max_aspect"), 3),
                                  secs(cg.cpu), secs(cg.out.get("cpu_s")), "%.4g" % ca if ca else "-",
                                  num(ratio(qa, ca), 1), cg.verdict()]) + " |")

@@ -19,7 +19,8 @@
 #     hard_inputs.c uses), via bench/size_points.c.
 # Each input is meshed by `qtmesh mesh IN -o OUT.ele` in every mode that applies and by
 # cgal_mesh2 (refine_Delaunay_mesh_2, sin^2(min angle) >= 0.125, i.e. 20.7 degrees, no
-# size bound; point sets inside their bounding square, `--square 1`); every output is
+# size bound; point sets inside their bounding box, the graded pairs inside their
+# bounding square); with a qtmesh that has --domain, also `--domain box`; every output is
 # checked by `qtmesh check OUT --input IN --json` and, up to MESHCHECK_MAX_TRI triangles
 # (default 3e6: it needs ~600 bytes per triangle), by meshcheck.py. Times are CPU
 # (user+system of the whole process, bench/rusage_run.c). Every program runs under a 4 GiB
@@ -148,25 +149,34 @@ cg() { # cg CASE INPUT [options]
   else log "$name: cgal_mesh2 exited $(cat "$dir/cgal.rc")"; fi
 }
 
-# one_case KIND(pslg|points) NAME INPUT MODES...; MODES from aspect, aspect+coarsen,
-# nonobtuse, nonobtuse+coarsen, acute
+# one_case KIND(pslg|points) NAME INPUT CGAL_DOMAIN(pslg|bbox|square) MODES...; MODES
+# from aspect, aspect+coarsen, nonobtuse, nonobtuse+coarsen, acute, and box (the
+# default mode with --domain box, run only when this qtmesh has --domain)
 one_case() {
-  local kind=$1 name=$2 in=$3; shift 3
+  local kind=$1 name=$2 in=$3 cdom=$4; shift 4
   want "$name" || return 0
   rm -rf "$OUT/raw/$name"; mkdir -p "$OUT/raw/$name"
   grep -qx "$name" "$OUT/order" 2>/dev/null || echo "$name" >>"$OUT/order"
-  printf 'kind=%s\ninput=%s\nn=%s\nmodes=%s\n' "$kind" "$in" "$(ntri_of "$in")" "$*" \
-    >"$OUT/raw/$name/meta"
-  local m opts
+  local m opts modes=()
   for m in "$@"; do
-    opts=(--guarantee "${m%%+*}")
-    case "$m" in *+coarsen) opts+=(--coarsen) ;; esac
-    qt "$name" "$in" "${m//+/_}" "${opts[@]}"
-    if [ $HAVE_DOMAIN = 1 ] && [ "$kind" = points ] && [ "${m%%+*}" = aspect ]; then
-      qt "$name" "$in" "${m//+/_}_box" "${opts[@]}" --domain box
-    fi
+    [ "$m" = box ] && [ $HAVE_DOMAIN = 0 ] && continue
+    modes+=("$m")
   done
-  if [ "$kind" = pslg ]; then cg "$name" "$in"; else cg "$name" "$in" --square 1; fi
+  printf 'kind=%s\ninput=%s\nn=%s\nmodes=%s\ncgal_domain=%s\n' "$kind" "$in" \
+    "$(ntri_of "$in")" "${modes[*]}" "$cdom" >"$OUT/raw/$name/meta"
+  for m in "${modes[@]}"; do
+    if [ "$m" = box ]; then opts=(--domain box)
+    else
+      opts=(--guarantee "${m%%+*}")
+      case "$m" in *+coarsen) opts+=(--coarsen) ;; esac
+    fi
+    qt "$name" "$in" "${m//+/_}" "${opts[@]}"
+  done
+  case "$cdom" in
+    pslg) cg "$name" "$in" ;;
+    bbox) cg "$name" "$in" --bbox ;;
+    square) cg "$name" "$in" --square 1 ;;
+  esac
 }
 
 # ---- run ----------------------------------------------------------------------------
@@ -191,37 +201,40 @@ for f in square_holes naca0012_box poly/three_airfoils poly/koch4 poly/comb poly
   name=$(basename "$f")
   [ -s "$T/$f.poly" ] || die "missing input $T/$f.poly"
   cp "$T/$f.poly" "$OUT/data/$name.poly"
-  one_case pslg "$name" "$OUT/data/$name.poly" aspect aspect+coarsen
+  one_case pslg "$name" "$OUT/data/$name.poly" pslg aspect aspect+coarsen
 done
 
 # Issue 4: point sets. The generators and seeds of tests/support/hard_inputs.c; the
 # acute mode (~1.3e4 triangles per point) runs on 1000-point sets of the same
-# generators (the uniform and cluster sets are prefixes of the larger ones).
+# generators (the uniform and cluster sets are prefixes of the larger ones). CGAL and
+# `--domain box` mesh the bounding box; for the graded pairs, whose bounding box is a
+# 1 x 500*alpha strip (it needs ~500*alpha triangles at any bounded angle), CGAL meshes
+# the bounding square (`--square 1`) and `--domain box` is not run.
 ALL="aspect aspect+coarsen nonobtuse nonobtuse+coarsen"
 gen() { # gen NAME ARGS... -> DIR/data/NAME.node
   local f=$OUT/data/$1.node; shift
   [ -s "$f" ] || "$SP" "$@" "$f" || die "size_points $* failed"
   echo "$f"
 }
-point_case() { # point_case NAME "GENERATOR ARGS" MODES...
+point_case() { # point_case NAME "GENERATOR ARGS" CGAL_DOMAIN MODES...
   local name=$1 args=$2; shift 2
   want "$name" || return 0
   # shellcheck disable=SC2086
   one_case points "$name" "$(gen "$name" $args)" "$@"
 }
-point_case uniform_5000 "uniform 5000 1" $ALL
-point_case clusters_5000 "clusters 5000 20 2" $ALL
-point_case circle_2000 "circle 2000" $ALL
-point_case grid_60x60 "grid 60" $ALL
-point_case neardup_2000 "neardup 2000 1e-9 3" $ALL
+point_case uniform_5000 "uniform 5000 1" bbox $ALL box
+point_case clusters_5000 "clusters 5000 20 2" bbox $ALL box
+point_case circle_2000 "circle 2000" bbox $ALL box
+point_case grid_60x60 "grid 60" bbox $ALL box
+point_case neardup_2000 "neardup 2000 1e-9 3" bbox $ALL box
 for a in 1e1 1e2 1e3 1e4 1e5 1e6; do
-  point_case "graded_a$a" "graded 1000 $a" $ALL acute
+  point_case "graded_a$a" "graded 1000 $a" square $ALL acute
 done
-point_case uniform_1000 "uniform 1000 1" aspect acute
-point_case clusters_1000 "clusters 1000 20 2" aspect acute
-point_case circle_1000 "circle 1000" aspect acute
-point_case grid_32x32 "grid 32" aspect acute
-point_case neardup_1000 "neardup 1000 1e-9 3" aspect acute
+point_case uniform_1000 "uniform 1000 1" bbox aspect acute box
+point_case clusters_1000 "clusters 1000 20 2" bbox aspect acute box
+point_case circle_1000 "circle 1000" bbox aspect acute box
+point_case grid_32x32 "grid 32" bbox aspect acute box
+point_case neardup_1000 "neardup 1000 1e-9 3" bbox aspect acute box
 
 echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)" >>"$OUT/env"
 log "done; raw results in $OUT/raw"
