@@ -235,6 +235,9 @@ point_case clusters_1000 "clusters 1000 20 2" bbox aspect acute box
 point_case circle_1000 "circle 1000" bbox aspect acute box
 point_case grid_32x32 "grid 32" bbox aspect acute box
 point_case neardup_1000 "neardup 1000 1e-9 3" bbox aspect acute box
+# small enough (~2.6e6 acute triangles) for meshcheck.py to check an acute mesh too
+point_case uniform_200 "uniform 200 1" bbox aspect acute box
+point_case circle_200 "circle 200" bbox aspect acute box
 
 echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)" >>"$OUT/env"
 log "done; raw results in $OUT/raw"
