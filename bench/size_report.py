@@ -240,6 +240,44 @@ def main():
                     row += [r.failure()] + ["-"] * 9
                 P("| " + " | ".join(row) + " |")
         P("")
+        P("#### Summary per mode (ranges over the cases above)")
+        P("")
+        P("| mode | cases | tri/point | / Theorem 1 | / CGAL | min angle | max aspect | failed runs | "
+          "qtmesh check valid | meshcheck valid / checked |")
+        P("|---|---:|---|---|---|---|---|---:|---:|---:|")
+        tags = []
+        for _, _, runs, _ in pts:
+            tags += [t for t in runs if t not in tags]
+        for tag in tags:
+            rows = []
+            fails = 0
+            for meta, name, runs, cg in pts:
+                r = runs.get(tag)
+                if r is None:
+                    continue
+                if not r.ok:
+                    fails += 1
+                    continue
+                n = int(meta["n"])
+                base = runs.get("aspect")
+                rows.append((name, per(r.triangles, n),
+                             ratio(r.triangles, base.triangles if base and base.ok else None),
+                             ratio(r.triangles, cg.triangles if cg.ok else None),
+                             r.quality("min_angle_deg"), r.quality("max_aspect"), r))
+
+            def rng(i, d=2):
+                v = [(x[i], x[0]) for x in rows if x[i] is not None]
+                if not v:
+                    return "-"
+                lo, hi = min(v), max(v)
+                return "%s (%s) .. %s (%s)" % (num(lo[0], d), lo[1], num(hi[0], d), hi[1])
+            qv = sum(1 for x in rows if x[6].qc and x[6].qc.get("valid"))
+            mcn = sum(1 for x in rows if x[6].mc is not None)
+            mcv = sum(1 for x in rows if x[6].mc and x[6].mc.get("valid"))
+            P("| %s | %d | %s | %s | %s | %s | %s | %d | %d | %d / %d |" %
+              (mode_name(tag), len(rows) + fails, rng(1), "1" if tag == "aspect" else rng(2, 3), rng(3), rng(4), rng(5, 3),
+               fails, qv, mcv, mcn))
+        P("")
         P("#### CGAL on the point sets (`cgal_mesh2 --bbox`, or `--square 1` for the bounding square)")
         P("")
         P("| case | points | CGAL domain | CGAL triangles | tri/point | min angle | max aspect | CPU s (process) | "
