@@ -210,7 +210,7 @@ done
 # `--domain box` mesh the bounding box; for the graded pairs, whose bounding box is a
 # 1 x 500*alpha strip (it needs ~500*alpha triangles at any bounded angle), CGAL meshes
 # the bounding square (`--square 1`) and `--domain box` is not run.
-ALL="aspect aspect+coarsen nonobtuse nonobtuse+coarsen"
+ALL=(aspect aspect+coarsen nonobtuse nonobtuse+coarsen)
 gen() { # gen NAME ARGS... -> DIR/data/NAME.node
   local f=$OUT/data/$1.node; shift
   [ -s "$f" ] || "$SP" "$@" "$f" || die "size_points $* failed"
@@ -222,13 +222,13 @@ point_case() { # point_case NAME "GENERATOR ARGS" CGAL_DOMAIN MODES...
   # shellcheck disable=SC2086
   one_case points "$name" "$(gen "$name" $args)" "$@"
 }
-point_case uniform_5000 "uniform 5000 1" bbox $ALL box
-point_case clusters_5000 "clusters 5000 20 2" bbox $ALL box
-point_case circle_2000 "circle 2000" bbox $ALL box
-point_case grid_60x60 "grid 60" bbox $ALL box
-point_case neardup_2000 "neardup 2000 1e-9 3" bbox $ALL box
+point_case uniform_5000 "uniform 5000 1" bbox "${ALL[@]}" box
+point_case clusters_5000 "clusters 5000 20 2" bbox "${ALL[@]}" box
+point_case circle_2000 "circle 2000" bbox "${ALL[@]}" box
+point_case grid_60x60 "grid 60" bbox "${ALL[@]}" box
+point_case neardup_2000 "neardup 2000 1e-9 3" bbox "${ALL[@]}" box
 for a in 1e1 1e2 1e3 1e4 1e5 1e6; do
-  point_case "graded_a$a" "graded 1000 $a" square $ALL acute
+  point_case "graded_a$a" "graded 1000 $a" square "${ALL[@]}" acute
 done
 point_case uniform_1000 "uniform 1000 1" bbox aspect acute box
 point_case clusters_1000 "clusters 1000 20 2" bbox aspect acute box
