@@ -15,7 +15,7 @@
 #include <string.h>
 
 /* measured: see docs/theorem6-8.md section 6b */
-#define MIN_PERCENT 99
+#define MIN_PERCENT 100
 
 /* Meshes in and checks the result; returns 1 when meshed, 0 when refused. */
 static int mesh_and_check(const char *name, qtm_context *ctx, qtm_input *in, int must_mesh)

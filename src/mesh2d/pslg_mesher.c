@@ -38,6 +38,9 @@
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
 #endif        /* vertices of one leaf polygon */
 #define QTM_ERR_SIZE_RETRY ((qtm_status)101) /* internal: split the missed leaves, redo */
+#ifndef MID_IN
+#define MID_IN 0.5
+#endif
 #define TAG_FREE (-1)
 #define TAG_INPUT (-2)
 
@@ -1029,7 +1032,12 @@ static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
             x = A[0] + t * dx;
             y = m->oy;
         }
-        if (!(t > 0 && t < 1) || !(fabs(x - m->ox) + fabs(y - m->oy) <= 0.25 * tr[i].h))
+        /* inward (into the leaf, whose interior is left of c1 -> c2) the point stays
+         * between the side and the segment's piece in the leaf; outward it moves along
+         * the small boxes' common side (h/2) and stays in its near half */
+        double in = -(c2->oy - c1->oy) * (x - m->ox) + (c2->ox - c1->ox) * (y - m->oy);
+        double lim = in > 0 ? MID_IN * tr[i].h : 0.25 * tr[i].h;
+        if (!(t > 0 && t < 1) || !(fabs(x - m->ox) + fabs(y - m->oy) <= lim))
             continue;
         m->tag = (int32_t)e;
         m->x = x;
