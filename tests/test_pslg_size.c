@@ -191,6 +191,29 @@ static void regions_case(const char *dir, double H)
     qtm_input_free(in);
 }
 
+/* A size field needing too many boxes is refused before any is made. */
+static void limit_case(const char *dir)
+{
+    qtm_input *in = read_poly(dir, "square_holes.poly");
+    if (!in)
+        return;
+    qtm_context *ctx = qtm_context_new();
+    qtm_options opt;
+    qtm_options_init(&opt);
+    qtm_mesh *m = NULL;
+    opt.max_size = 1e-5;
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m && strstr(qtm_context_message(ctx), "too many"),
+          "max size 1e-5: %s", qtm_context_message(ctx));
+    opt.max_size = 0.01;
+    opt.max_vertices = 1000;
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m &&
+              strstr(qtm_context_message(ctx), "more than --max-vertices 1000"),
+          "max size 0.01, max vertices 1000: %s", qtm_context_message(ctx));
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+    qtm_input_free(in);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "tests/data";
@@ -203,6 +226,7 @@ int main(int argc, char **argv)
     theorem6_case(1.0);
     regions_case(dir, 0);
     regions_case(dir, 0.05);
+    limit_case(dir);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

@@ -602,11 +602,13 @@ static qtm_status size_refine(pm *s)
         y1 = fmax(y1, s->upts[2 * u + 1]);
     }
     double need = (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
-    if (need > 1e8 || (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices))
+    if (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices)
         return qtm__fail(s->ctx, QTM_ERR_LIMIT,
-                         "the size field (max size %g, smallest region area bound) needs at least %.3g boxes: too "
-                         "many for the limits",
-                         s->max_edge, need);
+                         "the size field needs at least %.3g boxes of side <= %.3g, more than --max-vertices %zu", need,
+                         lmin, s->opt->max_vertices);
+    if (need > 1e8)
+        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the size field needs at least %.3g boxes of side <= %.3g: too many",
+                         need, lmin);
     for (uint32_t e = 0; e < s->g->nseg; e++)
         if (sbuf_push(s, e))
             return nomem(s);
