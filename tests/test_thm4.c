@@ -136,6 +136,19 @@ static void suite(size_t div)
     printf("overall: worst aspect %.6f, angles [%.3f, %.3f]\n", worst_aspect, min_angle, max_angle);
 }
 
+static double longest_edge(const qtm_mesh *m)
+{
+    const double *v = qtm_mesh_vertices(m);
+    const uint32_t *e = qtm_mesh_elements(m);
+    double longest = 0;
+    for (size_t t = 0; t < qtm_mesh_num_elements(m); t++)
+        for (int j = 0; j < 3; j++) {
+            const double *a = &v[2 * e[3 * t + j]], *b = &v[2 * e[3 * t + (j + 1) % 3]];
+            longest = fmax(longest, hypot(a[0] - b[0], a[1] - b[1]));
+        }
+    return longest;
+}
+
 /* opt.max_size: no edge longer; opt.max_vertices: refused with QTM_ERR_LIMIT. */
 static void options_test(void)
 {
@@ -152,18 +165,28 @@ static void options_test(void)
     qtm_status st = qtm_mesh_acute(ctx, 10, p, &opt, &m);
     TMA_CHECK(st == QTM_OK, "max_size: %s", qtm_context_message(ctx));
     if (st == QTM_OK) {
-        const double *v = qtm_mesh_vertices(m);
-        const uint32_t *e = qtm_mesh_elements(m);
-        double longest = 0;
-        for (size_t t = 0; t < qtm_mesh_num_elements(m); t++)
-            for (int j = 0; j < 3; j++) {
-                const double *a = &v[2 * e[3 * t + j]], *b = &v[2 * e[3 * t + (j + 1) % 3]];
-                longest = fmax(longest, hypot(a[0] - b[0], a[1] - b[1]));
-            }
+        double longest = longest_edge(m);
         TMA_CHECK(longest <= 0.3, "max_size 0.3: edge %.17g", longest);
         qtm_check_report rep;
         TMA_CHECK(qtm_check_mesh(ctx, m, p, 10, &rep) == QTM_OK && rep.valid && rep.meets_acute, "max_size: mesh");
         printf("max_size 0.3: %zu triangles, longest edge %.4f\n", qtm_mesh_num_elements(m), longest);
+    }
+    qtm_mesh_free(m);
+    m = NULL;
+    /* a size field finer than the points' own level: their blocks must be made at the
+     * size field's level (coarser blocks would be split by its nodes) */
+    double two[4] = {0.0, 0.0, 1.0, 0.5};
+    opt.max_size = 0.2;
+    st = qtm_mesh_acute(ctx, 2, two, &opt, &m);
+    TMA_CHECK(st == QTM_OK, "max_size 0.2, two points: %s", qtm_context_message(ctx));
+    if (st == QTM_OK) {
+        qtm_check_report rep;
+        TMA_CHECK(qtm_check_mesh(ctx, m, two, 2, &rep) == QTM_OK && rep.valid && rep.meets_acute,
+                  "max_size 0.2: mesh");
+        double longest = longest_edge(m);
+        TMA_CHECK(longest <= 0.2, "max_size 0.2: edge %.17g", longest);
+        TMA_CHECK(memcmp(qtm_mesh_vertices(m), two, sizeof two) == 0, "max_size 0.2: input points");
+        printf("max_size 0.2, two points: %zu triangles, longest edge %.4f\n", qtm_mesh_num_elements(m), longest);
     }
     qtm_mesh_free(m);
     m = NULL;

@@ -1,8 +1,8 @@
 /* Theorem 4 (paper Sec. 4): acute triangulations from a strongly balanced quadtree and
  * the acute tiles (acute_tiles.h); each input point is a vertex of a point block, 2x2
- * boxes of the tree triangulated as one (acute_block.h), or, as a fallback (and in
- * tests), of a point tile placed by grid shifting with a local shifted quadtree
- * (docs/theorem4.md).
+ * boxes of the tree triangulated as one (acute_block.h), or, only when the tests ask
+ * for it (qtm__mesh_acute_force_k), of a point tile placed by grid shifting with a
+ * local shifted quadtree, the earlier construction (docs/theorem4.md).
  *
  * Every face of the output is one of the nine tiles of Lemma 5 or the point tile, placed
  * on a square leaf whose four sides are each labelled a/b/c by the leaf set itself (not
@@ -529,7 +529,7 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
  * boxes are leaves with same-size neighbours (b sides all round); they stay in the leaf
  * set (for the labels of the boxes around) and are triangulated as one by the variant.
  *
- * Grid shifting (fallback when no block fits, and qtm__mesh_acute_force_k): point p
+ * Grid shifting (the earlier construction, now only for qtm__mesh_acute_force_k): point p
  * gets a point box P of side l (level Lp) on a shifted grid: P's corner lies on the
  * grid of cells h = l / 2^k (level Lp + k, k = 0..4), chosen so that P's centre is
  * within delta * l of p (delta = 0.054; k = 4 always works since h/2 = l/32 < 0.054 l;
@@ -683,23 +683,30 @@ typedef struct amesher {
     apoint *pt;
     templ T[MAX_K + 1];
     qtm_tree tree;
-    int force_k; /* tests: only this shift depth (-1: choose) */
+    int force_k; /* tests: grid shifting with only this shift depth (-1: point blocks) */
+    double sep2; /* SEP2_BLOCK or SEP2_SHIFT */
 } amesher;
 
-/* nn^2 > 128 l^2, i.e. nn > 8 sqrt(2) l (margin 1e-9), l the side of the level the
- * separation needs (the point box is that size or finer): two points are more than
- * 8 max(l1, l2) apart in the max norm, and the region R plus its ring of each lies
- * within 2.6 l of its point per axis, so the two rings are at least
- * 2.8 max(l1, l2) >= 44 h apart and never touch or force each other's cells finer. */
-#define SEP2 128.0
+/* Separation: point p gets the first level whose box side l has nn^2 > sep2 l^2 (margin
+ * 1e-9), nn the distance to the nearest other point; its construction is at that level
+ * or finer.  Two points are then more than sqrt(sep2 / 2) max(l1, l2) apart in the max
+ * norm.  Point blocks (docs/theorem4.md, Sec. 2.4): nn > 7 l, so more than 4.95 max(l1,
+ * l2); each 4x4 node block lies within 2.5 l of its point, so blocks of equal size never
+ * share a block box, and a block of side l1 is at least 4.95 l1 - 2.5 l1 - 1.25 l1 >= l1
+ * from the nodes of any finer one, which therefore never split its boxes.  Grid
+ * shifting: nn > 8 sqrt(2) l, so more than 8 max(l1, l2) apart; the region R plus its
+ * ring lies within 2.6 l of its point, so two rings are at least 2.8 max(l1, l2) >= 44 h
+ * apart. */
+#define SEP2_BLOCK 49.0
+#define SEP2_SHIFT 128.0
 
-static int required_level(const qtm_root *r, double nn2)
+static int required_level(const qtm_root *r, double nn2, double sep2)
 {
     int L = 0, e;
     frexp(r->side, &e);
     while (L < r->finest) {
         double l = ldexp(qtm_root_box_side(r, L), -e);
-        if (SEP2 * l * l * (1.0 + 1e-9) < nn2)
+        if (sep2 * l * l * (1.0 + 1e-9) < nn2)
             break;
         L++;
     }
@@ -834,18 +841,34 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         return nomem(b);
     }
     free(scaled);
+    /* --max-size: every box of max_size_level is a node, so the points' constructions
+     * are at that level or finer (coarser ones would be split) */
+    int max_size_level = 0;
+    if (opt && opt->max_size > 0.0) {
+        /* every tile edge is shorter than 2 box sides */
+        int L = 0;
+        while (L < r->finest && 2.0 * qtm_root_box_side(r, L) > opt->max_size)
+            L++;
+        if (2.0 * qtm_root_box_side(r, L) > opt->max_size || L > 14) {
+            free(nn2);
+            return qtm__fail(b->ctx, QTM_ERR_LIMIT,
+                             "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits",
+                             opt->max_size, L, qtm_root_box_side(r, L));
+        }
+        max_size_level = L;
+    }
     int Vmax = 0;
     qtm_status st = QTM_OK;
     for (size_t i = 0; i < n; i++) {
-        int L = required_level(r, nn2[i]);
+        int L = required_level(r, nn2[i], am->sep2);
         double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
+        L = L > max_size_level ? L : max_size_level;
         am->pt[i].block = 0;
-        if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
-            ((am->force_k >= 0 || choose_point_block(am, i, L, &am->pt[i])) &&
-             choose_point_box(am, i, L, &am->pt[i]))) {
+        if (!(am->sep2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
+            (am->force_k < 0 ? choose_point_block(am, i, L, &am->pt[i]) : choose_point_box(am, i, L, &am->pt[i]))) {
             st = qtm__fail(b->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) is too close to another point for double precision at "
-                           "this coordinate magnitude (the acute mode needs a grid 1/16 of boxes 1/11 of the separation)",
+                           "this coordinate magnitude (the acute mode needs boxes a seventh of the distance, 2^12 ulps wide)",
                            i + 1, am->pts[2 * i], am->pts[2 * i + 1]);
             break;
         }
@@ -858,19 +881,7 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     b->origin[0] = r->origin[0];
     b->origin[1] = r->origin[1];
     b->side = r->side;
-    /* global tree: the ring of h-cells around each R */
-    int max_size_level = 0;
-    if (opt && opt->max_size > 0.0) {
-        /* every tile edge is shorter than 2 box sides */
-        int L = 0;
-        while (L < r->finest && 2.0 * qtm_root_box_side(r, L) > opt->max_size)
-            L++;
-        if (2.0 * qtm_root_box_side(r, L) > opt->max_size || L > 14)
-            return qtm__fail(b->ctx, QTM_ERR_LIMIT,
-                             "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits",
-                             opt->max_size, L, qtm_root_box_side(r, L));
-        max_size_level = L;
-    }
+    /* global tree: the nodes of every point's construction */
     if (max_size_level > b->V)
         b->V = max_size_level;
     if (qtm_tree_init(&am->tree, 2, b->V))
@@ -969,6 +980,7 @@ static qtm_status mesh_acute(qtm_context *ctx, size_t n, const double *pts, cons
     am.b.pts = pts;
     am.b.max_vertices = opt ? opt->max_vertices : 0;
     am.force_k = force_k;
+    am.sep2 = force_k >= 0 ? SEP2_SHIFT : SEP2_BLOCK;
     int rr = qtm_root_init(&am.root, 2, n, pts, qtm_key_max_level(2));
     if (rr == -2)
         return qtm__fail(ctx, QTM_ERR_INPUT,

@@ -19,12 +19,11 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
  * doubles).  On success *out holds a mesh of the whole root box whose first n vertices
  * are pts, bit-exact, in order; every triangle has aspect ratio <= 5/3 and angles in
  * [36.87, 80) degrees.  Each input point is a vertex of a point block (2x2 boxes of the
- * quadtree, acute_block.h) or, when no block fits, of a point tile placed by grid
- * shifting (docs/theorem4.md). */
+ * quadtree, acute_block.h; docs/theorem4.md). */
 qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out);
 
-/* For tests: as qtm_mesh_acute, but no point block: every point gets the grid-shifted
- * point tile with shift depth k (h = l / 2^k, 0..4; k = 4 always fits, smaller k only at
+/* For tests: as qtm_mesh_acute, but with the earlier construction instead of point
+ * blocks: every point gets the grid-shifted point tile with shift depth k (h = l / 2^k, 0..4; k = 4 always fits, smaller k only at
  * the levels where the point allows it, so an input may be refused with QTM_ERR_INPUT). */
 qtm_status qtm__mesh_acute_force_k(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int k,
                                    qtm_mesh **out);
