@@ -191,6 +191,72 @@ static void regions_case(const char *dir, double H)
     qtm_input_free(in);
 }
 
+/* Seeded random star-shaped polygons (10-30 vertices, radii 0.5-1: acute angles, so
+ * the corner cut too) with a square hole and a random max size in [0.04, 0.3]: each is
+ * meshed and checked like the fixed cases, or refused as "not supported yet"
+ * (Theorem 8's bound, as without a size field); never an internal error. */
+static void random_cases(int count)
+{
+    uint64_t rs = 777;
+    int ok = 0;
+    for (int c = 0; c < count; c++) {
+        int n = 10 + (int)(test_urand_state(&rs) * 21);
+        double pts[2 * 34], ang[30];
+        uint32_t seg[2 * 34];
+        for (int i = 0; i < n; i++)
+            ang[i] = test_urand_state(&rs) * 2 * 3.14159265358979323846;
+        for (int i = 1; i < n; i++)
+            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
+                double t = ang[j];
+                ang[j] = ang[j - 1];
+                ang[j - 1] = t;
+            }
+        for (int i = 0; i < n; i++) {
+            double r = 0.5 + 0.5 * test_urand_state(&rs);
+            pts[2 * i] = r * cos(ang[i]);
+            pts[2 * i + 1] = r * sin(ang[i]);
+            seg[2 * i] = (uint32_t)i;
+            seg[2 * i + 1] = (uint32_t)((i + 1) % n);
+        }
+        const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (int k = 0; k < 4; k++) {
+            pts[2 * (n + k)] = 0.05 * sq[k][0];
+            pts[2 * (n + k) + 1] = 0.05 * sq[k][1];
+            seg[2 * (n + k)] = (uint32_t)(n + k);
+            seg[2 * (n + k) + 1] = (uint32_t)(n + (k + 1) % 4);
+        }
+        double hole[2] = {0, 0}, H = 0.04 + 0.26 * test_urand_state(&rs);
+        qtm_context *ctx = qtm_context_new();
+        qtm_input *in = NULL;
+        CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
+        CHECK(qtm_input_add_points(ctx, in, (size_t)n + 4, pts) == QTM_OK, "points");
+        CHECK(qtm_input_add_segments(ctx, in, (size_t)n + 4, seg, NULL) == QTM_OK, "segments");
+        CHECK(qtm_input_add_holes(ctx, in, 1, hole) == QTM_OK, "hole");
+        qtm_options opt;
+        qtm_options_init(&opt);
+        opt.max_size = H;
+        qtm_mesh *m = NULL;
+        qtm_status st = qtm_generate(ctx, in, &opt, &m);
+        char name[64];
+        snprintf(name, sizeof name, "random star %d (%d vertices)", c, n);
+        if (st == QTM_OK) {
+            tpc_stats ts;
+            failures += tpc_check_pslg_mesh(name, ctx, in, m, 0, H, &ts);
+            ok++;
+            printf("%-28s H %-6.3g %7zu triangles  longest edge %.3f H  min angle %.2f  max aspect %.3f (beta %.2f)\n",
+                   name, H, ts.nt, ts.max_edge / H, ts.min_angle, ts.max_aspect, ts.beta);
+        } else {
+            CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
+                  (int)st, qtm_context_message(ctx));
+        }
+        qtm_mesh_free(m);
+        qtm_input_free(in);
+        qtm_context_free(ctx);
+    }
+    printf("random stars with a max size: %d of %d meshed\n", ok, count);
+    CHECK(ok * 10 >= count * 9, "only %d of %d random stars meshed", ok, count);
+}
+
 /* A size field needing too many boxes is refused before any is made. */
 static void limit_case(const char *dir)
 {
@@ -227,6 +293,7 @@ int main(int argc, char **argv)
     regions_case(dir, 0);
     regions_case(dir, 0.05);
     limit_case(dir);
+    random_cases(30);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
