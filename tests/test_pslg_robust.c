@@ -7,6 +7,8 @@
  * Every mesh made is measured (support/pslg_checks.h: validity, conformity, area,
  * angles >= min(18.4, beta), aspect <= max(5, 1/sin beta)). argv[1] = tests/data. */
 #include "core.h"
+#include "check/mesh_check.h"
+#include "geom/tri_quality.h"
 #include "io/poly_reader.h"
 #include "pslg_checks.h"
 #include "test_check.h"
@@ -50,6 +52,57 @@ static void file_case(const char *dir, const char *file)
     CHECK(st == QTM_OK, "%s: read: %s", file, qtm_context_message(ctx));
     if (st == QTM_OK)
         mesh_and_check(file, ctx, in, 1);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+}
+
+/* --domain hull of 14 points, 5 of them near-duplicate pairs (1e-5..1e-6 apart): a
+ * segment crossing the half of a split side next to a corner at 0.1 of the side, so
+ * the midpoint must move across its leaf (rule 3(b) inward; refused before). The hull
+ * area (0.3380894989990831, exact shoelace of the 6 hull points) and its smallest
+ * angle (65.9 degrees: bound 18.43 / 5) were computed independently. */
+static void hull_case(void)
+{
+    static const double pts[] = {
+        0.3481175671243135, 0.5687815370911303, 0.3481082321003746, 0.5687851228027836,
+        0.7554632927630383, 0.8071865843478453, 0.422782623047414,  0.5904244578334654,
+        0.7419243952850244, 0.5256021535273594, 0.896859224958667,  0.18748218144242723,
+        0.14055846625402668, 0.3553034358544216, 0.4546268282013409, 0.7532662105893847,
+        0.454625622754669,  0.7532562835103419, 0.11425645640721727, 0.43411274794927823,
+        0.11425828386351622, 0.434102916346994, 0.7605853991263632, 0.9949437867357607,
+        0.7605840879092105, 0.9949338730729876, 0.5873651600585155, 0.8797233448739291};
+    const size_t n = sizeof pts / sizeof pts[0] / 2;
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    qtm_mesh *m = NULL;
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.domain = QTM_DOMAIN_HULL;
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, pts) == QTM_OK, "hull: input");
+    qtm_status st = qtm_generate(ctx, in, &opt, &m);
+    CHECK(st == QTM_OK, "hull: generate: %s", qtm_context_message(ctx));
+    if (st == QTM_OK) {
+        qtm_check_report rep;
+        CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0 &&
+                  rep.num_unused_vertices == 0,
+              "hull: invalid mesh");
+        double area = 0, mn = 180, asp = 0;
+        for (size_t t = 0; t < m->ne; t++) {
+            const double *a = m->coords + 2 * (size_t)m->elems[3 * t], *b = m->coords + 2 * (size_t)m->elems[3 * t + 1],
+                         *c = m->coords + 2 * (size_t)m->elems[3 * t + 2];
+            double ang[3];
+            qtm_tri_angles(a, b, c, ang);
+            mn = fmin(mn, fmin(ang[0], fmin(ang[1], ang[2])));
+            asp = fmax(asp, qtm_tri_aspect(a, b, c));
+            area += 0.5 * qtm_tri_area2(a, b, c);
+        }
+        CHECK(fabs(area - 0.3380894989990831) <= 1e-12 * 0.3380894989990831, "hull: area %.17g", area);
+        CHECK(mn >= atan(1.0 / 3.0) * 180 / 3.14159265358979323846 - 1e-9 && asp <= 5 * (1 + 1e-9),
+              "hull: min angle %.4f, max aspect %.4f", mn, asp);
+        printf("%-32s %8zu vertices %8zu triangles  min angle %.2f  max aspect %.3f\n", "near-duplicate hull (14)",
+               m->nv, m->ne, mn, asp);
+    }
+    qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
 }
@@ -111,6 +164,7 @@ int main(int argc, char **argv)
     file_case(dir, "poly/near_dup_r1.poly");
     file_case(dir, "poly/near_dup_box.poly");
     file_case(dir, "poly/near_dup_hull.poly");
+    hull_case();
     int count = getenv("QTM_STARS") ? atoi(getenv("QTM_STARS")) : 200;
     int ok = random_stars(20261213, count);
     CHECK(ok * 100 >= count * MIN_PERCENT, "only %d of %d random stars meshed", ok, count);

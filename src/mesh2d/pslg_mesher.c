@@ -38,6 +38,9 @@
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
 #endif        /* vertices of one leaf polygon */
 #define QTM_ERR_SIZE_RETRY ((qtm_status)101) /* internal: split the missed leaves, redo */
+#ifndef MID_3B
+#define MID_3B 1
+#endif
 #ifndef MID_IN
 #define MID_IN 0.5
 #endif
@@ -1017,10 +1020,22 @@ static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
 {
     for (size_t i = 0; i < ntr; i++) {
         vstate *c1 = &s->vs[tr[i].c1], *m = &s->vs[tr[i].m], *c2 = &s->vs[tr[i].c2];
-        if (c1->tag < 0 || c1->tag != c2->tag || m->tag != TAG_FREE || m->forbid == 1)
+        if (m->tag != TAG_FREE || m->forbid == 1)
             continue;
-        uint32_t e = (uint32_t)c1->tag;
-        const double *A = seg_a(s, e), *B = seg_b(s, e);
+        int32_t e = -1;
+        if (c1->tag >= 0 && c1->tag == c2->tag)
+            e = c1->tag; /* 3(a) */
+        for (int k = 0; k < 2 && e < 0; k++) { /* 3(b) across the box: a crossed half */
+            const vstate *c = k ? c2 : c1;
+            if (c->tag < 0 || !MID_3B)
+                continue;
+            double P[2] = {c->ox, c->oy}, Q[2] = {m->ox, m->oy};
+            if (qtm_pred_segments(P, Q, seg_a(s, (uint32_t)c->tag), seg_b(s, (uint32_t)c->tag)) == QTM_SEGX_PROPER)
+                e = c->tag;
+        }
+        if (e < 0)
+            continue;
+        const double *A = seg_a(s, (uint32_t)e), *B = seg_b(s, (uint32_t)e);
         double dx = B[0] - A[0], dy = B[1] - A[1], x, y, t;
         int horiz_side = c1->oy == c2->oy;
         if (horiz_side != (fabs(dx) >= fabs(dy)))
@@ -1041,7 +1056,7 @@ static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
         double lim = in > 0 ? MID_IN * tr[i].h : 0.25 * tr[i].h;
         if (!(t > 0 && t < 1) || !(fabs(x - m->ox) + fabs(y - m->oy) <= lim))
             continue;
-        m->tag = (int32_t)e;
+        m->tag = e;
         m->x = x;
         m->y = y;
     }
