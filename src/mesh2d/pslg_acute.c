@@ -9,10 +9,12 @@
  * mesher; then each I is triangulated from its apex and the mesh vertices on its base
  * with qtm_acute_corner and glued along the base. Lg(v) = 0.4 times the smallest of
  * v's nearest foreign distance and its legs' lengths, so I holds nothing else and two
- * cuts on one segment do not meet. The base spacing comes from the quadtree (not the
- * paper's equal spacing); every triangle of I is checked against Theorem 8's bound.
- * Only wedges whose two legs are domain boundary are cut (an interface leg would be
- * subdivided differently on its two sides). */
+ * cuts on one segment do not meet; with a size field also Lg <= max_size and I's area
+ * <= its face's max_area (I's triangles lie in I, whose longest side is a leg). The
+ * base spacing comes from the quadtree (not the paper's equal spacing); every triangle
+ * of I is checked against Theorem 8's bound and the size field. Only wedges whose two
+ * legs are domain boundary are cut (an interface leg would be subdivided differently
+ * on its two sides: docs/theorem6-8.md section 6a). */
 #include "pslg_mesher.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/acute_corner.h"
