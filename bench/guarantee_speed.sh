@@ -5,7 +5,7 @@
 # A benchmark, not a test: it never fails on slow numbers.
 #
 #   bench/guarantee_speed.sh [--build DIR] [--out DIR] [--repeat R] [--no-build]
-#       [--nonobtuse "1e4 1e5 1e6"] [--acute "1e3 3e3 1e4"] [--mem-gib G] [--no-qhull]
+#       [--nonobtuse "1e4 1e5 1e6"] [--acute "1e3 1e4 1e5"] [--mem-gib G] [--no-qhull]
 #
 # For every (mode, N): bench/bench_lib on uniform_N (bench/gen_points, fixed seeds: those
 # of bench/run.sh, 3e3 uses seed 6) times qtm_generate alone in memory and reports
@@ -16,7 +16,7 @@
 # /proc/meminfo; each run is also limited to --mem-gib of address space (ulimit -v).
 # qdelaunay (`qdelaunay Qt i`, CPU = user + sys and max RSS from /usr/bin/time) runs on
 # every distinct N. Raw JSON and time outputs go to OUT (default BUILD/guarantee-speed),
-# the markdown table to stdout (CPU times under 0.05 s get no per-triangle figure),
+# the markdown table to stdout (CPU times under 0.2 s get no per-triangle figure),
 # progress to stderr. Needs: cmake, a C compiler, python3;
 # qhull-bin for the peer (apt-get install qhull-bin).
 set -u
@@ -27,7 +27,7 @@ REPEAT=3
 DO_BUILD=1
 DO_QHULL=1
 NONOBTUSE="1e4 1e5 1e6"
-ACUTE="1e3 3e3 1e4"
+ACUTE="1e3 1e4 1e5"
 MEM_GIB=14
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -136,7 +136,7 @@ for mode, N, tri, cpu, rss, status in rows:
         print(f'| {mode} | {n:,} | {status} | | | | | | |'.replace(',', ' '))
         continue
     tri, cpu, rss = int(tri), float(cpu), int(rss)
-    if not (tri > 0 and cpu >= 0.05):  # below the clock's resolution
+    if not (tri > 0 and cpu >= 0.2):  # within 5% of the clock's resolution (0.01 s)
         print(f'| {mode} | {n:,} | {tri:,} | {tri / n:.1f} | {cpu:.3f} | - | - | {rss / 1024:.1f} | {rss * 1024 / max(tri, 1):.1f} |'.replace(',', ' '))
         continue
     ns = 1e9 * cpu / tri
