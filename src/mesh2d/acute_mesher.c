@@ -689,15 +689,15 @@ typedef struct amesher {
 
 /* Separation: point p gets the first level whose box side l has nn^2 > sep2 l^2 (margin
  * 1e-9), nn the distance to the nearest other point; its construction is at that level
- * or finer.  Two points are then more than sqrt(sep2 / 2) max(l1, l2) apart in the max
- * norm.  Point blocks (docs/theorem4.md, Sec. 2.4): nn > 7 l, so more than 4.95 max(l1,
- * l2); each 4x4 node block lies within 2.5 l of its point, so blocks of equal size never
- * share a block box, and a block of side l1 is at least 4.95 l1 - 2.5 l1 - 1.25 l1 >= l1
- * from the nodes of any finer one, which therefore never split its boxes.  Grid
- * shifting: nn > 8 sqrt(2) l, so more than 8 max(l1, l2) apart; the region R plus its
+ * or finer.  Point blocks (docs/theorem4.md, Sec. 2.4): nn in the max norm, nn > 5 l, so
+ * two points are more than 5 max(l1, l2) apart in the max norm; each 4x4 node block lies
+ * within 2.5 l of its point, so blocks of equal size never share a block box, and a
+ * block of side l1 is more than 5 l1 - 2.5 l1 - 1.25 l1 >= l1 from the nodes of any
+ * finer one, which therefore never split its boxes.  Grid shifting: Euclidean nn > 8
+ * sqrt(2) l, so more than 8 max(l1, l2) apart in the max norm; the region R plus its
  * ring lies within 2.6 l of its point, so two rings are at least 2.8 max(l1, l2) >= 44 h
  * apart. */
-#define SEP2_BLOCK 49.0
+#define SEP2_BLOCK 25.0
 #define SEP2_SHIFT 128.0
 
 static int required_level(const qtm_root *r, double nn2, double sep2)
@@ -835,7 +835,7 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     frexp(r->side, &scale_exp);
     for (size_t i = 0; i < 2 * n; i++)
         scaled[i] = ldexp(am->pts[i], -scale_exp);
-    if (qtm_nearest_neighbours(2, n, scaled, nn2, NULL)) {
+    if ((am->force_k < 0 ? qtm_nearest_neighbours_max : qtm_nearest_neighbours)(2, n, scaled, nn2, NULL)) {
         free(nn2);
         free(scaled);
         return nomem(b);

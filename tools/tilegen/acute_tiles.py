@@ -572,12 +572,11 @@ def gen_doc(d, tiles, an):
     w("  with the point tile and replace its point vertex by the input point.  With a grid")
     w("  of cells of side h around the point, the nearest cell corner is within h/2 per axis,")
     w("  so l >= h / (2 delta), i.e. l = 16 h suffices (h/(2*16h) = 0.031 <= delta).")
-    w("* Not designed here: the acute version of grid shifting itself.  In Sec. 3.1 the")
-    w("  shifted boxes are glued to the tree with isosceles right triangles; for Theorem 4")
-    w("  the shifted block and its seam with the unshifted tree must also be covered by")
-    w("  tiles with aspect <= 5/3 (for instance by shifting a whole box of the strongly")
-    w("  balanced tree, so that the seam is a box side with standard labels).  The paper")
-    w("  gives no details; this is open work for the mesher.")
+    w("* The mesher does both: grid shifting with this point tile (docs/theorem4.md, Sec. 3,")
+    w("  now only for the tests) and, by default, the *point block*: a 2x2 block of boxes")
+    w("  with `b` sides all round, triangulated by one of 50 variants whose point vertex may")
+    w("  be anywhere within l/2 of the block centre (no grid shifting at all;")
+    w("  tools/tilegen/point_block.py, docs/theorem4.md, Sec. 2).")
     return "\n".join(L) + "\n"
 
 
