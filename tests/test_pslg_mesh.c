@@ -119,8 +119,8 @@ static double urand(void)
 }
 
 /* Random star-shaped polygons (10-40 vertices, radii 0.5-1: many acute angles) with a
- * square hole: each is meshed and checked, or refused as "not supported yet"; at
- * least 80% must be meshed (docs/theorem6-8.md gives the measured rate). */
+ * square hole: each is meshed and checked, or refused as "not supported yet"; all
+ * must be meshed (docs/theorem6-8.md section 6b gives the measured rates). */
 static void random_cases(int count)
 {
     int ok = 0;
@@ -175,7 +175,7 @@ static void random_cases(int count)
         }
     }
     printf("random stars: %d of %d meshed\n", ok, count);
-    CHECK(ok * 10 >= count * 8, "only %d of %d random stars meshed", ok, count);
+    CHECK(ok == count, "only %d of %d random stars meshed", ok, count);
 }
 
 /* A 5-degree wedge whose one leg is an interface (both sides inside): the corner cut
