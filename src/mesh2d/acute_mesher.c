@@ -783,10 +783,11 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
     return best >= 0 ? 0 : -1;
 }
 
-/* The point block of point i (docs/theorem4.md, Sec. 2): at the first level Lp = L + j
- * that fits double precision, the 2x2 block of boxes of side l centred at the l-grid
- * point nearest the point (offset <= l/2 per axis, which the variants of acute_block.h
- * cover), with the 4x4 boxes around its centre inside the root box.  Returns 0 or -1. */
+/* The point block of point i (docs/theorem4.md, Sec. 2): the 2x2 block of boxes of side
+ * l centred at the l-grid point nearest the point (offset <= l/2 per axis, which the
+ * variants of acute_block.h cover), at the first level Lp = L + j (Lp <= root.finest,
+ * for precision) where the 4x4 boxes around its centre are inside the root box and the
+ * offset is covered; in practice Lp = L.  Returns 0, or -1 when no level fits. */
 static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
 {
     const qtm_root *r = &am->root;
