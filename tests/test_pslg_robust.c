@@ -3,7 +3,10 @@
  *    free point 1e-6 from a boundary vertex (poly/near_dup_*.poly: the convex hull and
  *    the bounding box of 200 near-duplicate pairs, from `qtmesh mesh --domain`), which
  *    the warping without rule 3(b) refused;
- *  - a seeded sweep of random star-shaped polygons with many acute angles and a hole.
+ *  - a 14-point near-duplicate --domain hull (a midpoint must move across its leaf);
+ *  - seeded sweeps of random star-shaped polygons with many acute angles and a hole,
+ *    and of star polygons with near-duplicate vertex pairs on the boundary (legs of
+ *    ~1e-8 at the acute corners' cuts).
  * Every mesh made is measured (support/pslg_checks.h: validity, conformity, area,
  * angles >= min(18.4, beta), aspect <= max(5, 1/sin beta)). argv[1] = tests/data. */
 #include "core.h"
@@ -158,6 +161,61 @@ static int random_stars(uint64_t seed, int count)
     return ok;
 }
 
+/* Random star-shaped polygons (8-30 vertices at radii 0.5-1) where 30% of the vertices
+ * get a near-duplicate 1e-4..1e-8 further along the boundary (strictly increasing polar
+ * angles: a simple polygon). Returns the number meshed. */
+static int near_dup_stars(uint64_t seed, int count)
+{
+    uint64_t rs = seed;
+    int ok = 0;
+    for (int c = 0; c < count; c++) {
+        int n = 8 + (int)(test_urand_state(&rs) * 23);
+        double ang[31], pts[4 * 31];
+        uint32_t seg[4 * 31];
+        for (int i = 0; i < n; i++)
+            ang[i] = test_urand_state(&rs) * 2 * 3.14159265358979323846;
+        for (int i = 1; i < n; i++)
+            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
+                double t = ang[j];
+                ang[j] = ang[j - 1];
+                ang[j - 1] = t;
+            }
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            double r = 0.5 + 0.5 * test_urand_state(&rs);
+            pts[2 * m] = r * cos(ang[i]);
+            pts[2 * m + 1] = r * sin(ang[i]);
+            m++;
+            double next = i + 1 < n ? ang[i + 1] : ang[0] + 2 * 3.14159265358979323846;
+            if (test_urand_state(&rs) < 0.3) {
+                double eps = pow(10, -4 - 4 * test_urand_state(&rs)), a2 = ang[i] + eps / r;
+                double r2 = r * (1 + eps * (2 * test_urand_state(&rs) - 1));
+                if (a2 < next - 1e-3) {
+                    pts[2 * m] = r2 * cos(a2);
+                    pts[2 * m + 1] = r2 * sin(a2);
+                    m++;
+                }
+            }
+        }
+        for (int i = 0; i < m; i++) {
+            seg[2 * i] = (uint32_t)i;
+            seg[2 * i + 1] = (uint32_t)((i + 1) % m);
+        }
+        qtm_context *ctx = qtm_context_new();
+        qtm_input *in = NULL;
+        CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
+        CHECK(qtm_input_add_points(ctx, in, (size_t)m, pts) == QTM_OK, "points");
+        CHECK(qtm_input_add_segments(ctx, in, (size_t)m, seg, NULL) == QTM_OK, "segments");
+        char name[64];
+        snprintf(name, sizeof name, "near-dup star %d (%d vertices)", c, m);
+        ok += mesh_and_check(name, ctx, in, 0);
+        qtm_input_free(in);
+        qtm_context_free(ctx);
+    }
+    printf("near-duplicate stars (seed %llu): %d of %d meshed\n", (unsigned long long)seed, ok, count);
+    return ok;
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "tests/data";
@@ -168,6 +226,9 @@ int main(int argc, char **argv)
     int count = getenv("QTM_STARS") ? atoi(getenv("QTM_STARS")) : 200;
     int ok = random_stars(20261213, count);
     CHECK(ok * 100 >= count * MIN_PERCENT, "only %d of %d random stars meshed", ok, count);
+    int nd_count = getenv("QTM_STARS") ? count / 2 : 100;
+    int nd_ok = near_dup_stars(777, nd_count);
+    CHECK(nd_ok * 100 >= nd_count * MIN_PERCENT, "only %d of %d near-duplicate stars meshed", nd_ok, nd_count);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

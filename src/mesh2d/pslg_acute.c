@@ -350,6 +350,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         for (int L = 0; L < 2 && st == QTM_OK; L++) {
             const double *P = m->coords + 2 * (size_t)apex, *Q = m->coords + 2 * (size_t)legs[L];
             double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
+            /* leg points are rounded to doubles: a few ulps of the coordinates off the
+             * line, more than 1e-12 of a leg shorter than ~1e-4 (near-duplicates) */
+            double mag = fmax(fmax(fabs(P[0]), fabs(P[1])), fmax(fabs(Q[0]), fabs(Q[1])));
+            double tol = 1e-12 + 8 * 0x1p-52 * mag / sqrt(len2);
             /* the vertices on this leg: scan the corner's triangles (the last ones) */
             for (size_t t = 0; t < m->ne; t++) {
                 for (int e = 0; e < 3; e++) {
@@ -360,7 +364,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                         const double *R = m->coords + 2 * (size_t)xy[k];
                         double tt = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
                         double off = fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2;
-                        if (!(tt >= -1e-12 && tt <= 1 + 1e-12 && off <= 1e-12))
+                        if (!(tt >= -1e-12 && tt <= 1 + 1e-12 && off <= tol))
                             onl = 0;
                     }
                     if (!onl)
