@@ -191,6 +191,10 @@ static void make_leaf(qbuild *b, int32_t ni, const uint32_t *items, size_t n)
     g->nodes[ni].child = -1;
     g->nodes[ni].first = (uint32_t)b->nitems;
     g->nodes[ni].count = (uint32_t)n;
+    uint32_t ns = 0;
+    for (size_t i = 0; i < n; i++)
+        ns += items[i] < g->nseg;
+    g->nodes[ni].nseg = ns;
     b->nitems += n;
 }
 
@@ -234,11 +238,13 @@ static void build_node(qbuild *b, int32_t ni, const uint32_t *items, size_t n, i
         ch->y0 = by0[k];
         ch->y1 = by1[k];
         ch->child = -1;
-        ch->first = ch->count = 0;
+        ch->first = ch->count = ch->nseg = 0;
     }
     for (int k = 0; k < 4 && !b->nomem; k++)
         build_node(b, c + k, lists + k * n, cnt[k], depth + 1);
     free(lists);
+    if (!b->nomem) /* (g->nodes may have moved) */
+        g->nodes[ni].nseg = g->nodes[c].nseg + g->nodes[c + 1].nseg + g->nodes[c + 2].nseg + g->nodes[c + 3].nseg;
 }
 
 /* ---- validation of leaf pairs ---------------------------------------------------- */
@@ -343,7 +349,7 @@ static void ray_node(ray *r, int32_t ni)
     const qtm_pslg *g = r->g;
     const qtm_pslg_node *nd = &g->nodes[ni];
     double t = g->tol;
-    if (r->ty < nd->y0 - t || r->ty > nd->y1 + t)
+    if (nd->nseg == 0 || r->ty < nd->y0 - t || r->ty > nd->y1 + t)
         return;
     if (r->dir > 0) {
         if (nd->x1 + t < r->tx || (r->best != NONE && nd->x0 - 2 * t > r->bx))
@@ -642,7 +648,7 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g)
         r->y0 = -half;
         r->y1 = half;
         r->child = -1;
-        r->first = r->count = 0;
+        r->first = r->count = r->nseg = 0;
         build_node(&b, root, items, nitems, 0);
     }
     free(tp);

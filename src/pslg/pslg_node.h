@@ -10,6 +10,7 @@ struct qtm_pslg_node {
     int32_t child;          /* first of 4 consecutive children (SW, SE, NW, NE), or -1 */
     uint32_t first, count;  /* leaf items: g->items[first .. first+count-1]: segment s
                                (< nseg) or canonical vertex nseg + v */
+    uint32_t nseg;          /* segment items in the subtree (rays skip nodes without) */
 };
 
 #endif
