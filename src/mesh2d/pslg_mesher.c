@@ -121,7 +121,6 @@ typedef struct pm {
     size_t ncand;
     vstate *vs;
     size_t nvs, vcap;
-    phash grid;            /* original grid position -> vstate */
     phash mv;              /* final position -> mesh vertex */
     qtm_mesh *m;
     uint32_t *eg;          /* segment edges: 3 per edge (a, b, segment) */
@@ -135,9 +134,10 @@ typedef struct pm {
     int pass;              /* repair pass (for messages) */
     int acute_miss;        /* bound_fail reported "not supported yet" */
     double sep2;           /* (separation / side)^2 of C1 and C3 */
-    /* repair passes (run): each leaf's grid vertices, found once (lvn[i] = 0: not yet),
-     * and what the evaluation-only passes need to redo only the leaves that change */
-    uint32_t *lvid;        /* 8 per leaf */
+    /* each leaf's grid vertices by position index 0..7 (pos_xy; UINT32_MAX: not found
+     * yet or absent), lvn[i] = 1 once all are found; and what the evaluation-only
+     * repair passes need to redo only the leaves that change */
+    uint32_t *lslot;       /* 8 per leaf */
     unsigned char *lvn;
     int build;             /* this pass makes the mesh (else only checks the bound) */
     unsigned char *lfail;  /* per leaf: a triangle missed the bound when last evaluated */
@@ -770,15 +770,7 @@ static uint32_t uf_find(uint32_t *up, uint32_t x)
     return x;
 }
 
-/* The leaf containing the finest cell with this anchor (leaves are in Morton order
- * and each covers the anchors from its own up to the next leaf's). */
-static size_t leaf_at(const pm *s, qtm_key anchor)
-{
-    size_t i = find_leaf(s, anchor);
-    if (i < s->nl && s->lv[i].anchor == anchor)
-        return i;
-    return i - 1; /* i > 0: the first leaf's anchor is 0 */
-}
+static size_t leaf_near(const pm *s, size_t i, uint64_t cx, uint64_t cy);
 
 /* A leaf without candidate segments has none within its side of its box, so that
  * expanded box lies in one face, and two such leaves sharing part of a side have
@@ -807,7 +799,8 @@ static qtm_status leaf_faces(pm *s)
                 (dir[d][0] > 0 && x[0] + 1 >= side) || (dir[d][1] > 0 && x[1] + 1 >= side))
                 continue;
             uint64_t y[2] = {x[0] + (uint64_t)(int64_t)dir[d][0], x[1] + (uint64_t)(int64_t)dir[d][1]};
-            size_t j = leaf_at(s, anchor_of(s, f->L, qtm_key_encode(2, y)));
+            int sh = s->finest - f->L;
+            size_t j = leaf_near(s, i, y[0] << sh, y[1] << sh);
             if (s->lv[j].c0 != s->lv[j].c1)
                 continue;
             uint32_t a = uf_find(up, (uint32_t)i), b = uf_find(up, (uint32_t)j);
@@ -856,56 +849,130 @@ static int32_t piece_face(const pm *s, const leaf *f, const double c[2], double 
 
 /* ---- grid vertices ----------------------------------------------------------- */
 
-/* vstate index of the original grid point (x, y), created when new; UINT32_MAX on OOM. */
-static uint32_t grid_vertex(pm *s, double x, double y)
+/* A new vstate at the original grid point (x, y); UINT32_MAX on OOM. */
+static uint32_t new_vstate(pm *s, double x, double y)
 {
-    uint32_t id = phash_get(&s->grid, x, y, (uint32_t)s->nvs);
-    if (id >= UINT32_MAX - 1)
-        return UINT32_MAX;
-    if (id == s->nvs) {
-        if (s->nvs == s->vcap) {
-            size_t c = s->vcap ? 2 * s->vcap : 4096;
-            vstate *p = realloc(s->vs, c * sizeof *p);
-            if (!p)
-                return UINT32_MAX;
-            s->vs = p;
-            s->vcap = c;
-        }
-        vstate *v = &s->vs[s->nvs++];
-        v->ox = v->x = x;
-        v->oy = v->y = y;
-        v->tag = TAG_FREE;
-        v->inp = 0;
-        v->forbid = 0;
+    if (s->nvs == s->vcap) {
+        size_t c = s->vcap ? 2 * s->vcap : 4096;
+        vstate *p = realloc(s->vs, c * sizeof *p);
+        if (!p)
+            return UINT32_MAX;
+        s->vs = p;
+        s->vcap = c;
     }
-    return id;
+    vstate *v = &s->vs[s->nvs];
+    v->ox = v->x = x;
+    v->oy = v->y = y;
+    v->tag = TAG_FREE;
+    v->inp = 0;
+    v->forbid = 0;
+    return (uint32_t)s->nvs++;
+}
+
+/* The leaf containing the finest cell (cx, cy): the last leaf whose anchor is not
+ * above the cell's (Morton order), by galloping from leaf i (neighbours are near). */
+static size_t leaf_near(const pm *s, size_t i, uint64_t cx, uint64_t cy)
+{
+    uint64_t c[2] = {cx, cy};
+    qtm_key a = qtm_key_encode(2, c);
+    size_t lo, hi, step = 1; /* lv[lo].anchor <= a < lv[hi].anchor (hi = nl: none) */
+    if (s->lv[i].anchor <= a) {
+        for (lo = i;; step *= 2) {
+            if (lo + step >= s->nl || s->lv[lo + step].anchor > a) {
+                hi = lo + step < s->nl ? lo + step : s->nl;
+                break;
+            }
+            lo += step;
+        }
+    } else {
+        for (hi = i;; step *= 2) {
+            if (hi < step) {
+                lo = 0; /* the first leaf's anchor is 0 */
+                break;
+            }
+            if (s->lv[hi - step].anchor <= a) {
+                lo = hi - step;
+                break;
+            }
+            hi -= step;
+        }
+    }
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (s->lv[mid].anchor <= a)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Where the vstate of grid point (px, py) (finest units) is kept: every grid point is
+ * the lower-left corner or the midpoint of the lower or left side of the leaf holding
+ * the finest cell above and right of it (by 2:1 balance a smaller neighbour's corner
+ * on a side is its midpoint; on the root's right or top side the cell to the left or
+ * below is taken, and the point is a corner or side midpoint of that leaf). NULL if
+ * the point is none of the leaf's positions. Replaces a hash of positions: the
+ * lookups follow the Morton order of the leaves. */
+static uint32_t *owner_slot(pm *s, size_t hint, uint64_t px, uint64_t py)
+{
+    static const signed char pos_of[3][3] = {{0, 1, 2}, {7, -1, 3}, {6, 5, 4}}; /* [dy][dx] */
+    uint64_t N = 1ULL << s->finest;
+    size_t b = leaf_near(s, hint, px < N ? px : px - 1, py < N ? py : py - 1);
+    const leaf *B = &s->lv[b];
+    uint64_t x[2];
+    qtm_key_decode(2, B->k, x);
+    int sh = s->finest - B->L - 1; /* half a side is 2^sh finest cells */
+    uint64_t half = 1ULL << sh, dx = px - (x[0] << (sh + 1)), dy = py - (x[1] << (sh + 1));
+    if ((dx & (half - 1)) || (dy & (half - 1)) || dx > 2 * half || dy > 2 * half)
+        return NULL;
+    int p = pos_of[dy >> sh][dx >> sh];
+    if (p < 0 || ((p & 1) && !(B->mask & (1 << (p >> 1)))))
+        return NULL;
+    return s->lslot + 8 * b + p;
+}
+
+/* The vstate of a grid point (owner_slot), created when new: UINT32_MAX on OOM,
+ * UINT32_MAX - 1 (message set) when the point is no leaf vertex. */
+static uint32_t grid_vertex(pm *s, size_t hint, uint64_t px, uint64_t py, double x, double y)
+{
+    uint32_t *o = owner_slot(s, hint, px, py);
+    if (!o) {
+        qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: the grid point (%.17g, %.17g) is no leaf vertex", x, y);
+        return UINT32_MAX - 1;
+    }
+    if (*o == UINT32_MAX)
+        *o = new_vstate(s, x, y);
+    return *o;
 }
 
 /* The leaf's grid vertices, counterclockwise from the lower-left corner (midpoints of
- * split sides included), looked up once per leaf: vstates are numbered in the order
- * first seen, which breaks ties in the warp. Returns their number or -1 (OOM). */
+ * split sides included). Returns their number, -1 (OOM) or -2 (message set). */
 static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8])
 {
     size_t li = (size_t)(f - s->lv);
-    if (s->lvn[li]) { /* cached (the same vertices every pass) */
-        memcpy(vid, s->lvid + 8 * li, s->lvn[li] * sizeof *vid);
-        return s->lvn[li];
-    }
-    uint64_t x[2];
-    qtm_key_decode(2, f->k, x);
+    uint32_t *sl = s->lslot + 8 * li;
     int n = 0;
+    uint64_t x[2];
+    if (!s->lvn[li])
+        qtm_key_decode(2, f->k, x);
+    int sh = s->finest - f->L - 1;
     for (int p = 0; p < 8; p++) {
         if ((p & 1) && !(f->mask & (1 << (p >> 1))))
             continue;
-        double gx = qtm_root_coord(&s->root, 0, f->L + 1, 2 * x[0] + (uint64_t)pos_xy[p][0]);
-        double gy = qtm_root_coord(&s->root, 1, f->L + 1, 2 * x[1] + (uint64_t)pos_xy[p][1]);
-        uint32_t v = grid_vertex(s, gx, gy);
-        if (v == UINT32_MAX)
-            return -1;
-        vid[n++] = v;
+        if (sl[p] == UINT32_MAX) {
+            uint64_t X = 2 * x[0] + (uint64_t)pos_xy[p][0], Y = 2 * x[1] + (uint64_t)pos_xy[p][1];
+            double gx = qtm_root_coord(&s->root, 0, f->L + 1, X), gy = qtm_root_coord(&s->root, 1, f->L + 1, Y);
+            /* the lower-left corner and the lower and left midpoints are the leaf's own */
+            uint32_t v = p == 0 || p == 1 || p == 7 ? (sl[p] = new_vstate(s, gx, gy))
+                                                    : grid_vertex(s, li, X << sh, Y << sh, gx, gy);
+            if (v >= UINT32_MAX - 1)
+                return v == UINT32_MAX ? -1 : -2;
+            sl[p] = v;
+        }
+        vid[n++] = sl[p];
     }
-    memcpy(s->lvid + 8 * li, vid, (size_t)n * sizeof *vid);
-    s->lvn[li] = (unsigned char)n;
+    s->lvn[li] = 1;
     return n;
 }
 
@@ -1077,9 +1144,10 @@ static qtm_status warp(pm *s)
         double ux = (s->upts[2 * u] - qtm_root_coord(&s->root, 0, L, bx)) / l;
         double uy = (s->upts[2 * u + 1] - qtm_root_coord(&s->root, 1, L, by)) / l;
         uint64_t cx = bx + (ux >= 0.5 ? 1 : 0), cy = by + (uy >= 0.5 ? 1 : 0);
-        uint32_t v = grid_vertex(s, qtm_root_coord(&s->root, 0, L, cx), qtm_root_coord(&s->root, 1, L, cy));
-        if (v == UINT32_MAX)
-            return nomem(s);
+        uint32_t v = grid_vertex(s, 0, cx << (s->finest - L), cy << (s->finest - L), qtm_root_coord(&s->root, 0, L, cx),
+                                 qtm_root_coord(&s->root, 1, L, cy));
+        if (v >= UINT32_MAX - 1)
+            return v == UINT32_MAX ? nomem(s) : QTM_ERR_INTERNAL;
         if (s->vs[v].tag != TAG_FREE)
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two input vertices warp one corner");
         s->vs[v].tag = TAG_INPUT;
@@ -1101,7 +1169,7 @@ static qtm_status warp(pm *s)
         if (n < 0) {
             free(es);
             free(tr);
-            return nomem(s);
+            return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
         }
         double side = qtm_root_box_side(&s->root, f->L);
         for (int k = 0; k < n; k++) {
@@ -1618,7 +1686,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     uint32_t vid[8];
     int n = leaf_grid(s, f, vid);
     if (n < 0)
-        return nomem(s);
+        return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
     double x0, y0, h;
     box_of(s, f->L, f->k, &x0, &y0, &h);
     pvert pv[MAX_PV];
@@ -1879,11 +1947,13 @@ static qtm_status run(pm *s)
      * forbid flags only on the misses in leaf order; so after the first pass only the
      * leaves with a changed vertex or a miss last time are redone, without making the
      * mesh, and one more pass makes it: the same result as redoing everything. */
-    s->lvid = malloc(8 * (s->nl ? s->nl : 1) * sizeof *s->lvid);
+    s->lslot = malloc(8 * (s->nl ? s->nl : 1) * sizeof *s->lslot);
     s->lvn = calloc(s->nl ? s->nl : 1, 1);
     s->lfail = calloc(s->nl ? s->nl : 1, 1);
-    if (!s->lvid || !s->lvn || !s->lfail)
+    if (!s->lslot || !s->lvn || !s->lfail)
         return nomem(s);
+    for (size_t i = 0; i < 8 * s->nl; i++)
+        s->lslot[i] = UINT32_MAX;
     double *prev = NULL; /* x, y, tag of each vstate after the previous warp */
     int strict = 0;
     for (int pass = 0;; pass++) {
@@ -1921,8 +1991,8 @@ static qtm_status run(pm *s)
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
         for (size_t i = 0; i < s->nl && st == QTM_OK; i++) {
             int redo = pass == 0 || s->lfail[i] || !s->lvn[i];
-            for (int k = 0; k < s->lvn[i] && !redo; k++)
-                redo = s->vdirty[s->lvid[8 * i + k]];
+            for (int k = 0; k < 8 && !redo; k++)
+                redo = s->lslot[8 * i + k] != UINT32_MAX && s->vdirty[s->lslot[8 * i + k]];
             if (!redo)
                 continue;
             size_t nf = s->nfail;
@@ -2011,7 +2081,7 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_opt
     free(s.cand);
     free(s.vs);
     free(s.eg);
-    free(s.lvid);
+    free(s.lslot);
     free(s.lvn);
     free(s.lfail);
     free(s.vdirty);
@@ -2024,7 +2094,6 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_opt
     } else {
         free(s.miss);
     }
-    phash_free(&s.grid);
     phash_free(&s.mv);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
