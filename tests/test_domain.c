@@ -463,7 +463,7 @@ static void random_small(int count)
 
 /* Meshed and measured, or refused because the points are too close together for the
  * coordinates' precision (the documented QTM_ERR_INPUT, also of --domain root). */
-static void run_or_precision(const char *name, size_t n, const double *pts, int domain)
+static int run_or_precision(const char *name, size_t n, const double *pts, int domain)
 {
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
@@ -485,6 +485,95 @@ static void run_or_precision(const char *name, size_t n, const double *pts, int 
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
+    return st == QTM_OK;
+}
+
+/* Near-duplicate pairs (tps_make_near_duplicates: pairs eps apart in the unit square)
+ * meshed in their hull and box as they are: the extreme points of such a set are often
+ * one of a pair, so pairs lie on the hull and on the box sides (the partner just inside
+ * or on the boundary too). The polygon mesher used to fail on these (seeds 4, 5, 6, 8
+ * of 200 points at 1e-9 in the hull, seed 4 of 100 in the box); each case must now be
+ * meshed and pass every measurement of run(), or be refused as too close for double
+ * precision (counted). */
+static void near_duplicate_boundary(void)
+{
+    static const struct {
+        size_t n;
+        double eps;
+        uint64_t seed;
+        int domain;
+    } cs[] = {
+        {200, 1e-9, 4, QTM_DOMAIN_HULL}, {200, 1e-9, 5, QTM_DOMAIN_HULL}, {200, 1e-9, 6, QTM_DOMAIN_HULL},
+        {200, 1e-9, 8, QTM_DOMAIN_HULL}, {100, 1e-9, 4, QTM_DOMAIN_BOX},
+    };
+    int meshed = 0, refused = 0, total = 0;
+    for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+        double *p = tps_make_near_duplicates(cs[i].n, cs[i].eps, cs[i].seed);
+        char name[48];
+        snprintf(name, sizeof name, "near dup %zu %.0e s%u", cs[i].n, cs[i].eps, (unsigned)cs[i].seed);
+        int ok = run_or_precision(name, cs[i].n, p, cs[i].domain);
+        meshed += ok;
+        refused += !ok;
+        total++;
+        free(p);
+    }
+    /* spacings 1e-9 .. 1e-6, both domains, more seeds */
+    static const double eps[] = {1e-9, 1e-8, 1e-7, 1e-6};
+    for (int e = 0; e < 4; e++)
+        for (uint64_t seed = 1; seed <= 2; seed++) {
+            double *p = tps_make_near_duplicates(120, eps[e], 100 + seed);
+            char name[48];
+            snprintf(name, sizeof name, "near dup 120 %.0e s%u", eps[e], (unsigned)(100 + seed));
+            for (int d = QTM_DOMAIN_BOX; d <= QTM_DOMAIN_HULL; d++) {
+                int ok = run_or_precision(name, 120, p, d);
+                meshed += ok;
+                refused += !ok;
+                total++;
+            }
+            free(p);
+        }
+    /* pairs placed on the sides themselves: the unit square's corners, then per side
+     * 6 pairs eps apart, alternately both on the side (exactly) and one on it with its
+     * partner eps inside, then 40 interior pairs; box and hull are the square */
+    for (int e = 0; e < 4; e++)
+        for (uint64_t seed = 1; seed <= 2; seed++) {
+            size_t ns = 4 * 12, ni = 40, n = 4 + ns + ni;
+            double *src = tps_make_near_duplicates(ns + ni, eps[e], 200 + seed), *p = malloc(2 * n * sizeof *p);
+            const double sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+            memcpy(p, sq, sizeof sq);
+            for (size_t k = 0; k < ns; k += 2) {
+                int side = (int)(k / 12), along = (int)(k / 2) % 2;
+                double t = 0.05 + 0.9 * src[2 * k], d = eps[e];
+                double a = t, b = along ? t + d : t, off = along ? 0 : d; /* partner: along or inside */
+                double P[4]; /* (along the side, distance inside) for both points */
+                P[0] = a, P[1] = 0, P[2] = b, P[3] = off;
+                for (int j = 0; j < 2; j++) {
+                    double u = P[2 * j], w = P[2 * j + 1], *q = p + 2 * (4 + k + (size_t)j);
+                    if (side == 0)
+                        q[0] = u, q[1] = w;
+                    else if (side == 1)
+                        q[0] = 1 - w, q[1] = u;
+                    else if (side == 2)
+                        q[0] = u, q[1] = 1 - w;
+                    else
+                        q[0] = w, q[1] = u;
+                }
+            }
+            for (size_t k = 0; k < 2 * ni; k++)
+                p[2 * (4 + ns) + k] = 0.1 + 0.8 * src[2 * ns + k];
+            char name[48];
+            snprintf(name, sizeof name, "near dup sides %.0e s%u", eps[e], (unsigned)(200 + seed));
+            for (int d = QTM_DOMAIN_BOX; d <= QTM_DOMAIN_HULL; d++) {
+                int ok = run_or_precision(name, n, p, d);
+                meshed += ok;
+                refused += !ok;
+                total++;
+            }
+            free(p);
+            free(src);
+        }
+    printf("near duplicates on the boundary: %d of %d meshed, %d refused as too close for double precision\n",
+           meshed, total, refused);
 }
 
 int main(void)
@@ -524,8 +613,8 @@ int main(void)
     run_or_precision("uniform 1e12 + [0,1)", 200, p, QTM_DOMAIN_BOX);
     run_or_precision("uniform 1e12 + [0,1)", 200, p, QTM_DOMAIN_HULL);
     free(p);
-    /* near duplicates (pairs 1e-9 apart) inside the unit square: pairs on the boundary
-     * itself can make the polygon mesher fail (docs/pslg-input.md section 7) */
+    /* near duplicates (pairs 1e-9 apart) inside the unit square, away from the boundary
+     * (pairs on the boundary itself: near_duplicate_boundary) */
     p = tps_make_near_duplicates(100, 1e-9, 4);
     double *q = malloc(2 * 130 * sizeof *q);
     const double sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
@@ -542,6 +631,7 @@ int main(void)
     free(q);
     free(p);
     random_small(40);
+    near_duplicate_boundary();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures != 0;
