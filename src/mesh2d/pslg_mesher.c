@@ -646,12 +646,27 @@ static qtm_status refine(pm *s)
     qtm_status st = size_refine(s);
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
+    /* the tree is the coarsest one holding every requested node (a set), so a block
+     * is requested again only when its vertex's level rose (levels only rise) */
+    int *seeded = malloc((nu ? nu : 1) * sizeof *seeded);
+    if (!seeded)
+        return nomem(s);
+    for (size_t u = 0; u < nu; u++)
+        seeded[u] = -1;
     while (st == QTM_OK) {
-        for (size_t u = 0; u < nu; u++)
-            if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2, 1))
+        for (size_t u = 0; u < nu; u++) {
+            if (seeded[u] == s->level[u])
+                continue;
+            seeded[u] = s->level[u];
+            if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2, 1)) {
+                free(seeded);
                 return nomem(s);
-        if (qtm_tree_close(&s->tree, 2))
+            }
+        }
+        if (qtm_tree_close(&s->tree, 2)) {
+            free(seeded);
             return nomem(s);
+        }
         int changed = 0;
         for (size_t u = 0; u < nu && st == QTM_OK; u++)
             while (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2,
@@ -674,6 +689,7 @@ static qtm_status refine(pm *s)
         if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.1))
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
     }
+    free(seeded);
     if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
         st = nomem(s);
     return st;
