@@ -204,13 +204,14 @@ for f in square_holes naca0012_box poly/three_airfoils poly/koch4 poly/comb poly
   one_case pslg "$name" "$OUT/data/$name.poly" pslg aspect aspect+coarsen
 done
 
-# Issue 4: point sets. The generators and seeds of tests/support/hard_inputs.c; the
-# acute mode (~1.3e4 triangles per point) runs on 1000-point sets of the same
-# generators (the uniform and cluster sets are prefixes of the larger ones). CGAL and
+# Issue 4: point sets. The generators and seeds of tests/support/hard_inputs.c, every
+# mode on each; 1000-point sets of the same generators (the uniform and cluster sets are
+# prefixes of the larger ones) give the acute mode inputs of the size issue 4 names and
+# acute meshes small enough for meshcheck.py. CGAL and
 # `--domain box` mesh the bounding box; for the graded pairs, whose bounding box is a
 # 1 x 500*alpha strip (it needs ~500*alpha triangles at any bounded angle), CGAL meshes
 # the bounding square (`--square 1`) and `--domain box` is not run.
-ALL=(aspect aspect+coarsen nonobtuse nonobtuse+coarsen)
+ALL=(aspect aspect+coarsen nonobtuse nonobtuse+coarsen acute)
 gen() { # gen NAME ARGS... -> DIR/data/NAME.node
   local f=$OUT/data/$1.node; shift
   [ -s "$f" ] || "$SP" "$@" "$f" || die "size_points $* failed"
@@ -228,16 +229,13 @@ point_case circle_2000 "circle 2000" bbox "${ALL[@]}" box
 point_case grid_60x60 "grid 60" bbox "${ALL[@]}" box
 point_case neardup_2000 "neardup 2000 1e-9 3" bbox "${ALL[@]}" box
 for a in 1e1 1e2 1e3 1e4 1e5 1e6; do
-  point_case "graded_a$a" "graded 1000 $a" square "${ALL[@]}" acute
+  point_case "graded_a$a" "graded 1000 $a" square "${ALL[@]}"
 done
 point_case uniform_1000 "uniform 1000 1" bbox aspect acute box
 point_case clusters_1000 "clusters 1000 20 2" bbox aspect acute box
 point_case circle_1000 "circle 1000" bbox aspect acute box
 point_case grid_32x32 "grid 32" bbox aspect acute box
 point_case neardup_1000 "neardup 1000 1e-9 3" bbox aspect acute box
-# small enough (~2.6e6 acute triangles) for meshcheck.py to check an acute mesh too
-point_case uniform_200 "uniform 200 1" bbox aspect acute box
-point_case circle_200 "circle 200" bbox aspect acute box
 
 echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)" >>"$OUT/env"
 log "done; raw results in $OUT/raw"
