@@ -76,6 +76,10 @@ expect_fail 2 "a .poly defines its own domain" "$T/sq.poly" --domain hull
 expect_fail 1 "collinear" "$T/line.node" --domain hull
 { echo "3 2 0 0"; echo "1 2 0"; echo "2 2 1"; echo "3 2 3"; } >"$T/vline.node"
 expect_fail 1 "the box has no area" "$T/vline.node" --domain box
+# a domain 1e-13 wide and 3e-5 tall needs ~1e8 boxes: --max-vertices stops it at once
+{ echo "2 2 0 0"; echo "1 -1.1680924254211469e-13 1.9113345552041e-310"
+  echo "2 5.29462817e-315 3.0522147540068545e-05"; } >"$T/thin.node"
+expect_fail 3 "more than --max-vertices 200000" "$T/thin.node" --domain box --max-vertices 200000
 "$Q" mesh --help | grep -q -- "--domain KIND" || say "--help lacks --domain"
 
 [ $fail -eq 0 ] && echo "test_cli_domain: all passed"

@@ -151,6 +151,7 @@ typedef struct pm {
     sbox *miss;            /* leaves with a triangle over the size bound in this pass */
     size_t nmiss, misscap;
     int32_t *lface;        /* per leaf without candidate segments: its face (leaf_faces) */
+    size_t c3_splits;      /* boxes split by C3 so far (limit and cancel checks) */
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -404,8 +405,22 @@ static qtm_status c3_descend(pm *s, uint32_t e, int L, qtm_key k)
         return QTM_OK;
     if (L + 1 >= s->finest - 1)
         return too_fine(s, x0, y0);
-    if (!qtm_tree_is_split(&s->tree, L, k) && qtm_tree_add_split(&s->tree, L, k))
-        return nomem(s);
+    if (!qtm_tree_is_split(&s->tree, L, k)) {
+        if (qtm_tree_add_split(&s->tree, L, k))
+            return nomem(s);
+        /* A thin domain (say 1e-13 wide and 1e-5 long) needs ~1e8 boxes along its
+         * walls: honour --max-vertices and cancellation here, before the tree is
+         * complete (every split adds at least one mesh vertex). */
+        if ((++s->c3_splits & 0xffff) == 0) {
+            if (s->opt && s->opt->max_vertices && s->c3_splits > s->opt->max_vertices)
+                return qtm__fail(s->ctx, QTM_ERR_LIMIT,
+                                 "the segments need more than %zu boxes near (%.17g, %.17g), more than "
+                                 "--max-vertices %zu",
+                                 s->c3_splits, x0, y0, s->opt->max_vertices);
+            if (qtm__progress(s->ctx, "refine", 0.1))
+                return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        }
+    }
     for (unsigned c = 0; c < 4; c++) {
         qtm_status st = c3_descend(s, e, L + 1, qtm_key_child(2, k, c));
         if (st != QTM_OK)
@@ -644,6 +659,7 @@ static qtm_status refine(pm *s)
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
     }
     qtm_status st = size_refine(s);
+    s->c3_splits = 0;
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
     /* the tree is the coarsest one holding every requested node (a set), so a block
