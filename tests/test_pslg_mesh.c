@@ -109,14 +109,7 @@ static void wedge_case(double deg)
     run_input(name, ctx, in, QTM_OK, NULL, 0);
 }
 
-static uint64_t rng_state = 12345;
-static double urand(void)
-{
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return (double)((z ^ (z >> 31)) >> 11) * 0x1p-53;
-}
+static uint64_t rng_state = 12345; /* the random stars' generator */
 
 /* Random star-shaped polygons (10-40 vertices, radii 0.5-1: many acute angles) with a
  * square hole: each is meshed and checked, or refused as "not supported yet"; all
@@ -125,39 +118,10 @@ static void random_cases(int count)
 {
     int ok = 0;
     for (int c = 0; c < count; c++) {
-        int n = 10 + (int)(urand() * 31);
-        double pts[2 * 44], ang[40];
-        uint32_t seg[2 * 44];
-        for (int i = 0; i < n; i++)
-            ang[i] = urand() * 2 * 3.14159265358979323846;
-        for (int i = 1; i < n; i++) /* insertion sort */
-            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
-                double t = ang[j];
-                ang[j] = ang[j - 1];
-                ang[j - 1] = t;
-            }
-        for (int i = 0; i < n; i++) {
-            double r = 0.5 + 0.5 * urand();
-            pts[2 * i] = r * cos(ang[i]);
-            pts[2 * i + 1] = r * sin(ang[i]);
-            seg[2 * i] = (uint32_t)i;
-            seg[2 * i + 1] = (uint32_t)((i + 1) % n);
-        }
-        double h = 0.02 + 0.06 * urand(), cx = 0.1 * urand() - 0.05, cy = 0.1 * urand() - 0.05;
-        const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-        for (int k = 0; k < 4; k++) {
-            pts[2 * (n + k)] = cx + h * sq[k][0];
-            pts[2 * (n + k) + 1] = cy + h * sq[k][1];
-            seg[2 * (n + k)] = (uint32_t)(n + k);
-            seg[2 * (n + k) + 1] = (uint32_t)(n + (k + 1) % 4);
-        }
-        double hole[2] = {cx, cy};
         qtm_context *ctx = qtm_context_new();
-        qtm_input *in = NULL;
-        CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
-        CHECK(qtm_input_add_points(ctx, in, (size_t)n + 4, pts) == QTM_OK, "points");
-        CHECK(qtm_input_add_segments(ctx, in, (size_t)n + 4, seg, NULL) == QTM_OK, "segments");
-        CHECK(qtm_input_add_holes(ctx, in, 1, hole) == QTM_OK, "hole");
+        int n = 0;
+        qtm_input *in = tpc_random_star(ctx, &rng_state, 31, 1, &n);
+        CHECK(in != NULL, "random star %d: input", c);
         qtm_mesh *m = NULL;
         qtm_status st = qtm_generate(ctx, in, NULL, &m);
         qtm_mesh_free(m);

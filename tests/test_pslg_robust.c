@@ -117,40 +117,10 @@ static int random_stars(uint64_t seed, int count)
     uint64_t rs = seed;
     int ok = 0;
     for (int c = 0; c < count; c++) {
-        int n = 10 + (int)(test_urand_state(&rs) * 31);
-        double pts[2 * 44], ang[40];
-        uint32_t seg[2 * 44];
-        for (int i = 0; i < n; i++)
-            ang[i] = test_urand_state(&rs) * 2 * 3.14159265358979323846;
-        for (int i = 1; i < n; i++) /* insertion sort */
-            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
-                double t = ang[j];
-                ang[j] = ang[j - 1];
-                ang[j - 1] = t;
-            }
-        for (int i = 0; i < n; i++) {
-            double r = 0.5 + 0.5 * test_urand_state(&rs);
-            pts[2 * i] = r * cos(ang[i]);
-            pts[2 * i + 1] = r * sin(ang[i]);
-            seg[2 * i] = (uint32_t)i;
-            seg[2 * i + 1] = (uint32_t)((i + 1) % n);
-        }
-        double h = 0.02 + 0.06 * test_urand_state(&rs);
-        double cx = 0.1 * test_urand_state(&rs) - 0.05, cy = 0.1 * test_urand_state(&rs) - 0.05;
-        const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-        for (int k = 0; k < 4; k++) {
-            pts[2 * (n + k)] = cx + h * sq[k][0];
-            pts[2 * (n + k) + 1] = cy + h * sq[k][1];
-            seg[2 * (n + k)] = (uint32_t)(n + k);
-            seg[2 * (n + k) + 1] = (uint32_t)(n + (k + 1) % 4);
-        }
-        double hole[2] = {cx, cy};
         qtm_context *ctx = qtm_context_new();
-        qtm_input *in = NULL;
-        CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
-        CHECK(qtm_input_add_points(ctx, in, (size_t)n + 4, pts) == QTM_OK, "points");
-        CHECK(qtm_input_add_segments(ctx, in, (size_t)n + 4, seg, NULL) == QTM_OK, "segments");
-        CHECK(qtm_input_add_holes(ctx, in, 1, hole) == QTM_OK, "hole");
+        int n = 0;
+        qtm_input *in = tpc_random_star(ctx, &rs, 31, 1, &n);
+        CHECK(in != NULL, "star %d: input", c);
         char name[64];
         snprintf(name, sizeof name, "star %d (%d vertices)", c, n);
         ok += mesh_and_check(name, ctx, in, 0);

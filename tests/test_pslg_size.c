@@ -200,38 +200,11 @@ static void random_cases(int count)
     uint64_t rs = 777;
     int ok = 0;
     for (int c = 0; c < count; c++) {
-        int n = 10 + (int)(test_urand_state(&rs) * 21);
-        double pts[2 * 34], ang[30];
-        uint32_t seg[2 * 34];
-        for (int i = 0; i < n; i++)
-            ang[i] = test_urand_state(&rs) * 2 * 3.14159265358979323846;
-        for (int i = 1; i < n; i++)
-            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
-                double t = ang[j];
-                ang[j] = ang[j - 1];
-                ang[j - 1] = t;
-            }
-        for (int i = 0; i < n; i++) {
-            double r = 0.5 + 0.5 * test_urand_state(&rs);
-            pts[2 * i] = r * cos(ang[i]);
-            pts[2 * i + 1] = r * sin(ang[i]);
-            seg[2 * i] = (uint32_t)i;
-            seg[2 * i + 1] = (uint32_t)((i + 1) % n);
-        }
-        const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-        for (int k = 0; k < 4; k++) {
-            pts[2 * (n + k)] = 0.05 * sq[k][0];
-            pts[2 * (n + k) + 1] = 0.05 * sq[k][1];
-            seg[2 * (n + k)] = (uint32_t)(n + k);
-            seg[2 * (n + k) + 1] = (uint32_t)(n + (k + 1) % 4);
-        }
-        double hole[2] = {0, 0}, H = 0.04 + 0.26 * test_urand_state(&rs);
         qtm_context *ctx = qtm_context_new();
-        qtm_input *in = NULL;
-        CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
-        CHECK(qtm_input_add_points(ctx, in, (size_t)n + 4, pts) == QTM_OK, "points");
-        CHECK(qtm_input_add_segments(ctx, in, (size_t)n + 4, seg, NULL) == QTM_OK, "segments");
-        CHECK(qtm_input_add_holes(ctx, in, 1, hole) == QTM_OK, "hole");
+        int n = 0;
+        qtm_input *in = tpc_random_star(ctx, &rs, 21, 0, &n);
+        CHECK(in != NULL, "random star %d: input", c);
+        double H = 0.04 + 0.26 * test_urand_state(&rs);
         qtm_options opt;
         qtm_options_init(&opt);
         opt.max_size = H;

@@ -4,23 +4,12 @@
 #include "check/mesh_check.h"
 #include "geom/tri_quality.h"
 #include "pslg/pslg.h"
+#include "test_check.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int failures;
-#define CHECK(cond, ...)                                                               \
-    do {                                                                               \
-        if (!(cond)) {                                                                 \
-            failures++;                                                                \
-            if (failures < 40) {                                                       \
-                fprintf(stderr, "%s:%d: FAILED %s: ", __FILE__, __LINE__, #cond);      \
-                fprintf(stderr, __VA_ARGS__);                                          \
-                fputc('\n', stderr);                                                   \
-            }                                                                          \
-        }                                                                              \
-    } while (0)
 
 typedef struct ksum {
     double s, c;
@@ -244,4 +233,54 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
     int f = failures;
     failures = 0;
     return f;
+}
+
+qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int random_hole, int *nv)
+{
+    int n = 10 + (int)(test_urand_state(rs) * nspread);
+    double *pts = malloc(2 * (size_t)(n + 4) * sizeof *pts), *ang = malloc((size_t)n * sizeof *ang);
+    uint32_t *seg = malloc(2 * (size_t)(n + 4) * sizeof *seg);
+    qtm_input *in = NULL;
+    if (!pts || !ang || !seg)
+        goto done;
+    for (int i = 0; i < n; i++)
+        ang[i] = test_urand_state(rs) * 2 * 3.14159265358979323846;
+    for (int i = 1; i < n; i++) /* insertion sort */
+        for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
+            double t = ang[j];
+            ang[j] = ang[j - 1];
+            ang[j - 1] = t;
+        }
+    for (int i = 0; i < n; i++) {
+        double r = 0.5 + 0.5 * test_urand_state(rs);
+        pts[2 * i] = r * cos(ang[i]);
+        pts[2 * i + 1] = r * sin(ang[i]);
+        seg[2 * i] = (uint32_t)i;
+        seg[2 * i + 1] = (uint32_t)((i + 1) % n);
+    }
+    double h = 0.05, hole[2] = {0, 0};
+    if (random_hole) {
+        h = 0.02 + 0.06 * test_urand_state(rs);
+        hole[0] = 0.1 * test_urand_state(rs) - 0.05;
+        hole[1] = 0.1 * test_urand_state(rs) - 0.05;
+    }
+    const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; k++) {
+        pts[2 * (n + k)] = hole[0] + h * sq[k][0];
+        pts[2 * (n + k) + 1] = hole[1] + h * sq[k][1];
+        seg[2 * (n + k)] = (uint32_t)(n + k);
+        seg[2 * (n + k) + 1] = (uint32_t)(n + (k + 1) % 4);
+    }
+    if (qtm_input_new(ctx, 2, &in) != QTM_OK || qtm_input_add_points(ctx, in, (size_t)n + 4, pts) != QTM_OK ||
+        qtm_input_add_segments(ctx, in, (size_t)n + 4, seg, NULL) != QTM_OK ||
+        qtm_input_add_holes(ctx, in, 1, hole) != QTM_OK) {
+        qtm_input_free(in);
+        in = NULL;
+    }
+done:
+    free(pts);
+    free(ang);
+    free(seg);
+    *nv = n;
+    return in;
 }

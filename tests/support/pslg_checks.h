@@ -3,6 +3,7 @@
 #define QTM_TEST_PSLG_CHECKS_H
 #include "qtmesh.h"
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct tpc_stats {
     size_t nv, nt, n_input;
@@ -28,4 +29,11 @@ typedef struct tpc_stats {
  * st (may be NULL) receives the measured figures. */
 int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in, const qtm_mesh *m,
                         int covers_box, double max_size, tpc_stats *st);
+
+/* A seeded random star-shaped polygon (10 .. 10 + nspread - 1 vertices, at sorted
+ * random angles and radii 0.5-1, so many acute angles) around a square hole: random
+ * half-side 0.02-0.08 and centre within 0.05 of the origin when random_hole, else
+ * half-side 0.05 at the origin. Draws from *rs; *nv gets the polygon's vertex count.
+ * NULL when the input cannot be built (out of memory). */
+qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int random_hole, int *nv);
 #endif
