@@ -687,17 +687,15 @@ typedef struct amesher {
     double sep2; /* SEP2_BLOCK or SEP2_SHIFT */
 } amesher;
 
-/* Separation: point p gets the first level whose box side l has nn^2 > sep2 l^2 (margin
- * 1e-9), nn the distance to the nearest other point; its construction is at that level
- * or finer.  Point blocks (docs/theorem4.md, Sec. 2.4): nn in the max norm, nn > 5 l, so
- * two points are more than 5 max(l1, l2) apart in the max norm; each 4x4 node block lies
- * within 2.5 l of its point, so blocks of equal size never share a block box, and a
- * block of side l1 is more than 5 l1 - 2.5 l1 - 1.25 l1 >= l1 from the nodes of any
- * finer one, which therefore never split its boxes.  Grid shifting: Euclidean nn > 8
- * sqrt(2) l, so more than 8 max(l1, l2) apart in the max norm; the region R plus its
- * ring lies within 2.6 l of its point, so two rings are at least 2.8 max(l1, l2) >= 44 h
- * apart. */
-#define SEP2_BLOCK 25.0
+/* Separation (docs/theorem4.md, Sec. 2.4).  Grid shifting: point p gets the first level
+ * whose box side l has Euclidean nn > 8 sqrt(2) l (margin 1e-9), so two points are more
+ * than 8 max(l1, l2) apart in the max norm; the region R plus its ring lies within
+ * 2.6 l of its point, so two rings are at least 2.8 max(l1, l2) >= 44 h apart.
+ * Point blocks: a pairwise rule on the levels, |p - q|_inf > 2 l for two points of one
+ * level (their blocks B are then disjoint) and |p - q|_inf > 3.5 l1 + 2.5 l2 when
+ * l2 < l1 (the finer point's 4x4 node boxes are then at least l1 from the coarser
+ * one's, which by the locality lemma are never split); see assign_block_levels. */
+#define SEP2_BLOCK 4.0 /* first guess per point: max-norm nn > 2 l */
 #define SEP2_SHIFT 128.0
 
 static int required_level(const qtm_root *r, double nn2, double sep2)
@@ -813,6 +811,128 @@ static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
     return -1;
 }
 
+/* Is the pair (coarse point c at box side lc, fine point f at side lf < lc) separated
+ * enough, |c - f|_inf > 3.5 lc + 2.5 lf (margin 1e-9)?  Scaled coordinates. */
+static int pair_ok(const double *sp, size_t c, size_t f, double lc, double lf)
+{
+    double dx = fabs(sp[2 * c] - sp[2 * f]), dy = fabs(sp[2 * c + 1] - sp[2 * f + 1]);
+    double d = dx > dy ? dx : dy;
+    return d > (3.5 * lc + 2.5 * lf) * (1.0 + 1e-9);
+}
+
+typedef struct cellpt {
+    int lev;
+    int64_t cx, cy;
+    size_t i;
+} cellpt;
+
+static int cellpt_cmp(const void *a, const void *b)
+{
+    const cellpt *p = a, *q = b;
+    if (p->lev != q->lev)
+        return p->lev < q->lev ? -1 : 1;
+    if (p->cx != q->cx)
+        return p->cx < q->cx ? -1 : 1;
+    if (p->cy != q->cy)
+        return p->cy < q->cy ? -1 : 1;
+    return 0;
+}
+
+/* First entry of the sorted array not less than key. */
+static size_t cellpt_lower(const cellpt *a, size_t n, const cellpt *key)
+{
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cellpt_cmp(&a[mid], key) < 0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Point blocks: assigns every point its block level (am->pt[i], via choose_point_block)
+ * so that the pairwise rule holds (docs/theorem4.md, Sec. 2.4).  Start: lev[i] is the
+ * first level with max-norm nn > 2 l (or the --max-size level).  Then, in rounds, every
+ * point p that has a finer point q with |p - q|_inf <= 3.5 l_p + 2.5 l_q moves one level
+ * finer; levels only get finer, so this ends (at the latest at root.finest).  Points of
+ * one level never conflict: |p - q| >= nn_p > 2 l_p at the first level and so at every
+ * finer one.  Lookup: per level, the points bucketed in cells of side 8 l (the rule's
+ * distance is below 4.75 l), sorted by (level, cell).  Returns QTM_OK or the failing
+ * point's index + 1 in *bad with QTM_ERR_INPUT, or QTM_ERR_NOMEM. */
+static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, size_t *bad)
+{
+    const qtm_root *r = &am->root;
+    const size_t n = am->n;
+    int e;
+    frexp(r->side, &e);
+    double so[2] = {ldexp(r->origin[0], -e), ldexp(r->origin[1], -e)};
+    cellpt *cp = malloc(n * sizeof *cp);
+    unsigned char *levs = calloc(64, 1);
+    if (!cp || !levs) {
+        free(cp);
+        free(levs);
+        return QTM_ERR_NOMEM;
+    }
+    for (;;) {
+        for (size_t i = 0; i < n; i++)
+            if (lev[i] > r->finest || choose_point_block(am, i, lev[i], &am->pt[i])) {
+                *bad = i + 1;
+                free(cp);
+                free(levs);
+                return QTM_ERR_INPUT;
+            }
+        memset(levs, 0, 64);
+        for (size_t i = 0; i < n; i++) {
+            int L = am->pt[i].Lh;
+            double c = 8.0 * ldexp(qtm_root_box_side(r, L), -e);
+            cp[i].lev = L;
+            cp[i].cx = (int64_t)floor((sp[2 * i] - so[0]) / c);
+            cp[i].cy = (int64_t)floor((sp[2 * i + 1] - so[1]) / c);
+            cp[i].i = i;
+            levs[L] = 1;
+        }
+        qsort(cp, n, sizeof *cp, cellpt_cmp);
+        size_t moved = 0;
+        for (size_t f = 0; f < n; f++) { /* f the finer point, look for coarser ones */
+            int Lf = am->pt[f].Lh;
+            double lf = ldexp(qtm_root_box_side(r, Lf), -e);
+            for (int Lc = 0; Lc < Lf; Lc++) {
+                if (!levs[Lc])
+                    continue;
+                double lc = ldexp(qtm_root_box_side(r, Lc), -e), c = 8.0 * lc;
+                int64_t fx = (int64_t)floor((sp[2 * f] - so[0]) / c), fy = (int64_t)floor((sp[2 * f + 1] - so[1]) / c);
+                for (int64_t y = fy - 1; y <= fy + 1; y++)
+                    for (int64_t x = fx - 1; x <= fx + 1; x++) {
+                        cellpt key = {Lc, x, y, 0};
+                        for (size_t k = cellpt_lower(cp, n, &key);
+                             k < n && cp[k].lev == Lc && cp[k].cx == x && cp[k].cy == y; k++) {
+                            size_t p = cp[k].i;
+                            if (lev[p] <= am->pt[p].Lh && !pair_ok(sp, p, f, lc, lf)) {
+                                lev[p] = am->pt[p].Lh + 1; /* mark: finer next round */
+                                moved++;
+                            }
+                        }
+                    }
+            }
+        }
+        if (!moved)
+            break;
+    }
+    free(cp);
+    free(levs);
+    return QTM_OK;
+}
+
+static qtm_status too_close(abuild *b, const double *pts, size_t i)
+{
+    return qtm__fail(b->ctx, QTM_ERR_INPUT,
+                     "point %zu (%.17g, %.17g) is too close to another point for double precision at "
+                     "this coordinate magnitude (the acute mode needs boxes below half the distance, 2^12 ulps wide)",
+                     i + 1, pts[2 * i], pts[2 * i + 1]);
+}
+
 static qtm_status acute_run(amesher *am, const qtm_options *opt)
 {
     abuild *b = &am->b;
@@ -841,7 +961,6 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         free(scaled);
         return nomem(b);
     }
-    free(scaled);
     /* --max-size: every box of max_size_level is a node, so the points' constructions
      * are at that level or finer (coarser ones would be split) */
     int max_size_level = 0;
@@ -852,6 +971,7 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
             L++;
         if (2.0 * qtm_root_box_side(r, L) > opt->max_size || L > 14) {
             free(nn2);
+            free(scaled);
             return qtm__fail(b->ctx, QTM_ERR_LIMIT,
                              "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits",
                              opt->max_size, L, qtm_root_box_side(r, L));
@@ -860,21 +980,31 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     }
     int Vmax = 0;
     qtm_status st = QTM_OK;
-    for (size_t i = 0; i < n; i++) {
+    int *lev = malloc(n * sizeof *lev);
+    if (!lev)
+        st = nomem(b);
+    for (size_t i = 0; i < n && st == QTM_OK; i++) {
         int L = required_level(r, nn2[i], am->sep2);
         double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
         L = L > max_size_level ? L : max_size_level;
+        lev[i] = L;
         am->pt[i].block = 0;
         if (!(am->sep2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
-            (am->force_k < 0 ? choose_point_block(am, i, L, &am->pt[i]) : choose_point_box(am, i, L, &am->pt[i]))) {
-            st = qtm__fail(b->ctx, QTM_ERR_INPUT,
-                           "point %zu (%.17g, %.17g) is too close to another point for double precision at "
-                           "this coordinate magnitude (the acute mode needs boxes a seventh of the distance, 2^12 ulps wide)",
-                           i + 1, am->pts[2 * i], am->pts[2 * i + 1]);
-            break;
-        }
-        Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
+            (am->force_k >= 0 && choose_point_box(am, i, L, &am->pt[i])))
+            st = too_close(b, am->pts, i);
     }
+    if (st == QTM_OK && am->force_k < 0) {
+        size_t bad = 0;
+        st = assign_block_levels(am, scaled, lev, &bad);
+        if (st == QTM_ERR_NOMEM)
+            st = nomem(b);
+        else if (st != QTM_OK)
+            st = too_close(b, am->pts, bad - 1);
+    }
+    for (size_t i = 0; i < n && st == QTM_OK; i++)
+        Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
+    free(lev);
+    free(scaled);
     free(nn2);
     if (st != QTM_OK)
         return st;
