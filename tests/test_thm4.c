@@ -1,11 +1,11 @@
 /* Theorem 4 on the hard inputs (reduced sizes: the construction costs about 2e3
- * 1.1e3 triangles per point on uniform points, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
+ * 900 triangles per point on uniform points, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
  * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh), input points
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
  * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
  * runs whether or not qtm_generate dispatches the acute mode.  The size of the point
- * block construction is checked too: uniform points below 1300 triangles per point
- * (about 1.1e3 with the pairwise separation rule; 1.45e3 with the earlier nn > 5 l,
+ * block construction is checked too: uniform points below 1100 triangles per point
+ * (about 900 with the pairwise separation rule; 1.45e3 with the earlier nn > 5 l,
  * 1.3e4 with the grid-shifted point tile).  Default: the hard inputs of
  * tests/support/hard_inputs.c at 1/20 of their sizes; argv[2] = "full": at full size
  * (about 2 minutes, 1.5 GB); argv[2] = "generate": hard_inputs_suite (full size)
@@ -80,7 +80,7 @@ static void suite(size_t div)
     size_t n = 5000 / div;
     snprintf(name, sizeof name, "uniform %zu", n);
     size_t nt_uniform = run(name, n, tps_make_uniform(n, 1));
-    TMA_CHECK((double)nt_uniform < 1300.0 * (double)n, "uniform: %.1f triangles per point (should be ~1100)",
+    TMA_CHECK((double)nt_uniform < 1100.0 * (double)n, "uniform: %.1f triangles per point (should be ~900)",
               (double)nt_uniform / (double)n);
     snprintf(name, sizeof name, "clusters %zu", n);
     run(name, n, tps_make_clusters(n, div > 1 ? 5 : 20, 2));

@@ -691,11 +691,11 @@ typedef struct amesher {
  * whose box side l has Euclidean nn > 8 sqrt(2) l (margin 1e-9), so two points are more
  * than 8 max(l1, l2) apart in the max norm; the region R plus its ring lies within
  * 2.6 l of its point, so two rings are at least 2.8 max(l1, l2) >= 44 h apart.
- * Point blocks: a pairwise rule on the levels, |p - q|_inf > 2 l for two points of one
- * level (their blocks B are then disjoint) and |p - q|_inf > 3.5 l1 + 2.5 l2 when
- * l2 < l1 (the finer point's 4x4 node boxes are then at least l1 from the coarser
+ * Point blocks: a pairwise rule on the levels and block centres g, |g_p - g_q|_inf >= 2 l
+ * for two points of one level (their blocks B are then disjoint) and >= 3 l1 + 2 l2
+ * when l2 < l1 (the finer point's 4x4 node boxes are then at least l1 from the coarser
  * one's, which by the locality lemma are never split); see assign_block_levels. */
-#define SEP2_BLOCK 4.0 /* first guess per point: max-norm nn > 2 l */
+#define SEP2_BLOCK 1.0 /* first guess per point: max-norm nn > l */
 #define SEP2_SHIFT 128.0
 
 static int required_level(const qtm_root *r, double nn2, double sep2)
@@ -811,13 +811,19 @@ static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
     return -1;
 }
 
-/* Is the pair (coarse point c at box side lc, fine point f at side lf < lc) separated
- * enough, |c - f|_inf > 3.5 lc + 2.5 lf (margin 1e-9)?  Scaled coordinates. */
-static int pair_ok(const double *sp, size_t c, size_t f, double lc, double lf)
+/* Are the blocks of points c and f (level of c <= level of f) separated enough, on the
+ * block centres g (integers at their levels, compared exactly at f's level): one level,
+ * |g_c - g_f|_inf >= 2 l; else >= 3 l_c + 2 l_f (docs/theorem4.md, Sec. 2.4)? */
+static int pair_ok(const apoint *c, const apoint *f)
 {
-    double dx = fabs(sp[2 * c] - sp[2 * f]), dy = fabs(sp[2 * c + 1] - sp[2 * f + 1]);
-    double d = dx > dy ? dx : dy;
-    return d > (3.5 * lc + 2.5 * lf) * (1.0 + 1e-9);
+    int s = f->Lh - c->Lh; /* 0..57, so every shift below stays under 2^60 */
+    uint64_t need = s ? (3ULL << s) + 2 : 2;
+    for (int a = 0; a < 2; a++) {
+        uint64_t gc = c->o[a] << s, gf = f->o[a];
+        if ((gc > gf ? gc - gf : gf - gc) >= need)
+            return 1;
+    }
+    return 0;
 }
 
 typedef struct cellpt {
@@ -853,14 +859,14 @@ static size_t cellpt_lower(const cellpt *a, size_t n, const cellpt *key)
 }
 
 /* Point blocks: assigns every point its block level (am->pt[i], via choose_point_block)
- * so that the pairwise rule holds (docs/theorem4.md, Sec. 2.4).  Start: lev[i] is the
- * first level with max-norm nn > 2 l (or the --max-size level).  Then, in rounds, every
- * point p that has a finer point q with |p - q|_inf <= 3.5 l_p + 2.5 l_q moves one level
- * finer; levels only get finer, so this ends (at the latest at root.finest).  Points of
- * one level never conflict: |p - q| >= nn_p > 2 l_p at the first level and so at every
- * finer one.  Lookup: per level, the points bucketed in cells of side 8 l (the rule's
- * distance is below 4.75 l), sorted by (level, cell).  Returns QTM_OK or the failing
- * point's index + 1 in *bad with QTM_ERR_INPUT, or QTM_ERR_NOMEM. */
+ * so that pair_ok holds for every pair (docs/theorem4.md, Sec. 2.4).  Start: lev[i] is
+ * the first level with max-norm nn > l (or the --max-size level).  Then, in rounds,
+ * every point that fails pair_ok with a point of its level or finer moves one level
+ * finer; levels only get finer, so this ends (at the latest at root.finest), and never
+ * finer than the first level with nn > 5 l, where pair_ok cannot fail.  Lookup: per
+ * level, the points bucketed in cells of side 8 l (the rule's distances are below
+ * 5 l), sorted by (level, cell).  Returns QTM_OK, QTM_ERR_INPUT with the failing
+ * point's index + 1 in *bad, or QTM_ERR_NOMEM. */
 static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, size_t *bad)
 {
     const qtm_root *r = &am->root;
@@ -897,11 +903,10 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
         size_t moved = 0;
         for (size_t f = 0; f < n; f++) { /* f the finer point, look for coarser ones */
             int Lf = am->pt[f].Lh;
-            double lf = ldexp(qtm_root_box_side(r, Lf), -e);
-            for (int Lc = 0; Lc < Lf; Lc++) {
+            for (int Lc = 0; Lc <= Lf; Lc++) {
                 if (!levs[Lc])
                     continue;
-                double lc = ldexp(qtm_root_box_side(r, Lc), -e), c = 8.0 * lc;
+                double c = 8.0 * ldexp(qtm_root_box_side(r, Lc), -e);
                 int64_t fx = (int64_t)floor((sp[2 * f] - so[0]) / c), fy = (int64_t)floor((sp[2 * f + 1] - so[1]) / c);
                 for (int64_t y = fy - 1; y <= fy + 1; y++)
                     for (int64_t x = fx - 1; x <= fx + 1; x++) {
@@ -909,7 +914,7 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
                         for (size_t k = cellpt_lower(cp, n, &key);
                              k < n && cp[k].lev == Lc && cp[k].cx == x && cp[k].cy == y; k++) {
                             size_t p = cp[k].i;
-                            if (lev[p] <= am->pt[p].Lh && !pair_ok(sp, p, f, lc, lf)) {
+                            if (p != f && lev[p] <= am->pt[p].Lh && !pair_ok(&am->pt[p], &am->pt[f])) {
                                 lev[p] = am->pt[p].Lh + 1; /* mark: finer next round */
                                 moved++;
                             }
