@@ -7,12 +7,17 @@
  * opposite orientations, boundary edges on the boundary, the base subdivision kept).
  *
  * Quality, asserted for every case: Theorem 8's bound, every angle >= min(18.4,
- * beta) and aspect ratio <= max(5, 1/sin beta) (1e-9 slack for rounding). */
+ * beta) and aspect ratio <= max(5, 1/sin beta) (1e-9 slack for rounding).
+ *
+ * Also whole meshes of a wedge whose leg is an interface (2, 5, 10, 20 degrees; the
+ * ladder of src/pslg/acute_ladder.c), checked by tpc_check_pslg_mesh, and the
+ * refusal of an interface leg shared by two acute wedges. */
 #include "core.h"
 #include "geom/predicates.h"
 #include "geom/tri_quality.h"
 #include "pslg/acute_corner.h"
 #include "io/poly_reader.h"
+#include "pslg_checks.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -198,8 +203,73 @@ static void test_wedges(qtm_context *ctx, const char *data)
     printf("acute wedges and leg lengths: ok\n");
 }
 
+/* A wedge of beta degrees at the origin whose upper leg is an interface: the unit
+ * square split by the segment from (0,0) to (1, tan beta); both sides in the domain.
+ * Meshed with the Fig. 9 corner and a second run that takes the corner's leg points
+ * (docs/theorem6-8.md section 6a); the whole mesh is checked (tpc_check_pslg_mesh:
+ * valid, conforming, input vertices, segments and markers, area, regions, bound). */
+static void interface_case(double beta)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    double t = tan(beta * 3.14159265358979323846 / 180);
+    const double pts[] = {0, 0, 1, 0, 1, 1, 0, 1, 1, t};
+    const uint32_t seg[] = {0, 1, 1, 4, 4, 2, 2, 3, 3, 0, 0, 4};
+    const int32_t mk[] = {2, 3, 3, 4, 5, 7};
+    const double reg[] = {0.9, 0.5 * t, 0.1, 0.5, 0.5, 0.5};
+    const double ra[] = {1, 2}, rm[] = {0, 0};
+    char name[64];
+    snprintf(name, sizeof name, "interface wedge %g deg", beta);
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, 5, pts) == QTM_OK &&
+              qtm_input_add_segments(ctx, in, 6, seg, mk) == QTM_OK &&
+              qtm_input_add_regions(ctx, in, 2, reg, ra, rm) == QTM_OK,
+          "%s: input", name);
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_generate(ctx, in, NULL, &m);
+    CHECK(st == QTM_OK, "%s: %d %s", name, (int)st, qtm_context_message(ctx));
+    if (st == QTM_OK) {
+        tpc_stats S;
+        CHECK(tpc_check_pslg_mesh(name, ctx, in, m, 0, 0, &S) == 0, "%s: mesh checks", name);
+        printf("%s: %zu vertices, %zu triangles, min angle %.4f (beta %.4f), max aspect %.4f (bound %.4f)\n", name,
+               S.nv, S.nt, S.min_angle, S.beta, S.max_aspect, fmax(5, 1 / sin(S.beta * 3.14159265358979323846 / 180)));
+    }
+    qtm_mesh_free(m);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+}
+
+/* An interface leg shared by two acute wedges (both sides acute: a thin triangle
+ * split along its axis): the ladder needs the other side's leg vertices, which a
+ * second cut there does not give; refused with a message. */
+static void shared_interface_case(void)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *in = NULL;
+    double t = tan(5 * 3.14159265358979323846 / 180);
+    const double pts[] = {0, 0, 1, -t, 1, 0, 1, t};
+    const uint32_t seg[] = {0, 1, 1, 2, 2, 3, 3, 0, 0, 2};
+    CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, 4, pts) == QTM_OK &&
+              qtm_input_add_segments(ctx, in, 5, seg, NULL) == QTM_OK,
+          "shared interface: input");
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_generate(ctx, in, NULL, &m);
+    CHECK(st == QTM_ERR_INPUT && !m && strstr(qtm_context_message(ctx), "leg of two acute wedges"),
+          "shared interface leg: %d %s", (int)st, qtm_context_message(ctx));
+    printf("shared interface leg (two 5-degree wedges): refused: %.80s...\n",
+           strstr(qtm_context_message(ctx), "with the acute") ? strstr(qtm_context_message(ctx), "with the acute")
+                                                                : qtm_context_message(ctx));
+    qtm_mesh_free(m);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+}
+
 int main(int argc, char **argv)
 {
+    interface_case(5);
+    interface_case(2);
+    interface_case(10);
+    interface_case(20);
+    shared_interface_case();
     qtm_context *ctx = qtm_context_new();
     if (argc > 1)
         test_wedges(ctx, argv[1]);

@@ -142,8 +142,8 @@ static void random_cases(int count)
     CHECK(ok == count, "only %d of %d random stars meshed", ok, count);
 }
 
-/* A 5-degree wedge whose one leg is an interface (both sides inside): the corner cut
- * is not made there, so it is refused. */
+/* A 5-degree wedge whose one leg is an interface (both sides inside): meshed with the
+ * ladder corner (docs/theorem6-8.md section 6a; more cases in test_pslg_acute.c). */
 static void interface_wedge_case(void)
 {
     qtm_context *ctx = qtm_context_new();
@@ -153,7 +153,7 @@ static void interface_wedge_case(void)
     CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK, "input");
     CHECK(qtm_input_add_points(ctx, in, 5, pts) == QTM_OK, "points");
     CHECK(qtm_input_add_segments(ctx, in, 6, seg, NULL) == QTM_OK, "segments");
-    run_input("interface wedge 5 deg", ctx, in, QTM_ERR_INPUT, "a leg on an interface is not supported yet", 0);
+    run_input("interface wedge 5 deg", ctx, in, QTM_OK, NULL, 0);
 }
 
 /* Options: --max-vertices is honoured, nonobtuse is refused (--max-size:

@@ -24,6 +24,8 @@
 #include <string.h>
 
 #define ACUTE_CUT 90.0
+#define ACUTE_IFACE 18.4349488229220 /* arctan(1/3) in degrees */
+#define LADDER_GRID 400
 
 typedef struct wedge {
     uint32_t v;        /* canonical vertex */
@@ -32,9 +34,154 @@ typedef struct wedge {
     uint32_t base;     /* the base's segment index in the new input */
     int32_t face;
     double ang;        /* degrees */
+    int iface;         /* 0, or 1 / 2 when leg sa / sb is an interface (domain beyond) */
 } wedge;
 
 static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
+
+static int on_leg(const double *P, const double *Q, const double *R, double *tt_out)
+{
+    double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
+    double mag = fmax(fmax(fabs(P[0]), fabs(P[1])), fmax(fabs(Q[0]), fabs(Q[1])));
+    double tol = 1e-12 + 8 * 0x1p-52 * mag / sqrt(len2);
+    *tt_out = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
+    return fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2 <= tol;
+}
+
+static int cmp_td(const void *a, const void *b)
+{
+    const double *x = a, *y = b;
+    return x[0] < y[0] ? -1 : x[0] > y[0];
+}
+
+/* The corner at an interface leg (docs/theorem6-8.md section 6a): the other side's
+ * vertices on that leg are kept, and I is triangulated by qtm_acute_ladder between
+ * that leg (then the base) and points chosen on the free leg. The vertices on the
+ * interface leg are appended to *base / *bid (so that the glue takes them as existing
+ * vertices, *nb grows); out gets the qtm_acute_corner layout: apex, the *nb existing
+ * vertices, then the new points on the free leg. */
+static qtm_status iface_corner(qtm_context *ctx, const qtm_mesh *m, uint32_t apex, int iface, double amax,
+                               double amin, double **basep, uint32_t **bidp, size_t *nbp, qtm_acute_out *out)
+{
+    size_t nb = *nbp;
+    double *base = *basep;
+    uint32_t *bid = *bidp;
+    const double *P = m->coords + 2 * (size_t)apex;
+    size_t il = iface == 1 ? 0 : nb - 1, fl = iface == 1 ? nb - 1 : 0; /* leg ends in the base */
+    /* copies: base is reallocated below */
+    const double Q[2] = {base[2 * il], base[2 * il + 1]}, F[2] = {base[2 * fl], base[2 * fl + 1]};
+    /* the other side's vertices on the leg, by distance from the apex: (t, id) */
+    size_t nl = 0;
+    double *tl = malloc(2 * (m->nv + 1) * sizeof *tl);
+    if (!tl)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+    for (size_t i = 0; i < m->nv; i++) {
+        double t;
+        if (on_leg(P, Q, m->coords + 2 * i, &t) && t > 1e-12 && t < 1 - 1e-12) {
+            tl[2 * nl] = t;
+            tl[2 * nl + 1] = (double)i;
+            nl++;
+        }
+    }
+    qsort(tl, nl, 2 * sizeof *tl, cmp_td);
+    size_t na = nl + nb - 1, nc0 = LADDER_GRID - 1 + nl, nc = 0;
+    double *A = malloc(2 * na * sizeof *A), *C = malloc(2 * (nc0 + 1) * sizeof *C), *tc = malloc(nc0 * sizeof *tc);
+    double *b2 = realloc(base, 2 * (nb + nl) * sizeof *b2);
+    if (b2)
+        *basep = base = b2;
+    uint32_t *i2 = realloc(bid, (nb + nl) * sizeof *i2);
+    if (i2)
+        *bidp = bid = i2;
+    uint32_t *tri = NULL, *cmap = NULL;
+    size_t nt = 0;
+    double worst = 0;
+    qtm_status st = QTM_OK;
+    if (!A || !C || !tc || !b2 || !i2) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+        goto done;
+    }
+    for (size_t k = 0; k < nl; k++) {
+        uint32_t id = (uint32_t)tl[2 * k + 1];
+        bid[nb + k] = id;
+        base[2 * (nb + k)] = A[2 * k] = m->coords[2 * (size_t)id];
+        base[2 * (nb + k) + 1] = A[2 * k + 1] = m->coords[2 * (size_t)id + 1];
+    }
+    for (size_t k = 0; k + 1 < nb; k++) { /* the leg's end, then the base away from it */
+        size_t bi = iface == 1 ? k : nb - 1 - k;
+        A[2 * (nl + k)] = base[2 * bi];
+        A[2 * (nl + k) + 1] = base[2 * bi + 1];
+    }
+    /* candidates on the free leg: a grid and the mirrors of the given leg points */
+    for (size_t k = 1; k < LADDER_GRID; k++)
+        tc[nc++] = (double)k / LADDER_GRID;
+    for (size_t k = 0; k < nl; k++)
+        tc[nc++] = tl[2 * k];
+    qsort(tc, nc, sizeof *tc, cmp_td);
+    for (size_t k = 0; k < nc; k++) {
+        C[2 * k] = P[0] + tc[k] * (F[0] - P[0]);
+        C[2 * k + 1] = P[1] + tc[k] * (F[1] - P[1]);
+    }
+    C[2 * nc] = F[0];
+    C[2 * nc + 1] = F[1];
+    nc++;
+    if ((st = qtm_acute_ladder(ctx, P, na, A, nc, C, amax, amin, &tri, &nt, &worst)) != QTM_OK)
+        goto done;
+    (void)worst; /* the glue checks every triangle */
+    /* out: apex, base + leg vertices (existing), then the free-leg points used */
+    cmap = malloc(nc * sizeof *cmap);
+    qtm_acute_out_free(out);
+    out->xy = malloc(2 * (1 + nb + nl + nc) * sizeof *out->xy);
+    out->tri = malloc(3 * (nt ? nt : 1) * sizeof *out->tri);
+    if (!cmap || !out->xy || !out->tri) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+        goto done;
+    }
+    out->pcap = 1 + nb + nl + nc;
+    out->tcap = nt ? nt : 1;
+    out->xy[0] = P[0];
+    out->xy[1] = P[1];
+    memcpy(out->xy + 2, base, 2 * (nb + nl) * sizeof *base);
+    out->npts = 1 + nb + nl;
+    for (size_t k = 0; k < nc; k++)
+        cmap[k] = UINT32_MAX;
+    cmap[nc - 1] = (uint32_t)(1 + fl);
+    for (size_t t = 0; t < nt; t++) {
+        uint32_t id[3];
+        for (int k = 0; k < 3; k++) {
+            uint32_t q = tri[3 * t + k];
+            if (q == 0) {
+                id[k] = 0;
+            } else if (q <= na) {
+                size_t a = q - 1;
+                id[k] = a < nl ? (uint32_t)(1 + nb + a) : (uint32_t)(1 + (iface == 1 ? a - nl : nb - 1 - (a - nl)));
+            } else {
+                size_t c = q - 1 - na;
+                if (cmap[c] == UINT32_MAX) {
+                    out->xy[2 * out->npts] = C[2 * c];
+                    out->xy[2 * out->npts + 1] = C[2 * c + 1];
+                    cmap[c] = (uint32_t)out->npts++;
+                }
+                id[k] = cmap[c];
+            }
+        }
+        if (qtm_tri_area2(out->xy + 2 * id[0], out->xy + 2 * id[1], out->xy + 2 * id[2]) < 0) {
+            uint32_t tmp = id[1];
+            id[1] = id[2];
+            id[2] = tmp;
+        }
+        memcpy(out->tri + 3 * t, id, sizeof id);
+    }
+    out->ntri = nt;
+    *nbp = nb + nl;
+done:
+    free(tl);
+    free(A);
+    free(C);
+    free(tc);
+    free(tri);
+    free(cmap);
+    return st;
+}
 
 static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, const qtm_pslg *g,
                               qtm_mesh **out)
@@ -86,8 +233,12 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             /* only wedges bounded by the domain's boundary: on an interface leg the
              * other side would be subdivided differently (not conforming) */
             int32_t fa = qtm_pslg_he_face(g, h1 ^ 1), fb = qtm_pslg_he_face(g, h2);
-            if ((fa >= 0 && g->face_in_domain[fa]) || (fb >= 0 && g->face_in_domain[fb]))
+            int ia = fa >= 0 && g->face_in_domain[fa], ib = fb >= 0 && g->face_in_domain[fb];
+            /* an interface leg: only below the angle bound arctan(1/3) (the wider wedge
+             * on the other side keeps the plain mesh and its leg vertices) */
+            if ((ia && ib) || ((ia || ib) && !(ang < ACUTE_IFACE)))
                 continue;
+            W[nw].iface = ia ? 1 : ib ? 2 : 0;
             W[nw].v = v;
             W[nw].sa = h1 >> 1;
             W[nw].sb = h2 >> 1;
@@ -141,6 +292,16 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             *pp[k] = (uint32_t)cut[2 * e + end];
         }
     }
+    for (size_t w = 0; w < nw; w++)
+        for (size_t u = 0; u < w && W[w].iface; u++) {
+            uint32_t lw = W[w].iface == 1 ? W[w].pa : W[w].pb;
+            if (W[u].iface && W[u].v == W[w].v && (W[u].pa == lw || W[u].pb == lw)) {
+                st = qtm__fail(ctx, QTM_ERR_INPUT, "an interface segment that is a leg of two acute wedges (at "
+                                                   "vertex %u) is not supported yet",
+                               W[w].v + 1);
+                goto done;
+            }
+        }
     /* segments: each original one split at its cuts; then the bases */
     size_t ns = 0;
     for (uint32_t e = 0; e < nseg; e++) {
@@ -268,8 +429,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             }
             cur = next;
         }
-        if (st == QTM_OK)
+        if (st == QTM_OK && !W[w].iface)
             st = qtm_acute_corner(ctx, m->coords + 2 * (size_t)apex, nb, base, 0, &ao);
+        else if (st == QTM_OK)
+            st = iface_corner(ctx, m, apex, W[w].iface, amax, angmin, &base, &bid, &nb, &ao);
         if (st == QTM_OK) {
             /* the corner's new points, then its triangles (checked) */
             size_t nv0 = m->nv, nnew = ao.npts - 1 - nb;

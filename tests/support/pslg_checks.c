@@ -40,7 +40,7 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
     size_t nv = m->nv, ne = m->ne;
     uint32_t *deg = calloc(nv + 1, sizeof *deg);
     uint32_t *nb = malloc(6 * ne * sizeof *nb);
-    uint64_t *ek = malloc((m->nedges ? m->nedges : 1) * sizeof *ek);
+    uint64_t *ek = malloc(2 * (m->nedges ? m->nedges : 1) * sizeof *ek); /* (key, edge index) */
     for (size_t t = 0; t < ne; t++)
         for (int e = 0; e < 3; e++)
             deg[m->elems[3 * t + e] + 1] += 2;
@@ -61,9 +61,10 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
             a = b;
             b = t;
         }
-        ek[i] = (uint64_t)a << 32 | b;
+        ek[2 * i] = (uint64_t)a << 32 | b;
+        ek[2 * i + 1] = i;
     }
-    qsort(ek, m->nedges, sizeof *ek, cmp_u64);
+    qsort(ek, m->nedges, 2 * sizeof *ek, cmp_u64);
     size_t bad = 0, missing_edge = 0, bad_marker = 0;
     for (size_t s = 0; s < in->nseg; s++) {
         uint32_t va = m->input_map[in->seg[2 * s]], vb = m->input_map[in->seg[2 * s + 1]];
@@ -93,10 +94,10 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
                 break;
             uint32_t a = cur < best ? cur : best, b = cur < best ? best : cur;
             uint64_t key = (uint64_t)a << 32 | b;
-            uint64_t *hit = bsearch(&key, ek, m->nedges, sizeof *ek, cmp_u64);
+            uint64_t *hit = bsearch(&key, ek, m->nedges, 2 * sizeof *ek, cmp_u64);
             if (!hit)
                 missing_edge++;
-            else if (in->seg_marker && m->edge_marker[hit - ek] != in->seg_marker[s])
+            else if (in->seg_marker && m->edge_marker[hit[1]] != in->seg_marker[s])
                 bad_marker++;
             cur = best;
             tcur = bt;
