@@ -465,10 +465,11 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                     double mn = fmin(ang[0], fmin(ang[1], ang[2]));
                     if (!(qtm_tri_area2(a, b, c) > 0) || !(asp <= amax * (1 + 1e-9)) || !(mn >= angmin - 1e-9)) {
                         st = qtm__fail(ctx, QTM_ERR_INPUT,
-                                       "the Fig. 9 triangulation of the corner at vertex %u (angle %.6g) has a "
+                                       "the %s triangulation of the corner at vertex %u (angle %.6g) has a "
                                        "triangle with aspect ratio %.4g and smallest angle %.4g degrees (bound: "
                                        "aspect <= %.4g, angles >= %.4g)",
-                                       W[w].v + 1, beta, asp, mn, amax, angmin);
+                                       W[w].iface ? "ladder (interface leg)" : "Fig. 9", W[w].v + 1, beta, asp, mn,
+                                       amax, angmin);
                         break;
                     }
                     double H = opt && opt->max_size > 0 ? opt->max_size : 0;
