@@ -12,21 +12,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "test_check.h"
 
-static int failures = 0;
 static double worst_aspect = 0.0, min_angle = 180.0, max_angle = 0.0;
-
-#define CHECK(cond, ...)                                                              \
-    do {                                                                              \
-        if (!(cond)) {                                                                \
-            if (failures < 30) {                                                      \
-                fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                  \
-                fprintf(stderr, __VA_ARGS__);                                         \
-                fprintf(stderr, "\n");                                                \
-            }                                                                         \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
 
 static const double ANGLE_MIN = 36.869897645844021; /* atan(3/4) in degrees */
 

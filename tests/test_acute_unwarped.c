@@ -11,19 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int failures = 0;
-#define CHECK(cond, ...)                                                              \
-    do {                                                                              \
-        if (!(cond)) {                                                                \
-            if (failures < 30) {                                                      \
-                fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                  \
-                fprintf(stderr, __VA_ARGS__);                                         \
-                fprintf(stderr, "\n");                                                \
-            }                                                                         \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
+#include "test_check.h"
 
 static uint64_t rng_next(uint64_t *s)
 {

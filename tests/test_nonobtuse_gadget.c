@@ -9,21 +9,9 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include "test_check.h"
 
-static int failures = 0;
 static double worst_aspect = 0.0, worst_angle = 0.0;
-
-#define CHECK(cond, ...)                                                              \
-    do {                                                                              \
-        if (!(cond)) {                                                                \
-            if (failures < 20) {                                                      \
-                fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                  \
-                fprintf(stderr, __VA_ARGS__);                                         \
-                fprintf(stderr, "\n");                                                \
-            }                                                                         \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
 
 static double orient(const double *a, const double *b, const double *c)
 {

@@ -7,21 +7,9 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include "test_check.h"
 
 typedef __int128 i128;
-static int failures;
-
-#define CHECK(cond, ...)                                                               \
-    do {                                                                               \
-        if (!(cond)) {                                                                 \
-            failures++;                                                                \
-            if (failures < 20) {                                                       \
-                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);                        \
-                fprintf(stderr, __VA_ARGS__);                                          \
-                fputc('\n', stderr);                                                   \
-            }                                                                          \
-        }                                                                              \
-    } while (0)
 
 static uint64_t rng_state;
 static uint64_t rnd(void)

@@ -13,19 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int failures;
-#define CHECK(cond, ...)                                                               \
-    do {                                                                               \
-        if (!(cond)) {                                                                 \
-            failures++;                                                                \
-            if (failures < 40) {                                                       \
-                fprintf(stderr, "%s:%d: FAILED %s: ", __FILE__, __LINE__, #cond);      \
-                fprintf(stderr, __VA_ARGS__);                                          \
-                fputc('\n', stderr);                                                   \
-            }                                                                          \
-        }                                                                              \
-    } while (0)
+#include "test_check.h"
 
 /* expect: QTM_OK, or the refusal status with a substring of its message. */
 static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_status expect, const char *msg_part,

@@ -6,17 +6,7 @@
 #include "point_sets.h"
 #include <stdio.h>
 #include <stdlib.h>
-
-static int failures = 0;
-#define CHECK(c, ...)                                                                                              \
-    do {                                                                                                           \
-        if (!(c)) {                                                                                                \
-            failures++;                                                                                            \
-            fprintf(stderr, "FAILED %s: ", #c);                                                                    \
-            fprintf(stderr, __VA_ARGS__);                                                                          \
-            fputc('\n', stderr);                                                                                   \
-        }                                                                                                          \
-    } while (0)
+#include "test_check.h"
 
 static void test_keys(int d)
 {

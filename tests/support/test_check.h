@@ -11,7 +11,7 @@ static int failures;
         if (!(cond)) {                                                                 \
             failures++;                                                                \
             if (failures < 30) {                                                       \
-                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);                        \
+                fprintf(stderr, "%s:%d: FAILED %s: ", __FILE__, __LINE__, #cond);      \
                 fprintf(stderr, __VA_ARGS__);                                          \
                 fputc('\n', stderr);                                                   \
             }                                                                          \
