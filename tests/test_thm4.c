@@ -121,19 +121,7 @@ static void suite(size_t div)
         la[k] = log(alpha);
         tp[k] = (double)nt / (double)ngp;
     }
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (int i = 0; i < k; i++) {
-        sx += la[i];
-        sy += tp[i];
-        sxx += la[i] * la[i];
-        sxy += la[i] * tp[i];
-    }
-    double b = (k * sxy - sx * sy) / (k * sxx - sx * sx), a = (sy - b * sx) / k, maxres = 0;
-    for (int i = 0; i < k; i++)
-        maxres = fmax(maxres, fabs(tp[i] - (a + b * la[i])));
-    printf("graded pairs fit: triangles/point = %.1f + %.1f ln(alpha), max residual %.1f\n", a, b, maxres);
-    TMA_CHECK(b > 0, "slope %g", b);
-    TMA_CHECK(maxres < 0.15 * (tp[k - 1] - tp[0]), "size does not grow like log(alpha): residual %g", maxres);
+    tma_check_log_growth(la, tp, k);
     printf("overall: worst aspect %.6f, angles [%.3f, %.3f]\n", worst_aspect, min_angle, max_angle);
 }
 

@@ -57,21 +57,7 @@ int hard_inputs_suite(const qtm_options *optp, double aspect_bound, int fit_log)
     }
     if (!fit_log)
         goto done;
-    /* Least-squares fit tp = a + b*log(alpha); the residuals must be small relative to
-     * the growth (linear in log alpha, not faster), and the slope positive. */
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (int i = 0; i < k; i++) {
-        sx += la[i];
-        sy += tp[i];
-        sxx += la[i] * la[i];
-        sxy += la[i] * tp[i];
-    }
-    double b = (k * sxy - sx * sy) / (k * sxx - sx * sx), a = (sy - b * sx) / k, maxres = 0;
-    for (int i = 0; i < k; i++)
-        maxres = fmax(maxres, fabs(tp[i] - (a + b * la[i])));
-    printf("graded pairs fit: triangles/point = %.2f + %.2f ln(alpha), max residual %.2f\n", a, b, maxres);
-    TMA_CHECK(b > 0, "slope %g", b);
-    TMA_CHECK(maxres < 0.15 * (tp[k - 1] - tp[0]), "size does not grow like log(alpha): residual %g", maxres);
+    tma_check_log_growth(la, tp, k);
     /* also: the ratio of successive increments stays bounded (no super-log growth) */
     for (int i = 2; i < k; i++)
         TMA_CHECK(tp[i] - tp[i - 1] < 2.0 * (tp[1] - tp[0]) + 5.0, "increment %d grows: %g", i, tp[i] - tp[i - 1]);

@@ -95,3 +95,20 @@ double tma_bbox_area(const qtm_mesh *m)
         }
     return (hi[0] - lo[0]) * (hi[1] - lo[1]);
 }
+
+void tma_check_log_growth(const double *la, const double *tp, int k)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int i = 0; i < k; i++) {
+        sx += la[i];
+        sy += tp[i];
+        sxx += la[i] * la[i];
+        sxy += la[i] * tp[i];
+    }
+    double b = (k * sxy - sx * sy) / (k * sxx - sx * sx), a = (sy - b * sx) / k, maxres = 0;
+    for (int i = 0; i < k; i++)
+        maxres = fmax(maxres, fabs(tp[i] - (a + b * la[i])));
+    printf("graded pairs fit: triangles/point = %.2f + %.2f ln(alpha), max residual %.2f\n", a, b, maxres);
+    TMA_CHECK(b > 0, "slope %g", b);
+    TMA_CHECK(maxres < 0.15 * (tp[k - 1] - tp[0]), "size does not grow like log(alpha): residual %g", maxres);
+}

@@ -32,6 +32,11 @@ double tma_area_sum(const qtm_mesh *m);
 /* Area of the bounding box of the mesh's vertices (the root box for point meshes). */
 double tma_bbox_area(const qtm_mesh *m);
 
+/* Triangles per point tp[i] against la[i] = ln(alpha_i), i < k (graded pairs): fits
+ * tp = a + b ln(alpha) by least squares, prints the fit, and checks that the slope is
+ * positive and the residuals are under 0.15 of the growth (log growth, not faster). */
+void tma_check_log_growth(const double *la, const double *tp, int k);
+
 /* Largest angle allowed (degrees, checked with 1e-9 slack); 180 = no bound. Smallest
  * angle required. Set before tma_mesh_and_check; reset by the caller. */
 extern double tma_max_angle, tma_min_angle;
