@@ -1117,13 +1117,8 @@ static qtm_status mesh_acute(qtm_context *ctx, size_t n, const double *pts, cons
     am.b.max_vertices = opt ? opt->max_vertices : 0;
     am.force_k = force_k;
     am.sep2 = force_k >= 0 ? SEP2_SHIFT : SEP2_BLOCK;
-    int rr = qtm_root_init(&am.root, 2, n, pts, qtm_key_max_level(2));
-    if (rr == -2)
-        return qtm__fail(ctx, QTM_ERR_INPUT,
-                         "the coordinates are too large: the root box (8 to 16 times the bounding square) "
-                         "would overflow double precision; scale the input down");
-    if (rr)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    if (qtm_root_init_2d(ctx, &am.root, n, pts) != QTM_OK)
+        return QTM_ERR_INPUT;
     am.b.m = qtm__mesh_new(2, 3, 0, 0);
     qtm_status st = am.b.m ? acute_run(&am, opt) : nomem(&am.b);
     free(am.pt);

@@ -498,13 +498,8 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     *out = NULL;
     if (n < 2)
         return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);
-    int rr = qtm_root_init(&s.root, 2, n, pts, qtm_key_max_level(2));
-    if (rr == -2)
-        return qtm__fail(ctx, QTM_ERR_INPUT,
-                         "the coordinates are too large: the root box (8 to 16 times the bounding square) "
-                         "would overflow double precision; scale the input down");
-    if (rr)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    if (qtm_root_init_2d(ctx, &s.root, n, pts) != QTM_OK)
+        return QTM_ERR_INPUT;
     qtm_status st = build_patterns(&s);
     if (st == QTM_OK)
         st = refine(&s);

@@ -1947,11 +1947,8 @@ static qtm_status run(pm *s)
             s->canon_u[i] = s->canon_u[g->canon[i]];
         }
     }
-    int rr = qtm_root_init(&s->root, 2, s->nu, s->upts, qtm_key_max_level(2));
-    if (rr == -2)
-        return qtm__fail(s->ctx, QTM_ERR_INPUT, "the coordinates are too large for the root box; scale the input down");
-    if (rr)
-        return qtm__fail(s->ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    if (qtm_root_init_2d(s->ctx, &s->root, s->nu, s->upts) != QTM_OK)
+        return QTM_ERR_INPUT;
     s->finest = s->root.finest;
     double beta = g->min_angle_domain;
     s->acute = beta < 90.0;

@@ -1,5 +1,6 @@
 /* Root box placement and exact grid coordinates. */
 #include "root_box.h"
+#include "tree_key.h"
 #include <math.h>
 
 int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_level)
@@ -73,4 +74,16 @@ void qtm_root_locate(const qtm_root *r, const double *p, int level, uint64_t out
             k++;
         out[a] = k;
     }
+}
+
+qtm_status qtm_root_init_2d(qtm_context *ctx, qtm_root *r, size_t n, const double *pts)
+{
+    int rr = qtm_root_init(r, 2, n, pts, qtm_key_max_level(2));
+    if (rr == -2)
+        return qtm__fail(ctx, QTM_ERR_INPUT,
+                         "the coordinates are too large: the root box (8 to 16 times the bounding square) "
+                         "would overflow double precision; scale the input down");
+    if (rr)
+        return qtm__fail(ctx, QTM_ERR_INPUT, "the points have no extent or are not finite");
+    return QTM_OK;
 }

@@ -11,6 +11,7 @@
 #ifndef QTM_ROOT_BOX_H
 #define QTM_ROOT_BOX_H
 
+#include "../core.h"
 #include <stddef.h>
 #include <stdint.h>
 
@@ -24,6 +25,9 @@ typedef struct qtm_root {
 /* Returns 0; -1 if the points have zero extent or are not finite; -2 if the root box
  * (8 to 16 times the bounding square) would overflow. */
 int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_level);
+/* The 2D meshers' call: qtm_root_init at the 2D key depth, its failures turned into
+ * QTM_ERR_INPUT with the message users see. */
+qtm_status qtm_root_init_2d(qtm_context *ctx, qtm_root *r, size_t n, const double *pts);
 /* Side of a box of the given level. */
 double qtm_root_box_side(const qtm_root *r, int level);
 /* Coordinate of grid line k of the given level along an axis: origin + k * side/2^level,
