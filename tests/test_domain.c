@@ -140,8 +140,20 @@ typedef struct outcome {
     double min_angle, max_aspect, beta;
 } outcome;
 
+static int run_refusable(const char *name, size_t n, const double *pts, int domain, outcome *res,
+                         const char *may_refuse);
+
 /* Meshes pts in the domain and measures everything listed at the top. */
 static int run(const char *name, size_t n, const double *pts, int domain, outcome *res)
+{
+    return run_refusable(name, n, pts, domain, res, NULL) == 1;
+}
+
+/* As run(), but a QTM_ERR_INPUT whose message contains may_refuse (if not NULL) is an
+ * accepted refusal: printed, not a failure. Returns 1 meshed and measured, 0 failed,
+ * -1 refused. */
+static int run_refusable(const char *name, size_t n, const double *pts, int domain, outcome *res,
+                         const char *may_refuse)
 {
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
@@ -152,11 +164,14 @@ static int run(const char *name, size_t n, const double *pts, int domain, outcom
     CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, pts) == QTM_OK, "%s: input", name);
     qtm_status st = qtm_generate(ctx, in, &opt, &m);
     const char *dn = domain == QTM_DOMAIN_BOX ? "box" : "hull";
-    CHECK(st == QTM_OK, "%s %s: generate: %s", name, dn, qtm_context_message(ctx));
+    int refused = st == QTM_ERR_INPUT && may_refuse && strstr(qtm_context_message(ctx), may_refuse);
+    if (refused)
+        printf("%-26s %-4s refused: %.150s\n", name, dn, qtm_context_message(ctx));
+    CHECK(st == QTM_OK || refused, "%s %s: generate: %d %s", name, dn, (int)st, qtm_context_message(ctx));
     if (st != QTM_OK) {
         qtm_input_free(in);
         qtm_context_free(ctx);
-        return 0;
+        return refused ? -1 : 0;
     }
     /* distinct points, independently */
     double *srt = malloc(2 * n * sizeof *srt);
@@ -429,27 +444,10 @@ static void random_small(int count)
         char name[48];
         snprintf(name, sizeof name, "random small %d", c);
         for (int d = QTM_DOMAIN_BOX; d <= QTM_DOMAIN_HULL; d++) {
-            qtm_context *ctx = qtm_context_new();
-            qtm_input *in = NULL;
-            qtm_mesh *m = NULL;
-            qtm_options opt;
-            qtm_options_init(&opt);
-            opt.domain = d;
-            qtm_input_new(ctx, 2, &in);
-            qtm_input_add_points(ctx, in, n, p);
-            qtm_status st = qtm_generate(ctx, in, &opt, &m);
             /* a hull corner below 90 degrees may be refused by the polygon mesher
              * ("not supported yet"), never mis-meshed */
-            CHECK(st == QTM_OK || (d == QTM_DOMAIN_HULL && st == QTM_ERR_INPUT &&
-                                   strstr(qtm_context_message(ctx), "not supported yet")),
-                  "%s: %d %s", name, (int)st, qtm_context_message(ctx));
-            if (st != QTM_OK)
-                printf("%-26s hull refused: %.150s\n", name, qtm_context_message(ctx));
-            qtm_mesh_free(m);
-            qtm_input_free(in);
-            qtm_context_free(ctx);
             outcome r;
-            if (st == QTM_OK && run(name, n, p, d, &r)) {
+            if (run_refusable(name, n, p, d, &r, d == QTM_DOMAIN_HULL ? "not supported yet" : NULL) == 1) {
                 ok++;
                 if (d == QTM_DOMAIN_HULL)
                     lowest = fmin(lowest, r.beta);
@@ -465,27 +463,7 @@ static void random_small(int count)
  * coordinates' precision (the documented QTM_ERR_INPUT, also of --domain root). */
 static int run_or_precision(const char *name, size_t n, const double *pts, int domain)
 {
-    qtm_context *ctx = qtm_context_new();
-    qtm_input *in = NULL;
-    qtm_mesh *m = NULL;
-    qtm_options opt;
-    qtm_options_init(&opt);
-    opt.domain = domain;
-    qtm_input_new(ctx, 2, &in);
-    qtm_input_add_points(ctx, in, n, pts);
-    qtm_status st = qtm_generate(ctx, in, &opt, &m);
-    if (st == QTM_OK)
-        run(name, n, pts, domain, NULL);
-    else {
-        CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "too close for double precision"), "%s: %d %s",
-              name, (int)st, qtm_context_message(ctx));
-        printf("%-26s %-4s refused: %.120s\n", name, domain == QTM_DOMAIN_BOX ? "box" : "hull",
-               qtm_context_message(ctx));
-    }
-    qtm_mesh_free(m);
-    qtm_input_free(in);
-    qtm_context_free(ctx);
-    return st == QTM_OK;
+    return run_refusable(name, n, pts, domain, NULL, "too close for double precision") == 1;
 }
 
 /* Near-duplicate pairs (tps_make_near_duplicates: pairs eps apart in the unit square)
