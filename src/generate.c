@@ -116,6 +116,18 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     return QTM_OK;
 }
 
+/* The polygon mesher (Theorems 6-8) for .poly input and --domain box|hull alike; the
+ * coarsening pass does not handle segment edges yet, so --coarsen is reported as not
+ * applied rather than ignored. */
+static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    qtm_status st = qtm_mesh_pslg(ctx, in, opt, out);
+    if (st == QTM_OK && opt->coarsen)
+        qtm__warn(ctx, "--coarsen is not implemented for polygonal domains (.poly input, --domain box|hull): "
+                       "not coarsened");
+    return st;
+}
+
 /* A point set in its bounding box or convex hull: the deduplicated points with the
  * boundary as a PSLG (src/pslg/domain_from_points.c), meshed by the polygon mesher.
  * The mesh then reports the user's points (added box corners come after them). */
@@ -136,7 +148,7 @@ static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_o
     if (st == QTM_OK)
         st = qtm_domain_from_points(ctx, opt->domain, nu, uniq, &pg, &nadd);
     if (st == QTM_OK)
-        st = qtm_mesh_pslg(ctx, pg, opt, &m);
+        st = mesh_polygonal(ctx, pg, opt, &m);
     qtm_input_free(pg);
     free(uniq);
     if (st == QTM_OK && (m->n_input != nu + nadd || m->n_dup != 0)) {
@@ -155,8 +167,6 @@ static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_o
     m->n_dup = ndup;
     if (ndup)
         qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
-    if (opt->coarsen)
-        qtm__warn(ctx, "--coarsen is not implemented for polygonal domains (--domain %s): not coarsened", name);
     *out = m;
     return QTM_OK;
 }
@@ -197,7 +207,7 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (in->nseg == 0)
             return qtm__fail(ctx, QTM_ERR_INPUT, "the input has %zu holes and %zu regions but no segments",
                              in->nhole, in->nregion);
-        return qtm_mesh_pslg(ctx, in, opt, out);
+        return mesh_polygonal(ctx, in, opt, out);
     }
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE &&
         opt->guarantee != QTM_GUARANTEE_ACUTE)

@@ -72,6 +72,12 @@ expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain box --guarantee a
 { echo "4 2 0 0"; echo "1 0 0"; echo "2 1 0"; echo "3 1 1"; echo "4 0 1"
   echo "4 0"; echo "1 1 2"; echo "2 2 3"; echo "3 3 4"; echo "4 4 1"; echo "0"; } >"$T/sq.poly"
 expect_fail 2 "a .poly defines its own domain" "$T/sq.poly" --domain hull
+# --coarsen on a polygonal domain is reported as not applied, for .poly and --domain alike
+for args in "$T/sq.poly" "$IN --domain hull"; do
+    # shellcheck disable=SC2086
+    "$Q" mesh $args --coarsen -o "$T/c.msh" 2>"$T/err" >/dev/null || say "mesh $args --coarsen failed"
+    grep -q "coarsen is not implemented for polygonal domains" "$T/err" || say "mesh $args --coarsen: no warning"
+done
 { echo "3 2 0 0"; echo "1 0 0"; echo "2 1 1"; echo "3 2 2"; } >"$T/line.node"
 expect_fail 1 "collinear" "$T/line.node" --domain hull
 { echo "3 2 0 0"; echo "1 2 0"; echo "2 2 1"; echo "3 2 3"; } >"$T/vline.node"
