@@ -2,6 +2,20 @@
 #include "core.h"
 #include <stdlib.h>
 
+/* Next capacity for an array of `cap` items of `item` bytes that must hold `need`:
+ * 1.5x while small, 1.125x above 1 GiB.  Large blocks are mmapped, so glibc's realloc
+ * moves their pages (mremap) instead of copying and a small step costs little; it
+ * keeps the address space of the largest meshes (acute, 1e6 points: ~10 GB of
+ * triangles) near what they use, which matters under an address-space limit. */
+static size_t grown_capacity(size_t cap, size_t need, size_t item)
+{
+    if (!cap)
+        cap = 16;
+    while (cap < need)
+        cap += (cap * item >= ((size_t)1 << 30) ? cap / 8 : cap / 2) + 16;
+    return cap;
+}
+
 qtm_mesh *qtm__mesh_new(int dim, int npe, size_t nv, size_t ne)
 {
     qtm_mesh *m = calloc(1, sizeof *m);
@@ -20,9 +34,7 @@ int qtm__mesh_reserve_vertices(qtm_mesh *m, size_t nv)
 {
     if (nv <= m->nv_cap)
         return 0;
-    size_t cap = m->nv_cap ? m->nv_cap : 16;
-    while (cap < nv)
-        cap += cap / 2 + 16;
+    size_t cap = grown_capacity(m->nv_cap, nv, (size_t)m->dim * sizeof(double));
     double *c = realloc(m->coords, cap * (size_t)m->dim * sizeof *c);
     if (!c)
         return -1;
@@ -35,9 +47,7 @@ int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne)
 {
     if (ne <= m->ne_cap)
         return 0;
-    size_t cap = m->ne_cap ? m->ne_cap : 16;
-    while (cap < ne)
-        cap += cap / 2 + 16;
+    size_t cap = grown_capacity(m->ne_cap, ne, (size_t)m->npe * sizeof(uint32_t));
     uint32_t *e = realloc(m->elems, cap * (size_t)m->npe * sizeof *e);
     if (!e)
         return -1;

@@ -122,8 +122,6 @@ typedef struct aleaf {
     uint32_t point; /* input point carried by this leaf's point tile, or NO_POINT */
     uint8_t e;      /* side 2^e lattice units */
     uint8_t dead;   /* replaced by a shifted block */
-    uint8_t part;   /* 0, or in a point block: 1 its lower-left box (emits the block),
-                     * 2 its other boxes (emit nothing; still leaves for the labels) */
 } aleaf;
 
 typedef struct abuild {
@@ -166,7 +164,6 @@ static int add_leaf(abuild *b, uint64_t x, uint64_t y, int e, uint32_t point)
     l->e = (uint8_t)e;
     l->point = point;
     l->dead = 0;
-    l->part = 0;
     if (kmap_put(&b->lmap, pack2(x, y), (uint32_t)b->nleaf))
         return -1;
     b->nleaf++;
@@ -307,36 +304,26 @@ static int named_vertex(abuild *b, uint64_t nx, uint64_t ny, double X, double Y,
                                                                                                              : 0;
 }
 
-/* The point block whose lower-left box is l (docs/theorem4.md, Sec. 2): a 2x2 block of
- * boxes of side s = 2^e carrying input point l->point, triangulated by the variant of
- * acute_block.h whose cell contains the point's offset.  Its four boxes stay in the leaf
- * set, so the twelve boxes around see b sides; here each of the eight outer sides of
- * the block must be b as well (every neighbour a box of side s). */
-static qtm_status emit_block(abuild *b, const aleaf *l)
+/* The point block whose lower-left box is (x, y) with side s = 2^e lattice units
+ * (docs/theorem4.md, Sec. 2): a 2x2 block of boxes carrying input point `point`,
+ * triangulated by the variant of acute_block.h whose cell contains the point's offset.
+ * Its four boxes stay leaves of the tree, so the twelve boxes around see b sides; the
+ * caller has checked that the four are leaves whose eight outer sides are b. */
+static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_t point)
 {
-    static const int outer[4][2] = {{2, 3}, {1, 2}, {0, 3}, {0, 1}}; /* sides to the outside, per box */
-    const uint64_t s = (uint64_t)1 << l->e;
-    for (int q = 0; q < 4; q++) {
-        uint32_t i;
-        uint64_t x = l->x + s * (uint64_t)(q & 1), y = l->y + s * (uint64_t)(q >> 1);
-        if (!kmap_get(&b->lmap, pack2(x, y), &i) || b->leaf[i].dead || b->leaf[i].e != l->e ||
-            side_label(b, &b->leaf[i], outer[q][0]) != 'b' || side_label(b, &b->leaf[i], outer[q][1]) != 'b')
-            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
-                             "internal error: the block of point %lu is not four boxes with same-size neighbours",
-                             (unsigned long)l->point + 1);
-    }
-    const double *p = &b->pts[2 * l->point];
-    double side2 = ldexp(b->side, l->e + 1 - b->V); /* block side */
+    const uint64_t s = (uint64_t)1 << e;
+    const double *p = &b->pts[2 * point];
+    double side2 = ldexp(b->side, e + 1 - b->V); /* block side */
     double d[2];
     for (int a = 0; a < 2; a++)
-        d[a] = (p[a] - lattice_coord(b, a, (double)(a ? l->y : l->x) + (double)s)) / side2;
+        d[a] = (p[a] - lattice_coord(b, a, (double)(a ? y0 : x0) + (double)s)) / side2;
     qtm_acute_block_inst t;
     if (qtm_acute_block_get(d[0], d[1], &t))
         return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %lu is too far from its block's centre",
-                         (unsigned long)l->point + 1);
+                         (unsigned long)point + 1);
     uint32_t id[QTM_ACUTE_BLOCK_MAX_VERTS];
     for (int i = 0; i < t.nv; i++) {
-        double X = (double)l->x + ldexp(2.0 * t.v[i][0], l->e), Y = (double)l->y + ldexp(2.0 * t.v[i][1], l->e);
+        double X = (double)x0 + ldexp(2.0 * t.v[i][0], e), Y = (double)y0 + ldexp(2.0 * t.v[i][1], e);
         if (i == t.point_vertex) {
             /* the input point replaces the vertex: check it is within its cell */
             for (int a = 0; a < 2; a++) {
@@ -344,18 +331,18 @@ static qtm_status emit_block(abuild *b, const aleaf *l)
                 if (!(fabs(p[a] - c) <= t.r * side2))
                     return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
                                      "internal error: point %lu is not within its cell of the point block",
-                                     (unsigned long)l->point + 1);
+                                     (unsigned long)point + 1);
             }
-            id[i] = l->point;
+            id[i] = point;
         } else if (i >= QTM_ACUTE_BLOCK_NB) {
             if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
                 return nomem(b);
         } else {
             /* boundary vertex at a multiple of s/3: named like the b sides around */
-            uint64_t nx = 12 * l->x + 4 * s * (uint64_t)t.six[i][0], ny = 12 * l->y + 4 * s * (uint64_t)t.six[i][1];
+            uint64_t nx = 12 * x0 + 4 * s * (uint64_t)t.six[i][0], ny = 12 * y0 + 4 * s * (uint64_t)t.six[i][1];
             if (t.six[i][0] % 3 == 0 && t.six[i][1] % 3 == 0) { /* box corner: exact lattice point */
-                X = (double)(l->x + s * (uint64_t)(t.six[i][0] / 3));
-                Y = (double)(l->y + s * (uint64_t)(t.six[i][1] / 3));
+                X = (double)(x0 + s * (uint64_t)(t.six[i][0] / 3));
+                Y = (double)(y0 + s * (uint64_t)(t.six[i][1] / 3));
             }
             if (named_vertex(b, nx, ny, X, Y, &id[i]))
                 return nomem(b);
@@ -364,12 +351,12 @@ static qtm_status emit_block(abuild *b, const aleaf *l)
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
                          b->max_vertices);
-    return emit_checked(b, id, t.tri, t.nt, l->e);
+    return emit_checked(b, id, t.tri, t.nt, e);
 }
 
-static qtm_status emit_leaf(abuild *b, const aleaf *l)
+/* The labels of leaf l from the leaf set; 0, with an error set, if a side has none. */
+static qtm_status leafset_labels(abuild *b, const aleaf *l, char lab[4])
 {
-    char lab[4];
     for (int side = 0; side < 4; side++) {
         lab[side] = side_label(b, l, side);
         if (!lab[side])
@@ -377,6 +364,12 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l)
                              "internal error: leaf (%llu, %llu, 2^%d) has no label on side %d (not strongly balanced)",
                              (unsigned long long)l->x, (unsigned long long)l->y, l->e, side);
     }
+    return QTM_OK;
+}
+
+/* The tile of labels lab (top, right, bottom, left) on leaf l. */
+static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
+{
     qtm_acute_tile_inst t;
     if (l->point != NO_POINT) {
         if (memcmp(lab, "bbbb", 4) != 0)
@@ -437,9 +430,12 @@ static qtm_status emit_all(abuild *b)
 {
     size_t done = 0;
     for (size_t i = 0; i < b->nleaf; i++) {
-        if (b->leaf[i].dead || b->leaf[i].part == 2)
+        if (b->leaf[i].dead)
             continue;
-        qtm_status st = b->leaf[i].part == 1 ? emit_block(b, &b->leaf[i]) : emit_leaf(b, &b->leaf[i]);
+        char lab[4];
+        qtm_status st = leafset_labels(b, &b->leaf[i], lab);
+        if (st == QTM_OK)
+            st = emit_leaf(b, &b->leaf[i], lab);
         if (st != QTM_OK)
             return st;
         if ((++done & 0xffff) == 0 &&
@@ -475,6 +471,169 @@ static void abuild_free(abuild *b)
     kmap_free(&b->vmap);
 }
 
+/* ---- streaming: the tiles straight from the tree walk ----
+ *
+ * When every face is a leaf of the tree itself (a plain tree, or the point blocks, whose
+ * boxes are leaves), the leaves are labelled from the tree and emitted during its
+ * depth-first walk, in Morton order, with no leaf array and no corner map.  The vertex
+ * names then need to be kept only while a later leaf can still use them: a name lies on
+ * the boundary of the leaves that use it, so once every lattice cell touching it has
+ * been walked it is dead; in Morton order the cells walked are those with a key below
+ * the end of the current leaf, and the largest key among the (up to four) cells
+ * touching a point is that of the cell at its upper right (clipped to the root).  Dead
+ * names are swept out when the map has doubled, so it holds about the walk's frontier
+ * instead of every boundary vertex (at 1e5 points: 1.5e7 names, ~300 MB, before). */
+
+typedef struct astream {
+    abuild *b;
+    kmap blocks;       /* lattice corner of a point block's box -> 4 * point + box (0..3) */
+    size_t nblock_boxes, seen_block_boxes;
+    size_t done, nleaves;
+    size_t sweep_at;   /* sweep the names when the map holds this many */
+    qtm_status st;
+} astream;
+
+/* Label of side `side` (0 top, 1 right, 2 bottom, 3 left) of leaf (L, c) of the walk's
+ * tree: b for a same-size leaf (or the root's boundary), a for a split neighbour whose
+ * two children along the side are leaves, c when the neighbour's parent is a leaf; 0 if
+ * none of these (the tree is not strongly balanced). */
+static char tree_label(const qtm_walk *w, int L, const uint64_t c[2], int side)
+{
+    static const int off[4][2] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}};
+    static const unsigned near[4][2] = {{0, 1}, {0, 2}, {2, 3}, {1, 3}}; /* children along the side */
+    uint64_t N = (uint64_t)1 << L;
+    uint64_t nc[2] = {c[0] + (uint64_t)(int64_t)off[side][0], c[1] + (uint64_t)(int64_t)off[side][1]};
+    if (nc[0] >= N || nc[1] >= N) /* also catches -1, which wraps */
+        return 'b';
+    qtm_key nk = qtm_key_encode(2, nc);
+    if (qtm_walk_is_split(w, L, nk))
+        return qtm_walk_is_split(w, L + 1, qtm_key_child(2, nk, near[side][0])) ||
+                       qtm_walk_is_split(w, L + 1, qtm_key_child(2, nk, near[side][1]))
+                   ? 0
+                   : 'a';
+    if ((nk >> 2) == (qtm_key_encode(2, c) >> 2) || qtm_walk_is_split(w, L - 1, nk >> 2))
+        return 'b'; /* a sibling, or its parent is split: a leaf of the same size */
+    return L >= 2 && qtm_walk_is_split(w, L - 2, nk >> 4) ? 'c' : 0;
+}
+
+static qtm_status tree_labels(abuild *b, const qtm_walk *w, int L, const uint64_t c[2], char lab[4])
+{
+    for (int side = 0; side < 4; side++) {
+        lab[side] = tree_label(w, L, c, side);
+        if (!lab[side])
+            return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                             "internal error: leaf (%llu, %llu) of level %d has no label on side %d (not strongly "
+                             "balanced)",
+                             (unsigned long long)c[0], (unsigned long long)c[1], L, side);
+    }
+    return QTM_OK;
+}
+
+/* The point block whose lower-left box is leaf (L, c): its four boxes must be leaves of
+ * level L, and the eight sides to the outside b (docs/theorem4.md, Sec. 2.1). */
+static int block_fits_tree(const qtm_walk *w, int L, const uint64_t c[2])
+{
+    static const int outer[4][2] = {{2, 3}, {1, 2}, {0, 3}, {0, 1}}; /* sides to the outside, per box */
+    for (int q = 0; q < 4; q++) {
+        uint64_t cq[2] = {c[0] + (uint64_t)(q & 1), c[1] + (uint64_t)(q >> 1)};
+        qtm_key k = qtm_key_encode(2, cq);
+        if (L < 1 || qtm_walk_is_split(w, L, k) || !qtm_walk_is_split(w, L - 1, k >> 2) ||
+            tree_label(w, L, cq, outer[q][0]) != 'b' || tree_label(w, L, cq, outer[q][1]) != 'b')
+            return 0;
+    }
+    return 1;
+}
+
+/* Drops the vertex names no leaf from Morton key `walked` (lattice level V) on can
+ * use, and sizes the map for twice the survivors. */
+static int sweep_names(astream *as, qtm_key walked)
+{
+    abuild *b = as->b;
+    kmap *m = &b->vmap;
+    const uint64_t last = ((uint64_t)1 << b->V) - 1;
+    size_t live = 0;
+    for (size_t i = 0; i < m->cap; i++) {
+        if (m->k[i] == KMAP_EMPTY)
+            continue;
+        uint64_t cx = (uint64_t)m->k[i] / 12, cy = (uint64_t)(m->k[i] >> 64) / 12;
+        uint64_t cell[2] = {cx < last ? cx : last, cy < last ? cy : last};
+        if (qtm_key_encode(2, cell) >= walked)
+            m->k[live] = m->k[i], m->v[live++] = m->v[i]; /* compact in place (live <= i) */
+    }
+    as->sweep_at = 2 * live > ((size_t)1 << 15) ? 2 * live : ((size_t)1 << 15);
+    size_t cap = 1024;
+    while (cap < 2 * (as->sweep_at + 1))
+        cap *= 2;
+    kmap fresh = {0};
+    if (kmap_rehash(&fresh, cap))
+        return -1;
+    for (size_t i = 0; i < live; i++)
+        if (kmap_put(&fresh, m->k[i], m->v[i])) {
+            kmap_free(&fresh);
+            return -1;
+        }
+    kmap_free(m);
+    *m = fresh;
+    return 0;
+}
+
+static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
+{
+    astream *as = user;
+    abuild *b = as->b;
+    uint64_t c[2];
+    qtm_key_decode(2, k, c);
+    int e = b->V - L;
+    uint64_t x = c[0] << e, y = c[1] << e;
+    uint32_t tag;
+    if (as->blocks.n && kmap_get(&as->blocks, pack2(x, y), &tag)) {
+        uint32_t point = tag / 4, q = tag % 4;
+        as->seen_block_boxes++;
+        if (q == 0) {
+            if (!block_fits_tree(w, L, c))
+                as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL,
+                                   "internal error: the block of point %lu is not four boxes with same-size neighbours",
+                                   (unsigned long)point + 1);
+            else
+                as->st = emit_block(b, x, y, e, point);
+        }
+    } else {
+        char lab[4];
+        as->st = tree_labels(b, w, L, c, lab);
+        if (as->st == QTM_OK) {
+            aleaf l = {x, y, NO_POINT, (uint8_t)e, 0};
+            as->st = emit_leaf(b, &l, lab);
+        }
+    }
+    if (as->st != QTM_OK)
+        return 1;
+    if (b->vmap.n >= as->sweep_at && sweep_names(as, (k + 1) << (2 * e))) {
+        as->st = nomem(b);
+        return 1;
+    }
+    if ((++as->done & 0xffff) == 0 &&
+        qtm__progress(b->ctx, "triangulate", 0.5 + 0.5 * (double)as->done / (double)as->nleaves)) {
+        as->st = qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+        return 1;
+    }
+    return 0;
+}
+
+/* Emits every leaf of the closed tree t (lattice level b->V), the point blocks of
+ * `blocks` as one piece each. */
+static qtm_status emit_stream(abuild *b, const qtm_tree *t, astream *as)
+{
+    as->b = b;
+    as->st = QTM_OK;
+    as->sweep_at = (size_t)1 << 15;
+    as->nleaves = qtm_tree_num_leaves(t);
+    qtm_tree_walk_leaves(t, stream_leaf, as);
+    if (as->st == QTM_OK && as->seen_block_boxes != as->nblock_boxes)
+        as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: %zu of the %zu point block boxes are not leaves",
+                           as->nblock_boxes - as->seen_block_boxes, as->nblock_boxes);
+    return as->st;
+}
+
 /* Deepest leaf level of a closed tree. */
 static int tree_depth(const qtm_tree *t)
 {
@@ -502,14 +661,10 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
     b.side = side;
     b.m = qtm__mesh_new(2, 3, 0, 0);
     qtm_status st = b.m ? QTM_OK : nomem(&b);
-    walk_add wa = {&b, 0};
-    if (st == QTM_OK) {
-        qtm_tree_walk_leaves(t, add_tree_leaf, &wa);
-        if (wa.fail)
-            st = nomem(&b);
-    }
+    astream as;
+    memset(&as, 0, sizeof as);
     if (st == QTM_OK)
-        st = emit_all(&b);
+        st = emit_stream(&b, t, &as);
     abuild_free(&b);
     if (st != QTM_OK) {
         qtm_mesh_free(b.m);
@@ -1057,6 +1212,35 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         return nomem(b);
     if (qtm__progress(b->ctx, "triangulate", 0.4))
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+    /* vertices 0..n-1: the input points, bit-exact */
+    if (qtm__mesh_reserve_vertices(b->m, n))
+        return nomem(b);
+    memcpy(b->m->coords, am->pts, 2 * n * sizeof(double));
+    b->m->nv = n;
+    if (am->force_k < 0) { /* point blocks: every face is a leaf or a block of leaves */
+        astream as;
+        memset(&as, 0, sizeof as);
+        for (size_t i = 0; i < n && st == QTM_OK; i++) {
+            const apoint *ap = &am->pt[i];
+            int sh = b->V - ap->Lh;
+            if (!ap->block)
+                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no block", i + 1);
+            for (int q = 0; q < 4 && st == QTM_OK; q++) {
+                uint64_t x = (ap->o[0] - 1 + (uint64_t)(q & 1)) << sh, y = (ap->o[1] - 1 + (uint64_t)(q >> 1)) << sh;
+                uint32_t other;
+                if (kmap_get(&as.blocks, pack2(x, y), &other))
+                    st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: points %zu and %lu share a block box",
+                                   i + 1, (unsigned long)other / 4 + 1);
+                else if (kmap_put(&as.blocks, pack2(x, y), (uint32_t)(4 * i + (size_t)q)))
+                    st = nomem(b);
+                as.nblock_boxes++;
+            }
+        }
+        if (st == QTM_OK)
+            st = emit_stream(b, &am->tree, &as);
+        kmap_free(&as.blocks);
+        return st;
+    }
     walk_add wa = {b, 0};
     qtm_tree_walk_leaves(&am->tree, add_tree_leaf, &wa);
     if (wa.fail)
@@ -1065,21 +1249,6 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
         const apoint *ap = &am->pt[i];
         int sh = b->V - ap->Lh;
-        if (ap->block) { /* mark the block's four boxes; emit_block checks them again */
-            for (int q = 0; q < 4 && st == QTM_OK; q++) {
-                uint32_t li;
-                uint64_t x = (ap->o[0] - 1 + (uint64_t)(q & 1)) << sh, y = (ap->o[1] - 1 + (uint64_t)(q >> 1)) << sh;
-                if (!kmap_get(&b->lmap, pack2(x, y), &li) || b->leaf[li].dead || b->leaf[li].e != sh ||
-                    b->leaf[li].part)
-                    st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the block of point %zu is not four leaves",
-                                   i + 1);
-                else {
-                    b->leaf[li].part = q ? 2 : 1;
-                    b->leaf[li].point = q ? NO_POINT : (uint32_t)i;
-                }
-            }
-            continue;
-        }
         const templ *T = &am->T[ap->k];
         uint64_t R[4] = {(ap->o[0] + T->r0) << sh, (ap->o[1] + T->r0) << sh, (ap->o[0] + T->r1) << sh,
                          (ap->o[1] + T->r1) << sh};
@@ -1091,11 +1260,6 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     }
     if (st != QTM_OK)
         return st;
-    /* vertices 0..n-1: the input points, bit-exact */
-    if (qtm__mesh_reserve_vertices(b->m, n))
-        return nomem(b);
-    memcpy(b->m->coords, am->pts, 2 * n * sizeof(double));
-    b->m->nv = n;
     return emit_all(b);
 }
 
