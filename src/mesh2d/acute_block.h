@@ -49,4 +49,15 @@ typedef struct qtm_acute_block_inst {
  * Pure function. */
 int qtm_acute_block_get(double dx, double dy, qtm_acute_block_inst *out);
 
+/* The cells of every variant under every symmetry (centre and half-side, block units),
+ * in the order qtm_acute_block_get searches them; a mesher makes them once and then
+ * calls qtm_acute_block_find, the same search without remaking them per point. */
+#define QTM_ACUTE_BLOCK_MAX_CELLS 512
+typedef struct qtm_acute_block_cells {
+    int n;
+    double ox[QTM_ACUTE_BLOCK_MAX_CELLS], oy[QTM_ACUTE_BLOCK_MAX_CELLS], r[QTM_ACUTE_BLOCK_MAX_CELLS];
+} qtm_acute_block_cells;
+void qtm_acute_block_cells_init(qtm_acute_block_cells *cells);
+int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double dy, qtm_acute_block_inst *out);
+
 #endif

@@ -133,6 +133,9 @@ typedef struct abuild {
     size_t nleaf, capleaf;
     kmap lmap;         /* corner -> leaf index */
     kmap vmap;         /* vertex name (12 * undeformed position) -> vertex id */
+    qtm_acute_tile_inst *tiles;    /* placed tile per label string (base-3 code), */
+    unsigned char tile_state[81];  /* made on first use: 0 not yet, 1 made, 2 none */
+    qtm_acute_block_cells cells;   /* the point block's cells, for qtm_acute_block_find */
     qtm_mesh *m;
     size_t n;          /* input points (vertices 0..n-1) */
     const double *pts;
@@ -271,7 +274,7 @@ static void key_position(int k, int *px, int *py)
  * floating point, scale-free): the tiles are exact, this guards the rounding of their
  * vertices to doubles and the moved point vertex.  aspect <= QUALITY_CHECK also gives
  * every angle in [asin(1/1.6665), 2 atan(1.6665/2)] = [36.874, 79.6] degrees. */
-static qtm_status emit_checked(abuild *b, const uint32_t *id, int (*tri)[3], int nt, int e)
+static qtm_status emit_checked(abuild *b, const uint32_t *id, const int (*tri)[3], int nt, int e)
 {
     const double *co = b->m->coords;
     double scale = ldexp(1.0, -ilogb(ldexp(b->side, e - b->V)));
@@ -318,7 +321,7 @@ static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_
     for (int a = 0; a < 2; a++)
         d[a] = (p[a] - lattice_coord(b, a, (double)(a ? y0 : x0) + (double)s)) / side2;
     qtm_acute_block_inst t;
-    if (qtm_acute_block_get(d[0], d[1], &t))
+    if (qtm_acute_block_find(&b->cells, d[0], d[1], &t))
         return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %lu is too far from its block's centre",
                          (unsigned long)point + 1);
     uint32_t id[QTM_ACUTE_BLOCK_MAX_VERTS];
@@ -367,28 +370,50 @@ static qtm_status leafset_labels(abuild *b, const aleaf *l, char lab[4])
     return QTM_OK;
 }
 
+/* The placed tile for labels lab, made once per label string (placing one costs about
+ * as much as emitting it); NULL if there is none (an internal error) or, with b->tiles
+ * still NULL, out of memory. */
+static const qtm_acute_tile_inst *cached_tile(abuild *b, const char lab[4])
+{
+    if (!b->tiles && !(b->tiles = malloc(81 * sizeof *b->tiles)))
+        return NULL;
+    int code = 0;
+    for (int i = 0; i < 4; i++) {
+        if (lab[i] < 'a' || lab[i] > 'c')
+            return NULL;
+        code = 3 * code + (lab[i] - 'a');
+    }
+    if (!b->tile_state[code])
+        b->tile_state[code] = qtm_acute_tile_get(lab, &b->tiles[code]) ? 2 : 1;
+    return b->tile_state[code] == 1 ? &b->tiles[code] : NULL;
+}
+
 /* The tile of labels lab (top, right, bottom, left) on leaf l. */
 static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
 {
-    qtm_acute_tile_inst t;
+    qtm_acute_tile_inst pt;
+    const qtm_acute_tile_inst *tp;
     if (l->point != NO_POINT) {
         if (memcmp(lab, "bbbb", 4) != 0)
             return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the box of point %lu is not a bbbb box",
                              (unsigned long)l->point + 1);
-        qtm_acute_point_tile_get(&t);
-    } else if (qtm_acute_tile_get(lab, &t)) {
-        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no acute tile for labels %c%c%c%c", lab[0],
-                         lab[1], lab[2], lab[3]);
+        qtm_acute_point_tile_get(&pt);
+        tp = &pt;
+    } else if (!(tp = cached_tile(b, lab))) {
+        return b->tiles ? qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no acute tile for labels %c%c%c%c",
+                                    lab[0], lab[1], lab[2], lab[3])
+                        : nomem(b);
     }
+    const qtm_acute_tile_inst *t = tp;
     const uint64_t s = (uint64_t)1 << l->e;
     uint32_t id[QTM_ACUTE_MAX_VERTS];
-    for (int i = 0; i < t.nv; i++) {
-        if (i == t.point_vertex) {
+    for (int i = 0; i < t->nv; i++) {
+        if (i == t->point_vertex) {
             /* the input point replaces the centre: check it is within delta */
             double lsz = ldexp(b->side, l->e - b->V);
             for (int a = 0; a < 2; a++) {
                 double c = lattice_coord(b, a, (double)(a ? l->y : l->x) + 0.5 * (double)s);
-                if (!(fabs(b->pts[2 * l->point + a] - c) <= t.delta[i] * lsz))
+                if (!(fabs(b->pts[2 * l->point + a] - c) <= t->delta[i] * lsz))
                     return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
                                      "internal error: point %lu is not within delta of its tile's centre",
                                      (unsigned long)l->point + 1);
@@ -396,14 +421,14 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
             id[i] = l->point;
             continue;
         }
-        if (i >= t.nb) { /* interior Steiner vertex of this tile */
-            double X = (double)l->x + ldexp(t.v[i][0], l->e), Y = (double)l->y + ldexp(t.v[i][1], l->e);
+        if (i >= t->nb) { /* interior Steiner vertex of this tile */
+            double X = (double)l->x + ldexp(t->v[i][0], l->e), Y = (double)l->y + ldexp(t->v[i][1], l->e);
             if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
                 return nomem(b);
             continue;
         }
         int px, py;
-        key_position(t.key[i], &px, &py);
+        key_position(t->key[i], &px, &py);
         uint64_t nx = 12 * l->x + s * (uint64_t)px, ny = 12 * l->y + s * (uint64_t)py;
         qtm_key name = pack2(nx, ny);
         if (kmap_get(&b->vmap, name, &id[i]))
@@ -413,8 +438,8 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
             X = (double)(l->x + s * (uint64_t)(px / 12));
             Y = (double)(l->y + s * (uint64_t)(py / 12));
         } else {
-            X = (double)l->x + ldexp(t.v[i][0], l->e);
-            Y = (double)l->y + ldexp(t.v[i][1], l->e);
+            X = (double)l->x + ldexp(t->v[i][0], l->e);
+            Y = (double)l->y + ldexp(t->v[i][1], l->e);
         }
         if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]) ||
             kmap_put(&b->vmap, name, id[i]))
@@ -423,7 +448,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
                          b->max_vertices);
-    return emit_checked(b, id, t.tri, t.nt, l->e);
+    return emit_checked(b, id, t->tri, t->nt, l->e);
 }
 
 static qtm_status emit_all(abuild *b)
@@ -469,6 +494,8 @@ static void abuild_free(abuild *b)
     free(b->leaf);
     kmap_free(&b->lmap);
     kmap_free(&b->vmap);
+    free(b->tiles);
+    b->tiles = NULL;
 }
 
 /* ---- streaming: the tiles straight from the tree walk ----
@@ -484,10 +511,24 @@ static void abuild_free(abuild *b)
  * names are swept out when the map has doubled, so it holds about the walk's frontier
  * instead of every boundary vertex (at 1e5 points: 1.5e7 names, ~300 MB, before). */
 
+/* A box of a point block: its Morton key at the lattice level, its level, and
+ * 4 * point + box (0 its lower-left box, 1..3 the others). */
+typedef struct block_box {
+    qtm_key key;
+    uint32_t tag;
+    int level;
+} block_box;
+
+static int block_box_cmp(const void *a, const void *b)
+{
+    const block_box *p = a, *q = b;
+    return (p->key > q->key) - (p->key < q->key);
+}
+
 typedef struct astream {
     abuild *b;
-    kmap blocks;       /* lattice corner of a point block's box -> 4 * point + box (0..3) */
-    size_t nblock_boxes, seen_block_boxes;
+    block_box *boxes;  /* the point blocks' boxes, by key: the walk meets them in order */
+    size_t nboxes, next_box;
     size_t done, nleaves;
     size_t sweep_at;   /* sweep the names when the map holds this many */
     qtm_status st;
@@ -544,6 +585,10 @@ static int block_fits_tree(const qtm_walk *w, int L, const uint64_t c[2])
     return 1;
 }
 
+/* Sweeps no sooner than this: the map (4x this, 20 bytes a slot) then stays in L2
+ * (about 7400 names are alive at once on 1e5 uniform points). */
+#define SWEEP_MIN ((size_t)1 << 13)
+
 /* Drops the vertex names no leaf from Morton key `walked` (lattice level V) on can
  * use, and sizes the map for twice the survivors. */
 static int sweep_names(astream *as, qtm_key walked)
@@ -560,7 +605,7 @@ static int sweep_names(astream *as, qtm_key walked)
         if (qtm_key_encode(2, cell) >= walked)
             m->k[live] = m->k[i], m->v[live++] = m->v[i]; /* compact in place (live <= i) */
     }
-    as->sweep_at = 2 * live > ((size_t)1 << 15) ? 2 * live : ((size_t)1 << 15);
+    as->sweep_at = 2 * live > SWEEP_MIN ? 2 * live : SWEEP_MIN;
     size_t cap = 1024;
     while (cap < 2 * (as->sweep_at + 1))
         cap *= 2;
@@ -585,11 +630,19 @@ static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
     qtm_key_decode(2, k, c);
     int e = b->V - L;
     uint64_t x = c[0] << e, y = c[1] << e;
-    uint32_t tag;
-    if (as->blocks.n && kmap_get(&as->blocks, pack2(x, y), &tag)) {
-        uint32_t point = tag / 4, q = tag % 4;
-        as->seen_block_boxes++;
-        if (q == 0) {
+    qtm_key start = k << (2 * e); /* the leaf's first lattice cell */
+    if (as->next_box < as->nboxes && as->boxes[as->next_box].key < start) {
+        as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: a box of the block of point %lu is not a leaf",
+                           (unsigned long)as->boxes[as->next_box].tag / 4 + 1);
+        return 1;
+    }
+    if (as->next_box < as->nboxes && as->boxes[as->next_box].key == start) {
+        const block_box *bb = &as->boxes[as->next_box++];
+        uint32_t point = bb->tag / 4, q = bb->tag % 4;
+        if (bb->level != L)
+            as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: a box of the block of point %lu is not a leaf",
+                               (unsigned long)point + 1);
+        else if (q == 0) {
             if (!block_fits_tree(w, L, c))
                 as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL,
                                    "internal error: the block of point %lu is not four boxes with same-size neighbours",
@@ -619,18 +672,18 @@ static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
     return 0;
 }
 
-/* Emits every leaf of the closed tree t (lattice level b->V), the point blocks of
- * `blocks` as one piece each. */
+/* Emits every leaf of the closed tree t (lattice level b->V), each point block of
+ * as->boxes as one piece. */
 static qtm_status emit_stream(abuild *b, const qtm_tree *t, astream *as)
 {
     as->b = b;
     as->st = QTM_OK;
-    as->sweep_at = (size_t)1 << 15;
+    as->sweep_at = SWEEP_MIN;
     as->nleaves = qtm_tree_num_leaves(t);
     qtm_tree_walk_leaves(t, stream_leaf, as);
-    if (as->st == QTM_OK && as->seen_block_boxes != as->nblock_boxes)
+    if (as->st == QTM_OK && as->next_box != as->nboxes)
         as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: %zu of the %zu point block boxes are not leaves",
-                           as->nblock_boxes - as->seen_block_boxes, as->nblock_boxes);
+                           as->nboxes - as->next_box, as->nboxes);
     return as->st;
 }
 
@@ -955,7 +1008,7 @@ static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
             g[a] = ok ? (uint64_t)c : 0;
             ap->o[a] = g[a];
         }
-        if (ok && qtm_acute_block_get((am->pts[2 * i] - r->origin[0]) / (2 * l) - 0.5 * (double)g[0],
+        if (ok && qtm_acute_block_find(&am->b.cells, (am->pts[2 * i] - r->origin[0]) / (2 * l) - 0.5 * (double)g[0],
                                       (am->pts[2 * i + 1] - r->origin[1]) / (2 * l) - 0.5 * (double)g[1], NULL) == 0) {
             ap->block = 1;
             ap->Lh = Lp;
@@ -969,22 +1022,27 @@ static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
 /* Are the blocks of points c and f (level of c <= level of f) separated enough, on the
  * block centres g (integers at their levels, compared exactly at f's level): one level,
  * |g_c - g_f|_inf >= 2 l; else >= 3 l_c + 2 l_f (docs/theorem4.md, Sec. 2.4)? */
-static int pair_ok(const apoint *c, const apoint *f)
+static int pair_ok(int Lc, const uint64_t gc0[2], int Lf, const uint64_t gf[2])
 {
-    int s = f->Lh - c->Lh; /* 0..57, so every shift below stays under 2^60 */
+    int s = Lf - Lc; /* 0..57, so every shift below stays under 2^60 */
     uint64_t need = s ? (3ULL << s) + 2 : 2;
     for (int a = 0; a < 2; a++) {
-        uint64_t gc = c->o[a] << s, gf = f->o[a];
-        if ((gc > gf ? gc - gf : gf - gc) >= need)
+        uint64_t gc = gc0[a] << s;
+        if ((gc > gf[a] ? gc - gf[a] : gf[a] - gc) >= need)
             return 1;
     }
     return 0;
 }
 
+/* A point in the lookup of assign_block_levels: its block (level, centre), its cell of
+ * side 8 l at that level, and its scaled position, together so that the scan touches
+ * only this array. */
 typedef struct cellpt {
     int lev;
     int64_t cx, cy;
     size_t i;
+    uint64_t g[2];
+    double p[2];
 } cellpt;
 
 static int cellpt_cmp(const void *a, const void *b)
@@ -1052,29 +1110,35 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
             cp[i].cx = (int64_t)floor((sp[2 * i] - so[0]) / c);
             cp[i].cy = (int64_t)floor((sp[2 * i + 1] - so[1]) / c);
             cp[i].i = i;
+            cp[i].g[0] = am->pt[i].o[0];
+            cp[i].g[1] = am->pt[i].o[1];
+            cp[i].p[0] = sp[2 * i];
+            cp[i].p[1] = sp[2 * i + 1];
             levs[L] = 1;
         }
         qsort(cp, n, sizeof *cp, cellpt_cmp);
         size_t moved = 0;
-        for (size_t f = 0; f < n; f++) { /* f the finer point, look for coarser ones */
-            int Lf = am->pt[f].Lh;
-            for (int Lc = 0; Lc <= Lf; Lc++) {
+        /* f the finer point, look for coarser ones; in sorted order, so that the
+         * searches of consecutive points stay in the same part of the array */
+        for (size_t j = 0; j < n; j++) {
+            const cellpt *f = &cp[j];
+            for (int Lc = 0; Lc <= f->lev; Lc++) {
                 if (!levs[Lc])
                     continue;
                 double c = 8.0 * ldexp(qtm_root_box_side(r, Lc), -e);
-                int64_t fx = (int64_t)floor((sp[2 * f] - so[0]) / c), fy = (int64_t)floor((sp[2 * f + 1] - so[1]) / c);
-                for (int64_t y = fy - 1; y <= fy + 1; y++)
-                    for (int64_t x = fx - 1; x <= fx + 1; x++) {
-                        cellpt key = {Lc, x, y, 0};
-                        for (size_t k = cellpt_lower(cp, n, &key);
-                             k < n && cp[k].lev == Lc && cp[k].cx == x && cp[k].cy == y; k++) {
-                            size_t p = cp[k].i;
-                            if (p != f && lev[p] <= am->pt[p].Lh && !pair_ok(&am->pt[p], &am->pt[f])) {
-                                lev[p] = am->pt[p].Lh + 1; /* mark: finer next round */
-                                moved++;
-                            }
+                int64_t fx = (int64_t)floor((f->p[0] - so[0]) / c), fy = (int64_t)floor((f->p[1] - so[1]) / c);
+                for (int64_t x = fx - 1; x <= fx + 1; x++) {
+                    /* cells (x, fy-1..fy+1) are consecutive in the sorted order */
+                    cellpt key = {Lc, x, fy - 1, 0, {0, 0}, {0, 0}};
+                    for (size_t k = cellpt_lower(cp, n, &key);
+                         k < n && cp[k].lev == Lc && cp[k].cx == x && cp[k].cy <= fy + 1; k++) {
+                        size_t p = cp[k].i;
+                        if (p != f->i && lev[p] <= cp[k].lev && !pair_ok(Lc, cp[k].g, f->lev, f->g)) {
+                            lev[p] = cp[k].lev + 1; /* mark: finer next round */
+                            moved++;
                         }
                     }
+                }
             }
         }
         if (!moved)
@@ -1220,25 +1284,30 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     if (am->force_k < 0) { /* point blocks: every face is a leaf or a block of leaves */
         astream as;
         memset(&as, 0, sizeof as);
+        if (!(as.boxes = malloc(4 * n * sizeof *as.boxes)))
+            return nomem(b);
         for (size_t i = 0; i < n && st == QTM_OK; i++) {
             const apoint *ap = &am->pt[i];
-            int sh = b->V - ap->Lh;
             if (!ap->block)
                 st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no block", i + 1);
             for (int q = 0; q < 4 && st == QTM_OK; q++) {
-                uint64_t x = (ap->o[0] - 1 + (uint64_t)(q & 1)) << sh, y = (ap->o[1] - 1 + (uint64_t)(q >> 1)) << sh;
-                uint32_t other;
-                if (kmap_get(&as.blocks, pack2(x, y), &other))
-                    st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: points %zu and %lu share a block box",
-                                   i + 1, (unsigned long)other / 4 + 1);
-                else if (kmap_put(&as.blocks, pack2(x, y), (uint32_t)(4 * i + (size_t)q)))
-                    st = nomem(b);
-                as.nblock_boxes++;
+                uint64_t c[2] = {(ap->o[0] - 1 + (uint64_t)(q & 1)) << (b->V - ap->Lh),
+                                 (ap->o[1] - 1 + (uint64_t)(q >> 1)) << (b->V - ap->Lh)};
+                block_box *bb = &as.boxes[as.nboxes++];
+                bb->key = qtm_key_encode(2, c);
+                bb->tag = (uint32_t)(4 * i + (size_t)q);
+                bb->level = ap->Lh;
             }
         }
         if (st == QTM_OK)
+            qsort(as.boxes, as.nboxes, sizeof *as.boxes, block_box_cmp);
+        for (size_t j = 1; j < as.nboxes && st == QTM_OK; j++)
+            if (as.boxes[j].key == as.boxes[j - 1].key)
+                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: points %lu and %lu share a block box",
+                               (unsigned long)as.boxes[j - 1].tag / 4 + 1, (unsigned long)as.boxes[j].tag / 4 + 1);
+        if (st == QTM_OK)
             st = emit_stream(b, &am->tree, &as);
-        kmap_free(&as.blocks);
+        free(as.boxes);
         return st;
     }
     walk_add wa = {b, 0};
@@ -1280,6 +1349,7 @@ static qtm_status mesh_acute(qtm_context *ctx, size_t n, const double *pts, cons
     am.b.pts = pts;
     am.b.max_vertices = opt ? opt->max_vertices : 0;
     am.force_k = force_k;
+    qtm_acute_block_cells_init(&am.b.cells);
     am.sep2 = force_k >= 0 ? SEP2_SHIFT : SEP2_BLOCK;
     if (qtm_root_init_2d(ctx, &am.root, n, pts) != QTM_OK)
         return QTM_ERR_INPUT;

@@ -184,28 +184,46 @@ static void block_map(int t, long den, long *x, long *y)
     }
 }
 
-int qtm_acute_block_get(double dx, double dy, qtm_acute_block_inst *out)
+void qtm_acute_block_cells_init(qtm_acute_block_cells *cells)
 {
-    int bv = -1, bt = 0;
-    double broom = 1e-9;
+    int n = 0;
     for (int i = 0; i < qtm_acute_block_nvariants; i++) {
         const qtm_acute_block_variant *c = &qtm_acute_block_variants[i];
-        for (int t = 0; t < 8; t++) {
+        for (int t = 0; t < 8 && n < QTM_ACUTE_BLOCK_MAX_CELLS; t++, n++) {
             long x = c->cden + 2L * c->cx, y = c->cden + 2L * c->cy; /* rest * 2 cden */
             block_map(t, 2L * c->cden, &x, &y);
-            double ox = (double)(x - c->cden) / (2.0 * c->cden), oy = (double)(y - c->cden) / (2.0 * c->cden);
-            double room = (double)c->r / c->cden - fmax(fabs(dx - ox), fabs(dy - oy));
-            if (room > broom) {
-                broom = room;
-                bv = i;
-                bt = t;
-            }
+            cells->ox[n] = (double)(x - c->cden) / (2.0 * c->cden);
+            cells->oy[n] = (double)(y - c->cden) / (2.0 * c->cden);
+            cells->r[n] = (double)c->r / c->cden;
         }
     }
-    if (bv < 0)
+    cells->n = n;
+}
+
+int qtm_acute_block_get(double dx, double dy, qtm_acute_block_inst *out)
+{
+    qtm_acute_block_cells cells;
+    qtm_acute_block_cells_init(&cells);
+    return qtm_acute_block_find(&cells, dx, dy, out);
+}
+
+int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double dy, qtm_acute_block_inst *out)
+{
+    int best = -1;
+    double broom = 1e-9;
+    for (int k = 0; k < cells->n; k++) {
+        double ax = fabs(dx - cells->ox[k]), ay = fabs(dy - cells->oy[k]);
+        double room = cells->r[k] - (ax > ay ? ax : ay);
+        if (room > broom) {
+            broom = room;
+            best = k;
+        }
+    }
+    if (best < 0)
         return -1;
     if (!out)
         return 0;
+    const int bv = best / 8, bt = best % 8;
     const qtm_acute_block_variant *c = &qtm_acute_block_variants[bv];
     const int refl = bt >= 4;
     out->variant = bv;
