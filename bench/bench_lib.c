@@ -33,6 +33,17 @@ static double cpu_s(void)
            (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
 }
 
+/* User and system CPU time apart: the system part is mostly the kernel giving the
+ * process fresh pages, which on a virtual machine can cost far more per byte once the
+ * host has to back them (docs/benchmarks-guarantees.md). */
+static void cpu_parts(double *user, double *sys)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    *user = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec;
+    *sys = (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
 static long maxrss_kib(void)
 {
     struct rusage ru;
@@ -172,14 +183,17 @@ int main(int argc, char **argv)
     free(bi.holes);
 
     long rss_before = maxrss_kib();
-    double wt[100], ct[100];
+    double wt[100], ct[100], ut[100], stt[100];
     size_t ntri = 0, nv = 0;
     qtm_mesh *keep = NULL;
     for (int r = 0; r < repeat; r++) {
         qtm_mesh *m = NULL;
+        double u0, s0, u1, s1;
+        cpu_parts(&u0, &s0);
         double c0 = cpu_s(), w0 = wall_s();
         qtm_status st = qtm_generate(ctx, in, &opt, &m);
         double w1 = wall_s(), c1 = cpu_s();
+        cpu_parts(&u1, &s1);
         if (st != QTM_OK) {
             fprintf(stderr, "bench_lib: qtm_generate failed (status %d): %s\n", (int)st,
                     qtm_context_message(ctx));
@@ -187,6 +201,8 @@ int main(int argc, char **argv)
         }
         wt[r] = w1 - w0;
         ct[r] = c1 - c0;
+        ut[r] = u1 - u0;
+        stt[r] = s1 - s0;
         ntri = qtm_mesh_num_elements(m);
         nv = qtm_mesh_num_vertices(m);
         if (r == repeat - 1) keep = m;
@@ -197,7 +213,9 @@ int main(int argc, char **argv)
     for (int r = 1; r < repeat; r++) wmin = wt[r] < wmin ? wt[r] : wmin;
     qsort(wt, (size_t)repeat, sizeof *wt, cmp_double);
     qsort(ct, (size_t)repeat, sizeof *ct, cmp_double);
-    double wmed = wt[repeat / 2], cmed = ct[repeat / 2];
+    qsort(ut, (size_t)repeat, sizeof *ut, cmp_double);
+    qsort(stt, (size_t)repeat, sizeof *stt, cmp_double);
+    double wmed = wt[repeat / 2], cmed = ct[repeat / 2], umed = ut[repeat / 2], smed = stt[repeat / 2];
 
     qtm_quality q;
     int have_q = qtm_mesh_quality(ctx, keep, &q) == QTM_OK;
@@ -213,10 +231,11 @@ int main(int argc, char **argv)
                "\"coarsen\": %d, \"vertices\": %zu, "
                "\"triangles\": %zu, \"triangles_per_point\": %.4f, \"repeat\": %d, "
                "\"gen_wall_s_median\": %.6f, \"gen_wall_s_min\": %.6f, "
-               "\"gen_cpu_s_median\": %.6f, \"triangles_per_s\": %.1f, "
+               "\"gen_cpu_s_median\": %.6f, \"gen_user_s_median\": %.6f, \"gen_sys_s_median\": %.6f, "
+               "\"triangles_per_s\": %.1f, "
                "\"ns_per_triangle\": %.3f, \"maxrss_kib\": %ld, \"maxrss_growth_kib\": %ld, "
                "\"bytes_per_triangle_peak\": %.2f, \"bytes_per_triangle_gen\": %.2f",
-               n, nseg, guar, coarsen, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, tps,
+               n, nseg, guar, coarsen, nv, ntri, (double)ntri / (double)n, repeat, wmed, wmin, cmed, umed, smed, tps,
                ntri ? 1e9 * wmed / (double)ntri : 0.0, rss_after, rss_after - rss_before,
                bpt_peak, bpt_gen);
         if (have_q)
@@ -231,8 +250,8 @@ int main(int argc, char **argv)
         printf("vertices            %zu\n", nv);
         printf("triangles           %zu (%.2f per input point)\n", ntri,
                (double)ntri / (double)n);
-        printf("generate wall       %.4f s median of %d (min %.4f s), cpu %.4f s\n", wmed,
-               repeat, wmin, cmed);
+        printf("generate wall       %.4f s median of %d (min %.4f s), cpu %.4f s (user %.4f, sys %.4f)\n",
+               wmed, repeat, wmin, cmed, umed, smed);
         printf("triangles/second    %.3g\n", tps);
         printf("time per triangle   %.2f ns\n", ntri ? 1e9 * wmed / (double)ntri : 0.0);
         printf("peak RSS            %.1f MiB (growth during generate %.1f MiB)\n",

@@ -27,18 +27,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- hash map: 128-bit key -> uint32 (open addressing, linear probing) ---- */
+/* ---- hash map: 128-bit key -> uint32 (open addressing, linear probing) ----
+ * Key and value side by side (24 bytes a slot): a look-up touches one cache line, not
+ * one in a key array and one in a value array. */
+typedef struct kentry {
+    uint64_t lo, hi; /* the key; both all ones: empty (no key used here is) */
+    uint32_t v;
+} kentry;
+
 typedef struct kmap {
-    qtm_key *k;
-    uint32_t *v;
+    kentry *e;
     size_t cap, n; /* cap: power of two or 0 */
 } kmap;
 
-#define KMAP_EMPTY (~(qtm_key)0)
+static int kentry_empty(const kentry *e) { return e->lo == UINT64_MAX && e->hi == UINT64_MAX; }
 
-static size_t kmap_hash(qtm_key k)
+static size_t kmap_hash(uint64_t a, uint64_t b)
 {
-    uint64_t a = (uint64_t)k, b = (uint64_t)(k >> 64);
     uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
     h ^= h >> 31;
     h *= 0xBF58476D1CE4E5B9ULL;
@@ -48,35 +53,27 @@ static size_t kmap_hash(qtm_key k)
 
 static void kmap_free(kmap *m)
 {
-    free(m->k);
-    free(m->v);
+    free(m->e);
     memset(m, 0, sizeof *m);
 }
 
 static int kmap_rehash(kmap *m, size_t cap)
 {
-    qtm_key *k = malloc(cap * sizeof *k);
-    uint32_t *v = malloc(cap * sizeof *v);
-    if (!k || !v) {
-        free(k);
-        free(v);
+    kentry *e = malloc(cap * sizeof *e);
+    if (!e)
         return -1;
-    }
     for (size_t i = 0; i < cap; i++)
-        k[i] = KMAP_EMPTY;
+        e[i].lo = e[i].hi = UINT64_MAX;
     for (size_t i = 0; i < m->cap; i++) {
-        if (m->k[i] == KMAP_EMPTY)
+        if (kentry_empty(&m->e[i]))
             continue;
-        size_t j = kmap_hash(m->k[i]) & (cap - 1);
-        while (k[j] != KMAP_EMPTY)
+        size_t j = kmap_hash(m->e[i].lo, m->e[i].hi) & (cap - 1);
+        while (!kentry_empty(&e[j]))
             j = (j + 1) & (cap - 1);
-        k[j] = m->k[i];
-        v[j] = m->v[i];
+        e[j] = m->e[i];
     }
-    free(m->k);
-    free(m->v);
-    m->k = k;
-    m->v = v;
+    free(m->e);
+    m->e = e;
     m->cap = cap;
     return 0;
 }
@@ -86,14 +83,16 @@ static int kmap_put(kmap *m, qtm_key key, uint32_t val)
 {
     if (2 * (m->n + 1) > m->cap && kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
         return -1;
-    size_t j = kmap_hash(key) & (m->cap - 1);
-    while (m->k[j] != KMAP_EMPTY && m->k[j] != key)
+    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
+    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
+    while (!kentry_empty(&m->e[j]) && !(m->e[j].lo == lo && m->e[j].hi == hi))
         j = (j + 1) & (m->cap - 1);
-    if (m->k[j] == KMAP_EMPTY) {
-        m->k[j] = key;
+    if (kentry_empty(&m->e[j])) {
+        m->e[j].lo = lo;
+        m->e[j].hi = hi;
         m->n++;
     }
-    m->v[j] = val;
+    m->e[j].v = val;
     return 0;
 }
 
@@ -101,10 +100,11 @@ static int kmap_get(const kmap *m, qtm_key key, uint32_t *val)
 {
     if (!m->cap)
         return 0;
-    size_t j = kmap_hash(key) & (m->cap - 1);
-    while (m->k[j] != KMAP_EMPTY) {
-        if (m->k[j] == key) {
-            *val = m->v[j];
+    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
+    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
+    while (!kentry_empty(&m->e[j])) {
+        if (m->e[j].lo == lo && m->e[j].hi == hi) {
+            *val = m->e[j].v;
             return 1;
         }
         j = (j + 1) & (m->cap - 1);
@@ -531,6 +531,8 @@ typedef struct astream {
     size_t nboxes, next_box;
     size_t done, nleaves;
     size_t sweep_at;   /* sweep the names when the map holds this many */
+    kentry *scratch;   /* the survivors of a sweep */
+    size_t nscratch;
     qtm_status st;
 } astream;
 
@@ -585,8 +587,8 @@ static int block_fits_tree(const qtm_walk *w, int L, const uint64_t c[2])
     return 1;
 }
 
-/* Sweeps no sooner than this: the map (4x this, 20 bytes a slot) then stays in L2
- * (about 7400 names are alive at once on 1e5 uniform points). */
+/* Sweeps no sooner than this (names alive at once on uniform points: about 2900 at
+ * 1e4, 7400 at 1e5, 13000 at 3e5: the walk's frontier, ~sqrt of the leaves). */
 #define SWEEP_MIN ((size_t)1 << 13)
 
 /* Drops the vertex names no leaf from Morton key `walked` (lattice level V) on can
@@ -596,29 +598,43 @@ static int sweep_names(astream *as, qtm_key walked)
     abuild *b = as->b;
     kmap *m = &b->vmap;
     const uint64_t last = ((uint64_t)1 << b->V) - 1;
+    if (as->nscratch < m->n) {
+        free(as->scratch);
+        as->nscratch = 0;
+        if (!(as->scratch = malloc(m->n * sizeof *as->scratch)))
+            return -1;
+        as->nscratch = m->n;
+    }
     size_t live = 0;
     for (size_t i = 0; i < m->cap; i++) {
-        if (m->k[i] == KMAP_EMPTY)
+        if (kentry_empty(&m->e[i]))
             continue;
-        uint64_t cx = (uint64_t)m->k[i] / 12, cy = (uint64_t)(m->k[i] >> 64) / 12;
+        uint64_t cx = m->e[i].lo / 12, cy = m->e[i].hi / 12;
         uint64_t cell[2] = {cx < last ? cx : last, cy < last ? cy : last};
         if (qtm_key_encode(2, cell) >= walked)
-            m->k[live] = m->k[i], m->v[live++] = m->v[i]; /* compact in place (live <= i) */
+            as->scratch[live++] = m->e[i];
     }
-    as->sweep_at = 2 * live > SWEEP_MIN ? 2 * live : SWEEP_MIN;
+    /* next sweep after a quarter of the survivors more (at least SWEEP_MIN / 2): the
+     * table stays at 2 to 4 times the survivors, a look-up is an L2 hit and a sweep
+     * (sequential) costs a few slots per name */
+    as->sweep_at = live + (live / 4 > SWEEP_MIN / 2 ? live / 4 : SWEEP_MIN / 2);
     size_t cap = 1024;
     while (cap < 2 * (as->sweep_at + 1))
         cap *= 2;
-    kmap fresh = {0};
-    if (kmap_rehash(&fresh, cap))
-        return -1;
-    for (size_t i = 0; i < live; i++)
-        if (kmap_put(&fresh, m->k[i], m->v[i])) {
-            kmap_free(&fresh);
+    if (cap != m->cap) { /* reused when the size stays: no fresh pages per sweep */
+        kentry *e = malloc(cap * sizeof *e);
+        if (!e)
             return -1;
-        }
-    kmap_free(m);
-    *m = fresh;
+        free(m->e);
+        m->e = e;
+        m->cap = cap;
+    }
+    for (size_t i = 0; i < cap; i++)
+        m->e[i].lo = m->e[i].hi = UINT64_MAX;
+    m->n = 0;
+    for (size_t i = 0; i < live; i++)
+        if (kmap_put(m, pack2(as->scratch[i].lo, as->scratch[i].hi), as->scratch[i].v))
+            return -1;
     return 0;
 }
 
@@ -681,6 +697,8 @@ static qtm_status emit_stream(abuild *b, const qtm_tree *t, astream *as)
     as->sweep_at = SWEEP_MIN;
     as->nleaves = qtm_tree_num_leaves(t);
     qtm_tree_walk_leaves(t, stream_leaf, as);
+    free(as->scratch);
+    as->scratch = NULL;
     if (as->st == QTM_OK && as->next_box != as->nboxes)
         as->st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: %zu of the %zu point block boxes are not leaves",
                            as->nboxes - as->next_box, as->nboxes);
@@ -1087,41 +1105,105 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
     int e;
     frexp(r->side, &e);
     double so[2] = {ldexp(r->origin[0], -e), ldexp(r->origin[1], -e)};
-    cellpt *cp = malloc(n * sizeof *cp);
-    unsigned char *levs = calloc(64, 1);
-    if (!cp || !levs) {
-        free(cp);
-        free(levs);
-        return QTM_ERR_NOMEM;
+    cellpt *cp = malloc(n * sizeof *cp), *tmp = NULL;
+    unsigned char *levs = calloc(64, 1), *dirty = malloc(n), *scan = malloc(n);
+    qtm_status st = QTM_OK;
+    if (!cp || !levs || !dirty || !scan) {
+        st = QTM_ERR_NOMEM;
+        goto out;
     }
-    for (;;) {
+    memset(dirty, 1, n);
+    /* Each round only the points that moved get a new block and a new place in the
+     * sorted array (the others keep both: choose_point_block is a function of the
+     * level); the rounds needed grow slowly with n (13 at 1e4 uniform points, 15 at
+     * 1e5) and most move few points. */
+    for (size_t round = 0;; round++) {
+        size_t nd = 0;
         for (size_t i = 0; i < n; i++)
-            if (lev[i] > r->finest || choose_point_block(am, i, lev[i], &am->pt[i])) {
-                *bad = i + 1;
-                free(cp);
-                free(levs);
-                return QTM_ERR_INPUT;
+            if (dirty[i]) {
+                if (lev[i] > r->finest || choose_point_block(am, i, lev[i], &am->pt[i])) {
+                    *bad = i + 1;
+                    st = QTM_ERR_INPUT;
+                    goto out;
+                }
+                nd++;
             }
-        memset(levs, 0, 64);
-        for (size_t i = 0; i < n; i++) {
-            int L = am->pt[i].Lh;
-            double c = 8.0 * ldexp(qtm_root_box_side(r, L), -e);
-            cp[i].lev = L;
-            cp[i].cx = (int64_t)floor((sp[2 * i] - so[0]) / c);
-            cp[i].cy = (int64_t)floor((sp[2 * i + 1] - so[1]) / c);
-            cp[i].i = i;
-            cp[i].g[0] = am->pt[i].o[0];
-            cp[i].g[1] = am->pt[i].o[1];
-            cp[i].p[0] = sp[2 * i];
-            cp[i].p[1] = sp[2 * i + 1];
-            levs[L] = 1;
+        /* the entries that did not move stay sorted: compact them to the front, sort
+         * the moved ones in tmp, and merge from the back */
+        size_t keep = 0;
+        if (round > 0) {
+            free(tmp);
+            if (!(tmp = malloc((nd ? nd : 1) * sizeof *tmp))) {
+                st = QTM_ERR_NOMEM;
+                goto out;
+            }
+            for (size_t j = 0; j < n; j++)
+                if (!dirty[cp[j].i])
+                    cp[keep++] = cp[j];
         }
-        qsort(cp, n, sizeof *cp, cellpt_cmp);
+        size_t nm = 0;
+        for (size_t i = 0; i < n; i++) {
+            if (!dirty[i])
+                continue;
+            cellpt *c = round > 0 ? &tmp[nm++] : &cp[i];
+            int L = am->pt[i].Lh;
+            double side = 8.0 * ldexp(qtm_root_box_side(r, L), -e);
+            c->lev = L;
+            c->cx = (int64_t)floor((sp[2 * i] - so[0]) / side);
+            c->cy = (int64_t)floor((sp[2 * i + 1] - so[1]) / side);
+            c->i = i;
+            c->g[0] = am->pt[i].o[0];
+            c->g[1] = am->pt[i].o[1];
+            c->p[0] = sp[2 * i];
+            c->p[1] = sp[2 * i + 1];
+        }
+        if (round == 0) {
+            qsort(cp, n, sizeof *cp, cellpt_cmp);
+        } else {
+            qsort(tmp, nm, sizeof *tmp, cellpt_cmp);
+            for (size_t w = n, a = keep, m = nm; m > 0;) /* backward merge: cp[keep..n) is free */
+                cp[--w] = a > 0 && cellpt_cmp(&cp[a - 1], &tmp[m - 1]) > 0 ? cp[--a] : tmp[--m];
+        }
+        memset(levs, 0, 64);
+        for (size_t j = 0; j < n; j++)
+            levs[cp[j].lev] = 1;
+        /* Which points to scan as the finer point f: all in the first round; then a
+         * pair can only fail anew if one of its points moved, so the moved points and
+         * the finer-or-equal points near them (those whose scan would meet them: in
+         * the 3 x 3 cells of side 8 l around a moved point at its level), unless a
+         * level far finer than a moved point's makes that search wide (then all). */
+        int full = round == 0;
+        if (!full) {
+            memcpy(scan, dirty, n);
+            for (size_t m = 0; m < nm && !full; m++) {
+                const cellpt *q = &tmp[m];
+                for (int Lf = q->lev; Lf < 64 && !full; Lf++) {
+                    int d = Lf - q->lev;
+                    if (!levs[Lf])
+                        continue;
+                    if (d > 4) {
+                        full = 1;
+                        break;
+                    }
+                    int64_t x0 = (q->cx > 0 ? q->cx - 1 : 0) << d, x1 = ((q->cx + 2) << d) - 1;
+                    int64_t y0 = (q->cy > 0 ? q->cy - 1 : 0) << d, y1 = ((q->cy + 2) << d) - 1;
+                    for (int64_t x = x0; x <= x1; x++) {
+                        cellpt key = {Lf, x, y0, 0, {0, 0}, {0, 0}};
+                        for (size_t k = cellpt_lower(cp, n, &key);
+                             k < n && cp[k].lev == Lf && cp[k].cx == x && cp[k].cy <= y1; k++)
+                            scan[cp[k].i] = 1;
+                    }
+                }
+            }
+        }
+        memset(dirty, 0, n);
         size_t moved = 0;
         /* f the finer point, look for coarser ones; in sorted order, so that the
          * searches of consecutive points stay in the same part of the array */
         for (size_t j = 0; j < n; j++) {
             const cellpt *f = &cp[j];
+            if (!full && !scan[f->i])
+                continue;
             for (int Lc = 0; Lc <= f->lev; Lc++) {
                 if (!levs[Lc])
                     continue;
@@ -1135,6 +1217,7 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
                         size_t p = cp[k].i;
                         if (p != f->i && lev[p] <= cp[k].lev && !pair_ok(Lc, cp[k].g, f->lev, f->g)) {
                             lev[p] = cp[k].lev + 1; /* mark: finer next round */
+                            dirty[p] = 1;
                             moved++;
                         }
                     }
@@ -1144,9 +1227,13 @@ static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, s
         if (!moved)
             break;
     }
+out:
     free(cp);
+    free(tmp);
     free(levs);
-    return QTM_OK;
+    free(dirty);
+    free(scan);
+    return st;
 }
 
 static qtm_status too_close(abuild *b, const double *pts, size_t i)
