@@ -96,6 +96,28 @@ static int kmap_put(kmap *m, qtm_key key, uint32_t val)
     return 0;
 }
 
+/* The slot of key: found (*found = 1), or claimed for it (*found = 0; the caller sets
+ * its value); one probe sequence for "look up, else insert".  NULL: out of memory. */
+static kentry *kmap_slot(kmap *m, qtm_key key, int *found)
+{
+    if (2 * (m->n + 1) > m->cap && kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
+        return NULL;
+    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
+    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
+    while (!kentry_empty(&m->e[j])) {
+        if (m->e[j].lo == lo && m->e[j].hi == hi) {
+            *found = 1;
+            return &m->e[j];
+        }
+        j = (j + 1) & (m->cap - 1);
+    }
+    m->e[j].lo = lo;
+    m->e[j].hi = hi;
+    m->n++;
+    *found = 0;
+    return &m->e[j];
+}
+
 static int kmap_get(const kmap *m, qtm_key key, uint32_t *val)
 {
     if (!m->cap)
@@ -300,11 +322,18 @@ static qtm_status emit_checked(abuild *b, const uint32_t *id, const int (*tri)[3
  * created at lattice coordinates (X, Y). */
 static int named_vertex(abuild *b, uint64_t nx, uint64_t ny, double X, double Y, uint32_t *id)
 {
-    qtm_key name = pack2(nx, ny);
-    if (kmap_get(&b->vmap, name, id))
+    int found;
+    kentry *slot = kmap_slot(&b->vmap, pack2(nx, ny), &found);
+    if (!slot)
+        return -1;
+    if (found) {
+        *id = slot->v;
         return 0;
-    return new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), id) || kmap_put(&b->vmap, name, *id) ? -1
-                                                                                                             : 0;
+    }
+    if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), id))
+        return -1;
+    slot->v = *id;
+    return 0;
 }
 
 /* The point block whose lower-left box is (x, y) with side s = 2^e lattice units
@@ -430,9 +459,14 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
         int px, py;
         key_position(t->key[i], &px, &py);
         uint64_t nx = 12 * l->x + s * (uint64_t)px, ny = 12 * l->y + s * (uint64_t)py;
-        qtm_key name = pack2(nx, ny);
-        if (kmap_get(&b->vmap, name, &id[i]))
+        int found;
+        kentry *slot = kmap_slot(&b->vmap, pack2(nx, ny), &found);
+        if (!slot)
+            return nomem(b);
+        if (found) {
+            id[i] = slot->v;
             continue;
+        }
         double X, Y;
         if ((px == 0 || px == 12) && (py == 0 || py == 12)) { /* corner: exact lattice point */
             X = (double)(l->x + s * (uint64_t)(px / 12));
@@ -441,9 +475,9 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
             X = (double)l->x + ldexp(t->v[i][0], l->e);
             Y = (double)l->y + ldexp(t->v[i][1], l->e);
         }
-        if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]) ||
-            kmap_put(&b->vmap, name, id[i]))
+        if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
             return nomem(b);
+        slot->v = id[i];
     }
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
         return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
@@ -605,19 +639,28 @@ static int sweep_names(astream *as, qtm_key walked)
             return -1;
         as->nscratch = m->n;
     }
+    /* cell c is walked iff its Morton key is below `walked`, the first cell not
+     * walked, w: compare in the axis of the highest differing bit (y wins a tie: its
+     * bits sit above x's) instead of encoding every key */
+    const qtm_key total = (qtm_key)1 << (2 * b->V);
+    uint64_t w[2] = {0, 0};
+    if (walked < total)
+        qtm_key_decode(2, walked, w);
     size_t live = 0;
-    for (size_t i = 0; i < m->cap; i++) {
+    for (size_t i = 0; i < m->cap && walked < total; i++) {
         if (kentry_empty(&m->e[i]))
             continue;
         uint64_t cx = m->e[i].lo / 12, cy = m->e[i].hi / 12;
-        uint64_t cell[2] = {cx < last ? cx : last, cy < last ? cy : last};
-        if (qtm_key_encode(2, cell) >= walked)
+        cx = cx < last ? cx : last;
+        cy = cy < last ? cy : last;
+        uint64_t dx = cx ^ w[0], dy = cy ^ w[1];
+        int walked_cell = (dy >= dx || dy > (dx ^ dy)) ? cy < w[1] : cx < w[0]; /* msb(dy) >= msb(dx)? */
+        if (!walked_cell)
             as->scratch[live++] = m->e[i];
     }
-    /* next sweep after a quarter of the survivors more (at least SWEEP_MIN / 2): the
-     * table stays at 2 to 4 times the survivors, a look-up is an L2 hit and a sweep
-     * (sequential) costs a few slots per name */
-    as->sweep_at = live + (live / 4 > SWEEP_MIN / 2 ? live / 4 : SWEEP_MIN / 2);
+    /* next sweep after half the survivors more (at least SWEEP_MIN / 2): the table
+     * stays at 2.7 to 5.3 times the survivors and a sweep costs a few slots per name */
+    as->sweep_at = live + (live / 2 > SWEEP_MIN / 2 ? live / 2 : SWEEP_MIN / 2);
     size_t cap = 1024;
     while (cap < 2 * (as->sweep_at + 1))
         cap *= 2;
