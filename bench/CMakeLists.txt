@@ -8,6 +8,9 @@ add_executable(qtm_bench_lib bench_lib.c)
 target_link_libraries(qtm_bench_lib PRIVATE qtmesh_static)
 set_target_properties(qtm_bench_lib PROPERTIES OUTPUT_NAME bench_lib)
 
+add_executable(qtm_touch_probe touch_probe.c)
+set_target_properties(qtm_touch_probe PROPERTIES OUTPUT_NAME touch_probe)
+
 option(QTM_BENCH_CGAL "Build the CGAL peer bench/cgal_mesh2 if CGAL is found" ON)
 if(QTM_BENCH_CGAL)
   include(CheckLanguage)
