@@ -4,19 +4,21 @@
  * for it (qtm__mesh_acute_force_k), of a point tile placed by grid shifting with a
  * local shifted quadtree, the earlier construction (docs/theorem4.md).
  *
- * Every face of the output is one of the nine tiles of Lemma 5 or the point tile, placed
- * on a square leaf whose four sides are each labelled a/b/c by the leaf set itself (not
- * by the tree), so the same code triangulates a plain tree and the tree with the
- * shifted blocks.  Leaves are squares with integer corners on one lattice (level V of
- * the root box) and sides 2^e lattice units; they need not be aligned to their own size
- * (the shifted blocks are not).  A side is
+ * Every face of the output is one of the nine tiles of Lemma 5, a point block or (grid
+ * shifting) the point tile, placed on a square leaf whose four sides are each labelled
  *   b  when a leaf of the same size shares it exactly (or it is on the root's boundary),
  *   a  when two leaves of half the size cover it,
  *   c  when it is one half of a side of a leaf of twice the size;
  * anything else is an internal error (the construction guarantees one of the three).
+ * For a tree and the point blocks (whose boxes are leaves of the tree) the labels are
+ * read off the tree and the tiles emitted during its Morton-order walk (emit_stream);
+ * the grid-shifted blocks are not aligned to their own size, so for them the leaves
+ * are collected as squares on one lattice (level V of the root box, sides 2^e lattice
+ * units) and labelled from that leaf set (emit_all).
  * Tiles glue because a side's deformed vertices depend only on its label: a vertex is
  * named by its undeformed position in units of 1/12 lattice unit and created once (hash
- * map), so both tiles get the same id and bit-identical coordinates. */
+ * map), so both tiles get the same id and bit-identical coordinates; during the walk a
+ * name is dropped once no later leaf can touch it (docs/theorem4.md, Sec. 1a). */
 #include "acute_mesher.h"
 #include "acute_block.h"
 #include "acute_tiles.h"
