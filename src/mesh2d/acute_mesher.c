@@ -22,119 +22,13 @@
 #include "acute_mesher.h"
 #include "acute_block.h"
 #include "acute_tiles.h"
+#include "key_map.h"
 #include "../geom/nearest.h"
 #include "../geom/predicates.h"
 #include "../tree/root_box.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* ---- hash map: 128-bit key -> uint32 (open addressing, linear probing) ----
- * Key and value side by side (24 bytes a slot): a look-up touches one cache line, not
- * one in a key array and one in a value array. */
-typedef struct kentry {
-    uint64_t lo, hi; /* the key; both all ones: empty (no key used here is) */
-    uint32_t v;
-} kentry;
-
-typedef struct kmap {
-    kentry *e;
-    size_t cap, n; /* cap: power of two or 0 */
-} kmap;
-
-static int kentry_empty(const kentry *e) { return e->lo == UINT64_MAX && e->hi == UINT64_MAX; }
-
-static size_t kmap_hash(uint64_t a, uint64_t b)
-{
-    uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
-    h ^= h >> 31;
-    h *= 0xBF58476D1CE4E5B9ULL;
-    h ^= h >> 29;
-    return (size_t)h;
-}
-
-static void kmap_free(kmap *m)
-{
-    free(m->e);
-    memset(m, 0, sizeof *m);
-}
-
-static int kmap_rehash(kmap *m, size_t cap)
-{
-    kentry *e = malloc(cap * sizeof *e);
-    if (!e)
-        return -1;
-    for (size_t i = 0; i < cap; i++)
-        e[i].lo = e[i].hi = UINT64_MAX;
-    for (size_t i = 0; i < m->cap; i++) {
-        if (kentry_empty(&m->e[i]))
-            continue;
-        size_t j = kmap_hash(m->e[i].lo, m->e[i].hi) & (cap - 1);
-        while (!kentry_empty(&e[j]))
-            j = (j + 1) & (cap - 1);
-        e[j] = m->e[i];
-    }
-    free(m->e);
-    m->e = e;
-    m->cap = cap;
-    return 0;
-}
-
-/* Inserts or overwrites. Returns 0 or -1 out of memory. */
-static int kmap_put(kmap *m, qtm_key key, uint32_t val)
-{
-    if (2 * (m->n + 1) > m->cap && kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
-        return -1;
-    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
-    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
-    while (!kentry_empty(&m->e[j]) && !(m->e[j].lo == lo && m->e[j].hi == hi))
-        j = (j + 1) & (m->cap - 1);
-    if (kentry_empty(&m->e[j])) {
-        m->e[j].lo = lo;
-        m->e[j].hi = hi;
-        m->n++;
-    }
-    m->e[j].v = val;
-    return 0;
-}
-
-/* The slot of key: found (*found = 1), or claimed for it (*found = 0; the caller sets
- * its value); one probe sequence for "look up, else insert".  NULL: out of memory. */
-static kentry *kmap_slot(kmap *m, qtm_key key, int *found)
-{
-    if (2 * (m->n + 1) > m->cap && kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
-        return NULL;
-    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
-    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
-    while (!kentry_empty(&m->e[j])) {
-        if (m->e[j].lo == lo && m->e[j].hi == hi) {
-            *found = 1;
-            return &m->e[j];
-        }
-        j = (j + 1) & (m->cap - 1);
-    }
-    m->e[j].lo = lo;
-    m->e[j].hi = hi;
-    m->n++;
-    *found = 0;
-    return &m->e[j];
-}
-
-static int kmap_get(const kmap *m, qtm_key key, uint32_t *val)
-{
-    if (!m->cap)
-        return 0;
-    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
-    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
-    while (!kentry_empty(&m->e[j])) {
-        if (m->e[j].lo == lo && m->e[j].hi == hi) {
-            *val = m->e[j].v;
-            return 1;
-        }
-        j = (j + 1) & (m->cap - 1);
-    }
-    return 0;
-}
 
 static qtm_key pack2(uint64_t x, uint64_t y) { return (qtm_key)x | ((qtm_key)y << 64); }
 
@@ -155,8 +49,8 @@ typedef struct abuild {
     double side;
     aleaf *leaf;
     size_t nleaf, capleaf;
-    kmap lmap;         /* corner -> leaf index */
-    kmap vmap;         /* vertex name (12 * undeformed position) -> vertex id */
+    qtm_kmap lmap;         /* corner -> leaf index */
+    qtm_kmap vmap;         /* vertex name (12 * undeformed position) -> vertex id */
     qtm_acute_tile_inst *tiles;    /* placed tile per label string (base-3 code), */
     unsigned char tile_state[81];  /* made on first use: 0 not yet, 1 made, 2 none */
     qtm_acute_block_cells cells;   /* the point block's cells, for qtm_acute_block_find */
@@ -191,7 +85,7 @@ static int add_leaf(abuild *b, uint64_t x, uint64_t y, int e, uint32_t point)
     l->e = (uint8_t)e;
     l->point = point;
     l->dead = 0;
-    if (kmap_put(&b->lmap, pack2(x, y), (uint32_t)b->nleaf))
+    if (qtm_kmap_put(&b->lmap, pack2(x, y), (uint32_t)b->nleaf))
         return -1;
     b->nleaf++;
     return 0;
@@ -205,7 +99,7 @@ static int leaf_is(const abuild *b, int64_t x, int64_t y, int e)
     if (x < 0 || y < 0 || x >= N || y >= N || e < 0)
         return 0;
     uint32_t i;
-    if (!kmap_get(&b->lmap, pack2((uint64_t)x, (uint64_t)y), &i))
+    if (!qtm_kmap_get(&b->lmap, pack2((uint64_t)x, (uint64_t)y), &i))
         return 0;
     return !b->leaf[i].dead && b->leaf[i].e == e;
 }
@@ -325,7 +219,7 @@ static qtm_status emit_checked(abuild *b, const uint32_t *id, const int (*tri)[3
 static int named_vertex(abuild *b, uint64_t nx, uint64_t ny, double X, double Y, uint32_t *id)
 {
     int found;
-    kentry *slot = kmap_slot(&b->vmap, pack2(nx, ny), &found);
+    qtm_kentry *slot = qtm_kmap_slot(&b->vmap, pack2(nx, ny), &found);
     if (!slot)
         return -1;
     if (found) {
@@ -462,7 +356,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
         key_position(t->key[i], &px, &py);
         uint64_t nx = 12 * l->x + s * (uint64_t)px, ny = 12 * l->y + s * (uint64_t)py;
         int found;
-        kentry *slot = kmap_slot(&b->vmap, pack2(nx, ny), &found);
+        qtm_kentry *slot = qtm_kmap_slot(&b->vmap, pack2(nx, ny), &found);
         if (!slot)
             return nomem(b);
         if (found) {
@@ -528,8 +422,8 @@ static int add_tree_leaf(void *user, qtm_walk *w, int L, qtm_key k)
 static void abuild_free(abuild *b)
 {
     free(b->leaf);
-    kmap_free(&b->lmap);
-    kmap_free(&b->vmap);
+    qtm_kmap_free(&b->lmap);
+    qtm_kmap_free(&b->vmap);
     free(b->tiles);
     b->tiles = NULL;
 }
@@ -567,7 +461,7 @@ typedef struct astream {
     size_t nboxes, next_box;
     size_t done, nleaves;
     size_t sweep_at;   /* sweep the names when the map holds this many */
-    kentry *scratch;   /* the survivors of a sweep */
+    qtm_kentry *scratch;   /* the survivors of a sweep */
     size_t nscratch;
     qtm_status st;
 } astream;
@@ -632,7 +526,7 @@ static int block_fits_tree(const qtm_walk *w, int L, const uint64_t c[2])
 static int sweep_names(astream *as, qtm_key walked)
 {
     abuild *b = as->b;
-    kmap *m = &b->vmap;
+    qtm_kmap *m = &b->vmap;
     const uint64_t last = ((uint64_t)1 << b->V) - 1;
     if (as->nscratch < m->n) {
         free(as->scratch);
@@ -650,7 +544,7 @@ static int sweep_names(astream *as, qtm_key walked)
         qtm_key_decode(2, walked, w);
     size_t live = 0;
     for (size_t i = 0; i < m->cap && walked < total; i++) {
-        if (kentry_empty(&m->e[i]))
+        if (qtm_kentry_empty(&m->e[i]))
             continue;
         uint64_t cx = m->e[i].lo / 12, cy = m->e[i].hi / 12;
         cx = cx < last ? cx : last;
@@ -667,7 +561,7 @@ static int sweep_names(astream *as, qtm_key walked)
     while (cap < 2 * (as->sweep_at + 1))
         cap *= 2;
     if (cap != m->cap) { /* reused when the size stays: no fresh pages per sweep */
-        kentry *e = malloc(cap * sizeof *e);
+        qtm_kentry *e = malloc(cap * sizeof *e);
         if (!e)
             return -1;
         free(m->e);
@@ -678,7 +572,7 @@ static int sweep_names(astream *as, qtm_key walked)
         m->e[i].lo = m->e[i].hi = UINT64_MAX;
     m->n = 0;
     for (size_t i = 0; i < live; i++)
-        if (kmap_put(m, pack2(as->scratch[i].lo, as->scratch[i].hi), as->scratch[i].v))
+        if (qtm_kmap_put(m, pack2(as->scratch[i].lo, as->scratch[i].hi), as->scratch[i].v))
             return -1;
     return 0;
 }
@@ -1000,7 +894,7 @@ static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const
         return QTM_OK;
     }
     uint32_t i;
-    if (x0 < S[0] || x1 > S[2] || y0 < S[1] || y1 > S[3] || !kmap_get(&b->lmap, pack2(x0, y0), &i))
+    if (x0 < S[0] || x1 > S[2] || y0 < S[1] || y1 > S[3] || !qtm_kmap_get(&b->lmap, pack2(x0, y0), &i))
         return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: a tree leaf straddles a shifted block");
     b->leaf[i].dead = 1;
     return QTM_OK;
