@@ -470,29 +470,48 @@ typedef struct astream {
  * tree: b for a same-size leaf (or the root's boundary), a for a split neighbour whose
  * two children along the side are leaves, c when the neighbour's parent is a leaf; 0 if
  * none of these (the tree is not strongly balanced). */
-static char tree_label(const qtm_walk *w, int L, const uint64_t c[2], int side)
+static char tree_label(const qtm_walk *w, int L, qtm_key k, const uint64_t c[2], int side)
 {
-    static const int off[4][2] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}};
     static const unsigned near[4][2] = {{0, 1}, {0, 2}, {2, 3}, {1, 3}}; /* children along the side */
-    uint64_t N = (uint64_t)1 << L;
-    uint64_t nc[2] = {c[0] + (uint64_t)(int64_t)off[side][0], c[1] + (uint64_t)(int64_t)off[side][1]};
-    if (nc[0] >= N || nc[1] >= N) /* also catches -1, which wraps */
-        return 'b';
-    qtm_key nk = qtm_key_encode(2, nc);
+    const uint64_t last = ((uint64_t)1 << L) - 1;
+    const qtm_key one = qtm_key2_xunit(0);
+    qtm_key nk; /* the neighbour's key by Morton arithmetic: no encoding per side */
+    switch (side) {
+    case 0:
+        if (c[1] == last)
+            return 'b';
+        nk = qtm_key2_add_y(k, one << 1);
+        break;
+    case 1:
+        if (c[0] == last)
+            return 'b';
+        nk = qtm_key2_add_x(k, one);
+        break;
+    case 2:
+        if (c[1] == 0)
+            return 'b';
+        nk = qtm_key2_sub_y(k, one << 1);
+        break;
+    default:
+        if (c[0] == 0)
+            return 'b';
+        nk = qtm_key2_sub_x(k, one);
+        break;
+    }
     if (qtm_walk_is_split(w, L, nk))
         return qtm_walk_is_split(w, L + 1, qtm_key_child(2, nk, near[side][0])) ||
                        qtm_walk_is_split(w, L + 1, qtm_key_child(2, nk, near[side][1]))
                    ? 0
                    : 'a';
-    if ((nk >> 2) == (qtm_key_encode(2, c) >> 2) || qtm_walk_is_split(w, L - 1, nk >> 2))
+    if ((nk >> 2) == (k >> 2) || qtm_walk_is_split(w, L - 1, nk >> 2))
         return 'b'; /* a sibling, or its parent is split: a leaf of the same size */
     return L >= 2 && qtm_walk_is_split(w, L - 2, nk >> 4) ? 'c' : 0;
 }
 
-static qtm_status tree_labels(abuild *b, const qtm_walk *w, int L, const uint64_t c[2], char lab[4])
+static qtm_status tree_labels(abuild *b, const qtm_walk *w, int L, qtm_key k, const uint64_t c[2], char lab[4])
 {
     for (int side = 0; side < 4; side++) {
-        lab[side] = tree_label(w, L, c, side);
+        lab[side] = tree_label(w, L, k, c, side);
         if (!lab[side])
             return qtm__fail(b->ctx, QTM_ERR_INTERNAL,
                              "internal error: leaf (%llu, %llu) of level %d has no label on side %d (not strongly "
@@ -511,7 +530,7 @@ static int block_fits_tree(const qtm_walk *w, int L, const uint64_t c[2])
         uint64_t cq[2] = {c[0] + (uint64_t)(q & 1), c[1] + (uint64_t)(q >> 1)};
         qtm_key k = qtm_key_encode(2, cq);
         if (L < 1 || qtm_walk_is_split(w, L, k) || !qtm_walk_is_split(w, L - 1, k >> 2) ||
-            tree_label(w, L, cq, outer[q][0]) != 'b' || tree_label(w, L, cq, outer[q][1]) != 'b')
+            tree_label(w, L, k, cq, outer[q][0]) != 'b' || tree_label(w, L, k, cq, outer[q][1]) != 'b')
             return 0;
     }
     return 1;
@@ -607,7 +626,7 @@ static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
         }
     } else {
         char lab[4];
-        as->st = tree_labels(b, w, L, c, lab);
+        as->st = tree_labels(b, w, L, k, c, lab);
         if (as->st == QTM_OK) {
             aleaf l = {x, y, NO_POINT, (uint8_t)e, 0};
             as->st = emit_leaf(b, &l, lab);

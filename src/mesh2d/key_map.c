@@ -39,24 +39,6 @@ int qtm_kmap_rehash(qtm_kmap *m, size_t cap)
     return 0;
 }
 
-/* Inserts or overwrites. Returns 0 or -1 out of memory. */
-int qtm_kmap_put(qtm_kmap *m, qtm_key key, uint32_t val)
-{
-    if (2 * (m->n + 1) > m->cap && qtm_kmap_rehash(m, m->cap ? 2 * m->cap : 1024))
-        return -1;
-    uint64_t lo = (uint64_t)key, hi = (uint64_t)(key >> 64);
-    size_t j = kmap_hash(lo, hi) & (m->cap - 1);
-    while (!qtm_kentry_empty(&m->e[j]) && !(m->e[j].lo == lo && m->e[j].hi == hi))
-        j = (j + 1) & (m->cap - 1);
-    if (qtm_kentry_empty(&m->e[j])) {
-        m->e[j].lo = lo;
-        m->e[j].hi = hi;
-        m->n++;
-    }
-    m->e[j].v = val;
-    return 0;
-}
-
 /* The slot of key: found (*found = 1), or claimed for it (*found = 0; the caller sets
  * its value); one probe sequence for "look up, else insert".  NULL: out of memory. */
 qtm_kentry *qtm_kmap_slot(qtm_kmap *m, qtm_key key, int *found)
@@ -92,5 +74,15 @@ int qtm_kmap_get(const qtm_kmap *m, qtm_key key, uint32_t *val)
         }
         j = (j + 1) & (m->cap - 1);
     }
+    return 0;
+}
+
+int qtm_kmap_put(qtm_kmap *m, qtm_key key, uint32_t val)
+{
+    int found;
+    qtm_kentry *e = qtm_kmap_slot(m, key, &found);
+    if (!e)
+        return -1;
+    e->v = val;
     return 0;
 }
