@@ -27,16 +27,6 @@
 
 static const double PI = 3.14159265358979323846;
 
-typedef struct ksum {
-    double s, c;
-} ksum;
-static void kadd(ksum *k, double x)
-{
-    double t = k->s + x;
-    k->c += fabs(k->s) >= fabs(x) ? (k->s - t) + x : (x - t) + k->s;
-    k->s = t;
-}
-
 /* Strict convex hull corners, counterclockwise, by gift wrapping: O(n h). */
 static size_t gift_wrap(size_t n, const double *p, double *corner)
 {
@@ -73,34 +63,10 @@ static size_t gift_wrap(size_t n, const double *p, double *corner)
 /* Shoelace area of the polygon, translated to its first corner, error-free products. */
 static double poly_area(size_t h, const double *c)
 {
-    ksum k = {0, 0};
-    for (size_t i = 1; i + 1 < h; i++) {
-        double ux = c[2 * i] - c[0], uy = c[2 * i + 1] - c[1];
-        double vx = c[2 * i + 2] - c[0], vy = c[2 * i + 3] - c[1];
-        double p1 = ux * vy, p2 = uy * vx;
-        kadd(&k, p1);
-        kadd(&k, fma(ux, vy, -p1));
-        kadd(&k, -p2);
-        kadd(&k, -fma(uy, vx, -p2));
-    }
-    return 0.5 * (k.s + k.c);
-}
-
-/* Twice-compensated mesh area, each triangle translated to its first corner. */
-static double mesh_area(const qtm_mesh *m)
-{
-    ksum k = {0, 0};
-    for (size_t t = 0; t < m->ne; t++) {
-        const double *a = m->coords + 2 * (size_t)m->elems[3 * t], *b = m->coords + 2 * (size_t)m->elems[3 * t + 1],
-                     *c = m->coords + 2 * (size_t)m->elems[3 * t + 2];
-        double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-        double p1 = ux * vy, p2 = uy * vx;
-        kadd(&k, p1);
-        kadd(&k, fma(ux, vy, -p1));
-        kadd(&k, -p2);
-        kadd(&k, -fma(uy, vx, -p2));
-    }
-    return 0.5 * (k.s + k.c);
+    tma_ksum k = {0, 0};
+    for (size_t i = 1; i + 1 < h; i++)
+        tma_kadd_cross(&k, c[2 * i] - c[0], c[2 * i + 1] - c[1], c[2 * i + 2] - c[0], c[2 * i + 3] - c[1]);
+    return 0.5 * tma_ksum_value(&k);
 }
 
 static int cmp_u64(const void *a, const void *b)
@@ -230,7 +196,7 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
             k++;
         }
     }
-    double want = poly_area(h, c), got = mesh_area(m), beta = 180;
+    double want = poly_area(h, c), got = tma_area_sum(m), beta = 180;
     for (size_t i = 0; i < h; i++) {
         const double *P = c + 2 * ((i + h - 1) % h), *C = c + 2 * i, *N = c + 2 * ((i + 1) % h);
         double ax = P[0] - C[0], ay = P[1] - C[1], bx = N[0] - C[0], by = N[1] - C[1];
@@ -274,7 +240,7 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
     }
     qsort(bk, m->nedges, sizeof *bk, cmp_u64);
     uint32_t *bdeg = calloc(m->nv, sizeof *bdeg);
-    ksum perim = {0, 0}, blen = {0, 0}, dev = {0, 0};
+    tma_ksum perim = {0, 0}, blen = {0, 0}, dev = {0, 0};
     for (size_t i = 0; i < 3 * m->ne;) {
         size_t j = i;
         while (j < 3 * m->ne && ek[j] == ek[i])
@@ -292,13 +258,13 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
             for (size_t e = 0; e < h && !found; e++)
                 found = on_edge(h, c, A, e, &da) && on_edge(h, c, B, e, &db);
             offedge += !found;
-            kadd(&blen, len);
-            kadd(&dev, 0.5 * len * (da + db));
+            tma_kadd(&blen, len);
+            tma_kadd(&dev, 0.5 * len * (da + db));
         }
         i = j;
     }
     for (size_t e = 0; e < h; e++)
-        kadd(&perim, hypot(c[2 * ((e + 1) % h)] - c[2 * e], c[2 * ((e + 1) % h) + 1] - c[2 * e + 1]));
+        tma_kadd(&perim, hypot(c[2 * ((e + 1) % h)] - c[2 * e], c[2 * ((e + 1) % h) + 1] - c[2 * e + 1]));
     size_t on_bd = 0, bd_missing = 0;
     for (size_t v = 0; v < nd; v++) {
         int on = 0;
@@ -307,12 +273,12 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
         on_bd += on;
         bd_missing += on && bdeg[v] != 2;
     }
-    double P = perim.s + perim.c, L = blen.s + blen.c;
+    double P = tma_ksum_value(&perim), L = tma_ksum_value(&blen);
     /* Steiner vertices on slanted domain edges are rounded to doubles: the boundary
      * chain then bounds a little more or less than the domain, at most the strips
      * between each boundary edge and its domain edge (zero on axis-parallel edges and
      * small coordinates; 3e-11 relative at 1e12 with a spread of 1e5) */
-    double strips = dev.s + dev.c;
+    double strips = tma_ksum_value(&dev);
     CHECK(fabs(got - want) <= 1e-12 * want + strips, "%s %s: area %.17g, domain %.17g (rel %.3g, strips %.3g)", name,
           dn, got, want, fabs(got - want) / want, strips / want);
     CHECK(nb == m->nedges && nbad == 0, "%s %s: %zu boundary edges, %zu listed, %zu unlisted", name, dn, nb,

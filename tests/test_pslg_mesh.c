@@ -21,11 +21,9 @@ static void run_input(const char *file, qtm_context *ctx, qtm_input *in, qtm_sta
 
 static void run_case(const char *dir, const char *file, qtm_status expect, const char *msg_part)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir, file);
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
-    qtm_status st = qtm_io_read_poly(ctx, path, &in);
+    qtm_status st = tpc_read_poly(ctx, dir, file, &in);
     CHECK(st == QTM_OK, "%s: read: %s", file, qtm_context_message(ctx));
     if (st != QTM_OK) {
         qtm_context_free(ctx);

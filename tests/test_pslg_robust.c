@@ -47,11 +47,9 @@ static int mesh_and_check(const char *name, qtm_context *ctx, qtm_input *in, int
 
 static void file_case(const char *dir, const char *file)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir, file);
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
-    qtm_status st = qtm_io_read_poly(ctx, path, &in);
+    qtm_status st = tpc_read_poly(ctx, dir, file, &in);
     CHECK(st == QTM_OK, "%s: read: %s", file, qtm_context_message(ctx));
     if (st == QTM_OK)
         mesh_and_check(file, ctx, in, 1);
@@ -142,14 +140,7 @@ static int near_dup_stars(uint64_t seed, int count)
         int n = 8 + (int)(test_urand_state(&rs) * 23);
         double ang[31], pts[4 * 31];
         uint32_t seg[4 * 31];
-        for (int i = 0; i < n; i++)
-            ang[i] = test_urand_state(&rs) * 2 * 3.14159265358979323846;
-        for (int i = 1; i < n; i++)
-            for (int j = i; j > 0 && ang[j] < ang[j - 1]; j--) {
-                double t = ang[j];
-                ang[j] = ang[j - 1];
-                ang[j - 1] = t;
-            }
+        tpc_sorted_angles(&rs, n, ang);
         int m = 0;
         for (int i = 0; i < n; i++) {
             double r = 0.5 + 0.5 * test_urand_state(&rs);

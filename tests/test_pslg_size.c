@@ -92,11 +92,9 @@ static tpc_stats run(const char *name, qtm_input *in, double H, int covers_box, 
 
 static qtm_input *read_poly(const char *dir, const char *file)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir, file);
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
-    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_OK, "%s: read: %s", file, qtm_context_message(ctx));
+    CHECK(tpc_read_poly(ctx, dir, file, &in) == QTM_OK, "%s: read: %s", file, qtm_context_message(ctx));
     qtm_context_free(ctx);
     return in;
 }

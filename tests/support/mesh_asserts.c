@@ -67,20 +67,33 @@ tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, con
     return r;
 }
 
+void tma_kadd(tma_ksum *k, double x)
+{
+    double t = k->s + x;
+    k->c += fabs(k->s) >= fabs(x) ? (k->s - t) + x : (x - t) + k->s;
+    k->s = t;
+}
+
+void tma_kadd_cross(tma_ksum *k, double ux, double uy, double vx, double vy)
+{
+    double p1 = ux * vy, p2 = uy * vx;
+    tma_kadd(k, p1);
+    tma_kadd(k, fma(ux, vy, -p1));
+    tma_kadd(k, -p2);
+    tma_kadd(k, -fma(uy, vx, -p2));
+}
+
 double tma_area_sum(const qtm_mesh *m)
 {
     const double *v = qtm_mesh_vertices(m);
     const uint32_t *e = qtm_mesh_elements(m);
     size_t nt = qtm_mesh_num_elements(m);
-    double sum = 0.0, comp = 0.0;
+    tma_ksum k = {0, 0};
     for (size_t t = 0; t < nt; t++) {
         const double *a = &v[2 * e[3 * t]], *b = &v[2 * e[3 * t + 1]], *c = &v[2 * e[3 * t + 2]];
-        double ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-        double s2 = sum + ar;
-        comp += fabs(sum) >= fabs(ar) ? (sum - s2) + ar : (ar - s2) + sum;
-        sum = s2;
+        tma_kadd_cross(&k, b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]);
     }
-    return sum + comp;
+    return 0.5 * tma_ksum_value(&k);
 }
 
 double tma_bbox_area(const qtm_mesh *m)

@@ -26,8 +26,18 @@ typedef struct tma_result {
  * relative, and aspect ratio <= aspect_bound. Prints one line. */
 tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, const qtm_options *opt,
                               double aspect_bound);
-/* Sum of the signed triangle areas, Neumaier-compensated (naive summation of ~1e6
- * terms of very different sizes loses more than 1e-12). */
+/* A Neumaier-compensated sum (naive summation of ~1e6 terms of very different sizes
+ * loses more than 1e-12). */
+typedef struct tma_ksum {
+    double s, c;
+} tma_ksum;
+void tma_kadd(tma_ksum *k, double x);
+/* Adds ux * vy - uy * vx with error-free products (fma): twice the area of the
+ * triangle spanned by u and v, with no rounding in the products. */
+void tma_kadd_cross(tma_ksum *k, double ux, double uy, double vx, double vy);
+static inline double tma_ksum_value(const tma_ksum *k) { return k->s + k->c; }
+/* Sum of the signed triangle areas, each triangle translated to its first corner,
+ * products error-free, compensated sum. */
 double tma_area_sum(const qtm_mesh *m);
 /* Area of the bounding box of the mesh's vertices (the root box for point meshes). */
 double tma_bbox_area(const qtm_mesh *m);

@@ -1,8 +1,10 @@
 /* Shared checks for meshes of polygonal domains: see pslg_checks.h. */
 #include "pslg_checks.h"
+#include "mesh_asserts.h"
 #include "core.h"
 #include "check/mesh_check.h"
 #include "geom/tri_quality.h"
+#include "io/poly_reader.h"
 #include "pslg/pslg.h"
 #include "test_check.h"
 #include <math.h>
@@ -10,19 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
-typedef struct ksum {
-    double s, c;
-} ksum;
-static void kadd(ksum *k, double x)
-{
-    double t = k->s + x;
-    if (fabs(k->s) >= fabs(x))
-        k->c += (k->s - t) + x;
-    else
-        k->c += (x - t) + k->s;
-    k->s = t;
-}
 
 typedef struct adj {
     uint32_t *start, *nb;
@@ -144,7 +133,7 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
           rep.overlap, rep.num_missing_input, rep.num_duplicate_vertices);
     CHECK(rep.num_missing_input == 0, "%s: %zu input vertices missing", name, rep.num_missing_input);
     check_chains(name, in, m);
-    ksum area = {0, 0};
+    tma_ksum area = {0, 0};
     size_t outside = 0;
     double beta = g->min_angle_domain;
     const double pi = 3.14159265358979323846;
@@ -158,28 +147,13 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
         if (qtm_pslg_in_domain(g, cen) != 1)
             outside++;
         /* twice the area with error-free products, translated to a */
-        double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-        double p1 = ux * vy, p2 = uy * vx;
-        kadd(&area, p1);
-        kadd(&area, fma(ux, vy, -p1));
-        kadd(&area, -p2);
-        kadd(&area, -fma(uy, vx, -p2));
+        tma_kadd_cross(&area, b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]);
         double ang[3];
         qtm_tri_angles(a, b, c, ang);
         worst_angle = fmin(worst_angle, fmin(ang[0], fmin(ang[1], ang[2])));
         worst_aspect = fmax(worst_aspect, qtm_tri_aspect(a, b, c));
     }
-    double A = 0.5 * (area.s + area.c), want = g->domain_area;
-    if (covers_box) {
-        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-        for (size_t v = 0; v < m->nv; v++) {
-            x0 = fmin(x0, m->coords[2 * v]);
-            x1 = fmax(x1, m->coords[2 * v]);
-            y0 = fmin(y0, m->coords[2 * v + 1]);
-            y1 = fmax(y1, m->coords[2 * v + 1]);
-        }
-        want = (x1 - x0) * (y1 - y0);
-    }
+    double A = 0.5 * tma_ksum_value(&area), want = covers_box ? tma_bbox_area(m) : g->domain_area;
     CHECK(outside == 0, "%s: %zu triangles outside the domain", name, outside);
     CHECK(fabs(A - want) <= 1e-12 * want, "%s: area %.17g, domain %.17g", name, A, want);
     CHECK(worst_angle >= angmin - 1e-9, "%s: min angle %.6g < %.6g", name, worst_angle, angmin);
@@ -236,14 +210,8 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
     return f;
 }
 
-qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int random_hole, int *nv)
+void tpc_sorted_angles(uint64_t *rs, int n, double *ang)
 {
-    int n = 10 + (int)(test_urand_state(rs) * nspread);
-    double *pts = malloc(2 * (size_t)(n + 4) * sizeof *pts), *ang = malloc((size_t)n * sizeof *ang);
-    uint32_t *seg = malloc(2 * (size_t)(n + 4) * sizeof *seg);
-    qtm_input *in = NULL;
-    if (!pts || !ang || !seg)
-        goto done;
     for (int i = 0; i < n; i++)
         ang[i] = test_urand_state(rs) * 2 * 3.14159265358979323846;
     for (int i = 1; i < n; i++) /* insertion sort */
@@ -252,6 +220,24 @@ qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int rand
             ang[j] = ang[j - 1];
             ang[j - 1] = t;
         }
+}
+
+qtm_status tpc_read_poly(qtm_context *ctx, const char *dir, const char *file, qtm_input **in)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    return qtm_io_read_poly(ctx, path, in);
+}
+
+qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int random_hole, int *nv)
+{
+    int n = 10 + (int)(test_urand_state(rs) * nspread);
+    double *pts = malloc(2 * (size_t)(n + 4) * sizeof *pts), *ang = malloc((size_t)n * sizeof *ang);
+    uint32_t *seg = malloc(2 * (size_t)(n + 4) * sizeof *seg);
+    qtm_input *in = NULL;
+    if (!pts || !ang || !seg)
+        goto done;
+    tpc_sorted_angles(rs, n, ang);
     for (int i = 0; i < n; i++) {
         double r = 0.5 + 0.5 * test_urand_state(rs);
         pts[2 * i] = r * cos(ang[i]);

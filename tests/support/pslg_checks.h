@@ -36,4 +36,11 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
  * half-side 0.05 at the origin. Draws from *rs; *nv gets the polygon's vertex count.
  * NULL when the input cannot be built (out of memory). */
 qtm_input *tpc_random_star(qtm_context *ctx, uint64_t *rs, int nspread, int random_hole, int *nv);
+
+/* n random angles in [0, 2 pi), drawn from *rs, sorted increasing (the vertices of a
+ * random star-shaped polygon). */
+void tpc_sorted_angles(uint64_t *rs, int n, double *ang);
+
+/* Reads DIR/FILE (a .poly) into *in with ctx; the reader's status (its message in ctx). */
+qtm_status tpc_read_poly(qtm_context *ctx, const char *dir, const char *file, qtm_input **in);
 #endif
