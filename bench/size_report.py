@@ -154,6 +154,13 @@ def mode_name(tag):
 DOMAIN = {"bbox": "bounding box", "square": "bounding square", "pslg": "PSLG"}
 
 
+def mesh_cells(r, n):
+    """Triangles, per input vertex, min angle, max aspect and CPU of run r (or why not)."""
+    if r and r.ok:
+        return [num(r.triangles), num(per(r.triangles, n)), num(r.quality("min_angle_deg")),
+                num(r.quality("max_aspect"), 3), secs(r.cpu)]
+    return [r.failure() if r else "not run", "-", "-", "-", "-"]
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: size_report.py OUT")
@@ -196,17 +203,9 @@ def main():
             n = int(meta["n"])
             q, qc = runs.get("aspect"), runs.get("aspect_coarsen")
             row = [name, num(n)]
-            if q and q.ok:
-                row += [num(q.triangles), num(per(q.triangles, n)), num(q.quality("min_angle_deg")),
-                        num(q.quality("max_aspect"), 3), secs(q.cpu)]
-            else:
-                row += [q.failure() if q else "not run", "-", "-", "-", "-"]
+            row += mesh_cells(q, n)
             row.append(num(qc.triangles) if qc and qc.ok else (qc.failure() if qc else "-"))
-            if cg.ok:
-                row += [num(cg.triangles), num(per(cg.triangles, n)), num(cg.quality("min_angle_deg")),
-                        num(cg.quality("max_aspect"), 3), secs(cg.cpu)]
-            else:
-                row += [cg.failure(), "-", "-", "-", "-"]
+            row += mesh_cells(cg, n)
             row.append(num(ratio(q.triangles if q and q.ok else None,
                                  cg.triangles if cg.ok else None), 1))
             row += [q.verdict() if q else "-", cg.verdict()]
