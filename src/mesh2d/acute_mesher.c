@@ -1215,7 +1215,8 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         free(scaled);
         return nomem(b);
     }
-    int brc = build_templates(am->T);
+    /* the shifted templates serve only the grid shifting of the tests */
+    int brc = am->force_k >= 0 ? build_templates(am->T) : 0;
     if (brc) {
         free(nn2);
         free(scaled);
