@@ -47,6 +47,7 @@ typedef struct abuild {
     int V;             /* lattice level: unit = side / 2^V */
     double origin[2];
     double side;
+    double unit;       /* lattice unit, side / 2^V (set by emit_stream / emit_all) */
     aleaf *leaf;
     size_t nleaf, capleaf;
     qtm_kmap lmap;         /* corner -> leaf index */
@@ -148,7 +149,7 @@ static char side_label(const abuild *b, const aleaf *l, int side)
 
 static double lattice_coord(const abuild *b, int a, double X)
 {
-    return b->origin[a] + X * ldexp(b->side, -b->V);
+    return b->origin[a] + X * b->unit;
 }
 
 static int new_vertex(abuild *b, double x, double y, uint32_t *id)
@@ -251,7 +252,7 @@ static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_
                          (unsigned long)point + 1);
     uint32_t id[QTM_ACUTE_BLOCK_MAX_VERTS];
     for (int i = 0; i < t.nv; i++) {
-        double X = (double)x0 + ldexp(2.0 * t.v[i][0], e), Y = (double)y0 + ldexp(2.0 * t.v[i][1], e);
+        double X = (double)x0 + 2.0 * t.v[i][0] * (double)s, Y = (double)y0 + 2.0 * t.v[i][1] * (double)s;
         if (i == t.point_vertex) {
             /* the input point replaces the vertex: check it is within its cell */
             for (int a = 0; a < 2; a++) {
@@ -331,6 +332,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
     }
     const qtm_acute_tile_inst *t = tp;
     const uint64_t s = (uint64_t)1 << l->e;
+    const double sd = (double)s; /* products by a power of two are exact: as ldexp */
     uint32_t id[QTM_ACUTE_MAX_VERTS];
     for (int i = 0; i < t->nv; i++) {
         if (i == t->point_vertex) {
@@ -347,7 +349,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
             continue;
         }
         if (i >= t->nb) { /* interior Steiner vertex of this tile */
-            double X = (double)l->x + ldexp(t->v[i][0], l->e), Y = (double)l->y + ldexp(t->v[i][1], l->e);
+            double X = (double)l->x + t->v[i][0] * sd, Y = (double)l->y + t->v[i][1] * sd;
             if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
                 return nomem(b);
             continue;
@@ -368,8 +370,8 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
             X = (double)(l->x + s * (uint64_t)(px / 12));
             Y = (double)(l->y + s * (uint64_t)(py / 12));
         } else {
-            X = (double)l->x + ldexp(t->v[i][0], l->e);
-            Y = (double)l->y + ldexp(t->v[i][1], l->e);
+            X = (double)l->x + t->v[i][0] * sd;
+            Y = (double)l->y + t->v[i][1] * sd;
         }
         if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
             return nomem(b);
@@ -384,6 +386,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
 static qtm_status emit_all(abuild *b)
 {
     size_t done = 0;
+    b->unit = ldexp(b->side, -b->V);
     for (size_t i = 0; i < b->nleaf; i++) {
         if (b->leaf[i].dead)
             continue;
@@ -653,6 +656,7 @@ static qtm_status emit_stream(abuild *b, const qtm_tree *t, astream *as)
     as->b = b;
     as->st = QTM_OK;
     as->sweep_at = SWEEP_MIN;
+    b->unit = ldexp(b->side, -b->V);
     as->nleaves = qtm_tree_num_leaves(t);
     qtm_tree_walk_leaves(t, stream_leaf, as);
     free(as->scratch);
