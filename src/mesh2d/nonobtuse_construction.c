@@ -110,6 +110,16 @@ static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
     return qtm_key_encode(2, X);
 }
 
+static void add_claim(claim *cl, qtm_key anchor, size_t point, int role, int side, int L, int used)
+{
+    set_anchor(cl, anchor);
+    cl->point = (uint32_t)point;
+    cl->role = (uint8_t)role;
+    cl->side = (uint8_t)side;
+    cl->level = (uint8_t)L;
+    cl->anchor_used = (uint8_t)used;
+}
+
 qtm_status qtm__pm_build_claims(mesher *s)
 {
     size_t total = 0;
@@ -127,30 +137,17 @@ qtm_status qtm__pm_build_claims(mesher *s)
         int coarse = qtm__pm_place(s, i, L, y, c);
         if (coarse < 0)
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no construction", i + 1);
-        if (coarse) { /* G is cells y-1 .. y per axis */
-            for (int j = 0; j < 2; j++)
-                for (int a = 0; a < 2; a++) {
-                    claim *cl = &s->claims[k++];
-                    set_anchor(cl, cell_anchor(s, L, y[0] - 1 + a, y[1] - 1 + j));
-                    cl->point = (uint32_t)i;
-                    cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
-                    cl->side = 0;
-                    cl->level = (uint8_t)L;
-                    cl->anchor_used = a == 0 || j == 0; /* not y, G's centre */
-                }
+        /* G: cells y-r .. y+r-1 per axis (r = 1 coarse, 2 shifted), the four
+         * surrounding boxes of side r cells around y; the anchors used are those boxes'
+         * lower-left cells, except the one at y, G's centre */
+        const int r = coarse ? 1 : 2;
+        for (int j = 0; j < 2 * r; j++)
+            for (int a = 0; a < 2 * r; a++)
+                add_claim(&s->claims[k++], cell_anchor(s, L, y[0] - r + a, y[1] - r + j), i,
+                          (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET, 0, L,
+                          a % r == 0 && j % r == 0 && !(a == r && j == r));
+        if (coarse)
             continue;
-        }
-        /* G: cells y-2 .. y+1 per axis. */
-        for (int j = 0; j < 4; j++)
-            for (int a = 0; a < 4; a++) {
-                claim *cl = &s->claims[k++];
-                set_anchor(cl, cell_anchor(s, L, y[0] - 2 + a, y[1] - 2 + j));
-                cl->point = (uint32_t)i;
-                cl->role = (a == 0 && j == 0) ? CLAIM_GADGET : CLAIM_QUIET;
-                cl->side = 0;
-                cl->level = (uint8_t)L;
-                cl->anchor_used = (a == 0 && j == 0) || (a == 2 && j == 0) || (a == 0 && j == 2);
-            }
         /* The ring: for each side of G four cells, merged in pairs. */
         for (int side = 0; side < 4; side++)
             for (int t = 0; t < 4; t++) {
@@ -162,13 +159,8 @@ qtm_status qtm__pm_build_claims(mesher *s)
                 case 2: cx = y[0] - 2 + t; cy = y[1] + 2; used = (t % 2) == 0; break; /* on G's top side */
                 default: cx = y[0] - 3; cy = y[1] - 2 + t; used = 1; break;
                 }
-                claim *cl = &s->claims[k++];
-                set_anchor(cl, cell_anchor(s, L, cx, cy));
-                cl->point = (uint32_t)i;
-                cl->role = (t % 2) == 0 ? CLAIM_RECT : CLAIM_QUIET;
-                cl->side = (uint8_t)side;
-                cl->level = (uint8_t)L;
-                cl->anchor_used = (uint8_t)used;
+                add_claim(&s->claims[k++], cell_anchor(s, L, cx, cy), i, (t % 2) == 0 ? CLAIM_RECT : CLAIM_QUIET,
+                          side, L, used);
             }
     }
     s->nclaims = k;
