@@ -39,11 +39,20 @@ typedef struct wedge {
 
 static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
 
-static int on_leg(const double *P, const double *Q, const double *R, double *tt_out)
+/* How far off the leg P -> Q (relative to its length squared) a point on it may be:
+ * leg points are rounded to doubles, a few ulps of the coordinates off the line, more
+ * than 1e-12 of a leg shorter than ~1e-4 (near-duplicates). */
+static double leg_tol(const double *P, const double *Q)
 {
     double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
     double mag = fmax(fmax(fabs(P[0]), fabs(P[1])), fmax(fabs(Q[0]), fabs(Q[1])));
-    double tol = 1e-12 + 8 * 0x1p-52 * mag / sqrt(len2);
+    return 1e-12 + 8 * 0x1p-52 * mag / sqrt(len2);
+}
+
+/* Whether R lies on the line P -> Q within tol (leg_tol); *tt_out: its parameter. */
+static int on_leg(const double *P, const double *Q, const double *R, double tol, double *tt_out)
+{
+    double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
     *tt_out = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
     return fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2 <= tol;
 }
@@ -75,9 +84,10 @@ static qtm_status iface_corner(qtm_context *ctx, const qtm_mesh *m, uint32_t ape
     double *tl = malloc(2 * (m->nv + 1) * sizeof *tl);
     if (!tl)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+    const double tol = leg_tol(P, Q);
     for (size_t i = 0; i < m->nv; i++) {
         double t;
-        if (on_leg(P, Q, m->coords + 2 * i, &t) && t > 1e-12 && t < 1 - 1e-12) {
+        if (on_leg(P, Q, m->coords + 2 * i, tol, &t) && t > 1e-12 && t < 1 - 1e-12) {
             tl[2 * nl] = t;
             tl[2 * nl + 1] = (double)i;
             nl++;
@@ -513,11 +523,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         uint32_t segi[2] = {W[w].sa, W[w].sb};
         for (int L = 0; L < 2 && st == QTM_OK; L++) {
             const double *P = m->coords + 2 * (size_t)apex, *Q = m->coords + 2 * (size_t)legs[L];
-            double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
-            /* leg points are rounded to doubles: a few ulps of the coordinates off the
-             * line, more than 1e-12 of a leg shorter than ~1e-4 (near-duplicates) */
-            double mag = fmax(fmax(fabs(P[0]), fabs(P[1])), fmax(fabs(Q[0]), fabs(Q[1])));
-            double tol = 1e-12 + 8 * 0x1p-52 * mag / sqrt(len2);
+            const double tol = leg_tol(P, Q);
             /* the vertices on this leg: scan the corner's triangles (the last ones) */
             for (size_t t = 0; t < m->ne; t++) {
                 for (int e = 0; e < 3; e++) {
@@ -525,10 +531,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                     int onl = 1;
                     uint32_t xy[2] = {x, y};
                     for (int k = 0; k < 2; k++) {
-                        const double *R = m->coords + 2 * (size_t)xy[k];
-                        double tt = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
-                        double off = fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2;
-                        if (!(tt >= -1e-12 && tt <= 1 + 1e-12 && off <= tol))
+                        double tt;
+                        if (!on_leg(P, Q, m->coords + 2 * (size_t)xy[k], tol, &tt) ||
+                            !(tt >= -1e-12 && tt <= 1 + 1e-12))
                             onl = 0;
                     }
                     if (!onl)
