@@ -1204,10 +1204,12 @@ static qtm_status warp(pm *s)
             return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
         }
         double side = qtm_root_box_side(&s->root, f->L);
+        unsigned char mid[8]; /* vid[k] is the midpoint of a split side (leaf_grid's order) */
+        for (int p = 0, k = 0; p < 8; p++)
+            if (!(p & 1) || (f->mask & (1 << (p >> 1))))
+                mid[k++] = (unsigned char)(p & 1);
         for (int k = 0; k < n; k++) {
-            const vstate *gp = &s->vs[vid[(k + n - 1) % n]], *gm = &s->vs[vid[k]], *gq = &s->vs[vid[(k + 1) % n]];
-            if (fabs(gp->ox - gm->ox) + fabs(gp->oy - gm->oy) < 0.75 * side &&
-                fabs(gq->ox - gm->ox) + fabs(gq->oy - gm->oy) < 0.75 * side) { /* vid[k] is a midpoint */
+            if (mid[k]) {
                 if (ntr == trcap) {
                     size_t nc = trcap ? 2 * trcap : 1024;
                     sside *p = realloc(tr, nc * sizeof *p);
@@ -1240,8 +1242,7 @@ static qtm_status warp(pm *s)
                 }
                 es[nes].a = vid[k];
                 es[nes].b = vid[(k + 1) % n];
-                const vstate *ga = &s->vs[vid[k]], *gb = &s->vs[vid[(k + 1) % n]];
-                es[nes].half = fabs(ga->ox - gb->ox) + fabs(ga->oy - gb->oy) < 0.75 * side;
+                es[nes].half = mid[k] | mid[(k + 1) % n];
                 es[nes++].s = s->cand[c];
             }
     }
