@@ -116,6 +116,18 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     return QTM_OK;
 }
 
+/* Gives mesh m (of the deduplicated points) dedupe's map from the in->n input points
+ * to its vertices, and reports the merged duplicates. */
+static void attach_map(qtm_context *ctx, qtm_mesh *m, const qtm_input *in, uint32_t *map, size_t ndup)
+{
+    free(m->input_map);
+    m->input_map = map;
+    m->n_input_raw = in->n;
+    m->n_dup = ndup;
+    if (ndup)
+        qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
+}
+
 /* The polygon mesher (Theorems 6-8) for .poly input and --domain box|hull alike; the
  * coarsening pass does not handle segment edges yet, so --coarsen is reported as not
  * applied rather than ignored. */
@@ -160,13 +172,8 @@ static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_o
         free(map);
         return st;
     }
-    free(m->input_map);
-    m->input_map = map;
+    attach_map(ctx, m, in, map, ndup);
     m->n_input = nu;
-    m->n_input_raw = in->n;
-    m->n_dup = ndup;
-    if (ndup)
-        qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
     *out = m;
     return QTM_OK;
 }
@@ -237,11 +244,7 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         free(map);
         return st;
     }
-    m->input_map = map;
-    m->n_input_raw = in->n;
-    m->n_dup = ndup;
-    if (ndup)
-        qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
+    attach_map(ctx, m, in, map, ndup);
     *out = m;
     return QTM_OK;
 }
