@@ -33,17 +33,11 @@
 
 #define SEP2 (s->sep2)   /* C1/C3: nearest foreign > 2 sqrt(2) l (8), or more on the retry */
 #define MAX_CAND 64      /* segments near one leaf */
-#define MAX_PV 64
+#define MAX_PV 64        /* vertices of one leaf polygon */
 #ifndef FAR_MOVE
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
-#endif        /* vertices of one leaf polygon */
+#endif
 #define QTM_ERR_SIZE_RETRY ((qtm_status)101) /* internal: split the missed leaves, redo */
-#ifndef MID_3B
-#define MID_3B 1
-#endif
-#ifndef MID_IN
-#define MID_IN 0.5
-#endif
 #define TAG_FREE (-1)
 #define TAG_INPUT (-2)
 
@@ -1111,10 +1105,12 @@ static void split_side_rule(pm *s, const edge_seg *es, size_t nes)
 
 /* Paper Sec. 5.1 warping rule 3(a): when both corners of a split side moved onto one
  * segment, the midpoint moves onto it too, perpendicular to the side as in the paper's
- * step 2 (vertically for slopes in [-1, 1] on a horizontal side). Left where it is, the
+ * step 2 (vertically for slopes in [-1, 1] on a horizontal side); so it does, by 3(b),
+ * onto a corner's segment that properly crosses the half between that corner and the
+ * midpoint (the move split_side_rule leaves out: across the box). Left where it is, the
  * midpoint makes a sliver with the two corners when the segment passes close to it.
- * Only a short move (at most a quarter of the leaf's side: within the near half of the
- * small boxes' common side) is made, so no face folds. */
+ * Only a short move (into the leaf at most half its side, outward at most a quarter:
+ * within the near half of the small boxes' common side) is made, so no face folds. */
 static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
 {
     for (size_t i = 0; i < ntr; i++) {
@@ -1126,7 +1122,7 @@ static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
             e = c1->tag; /* 3(a) */
         for (int k = 0; k < 2 && e < 0; k++) { /* 3(b) across the box: a crossed half */
             const vstate *c = k ? c2 : c1;
-            if (c->tag < 0 || !MID_3B)
+            if (c->tag < 0)
                 continue;
             double P[2] = {c->ox, c->oy}, Q[2] = {m->ox, m->oy};
             if (qtm_pred_segments(P, Q, seg_a(s, (uint32_t)c->tag), seg_b(s, (uint32_t)c->tag)) == QTM_SEGX_PROPER)
@@ -1152,7 +1148,7 @@ static void midpoint_rule(pm *s, const sside *tr, size_t ntr)
          * between the side and the segment's piece in the leaf; outward it moves along
          * the small boxes' common side (h/2) and stays in its near half */
         double in = -(c2->oy - c1->oy) * (x - m->ox) + (c2->ox - c1->ox) * (y - m->oy);
-        double lim = in > 0 ? MID_IN * tr[i].h : 0.25 * tr[i].h;
+        double lim = (in > 0 ? 0.5 : 0.25) * tr[i].h;
         if (!(t > 0 && t < 1) || !(fabs(x - m->ox) + fabs(y - m->oy) <= lim))
             continue;
         m->tag = e;
