@@ -99,7 +99,7 @@ typedef struct pm {
     qtm_context *ctx;
     const qtm_input *in;
     const qtm_options *opt;
-    qtm_pslg *g;
+    const qtm_pslg *g;
     size_t nu;             /* unique points */
     double *upts;
     uint32_t *canon_u;     /* raw point -> unique index */
@@ -2066,10 +2066,12 @@ static qtm_status run(pm *s)
     return QTM_OK;
 }
 
-/* One construction; the size retry's boxes to split: forced[0 .. nforced-1]; on
- * QTM_ERR_SIZE_RETRY *miss (malloc'ed) lists the leaves that missed the size field. */
-static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
-                            const sbox *forced, size_t nforced, sbox **miss, size_t *nmiss, qtm_mesh **out)
+/* One construction on the PSLG g of in; the size retry's boxes to split: forced[0 ..
+ * nforced-1]; on QTM_ERR_SIZE_RETRY *miss (malloc'ed) lists the leaves that missed the
+ * size field. */
+static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_pslg *g, const qtm_options *opt,
+                            double sep2, const sbox *forced, size_t nforced, sbox **miss, size_t *nmiss,
+                            qtm_mesh **out)
 {
     pm s;
     memset(&s, 0, sizeof s);
@@ -2079,25 +2081,15 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_opt
     s.ctx = ctx;
     s.in = in;
     s.opt = opt;
+    s.g = g;
     *out = NULL;
-    /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
-     * hole or region points are constraints in a point set: the mesh covers the root
-     * box. Anything enclosing a face is a polygonal domain (Triangle -p). */
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
-    qtm_status st = qtm_pslg_build(ctx, in, 0, &s.g);
-    if (st == QTM_OK && (s.g->nfaces > 1 || in->nhole || in->nregion)) {
-        qtm_pslg_free(s.g);
-        s.g = NULL;
-        st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &s.g);
-    }
-    if (st == QTM_OK)
-        st = run(&s);
+    qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
         qtm__warn(ctx, "%zu isolated vertices outside the domain are not in any triangle", s.g->n_isolated_outside);
     if (st == QTM_OK && s.m->n_dup)
         qtm__warn(ctx, "merged %zu duplicate point%s", s.m->n_dup, s.m->n_dup == 1 ? "" : "s");
-    qtm_pslg_free(s.g);
     free(s.canon_u);
     free(s.u_canon);
     free(s.upts);
@@ -2134,8 +2126,8 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_opt
 /* Size retry (section 7): the leaves with a triangle over the size field are split
  * and everything is redone; a leaf of side <= bound / NEAR_FACTOR never misses, so
  * this ends (in practice after one or two rounds). */
-static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double sep2,
-                             qtm_mesh **out)
+static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_pslg *g, const qtm_options *opt,
+                             double sep2, qtm_mesh **out)
 {
     sbox *forced = NULL;
     size_t nforced = 0;
@@ -2143,7 +2135,7 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_op
     for (int round = 0;; round++) {
         sbox *miss = NULL;
         size_t nmiss = 0;
-        st = mesh_once(ctx, in, opt, sep2, forced, nforced, &miss, &nmiss, out);
+        st = mesh_once(ctx, in, g, opt, sep2, forced, nforced, &miss, &nmiss, out);
         if (st != QTM_ERR_SIZE_RETRY)
             break;
         sbox *p = round < 16 ? realloc(forced, (nforced + nmiss) * sizeof *p) : NULL;
@@ -2172,17 +2164,36 @@ static const double SEPS[] = {2.0, 8.0, 32.0};
 
 qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
+    /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
+     * hole or region points are constraints in a point set: the mesh covers the root
+     * box. Anything enclosing a face is a polygonal domain (Triangle -p). The PSLG does
+     * not depend on the separation or the size retry: built once for all attempts. */
+    *out = NULL;
+    qtm_pslg *g = NULL;
+    qtm_status st = qtm_pslg_build(ctx, in, 0, &g);
+    if (st == QTM_OK && (g->nfaces > 1 || in->nhole || in->nregion)) {
+        qtm_pslg_free(g);
+        g = NULL;
+        st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g);
+    }
+    if (st != QTM_OK)
+        return st;
     char msg[QTM_MSG_LEN];
     qtm_status first = QTM_OK;
     for (size_t i = 0; i < sizeof SEPS / sizeof SEPS[0]; i++) {
-        qtm_status st = mesh_plain(ctx, in, opt, SEPS[i], out);
-        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
-            return i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? st : first;
+        st = mesh_plain(ctx, in, g, opt, SEPS[i], out);
+        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE) {
+            if (!(i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT))
+                st = first;
+            qtm_pslg_free(g);
+            return st;
+        }
         if (i == 0) {
             first = st;
             memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
         }
     }
+    qtm_pslg_free(g);
     if (ctx)
         memcpy(ctx->msg, msg, sizeof msg); /* report the first miss */
     return first;
