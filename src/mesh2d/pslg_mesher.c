@@ -2178,22 +2178,23 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     }
     if (st != QTM_OK)
         return st;
+    /* a later attempt's own result only when it meshed or hit a resource limit; else
+     * the first miss, status and message */
     char msg[QTM_MSG_LEN];
     qtm_status first = QTM_OK;
-    for (size_t i = 0; i < sizeof SEPS / sizeof SEPS[0]; i++) {
+    size_t i = 0;
+    for (; i < sizeof SEPS / sizeof SEPS[0]; i++) {
         st = mesh_plain(ctx, in, g, opt, SEPS[i], out);
-        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE) {
-            if (!(i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT))
-                st = first;
-            qtm_pslg_free(g);
-            return st;
-        }
         if (i == 0) {
             first = st;
             memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
         }
+        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
+            break;
     }
     qtm_pslg_free(g);
+    if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)
+        return st;
     if (ctx)
         memcpy(ctx->msg, msg, sizeof msg); /* report the first miss */
     return first;
