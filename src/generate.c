@@ -128,15 +128,25 @@ static void attach_map(qtm_context *ctx, qtm_mesh *m, const qtm_input *in, uint3
         qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
 }
 
-/* The polygon mesher (Theorems 6-8) for .poly input and --domain box|hull alike; the
- * coarsening pass does not handle segment edges yet, so --coarsen is reported as not
- * applied rather than ignored. */
+/* The polygon mesher (Theorems 6-8) for .poly input and --domain box|hull alike, then
+ * the reduction with the segment edges, markers and region attributes kept and, when
+ * a region has an area limit, no triangle made larger than those it replaces. */
 static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
     qtm_status st = qtm_mesh_pslg(ctx, in, opt, out);
-    if (st == QTM_OK && opt->coarsen)
-        qtm__warn(ctx, "--coarsen is not implemented for polygonal domains (.poly input, --domain box|hull): "
-                       "not coarsened");
+    if (st != QTM_OK || !opt->coarsen)
+        return st;
+    int area_limits = 0;
+    for (size_t r = 0; r < in->nregion; r++)
+        area_limits |= in->regions[4 * r + 3] > 0.0;
+    qtm_coarsen_params cp;
+    if (qtm_coarsen_params_for_polygon(opt, area_limits, &cp) == 0) {
+        st = qtm_coarsen(ctx, *out, &cp, NULL);
+        if (st != QTM_OK) {
+            qtm_mesh_free(*out);
+            *out = NULL;
+        }
+    }
     return st;
 }
 

@@ -33,6 +33,15 @@ typedef struct cz {
     uint32_t *queue;    /* ring buffer of nv entries */
     uint8_t *inq;       /* 1: in the queue; 2: locked (never removed) */
     size_t qhead, qlen;
+    /* constraints (a mesh with segment edges, m->edges): ce[3t+e] = index of the
+     * segment edge under half-edge e of t, or NONE; E, em = m->edges, m->edge_marker
+     * (a dropped record has E = NONE); attr = m->elem_attr or NULL */
+    uint32_t *ce;
+    uint32_t *E;
+    int32_t *em;
+    int32_t *attr;
+    int keep_area;      /* new triangles no larger than the largest they replace */
+    double cos_min;     /* smallest angle >= acos(cos_min) (cos_min >= 1: no test) */
     qtm_coarsen_stats *st;
 } cz;
 
@@ -117,6 +126,21 @@ static int tri_ok(const cz *c, const double *a, const double *b, const double *d
     if (c->p->nonobtuse &&
         (!angle_not_obtuse(a, b, d) || !angle_not_obtuse(b, d, a) || !angle_not_obtuse(d, a, b)))
         return 0;
+    if (c->cos_min < 1.0) {
+        /* the smallest angle is opposite the shortest side c0: cos = (l1 + l2 - l0) /
+         * (2 sqrt(l1 l2)) with squared lengths; it must not exceed cos_min */
+        double l[3];
+        const double *q[3] = {a, b, d};
+        for (int i = 0; i < 3; i++) {
+            double dx = q[(i + 1) % 3][0] - q[i][0], dy = q[(i + 1) % 3][1] - q[i][1];
+            l[i] = dx * dx + dy * dy;
+        }
+        int k = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);
+        double l1 = l[(k + 1) % 3], l2 = l[(k + 2) % 3];
+        double cs = (l1 + l2 - l[k]) / (2.0 * sqrt(l1 * l2));
+        if (!(cs <= c->cos_min))
+            return 0;
+    }
     return 1;
 }
 
@@ -209,6 +233,39 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
     return best[0][n - 1];
 }
 
+/* The star of u cut at its constraint spokes (segment edges, and the domain boundary)
+ * into sectors, each re-triangulated on its own: spokes s..s+k of the star, triangles
+ * s..s+k-1; a closed sector (an unconstrained interior vertex) is the whole link
+ * polygon, an open one the chain link[s..s+k] closed by the new edge link[s+k] ->
+ * link[s], which replaces the two collinear spokes. */
+typedef struct sector {
+    int s, k, closed;
+    int np;                     /* polygon vertices */
+    double maxarea;             /* largest old triangle (keep_area) */
+    int32_t attr;
+    int tri[QTM_POLY_MAX][3];   /* np - 2 new triangles, polygon-local corners */
+} sector;
+
+/* Constraint id of the spoke u -> link[j] (j in 0..d, d only on the boundary):
+ * NONE free, BOUNDARY an unrecorded domain boundary edge, else a segment edge index. */
+#define BOUNDARY (UINT32_MAX - 1)
+static uint32_t spoke_ce(const cz *c, int d, int bnd, int j, const uint32_t *tris, const unsigned *cor)
+{
+    if (bnd && j == d) {
+        uint32_t h = c->ce ? c->ce[3 * tris[d - 1] + (cor[d - 1] + 2) % 3] : NONE;
+        return h == NONE ? BOUNDARY : h;
+    }
+    uint32_t h = c->ce ? c->ce[3 * tris[j] + cor[j]] : NONE;
+    if (bnd && j == 0)
+        return h == NONE ? BOUNDARY : h;
+    return h;
+}
+
+static double tri_area_idx(const cz *c, uint32_t a, uint32_t b, uint32_t d)
+{
+    return 0.5 * fabs(qtm_tri_area2(&c->X[2 * a], &c->X[2 * b], &c->X[2 * d]));
+}
+
 /* Tries to remove vertex u. Returns 1 when removed. */
 static int try_remove(cz *c, uint32_t u)
 {
@@ -219,78 +276,178 @@ static int try_remove(cz *c, uint32_t u)
         return 0;
     c->st->attempts++;
     int d = star(c, u, tris, cor, link, &bnd);
-    if (d < 0)
-        return 0;
-    int np = bnd ? d + 1 : d;
-    if (np < 3 || np > QTM_POLY_MAX)
+    if (d < 2)
         return 0;
     const double *X = c->X;
-    if (bnd && qtm_pred_orient2d(&X[2 * link[0]], &X[2 * u], &X[2 * link[d]]) != 0)
-        return 0; /* a corner of the domain */
-    double v[QTM_POLY_MAX][2];
-    for (int j = 0; j < np; j++) {
-        v[j][0] = X[2 * link[j]];
-        v[j][1] = X[2 * link[j] + 1];
-    }
-    int tri[QTM_POLY_MAX][3];
-    double worst = star_triangulate(np, (const double(*)[2])v, c->bound, tri);
-    if (!(worst <= c->bound))
-        return 0;
-    int nnew = np - 2;
-    for (int s = 0; s < nnew; s++)
-        if (!tri_ok(c, v[tri[s][0]], v[tri[s][1]], v[tri[s][2]]))
+    /* the constraint spokes: none (interior), or exactly two, collinear through u */
+    int sp[2], nsp = 0;
+    uint32_t spid[2];
+    for (int j = 0; j <= (bnd ? d : d - 1); j++) {
+        uint32_t h = spoke_ce(c, d, bnd, j, tris, cor);
+        if (h == NONE)
+            continue;
+        if (nsp == 2)
             return 0;
-    /* Outer neighbours of the polygon edges j -> j+1 (the closing edge of a boundary
-     * star has none), and the edge of each that points back into the star. */
-    uint32_t outer[QTM_POLY_MAX];
-    unsigned back[QTM_POLY_MAX];
-    for (int j = 0; j < np; j++) {
-        outer[j] = NONE;
-        back[j] = 0;
-        if (j < d) {
-            uint32_t o = c->nb[3 * tris[j] + (cor[j] + 1) % 3];
-            outer[j] = o;
-            if (o != NONE) {
-                unsigned k = 0;
-                while (k < 3 && c->nb[3 * o + k] != tris[j])
-                    k++;
-                if (k == 3)
-                    return 0; /* inconsistent adjacency: cannot happen */
-                back[j] = k;
-            }
+        spid[nsp] = h;
+        sp[nsp++] = j;
+    }
+    if (nsp == 1 || (bnd && (nsp != 2 || sp[0] != 0 || sp[1] != d)))
+        return 0;
+    uint32_t merged = NONE; /* the segment edge record the new edge keeps */
+    if (nsp == 2) {
+        if (qtm_pred_orient2d(&X[2 * link[sp[0]]], &X[2 * u], &X[2 * link[sp[1]]]) != 0)
+            return 0; /* a corner of the domain or of a segment chain */
+        if ((spid[0] == BOUNDARY) != (spid[1] == BOUNDARY))
+            return 0;
+        if (spid[0] != BOUNDARY) {
+            if (c->em && c->em[spid[0]] != c->em[spid[1]])
+                return 0; /* the markers differ: keep the vertex between them */
+            merged = spid[0];
         }
     }
-    uint32_t *T = c->T, *nb = c->nb;
-    for (int s = 0; s < nnew; s++)
-        for (unsigned e = 0; e < 3; e++)
-            T[3 * tris[s] + e] = link[tri[s][e]];
-    for (int s = 0; s < nnew; s++)
-        for (unsigned e = 0; e < 3; e++) {
-            int x = tri[s][e], y = tri[s][(e + 1) % 3];
-            uint32_t slot = tris[s];
-            if (y == (x + 1) % np) {
-                nb[3 * slot + e] = outer[x];
-                if (outer[x] != NONE)
-                    nb[3 * outer[x] + back[x]] = slot;
-            } else {
-                uint32_t other = NONE;
-                for (int s2 = 0; s2 < nnew && other == NONE; s2++)
-                    for (int e2 = 0; e2 < 3; e2++)
-                        if (tri[s2][e2] == y && tri[s2][(e2 + 1) % 3] == x) {
-                            other = tris[s2];
-                            break;
-                        }
-                nb[3 * slot + e] = other;
-            }
-            c->vt[link[x]] = slot;
+    sector sec[2];
+    int nsec = 0;
+    if (nsp == 0) {
+        sec[0].s = 0, sec[0].k = d, sec[0].closed = 1, sec[0].np = d;
+        nsec = 1;
+    } else if (bnd) {
+        sec[0].s = 0, sec[0].k = d, sec[0].closed = 0, sec[0].np = d + 1;
+        nsec = 1;
+    } else {
+        sec[0].s = sp[0], sec[0].k = sp[1] - sp[0];
+        sec[1].s = sp[1], sec[1].k = d - sec[0].k;
+        for (int i = 0; i < 2; i++)
+            sec[i].closed = 0, sec[i].np = sec[i].k + 1;
+        nsec = 2;
+    }
+    /* triangulate each sector (polygon vertex j is link[(s + j) mod d], or link[j] on
+     * the boundary) and test every new triangle */
+    double v[QTM_POLY_MAX][2];
+    for (int i = 0; i < nsec; i++) {
+        sector *S = &sec[i];
+        if (S->np < 3 || S->np > QTM_POLY_MAX)
+            return 0;
+        S->maxarea = 0.0;
+        S->attr = c->attr ? c->attr[tris[S->s % d]] : 0;
+        for (int j = 0; j < S->k; j++) {
+            uint32_t t = tris[(S->s + j) % d];
+            if (c->attr && c->attr[t] != S->attr)
+                return 0; /* a region change without a segment: leave it alone */
+            if (c->keep_area)
+                S->maxarea = fmax(S->maxarea, tri_area_idx(c, c->T[3 * t], c->T[3 * t + 1], c->T[3 * t + 2]));
         }
-    for (int s = nnew; s < d; s++) {
+        for (int j = 0; j < S->np; j++) {
+            uint32_t w = bnd ? link[j] : link[(S->s + j) % d];
+            v[j][0] = X[2 * w];
+            v[j][1] = X[2 * w + 1];
+        }
+        double worst = star_triangulate(S->np, (const double(*)[2])v, c->bound, S->tri);
+        if (!(worst <= c->bound))
+            return 0;
+        for (int t = 0; t < S->np - 2; t++) {
+            const double *a = v[S->tri[t][0]], *b = v[S->tri[t][1]], *e = v[S->tri[t][2]];
+            if (!tri_ok(c, a, b, e))
+                return 0;
+            if (c->keep_area && !(0.5 * fabs(qtm_tri_area2(a, b, e)) <= S->maxarea))
+                return 0;
+        }
+    }
+    /* Outer neighbours of every spoke-to-spoke link edge (old triangle j's edge
+     * opposite u), the edge of each that points back into the star, and its
+     * constraint id. */
+    uint32_t outer[MAX_STAR + 1], oce[MAX_STAR + 1];
+    unsigned back[MAX_STAR + 1];
+    for (int j = 0; j < d; j++) {
+        unsigned he = 3 * tris[j] + (cor[j] + 1) % 3;
+        uint32_t o = c->nb[he];
+        outer[j] = o;
+        oce[j] = c->ce ? c->ce[he] : NONE;
+        back[j] = 0;
+        if (o != NONE) {
+            unsigned k = 0;
+            while (k < 3 && c->nb[3 * o + k] != tris[j])
+                k++;
+            if (k == 3)
+                return 0; /* inconsistent adjacency: cannot happen */
+            back[j] = k;
+        }
+    }
+    /* write the new triangles into the old slots, sector by sector */
+    uint32_t *T = c->T, *nb = c->nb;
+    uint32_t cl_slot[2] = {NONE, NONE};
+    unsigned cl_e[2] = {0, 0};
+    int used = 0;
+    for (int i = 0; i < nsec; i++) {
+        sector *S = &sec[i];
+        int np = S->np, nnew = np - 2;
+        uint32_t pl[QTM_POLY_MAX]; /* polygon-local vertex -> mesh vertex */
+        for (int j = 0; j < np; j++)
+            pl[j] = bnd ? link[j] : link[(S->s + j) % d];
+        uint32_t *slot = &tris[used]; /* tris[used..] are free to overwrite: consumed below */
+        uint32_t slots[QTM_POLY_MAX];
+        for (int t = 0; t < nnew; t++)
+            slots[t] = slot[t];
+        for (int t = 0; t < nnew; t++)
+            for (unsigned e = 0; e < 3; e++)
+                T[3 * slots[t] + e] = pl[S->tri[t][e]];
+        for (int t = 0; t < nnew; t++) {
+            if (c->attr)
+                c->attr[slots[t]] = S->attr;
+            for (unsigned e = 0; e < 3; e++) {
+                int x = S->tri[t][e], y = S->tri[t][(e + 1) % 3];
+                uint32_t he = 3 * slots[t] + e;
+                if (y == (x + 1) % np && (S->closed || x != np - 1)) {
+                    int j = (S->s + x) % d; /* old triangle of this link edge */
+                    if (bnd)
+                        j = x;
+                    nb[he] = outer[j];
+                    if (c->ce)
+                        c->ce[he] = oce[j];
+                    if (outer[j] != NONE)
+                        nb[3 * outer[j] + back[j]] = slots[t];
+                } else if (!S->closed && x == np - 1 && y == 0) {
+                    nb[he] = NONE; /* the closing edge: linked to the other sector below */
+                    if (c->ce)
+                        c->ce[he] = merged;
+                    cl_slot[i] = slots[t];
+                    cl_e[i] = e;
+                } else {
+                    uint32_t other = NONE;
+                    for (int t2 = 0; t2 < nnew && other == NONE; t2++)
+                        for (int e2 = 0; e2 < 3; e2++)
+                            if (S->tri[t2][e2] == y && S->tri[t2][(e2 + 1) % 3] == x) {
+                                other = slots[t2];
+                                break;
+                            }
+                    nb[he] = other;
+                    if (c->ce)
+                        c->ce[he] = NONE;
+                }
+                c->vt[pl[x]] = slots[t];
+            }
+        }
+        /* outer[] and oce[] were read before: the slots of this sector may be reused */
+        used += nnew;
+    }
+    if (nsec == 2) {
+        nb[3 * cl_slot[0] + cl_e[0]] = cl_slot[1];
+        nb[3 * cl_slot[1] + cl_e[1]] = cl_slot[0];
+    }
+    if (merged != NONE) {
+        /* the segment edge record of spoke 0 becomes the new edge; spoke 1's is dropped */
+        uint32_t a = link[sp[0]], b = link[sp[1]];
+        c->E[2 * merged] = a;
+        c->E[2 * merged + 1] = b;
+        c->E[2 * spid[1]] = NONE;
+        c->E[2 * spid[1] + 1] = NONE;
+    }
+    for (int s = used; s < d; s++) {
         T[3 * tris[s]] = NONE;
         nb[3 * tris[s]] = nb[3 * tris[s] + 1] = nb[3 * tris[s] + 2] = NONE;
     }
     c->vt[u] = NONE;
     c->st->removed++;
-    for (int j = 0; j < np; j++)
+    for (int j = 0; j <= (bnd ? d : d - 1); j++)
         push(c, link[j]);
     return 1;
 }
@@ -306,7 +463,9 @@ static size_t flip_sweep(cz *c)
             continue;
         for (unsigned e = 0; e < 3; e++) {
             uint32_t t2 = nb[3 * t1 + e];
-            if (t2 == NONE || t2 < t1)
+            if (t2 == NONE || t2 < t1 || (c->ce && c->ce[3 * t1 + e] != NONE))
+                continue; /* the boundary, a segment edge, or seen from t2 */
+            if (c->attr && c->attr[t1] != c->attr[t2])
                 continue;
             uint32_t a = T[3 * t1 + e], b = T[3 * t1 + (e + 1) % 3], d1 = T[3 * t1 + (e + 2) % 3];
             unsigned f = corner_of(T, t2, b);
@@ -319,6 +478,18 @@ static size_t flip_sweep(cz *c)
                 continue;
             if (!tri_ok(c, &X[2 * a], &X[2 * d2], &X[2 * d1]) || !tri_ok(c, &X[2 * b], &X[2 * d1], &X[2 * d2]))
                 continue;
+            if (c->keep_area) {
+                double big = fmax(tri_area_idx(c, a, b, d1), tri_area_idx(c, b, a, d2));
+                if (!(tri_area_idx(c, a, d2, d1) <= big) || !(tri_area_idx(c, b, d1, d2) <= big))
+                    continue;
+            }
+            if (c->ce) {
+                /* the four outer edges keep their constraint ids (the diagonal is free) */
+                uint32_t c1 = c->ce[3 * t1 + (e + 1) % 3], c2 = c->ce[3 * t1 + (e + 2) % 3];
+                uint32_t c3 = c->ce[3 * t2 + (f + 1) % 3], c4 = c->ce[3 * t2 + (f + 2) % 3];
+                c->ce[3 * t1] = c3, c->ce[3 * t1 + 1] = NONE, c->ce[3 * t1 + 2] = c2;
+                c->ce[3 * t2] = c1, c->ce[3 * t2 + 1] = NONE, c->ce[3 * t2 + 2] = c4;
+            }
             uint32_t n1 = nb[3 * t1 + (e + 1) % 3], n2 = nb[3 * t1 + (e + 2) % 3];
             uint32_t n3 = nb[3 * t2 + (f + 1) % 3], n4 = nb[3 * t2 + (f + 2) % 3];
             /* t1 = (a, d2, d1), t2 = (b, d1, d2) */
@@ -366,10 +537,16 @@ static size_t smooth_sweep(cz *c)
         int d = star(c, u, tris, cor, link, &bnd);
         if (d < 3 || bnd)
             continue;
-        double old = 0.0, q[2] = {0.0, 0.0};
+        int fixed = 0; /* on a segment: stays put */
+        for (int j = 0; j < d && !fixed && c->ce; j++)
+            fixed = c->ce[3 * tris[j] + cor[j]] != NONE;
+        if (fixed)
+            continue;
+        double old = 0.0, q[2] = {0.0, 0.0}, bigarea = 0.0;
         for (int j = 0; j < d; j++) {
             const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
             old = fmax(old, qtm_tri_aspect(&X[2 * u], a, b));
+            bigarea = fmax(bigarea, 0.5 * fabs(qtm_tri_area2(&X[2 * u], a, b)));
             q[0] += a[0];
             q[1] += a[1];
         }
@@ -379,7 +556,7 @@ static size_t smooth_sweep(cz *c)
         int ok = 1;
         for (int j = 0; j < d && ok; j++) {
             const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
-            ok = tri_ok(c, q, a, b);
+            ok = tri_ok(c, q, a, b) && (!c->keep_area || 0.5 * fabs(qtm_tri_area2(q, a, b)) <= bigarea);
             nw = fmax(nw, qtm_tri_aspect(q, a, b));
         }
         if (!ok || !(nw < old * (1.0 - 1e-9)) || !isfinite(q[0]) || !isfinite(q[1]))
@@ -466,6 +643,80 @@ static int build_adjacency(cz *c)
     return rc;
 }
 
+static int cmp_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* ce[] from the segment edges m->edges: each half-edge of a triangle looks its
+ * undirected edge up in the sorted edge keys. The ends of a record that is repeated or
+ * is no edge of any triangle are locked (removing them would leave a stale record).
+ * Returns -1 out of memory. */
+static int build_constraints(cz *c, const qtm_mesh *m)
+{
+    size_t ne = m->nedges;
+    uint64_t *key = malloc((ne ? ne : 1) * sizeof *key);
+    uint32_t *id = malloc((ne ? ne : 1) * sizeof *id);
+    uint8_t *seen = calloc(ne ? ne : 1, 1);
+    if (!key || !id || !seen) {
+        free(key);
+        free(id);
+        free(seen);
+        return -1;
+    }
+    uint64_t *pair = malloc((ne ? 2 * ne : 1) * sizeof *pair); /* (key, record) */
+    if (!pair) {
+        free(key);
+        free(id);
+        free(seen);
+        return -1;
+    }
+    for (size_t k = 0; k < ne; k++) {
+        uint32_t a = c->E[2 * k], b = c->E[2 * k + 1];
+        pair[2 * k] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+        pair[2 * k + 1] = k;
+    }
+    qsort(pair, ne, 2 * sizeof *pair, cmp_u64); /* by key: the first word of a pair */
+    for (size_t k = 0; k < ne; k++) {
+        key[k] = pair[2 * k];
+        id[k] = (uint32_t)pair[2 * k + 1];
+    }
+    free(pair);
+    for (size_t k = 0; k + 1 < ne; k++)
+        if (key[k] == key[k + 1]) {
+            c->inq[key[k] >> 32] = 2;
+            c->inq[key[k] & 0xffffffffu] = 2;
+        }
+    for (size_t t = 0; t < c->nt; t++)
+        for (unsigned e = 0; e < 3; e++) {
+            uint32_t a = c->T[3 * t + e], b = c->T[3 * t + (e + 1) % 3];
+            uint64_t q = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+            size_t lo = 0, hi = ne;
+            while (lo < hi) {
+                size_t mid = lo + (hi - lo) / 2;
+                if (key[mid] < q)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            c->ce[3 * t + e] = NONE;
+            if (lo < ne && key[lo] == q) {
+                c->ce[3 * t + e] = id[lo];
+                seen[id[lo]] = 1;
+            }
+        }
+    for (size_t k = 0; k < ne; k++)
+        if (!seen[k] && c->E[2 * k] < c->nv && c->E[2 * k + 1] < c->nv) {
+            c->inq[c->E[2 * k]] = 2;
+            c->inq[c->E[2 * k + 1]] = 2;
+        }
+    free(key);
+    free(id);
+    free(seen);
+    return 0;
+}
+
 /* Squeezes out removed triangles and vertices. */
 static void compact(cz *c, qtm_mesh *m, uint32_t *newidx)
 {
@@ -496,6 +747,20 @@ static void compact(cz *c, qtm_mesh *m, uint32_t *newidx)
     }
     m->nv = nv;
     m->ne = ne;
+    if (c->ce) {
+        /* segment edges: drop merged-away records, renumber the rest */
+        size_t k2 = 0;
+        for (size_t k = 0; k < m->nedges; k++) {
+            if (m->edges[2 * k] == NONE)
+                continue;
+            m->edges[2 * k2] = newidx[m->edges[2 * k]];
+            m->edges[2 * k2 + 1] = newidx[m->edges[2 * k + 1]];
+            if (m->edge_marker)
+                m->edge_marker[k2] = m->edge_marker[k];
+            k2++;
+        }
+        m->nedges = k2;
+    }
 }
 
 int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
@@ -521,6 +786,21 @@ int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
     }
 }
 
+int qtm_coarsen_params_for_polygon(const qtm_options *opt, int keep_area, qtm_coarsen_params *p)
+{
+    memset(p, 0, sizeof *p);
+    if (opt->guarantee != QTM_GUARANTEE_ASPECT)
+        return -1;
+    p->max_rounds = 4;
+    p->smooth = 1;
+    p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
+    /* Theorems 6-8's bound for triangles away from small input angles, a hair inside */
+    p->max_aspect = 5.0 * (1.0 - 1e-12);
+    p->min_angle_deg = atan(1.0 / 3.0) * (180.0 / 3.14159265358979323846) + 1e-10;
+    p->keep_area = keep_area;
+    return 0;
+}
+
 qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *p, qtm_coarsen_stats *stats)
 {
     qtm_coarsen_stats local;
@@ -536,8 +816,12 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     if (!(p->max_aspect >= 1.0) || !(p->max_edge >= 0.0) || p->max_rounds < 1)
         return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: bad parameters (aspect %g, edge %g, rounds %d)", p->max_aspect,
                          p->max_edge, p->max_rounds);
-    if (m->edges || m->ne == 0 || m->ne >= NONE / 3 || m->nv >= NONE || m->n_input > m->nv)
+    if (m->ne == 0 || m->ne >= NONE / 3 || m->nv >= BOUNDARY || m->n_input > m->nv || m->nedges >= BOUNDARY ||
+        (m->nedges && !m->edges))
         return QTM_OK;
+    for (size_t k = 0; k < 2 * m->nedges; k++)
+        if (m->edges[k] >= m->nv)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: segment edge corner %u out of range", m->edges[k]);
     for (size_t k = 0; k < 3 * m->ne; k++)
         if (m->elems[k] >= m->nv)
             return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: element corner %u out of range", m->elems[k]);
@@ -553,12 +837,19 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     c.nt = m->ne;
     c.nv = m->nv;
     c.n_input = m->n_input;
+    c.E = m->edges;
+    c.em = m->edge_marker;
+    c.attr = m->elem_attr;
+    c.keep_area = p->keep_area;
+    c.cos_min = p->min_angle_deg > 0.0 ? cos(p->min_angle_deg * (3.14159265358979323846 / 180.0)) : 2.0;
+    if (m->nedges)
+        c.ce = malloc(3 * c.nt * sizeof *c.ce);
     c.nb = malloc(3 * c.nt * sizeof *c.nb);
     c.vt = malloc(c.nv * sizeof *c.vt);
     c.queue = malloc(c.nv * sizeof *c.queue);
     c.inq = calloc(c.nv, 1);
     qtm_status st = QTM_OK;
-    if (!c.nb || !c.vt || !c.queue || !c.inq) {
+    if (!c.nb || !c.vt || !c.queue || !c.inq || (m->nedges && !c.ce)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
         goto done;
     }
@@ -569,6 +860,10 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     }
     if (rc == -2)
         goto done; /* not a manifold mesh: leave it alone */
+    if (c.ce && build_constraints(&c, m)) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu segment edges", m->nedges);
+        goto done;
+    }
     for (uint32_t v = (uint32_t)c.n_input; v < c.nv; v++)
         push(&c, v);
     for (int r = 0; r < p->max_rounds; r++) {
@@ -614,5 +909,6 @@ done:
     free(c.vt);
     free(c.queue);
     free(c.inq);
+    free(c.ce);
     return st;
 }

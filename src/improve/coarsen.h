@@ -23,6 +23,9 @@ typedef struct qtm_coarsen_params {
     int max_rounds;     /* rounds of (removals, flip sweep, smoothing sweep); >= 1 */
     int smooth;         /* 1: move Steiner vertices off the boundary to the centroid
                            of their link when that improves their star */
+    double min_angle_deg; /* every new triangle: smallest angle >= this (0: no test) */
+    int keep_area;      /* 1: no new triangle larger than the largest one it replaces
+                           (keeps per-region area limits without knowing them) */
 } qtm_coarsen_params;
 
 typedef struct qtm_coarsen_stats {
@@ -40,11 +43,22 @@ typedef struct qtm_coarsen_stats {
  * (the caller then leaves the mesh alone). */
 int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p);
 
+/* The parameters for a mesh of a polygonal domain (Theorems 6-8, aspect guarantee):
+ * aspect <= 5 and smallest angle >= atan(1/3) = 18.43 degrees for every new triangle
+ * (triangles at input angles below that are never replaced: any replacement would
+ * have the small angle), max_edge = opt->max_size, keep_area as given (1 when the
+ * input has region area limits). Returns -1 for the other guarantees. */
+int qtm_coarsen_params_for_polygon(const qtm_options *opt, int keep_area, qtm_coarsen_params *p);
+
 /* Coarsens m (2D triangles, counterclockwise, conforming, as made by the meshers) in
  * place and compacts its arrays: nv and ne shrink, vertices 0..n_input-1 keep their
  * indices and coordinates, the other surviving vertices keep their relative order;
  * elem_attr and vert_marker, when present, follow their elements and vertices.
- * A mesh with boundary edges (m->edges) or more than 2^32-2 elements is left as it is.
+ * Segment edges (m->edges, m->edge_marker) are kept: no edge is flipped across them, a
+ * vertex on one is removed only between two collinear records with equal markers
+ * (they become one record), and each side of the segment is re-triangulated on its
+ * own; triangles keep their region attribute (elem_attr). A mesh with more than
+ * 2^32-3 elements is left as it is.
  * stats may be NULL. Returns QTM_OK; QTM_ERR_NOMEM (mesh unchanged) when out of
  * memory; QTM_ERR_LIMIT when the progress callback cancelled (mesh then valid but only
  * partly coarsened); QTM_ERR_USAGE for bad parameters or a mesh that is not 2D
