@@ -327,6 +327,11 @@ async function main() {
     M._triangulate(swPtr, inp, out, 0);
   } catch (e) {
     const msg = tri_out.filter((s) => s.trim() !== '').join(' | ');
+    if (/OOM/.test(String(e)) || /OOM/.test(msg)) {
+      report.error = `out of memory (the ${report.wasm_memory_mb} MB wasm heap is full)`;
+      process.stdout.write(JSON.stringify(report) + '\n');
+      process.exit(1);
+    }
     report.error = `triangle failed (${e && e.status !== undefined ? 'exit ' + e.status : String(e)})` +
       (msg ? `: ${msg}` : '');
     process.stdout.write(JSON.stringify(report) + '\n');
