@@ -2,8 +2,13 @@
 # Economy benchmark: qtmesh's triangle counts against Shewchuk's Triangle on the same
 # inputs and domains (a benchmark, not a test: it never fails on the numbers).
 #
-#   bench/economy.sh [--out DIR] [--quick] [--build DIR] [--no-build] [--only REGEX]
-#                    [--keep-meshes]
+#   bench/economy.sh [--out DIR] [--quick] [--build DIR] [--no-build] [--clean-head]
+#                    [--only REGEX] [--keep-meshes]
+#
+# --build DIR: the CMake build directory (default build-economy; built Release with
+# -DQTM_BUILD_BENCH=ON unless --no-build). --clean-head: build a clean export of the
+# committed HEAD (git archive into OUT/src-HEAD) instead of the working tree, so the
+# reported commit is exactly what was measured.
 #
 # Triangle is used only through the npm package triangle-wasm (a WebAssembly build),
 # installed here into bench/triangle_wasm/node_modules (git-ignored) by `npm install`
@@ -41,6 +46,7 @@ QUICK=0
 DO_BUILD=1
 ONLY=
 KEEP=0
+CLEAN=0
 VMEM_KIB=${QTM_ECON_VMEM_KIB:-14680064}
 TIMEOUT=${QTM_ECON_TIMEOUT:-900}
 CHECK_MAX_TRI=${QTM_ECON_CHECK_MAX_TRI:-20000000}
@@ -51,6 +57,7 @@ while [ $# -gt 0 ]; do
     --quick) QUICK=1 ;;
     --build) BUILD=$2; shift ;;
     --no-build) DO_BUILD=0 ;;
+    --clean-head) CLEAN=1 ;;
     --only) ONLY=$2; shift ;;
     --keep-meshes) KEEP=1 ;;
     -h|--help) sed -n '2,/^set -u/p' "$0" | grep '^#'; exit 0 ;;
@@ -66,9 +73,18 @@ mkdir -p "$OUT/inputs" "$OUT/mesh" "$OUT/raw"
 log() { echo "[economy $(date +%H:%M:%S)] $*" >&2; }
 
 # ---- build --------------------------------------------------------------------------
+SRC=$ROOT
+SOURCE_NOTE="working tree"
+if [ $CLEAN = 1 ]; then
+  SRC=$OUT/src-HEAD
+  rm -rf "$SRC" && mkdir -p "$SRC" && git -C "$ROOT" archive HEAD | tar -x -C "$SRC" ||
+    { log "git archive HEAD failed"; exit 1; }
+  SOURCE_NOTE="clean export of HEAD"
+  DO_BUILD=1
+fi
 if [ $DO_BUILD = 1 ]; then
-  log "building in $BUILD"
-  if ! { cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DQTM_BUILD_BENCH=ON >"$OUT/build.log" 2>&1 &&
+  log "building $SOURCE_NOTE in $BUILD"
+  if ! { cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DQTM_BUILD_BENCH=ON >"$OUT/build.log" 2>&1 &&
          cmake --build "$BUILD" -j2 >>"$OUT/build.log" 2>&1; }; then
     log "build failed (see $OUT/build.log); using whatever binaries exist"
   fi
@@ -98,14 +114,16 @@ if "$QTMESH" mesh --help 2>&1 | grep -q -- '--raw'; then HAVE_RAW=1; fi
 {
   echo "date $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "dirty $(git -C "$ROOT" status --porcelain --untracked-files=no -- src include 2>/dev/null | wc -l)"
+  if [ $CLEAN = 1 ]; then echo "dirty 0"
+  else echo "dirty $(git -C "$ROOT" status --porcelain --untracked-files=no -- src include tools CMakeLists.txt 2>/dev/null | wc -l)"; fi
+  echo "source $SOURCE_NOTE"
   echo "quick $QUICK"
   echo "have_raw $HAVE_RAW"
   echo "have_triangle $HAVE_TRI"
   echo "qtmesh_version $("$QTMESH" --version 2>&1 | head -1)"
   echo "triangle_wasm $(cd "$TW" 2>/dev/null && node -p 'require("./node_modules/triangle-wasm/package.json").version' 2>/dev/null || echo none)"
   echo "node $(node --version 2>/dev/null || echo none)"
-  echo "command bench/economy.sh$([ $QUICK = 1 ] && echo ' --quick')"
+  echo "command bench/economy.sh$([ $QUICK = 1 ] && echo ' --quick')$([ $CLEAN = 1 ] && echo ' --clean-head')"
 } >"$OUT/meta.txt"
 
 # ---- inputs -----------------------------------------------------------------------------

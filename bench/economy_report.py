@@ -175,7 +175,7 @@ def main():
 
     print("Command `%s`, %s, qtmesh commit %s%s, triangle-wasm %s (node %s)." % (
         meta.get("command", "bench/economy.sh"), meta.get("date", "?"), meta.get("commit", "?"),
-        " (with %s uncommitted changes in src/ include/)" % meta["dirty"]
+        " (working tree with %s modified files under src/ include/ tools/)" % meta["dirty"]
         if meta.get("dirty", "0") not in ("0", "") else "",
         meta.get("triangle_wasm", "?"), meta.get("node", "?")))
     if meta.get("have_raw") == "0":
