@@ -25,9 +25,11 @@
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/pslg.h"
+#include "../tree/key_sort.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -95,6 +97,16 @@ typedef struct sbox {
     qtm_key k;
 } sbox;
 
+/* The triangulation of an unwarped leaf with no segment near: its corners in box
+ * units are exactly pos_xy / 2 (grid coordinates are exact dyadic numbers), so it
+ * depends only on the split-side mask. */
+typedef struct leaf_tpl {
+    int made, n, nt, centre;
+    int tri[QTM_POLY_MAX][3];
+    double cpt[2];
+    double v[8][2]; /* the corners, to check a leaf against */
+} leaf_tpl;
+
 typedef struct pm {
     qtm_context *ctx;
     const qtm_input *in;
@@ -145,6 +157,12 @@ typedef struct pm {
     sbox *miss;            /* leaves with a triangle over the size bound in this pass */
     size_t nmiss, misscap;
     int32_t *lface;        /* per leaf without candidate segments: its face (leaf_faces) */
+    leaf_tpl tpl[16];      /* unwarped leaves' triangulations by split-side mask */
+    /* per (mask, level): the template's triangles' aspect ratio and smallest angle
+     * (coordinate differences are exactly box units times the side, so these are the
+     * same in every such leaf), and 0 not known yet, 1 known, 2 not reusable */
+    double (*tplq)[QTM_POLY_MAX][2];
+    unsigned char *tplq_st;
     size_t c3_splits;      /* boxes split by C3 so far (limit and cancel checks) */
 } pm;
 
@@ -340,7 +358,8 @@ static int required_level(const pm *s, double nn2)
     return L;
 }
 
-static int block_split(qtm_tree *t, int L, qtm_key b, int r, int seed)
+/* Makes every box of the (2r+1)^2 block of box b (level L) inside the root a node. */
+static int block_split(qtm_tree *t, int L, qtm_key b, int r)
 {
     uint64_t x[2];
     qtm_key_decode(2, b, x);
@@ -351,13 +370,27 @@ static int block_split(qtm_tree *t, int L, qtm_key b, int r, int seed)
                 (dx > 0 && x[0] + (uint64_t)dx >= side) || (dy > 0 && x[1] + (uint64_t)dy >= side))
                 continue;
             uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
-            qtm_key q = qtm_key_encode(2, y);
-            if (seed) {
-                if (L >= 1 && qtm_tree_add_node(t, L, q))
-                    return -1;
-            } else if (qtm_tree_is_split(t, L, q)) {
+            if (L >= 1 && qtm_tree_add_node(t, L, qtm_key_encode(2, y)))
+                return -1;
+        }
+    return 0;
+}
+
+/* Is a box of the (2r+1)^2 block of box b (level L) split? On a closed tree, galloping from hints[L] (the points go in Morton order, so consecutive
+ * blocks are near each other in the level arrays). */
+static int block_check(const qtm_tree *t, int L, qtm_key b, int r, size_t *hints)
+{
+    uint64_t x[2];
+    qtm_key_decode(2, b, x);
+    uint64_t side = 1ULL << L;
+    for (int dy = -r; dy <= r; dy++)
+        for (int dx = -r; dx <= r; dx++) {
+            if ((dx < 0 && x[0] < (uint64_t)(-dx)) || (dy < 0 && x[1] < (uint64_t)(-dy)) ||
+                (dx > 0 && x[0] + (uint64_t)dx >= side) || (dy > 0 && x[1] + (uint64_t)dy >= side))
+                continue;
+            uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
+            if (qtm_tree_is_split_near(t, L, qtm_key_encode(2, y), &hints[L]))
                 return 1;
-            }
         }
     return 0;
 }
@@ -659,8 +692,25 @@ static qtm_status refine(pm *s)
     /* the tree is the coarsest one holding every requested node (a set), so a block
      * is requested again only when its vertex's level rose (levels only rise) */
     int *seeded = malloc((nu ? nu : 1) * sizeof *seeded);
-    if (!seeded)
+    uint32_t *order = malloc((nu ? nu : 1) * sizeof *order); /* the points in Morton order */
+    qtm_key *mk = malloc((nu ? nu : 1) * sizeof *mk);
+    if (!seeded || !order || !mk) {
+        free(seeded);
+        free(order);
+        free(mk);
         return nomem(s);
+    }
+    for (size_t u = 0; u < nu; u++) {
+        order[u] = (uint32_t)u;
+        mk[u] = qtm_point_box(2, s->pos + 2 * u, s->finest, s->finest);
+    }
+    int srt = qtm_key_sort_index(mk, order, nu, 2 * s->finest);
+    free(mk);
+    if (srt) {
+        free(seeded);
+        free(order);
+        return nomem(s);
+    }
     for (size_t u = 0; u < nu; u++)
         seeded[u] = -1;
     while (st == QTM_OK) {
@@ -668,25 +718,35 @@ static qtm_status refine(pm *s)
             if (seeded[u] == s->level[u])
                 continue;
             seeded[u] = s->level[u];
-            if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2, 1)) {
+            if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2)) {
                 free(seeded);
+                free(order);
                 return nomem(s);
             }
         }
         if (qtm_tree_close(&s->tree, 2)) {
             free(seeded);
+            free(order);
             return nomem(s);
         }
+        /* the tree does not change here, so each point's test is independent of the
+         * others': the order is free; a point that gets too fine is reported as
+         * before, the first one in input order */
         int changed = 0;
-        for (size_t u = 0; u < nu && st == QTM_OK; u++)
-            while (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2,
-                               0)) {
+        size_t hints[128] = {0}, bad = SIZE_MAX;
+        for (size_t k = 0; k < nu; k++) {
+            size_t u = order[k];
+            while (block_check(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2,
+                               hints)) {
                 changed = 1;
                 if (++s->level[u] >= s->finest - 1) {
-                    st = too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
+                    bad = u < bad ? u : bad;
                     break;
                 }
             }
+        }
+        if (bad != SIZE_MAX)
+            st = too_fine(s, s->upts[2 * bad], s->upts[2 * bad + 1]);
         if (st != QTM_OK || changed)
             continue;
         for (size_t u = 0; u < nu && st == QTM_OK; u++) {
@@ -700,6 +760,7 @@ static qtm_status refine(pm *s)
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
     }
     free(seeded);
+    free(order);
     if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
         st = nomem(s);
     return st;
@@ -1470,7 +1531,7 @@ static void repair_blame(pm *s, const pvert *pv, const int *idx, int n, const in
 
 /* Evaluation-only pass: the bound test of emit_piece on the piece's own coordinates
  * (equal to the mesh vertices' coordinates, which are looked up by them). */
-static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, int (*tri)[3], int nt,
+static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, const int (*tri)[3], int nt,
                               const double cxy[2])
 {
     for (int t = 0; t < nt; t++) {
@@ -1499,6 +1560,8 @@ static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, int
  * argument of section 7 excludes (message set). */
 static int size_check(pm *s, const leaf *f, const double *a, const double *b, const double *c, double marea)
 {
+    if (!(s->max_edge > 0) && !(marea > 0))
+        return 1; /* no size field here */
     double e = fmax(hypot(b[0] - a[0], b[1] - a[1]), fmax(hypot(c[0] - b[0], c[1] - b[1]), hypot(a[0] - c[0], a[1] - c[1])));
     double A = 0.5 * fabs(qtm_tri_area2(a, b, c));
     int long_e = s->max_edge > 0 && !(e <= s->max_edge * (1 + 1e-12));
@@ -1529,20 +1592,13 @@ static int size_check(pm *s, const leaf *f, const double *a, const double *b, co
     return 0;
 }
 
-/* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside
- * (face: the leaf's face when no segment is near, else -1: found here). */
-static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv, const int *idx, int n, double x0,
-                             double y0, double h)
+/* The triangulation of a piece with corners v (in box units): returns the number of
+ * triangles (0: none valid), with the fan point cpt when *centre. A function of v and
+ * the bound only, so unwarped leaves share it (leaf_tpl). */
+static int choose_tri(const pm *s, int n, const double (*v)[2], int (*tri)[3], int *centre, double cpt[2])
 {
-    if (n > QTM_POLY_MAX)
-        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a face near (%.17g, %.17g) has %d vertices", x0,
-                         y0, n);
-    double v[QTM_POLY_MAX][2];
-    for (int k = 0; k < n; k++) {
-        v[k][0] = (pv[idx[k]].x - x0) / h;
-        v[k][1] = (pv[idx[k]].y - y0) / h;
-    }
-    int tri[QTM_POLY_MAX][3], centre = 0, nt = 0;
+    int nt = 0;
+    *centre = 0;
     /* Candidates for an interior fan point: the box centre, the vertex centroid and
      * the area centroid of the piece; the first triangulation meeting the bound wins,
      * else the one closest to it. */
@@ -1571,7 +1627,8 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
     }
     cands[2][0] /= 3 * A2;
     cands[2][1] /= 3 * A2;
-    double bestscore = -1, cpt[2] = {0.5, 0.5};
+    double bestscore = -1;
+    cpt[0] = cpt[1] = 0.5;
     for (int ci = -1; ci < NCAND && bestscore < 1; ci++) {
         int tt[QTM_POLY_MAX][3], cen_used = ci >= 0, ntt;
         if (ci < 0) /* diagonals only */
@@ -1593,49 +1650,80 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         if (score > bestscore) {
             bestscore = score;
             nt = ntt;
-            centre = cen_used;
+            *centre = cen_used;
             memcpy(tri, tt, sizeof tt);
             cpt[0] = cands[ci < 0 ? 0 : ci][0];
             cpt[1] = cands[ci < 0 ? 0 : ci][1];
         }
+    }
+    return nt;
+}
+
+/* Triangulates the sub-polygon idx[0..n-1] of leaf polygon pv; keeps it if inside
+ * (face: the leaf's face when no segment is near, else -1: found here). tp: the
+ * triangulation when known (an unwarped leaf's template), with tq its triangles'
+ * aspect ratios and smallest angles when those are known too. */
+static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv, const int *idx, int n, double x0,
+                             double y0, double h, const leaf_tpl *tp, const double (*tq)[2])
+{
+    if (n > QTM_POLY_MAX)
+        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a face near (%.17g, %.17g) has %d vertices", x0,
+                         y0, n);
+    int tri_own[QTM_POLY_MAX][3], centre, nt;
+    const int(*tri)[3] = (const int(*)[3])tri_own;
+    double cpt[2];
+    if (tp) {
+        nt = tp->nt;
+        centre = tp->centre;
+        tri = (const int(*)[3])tp->tri;
+        cpt[0] = tp->cpt[0];
+        cpt[1] = tp->cpt[1];
+    } else {
+        double v[QTM_POLY_MAX][2];
+        for (int k = 0; k < n; k++) {
+            v[k][0] = (pv[idx[k]].x - x0) / h;
+            v[k][1] = (pv[idx[k]].y - y0) / h;
+        }
+        nt = choose_tri(s, n, (const double(*)[2])v, tri_own, &centre, cpt);
     }
     if (nt == 0)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                          "internal error: a face near (%.17g, %.17g) (level %d) has no valid triangulation", x0, y0,
                          f->L);
     double cxy[2] = {x0 + cpt[0] * h, y0 + cpt[1] * h};
-    /* classify by the centroid of the largest triangle */
-    int big = 0;
-    double bigA = -1;
-    for (int t = 0; t < nt; t++) {
+    if (face < 0) {
+        /* classify by the centroid of the largest triangle */
+        int big = 0;
+        double bigA = -1;
+        for (int t = 0; t < nt; t++) {
+            double P[3][2];
+            for (int e = 0; e < 3; e++) {
+                int q = tri[t][e];
+                P[e][0] = q < n ? pv[idx[q]].x : cxy[0];
+                P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
+            }
+            double A = qtm_tri_area2(P[0], P[1], P[2]);
+            if (A > bigA) {
+                bigA = A;
+                big = t;
+            }
+        }
         double P[3][2];
         for (int e = 0; e < 3; e++) {
-            int q = tri[t][e];
+            int q = tri[big][e];
             P[e][0] = q < n ? pv[idx[q]].x : cxy[0];
             P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
         }
-        double A = qtm_tri_area2(P[0], P[1], P[2]);
-        if (A > bigA) {
-            bigA = A;
-            big = t;
-        }
-    }
-    double P[3][2];
-    for (int e = 0; e < 3; e++) {
-        int q = tri[big][e];
-        P[e][0] = q < n ? pv[idx[q]].x : cxy[0];
-        P[e][1] = q < n ? pv[idx[q]].y : cxy[1];
-    }
-    double cen[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
-    if (face < 0)
+        double cen[2] = {(P[0][0] + P[1][0] + P[2][0]) / 3, (P[0][1] + P[1][1] + P[2][1]) / 3};
         face = piece_face(s, f, cen, x0, y0, h);
-    if (face < 0)
-        return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
-                         "internal error: a face near (%.17g, %.17g) straddles a segment", cen[0], cen[1]);
+        if (face < 0)
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
+                             "internal error: a face near (%.17g, %.17g) straddles a segment", cen[0], cen[1]);
+    }
     if (!s->g->face_in_domain[face])
         return QTM_OK;
     if (!s->build)
-        return check_piece(s, pv, idx, n, tri, nt, cxy);
+        return tq ? QTM_OK : check_piece(s, pv, idx, n, tri, nt, cxy); /* tq: all meet the bound */
     double attr = s->g->face_attr[face], marea = s->g->face_max_area[face];
     uint32_t id[QTM_POLY_MAX + 1];
     for (int k = 0; k < n; k++)
@@ -1644,6 +1732,13 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
     if (centre && (id[n] = mesh_vertex(s, cxy[0], cxy[1])) == UINT32_MAX)
         return nomem(s);
     qtm_mesh *m = s->m;
+    /* tq holds for these coordinates: a mesh vertex made earlier at an equal point
+     * could differ in the sign of a zero */
+    for (int k = 0; k <= n && tq; k++)
+        if ((k < n || centre) &&
+            memcmp(m->coords + 2 * (size_t)id[k], k < n ? (const double[2]){pv[idx[k]].x, pv[idx[k]].y} : cxy,
+                   2 * sizeof(double)))
+            tq = NULL;
     if (qtm__mesh_reserve_elements(m, m->ne + (size_t)nt))
         return nomem(s);
     if (s->in->nregion && s->attr_cap < m->ne + (size_t)nt) {
@@ -1659,9 +1754,16 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
     for (int t = 0; t < nt; t++) {
         const double *a = m->coords + 2 * (size_t)id[tri[t][0]], *b = m->coords + 2 * (size_t)id[tri[t][1]],
                      *c3 = m->coords + 2 * (size_t)id[tri[t][2]];
-        double asp = qtm_tri_aspect(a, b, c3), ang[3];
-        qtm_tri_angles(a, b, c3, ang);
-        double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+        double asp, mn;
+        if (tq) {
+            asp = tq[t][0];
+            mn = tq[t][1];
+        } else {
+            double ang[3];
+            asp = qtm_tri_aspect(a, b, c3);
+            qtm_tri_angles(a, b, c3, ang);
+            mn = fmin(ang[0], fmin(ang[1], ang[2]));
+        }
         if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9)) {
             if (!s->collect)
                 return bound_fail(s, a, b, c3, asp, mn);
@@ -1710,8 +1812,92 @@ static int cmp_proj(const void *a, const void *b)
     return x->t < y->t ? -1 : x->t > y->t;
 }
 
+/* A leaf with no segment near whose grid vertices did not move: its polygon in pv
+ * (as mesh_leaf makes it: no crossings, nothing to merge) and the template of its
+ * mask (made on first use); NULL when a vertex moved. */
+static const leaf_tpl *leaf_template(pm *s, const leaf *f, const uint32_t *vid, int n, double x0, double y0,
+                                     double h, pvert *pv)
+{
+    leaf_tpl *tp = &s->tpl[f->mask & 15];
+    if (!tp->made) {
+        tp->n = 0;
+        for (int p = 0; p < 8; p++)
+            if (!(p & 1) || (f->mask & (1 << (p >> 1)))) {
+                tp->v[tp->n][0] = 0.5 * pos_xy[p][0];
+                tp->v[tp->n++][1] = 0.5 * pos_xy[p][1];
+            }
+        tp->nt = choose_tri(s, tp->n, (const double(*)[2])tp->v, tp->tri, &tp->centre, tp->cpt);
+        tp->made = 1;
+    }
+    if (n != tp->n)
+        return NULL;
+    for (int k = 0; k < n; k++) {
+        const vstate *w = &s->vs[vid[k]];
+        /* bit equality: the template holds only for exactly these corners */
+        double v[2] = {(w->x - x0) / h, (w->y - y0) / h};
+        if (memcmp(&w->x, &w->ox, sizeof w->x) || memcmp(&w->y, &w->oy, sizeof w->y) ||
+            memcmp(v, tp->v[k], sizeof v))
+            return NULL;
+        pv[k].x = w->x;
+        pv[k].y = w->y;
+        pv[k].grid = (int32_t)vid[k];
+        pv[k].seg = -1;
+        pv[k].on = 0;
+    }
+    return tp;
+}
+
+/* The aspect ratios and smallest angles of template tp's triangles in leaf f (pv from
+ * leaf_template), computed once per mask and level; NULL when they may differ between
+ * leaves (a fan point off the grid: its rounding depends on the position) or a
+ * triangle misses the bound (emit_piece then does the repair bookkeeping). */
+static const double (*template_quality(pm *s, const leaf *f, const leaf_tpl *tp, const pvert *pv, double x0,
+                                       double y0, double h))[2]
+{
+    if (tp->nt == 0 || (tp->centre && !(tp->cpt[0] == 0.5 && tp->cpt[1] == 0.5)))
+        return NULL;
+    if (!s->tplq) {
+        size_t nq = 16 * ((size_t)s->finest + 1);
+        s->tplq = malloc(nq * sizeof *s->tplq);
+        s->tplq_st = calloc(nq, 1);
+        if (!s->tplq || !s->tplq_st)
+            return NULL; /* computed per leaf instead */
+    }
+    size_t qi = (size_t)(f->mask & 15) * ((size_t)s->finest + 1) + (size_t)f->L;
+    if (s->tplq_st[qi] == 0) {
+        double cxy[2] = {x0 + tp->cpt[0] * h, y0 + tp->cpt[1] * h};
+        s->tplq_st[qi] = 1;
+        for (int t = 0; t < tp->nt; t++) {
+            double P3[3][2];
+            for (int e = 0; e < 3; e++) {
+                int q = tp->tri[t][e];
+                P3[e][0] = q < tp->n ? pv[q].x : cxy[0];
+                P3[e][1] = q < tp->n ? pv[q].y : cxy[1];
+            }
+            double ang[3], asp = qtm_tri_aspect(P3[0], P3[1], P3[2]);
+            qtm_tri_angles(P3[0], P3[1], P3[2], ang);
+            double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+            s->tplq[qi][t][0] = asp;
+            s->tplq[qi][t][1] = mn;
+            if (!(asp <= s->amax * (1 + 1e-9)) || !(mn >= s->angmin - 1e-9))
+                s->tplq_st[qi] = 2;
+        }
+    }
+    return s->tplq_st[qi] == 1 ? (const double(*)[2])s->tplq[qi] : NULL;
+}
+
 static qtm_status mesh_leaf(pm *s, const leaf *f)
 {
+    static const int ident[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    uint32_t nc = f->c1 - f->c0;
+    int32_t face = -1;
+    if (nc == 0) {
+        /* no segment near: one face of the PSLG (outside the domain: nothing to make,
+         * so not even its grid vertices) */
+        face = s->lface[f - s->lv];
+        if (!s->g->face_in_domain[face])
+            return QTM_OK;
+    }
     uint32_t vid[8];
     int n = leaf_grid(s, f, vid);
     if (n < 0)
@@ -1720,13 +1906,10 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     box_of(s, f->L, f->k, &x0, &y0, &h);
     pvert pv[MAX_PV];
     int np = 0;
-    uint32_t nc = f->c1 - f->c0;
-    int32_t face = -1;
     if (nc == 0) {
-        /* no segment near: one face of the PSLG */
-        face = s->lface[f - s->lv];
-        if (!s->g->face_in_domain[face])
-            return QTM_OK;
+        const leaf_tpl *tp = leaf_template(s, f, vid, n, x0, y0, h, pv);
+        if (tp)
+            return emit_piece(s, f, face, pv, ident, n, x0, y0, h, tp, template_quality(s, f, tp, pv, x0, y0, h));
     }
     for (int k = 0; k < n; k++) {
         uint32_t a = vid[k], b = vid[(k + 1) % n];
@@ -1864,7 +2047,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
         }
     }
     for (int P = 0; P < npoly; P++) {
-        qtm_status st = emit_piece(s, f, face, pv, polys[P], plen[P], x0, y0, h);
+        qtm_status st = emit_piece(s, f, face, pv, polys[P], plen[P], x0, y0, h, NULL, NULL);
         if (st != QTM_OK)
             return st;
     }
@@ -2104,6 +2287,8 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     free(s.lfail);
     free(s.vdirty);
     free(s.lface);
+    free(s.tplq);
+    free(s.tplq_st);
     free(s.lim);
     free(s.sbuf);
     if (st == QTM_ERR_SIZE_RETRY) {
@@ -2192,6 +2377,7 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
         if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
             break;
     }
+    if (st == QTM_OK)
     qtm_pslg_free(g);
     if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)
         return st;
