@@ -118,6 +118,8 @@ if "$QTMESH" mesh --help 2>&1 | grep -q -- '--raw'; then HAVE_RAW=1; fi
   else echo "dirty $(git -C "$ROOT" status --porcelain --untracked-files=no -- src include tools CMakeLists.txt 2>/dev/null | wc -l)"; fi
   echo "source $SOURCE_NOTE"
   echo "quick $QUICK"
+  echo "vmem_kib $VMEM_KIB"
+  echo "timeout $TIMEOUT"
   echo "have_raw $HAVE_RAW"
   echo "have_triangle $HAVE_TRI"
   echo "qtmesh_version $("$QTMESH" --version 2>&1 | head -1)"

@@ -145,11 +145,12 @@ def fratio(a, b):
 
 
 def fwall(run):
-    return "%.2f" % run.wall if run.ok and run.wall is not None else "-"
+    """Wall seconds, also of a failed run (until it failed)."""
+    return "%.2f" % run.wall if run.present and run.wall is not None else "-"
 
 
 def fmib(run):
-    return "%.0f" % (run.rss_kib / 1024.0) if run.ok and run.rss_kib is not None else "-"
+    return "%.0f" % (run.rss_kib / 1024.0) if run.present and run.rss_kib is not None else "-"
 
 
 def fcheck(run, key, digits):
@@ -178,6 +179,10 @@ def main():
         " (working tree with %s modified files under src/ include/ tools/)" % meta["dirty"]
         if meta.get("dirty", "0") not in ("0", "") else "",
         meta.get("triangle_wasm", "?"), meta.get("node", "?")))
+    if meta.get("vmem_kib"):
+        print("\nEvery run had an address-space limit of %.0f GiB (`ulimit -v`, so \"out of memory\" "
+              "can mean that limit) and a %s s timeout; Triangle (WebAssembly) has at most a 1000 MB heap." % (
+                  int(meta["vmem_kib"]) / 1048576.0, meta.get("timeout", "?")))
     if meta.get("have_raw") == "0":
         print("\nThe qtmesh CLI had no `--raw` at this commit: the raw columns repeat the "
               "default run (the old default, no flags), marked (=).")
@@ -239,7 +244,8 @@ def main():
         print("|" + "|".join(["---"] + ["---:"] * (len(hdr) - 2) + ["---"]) + "|")
         for row in point_rows:
             print("| " + " | ".join(row) + " |")
-        print("\nThe ratios, time, memory and check columns are of the `--domain hull` run; the "
+        print("\nThe ratios, time, memory and check columns are of the `--domain hull` run (time and "
+              "memory also when it failed: until it failed); the "
               "root-box column is qtmesh with no flags at all (it meshes the whole quadtree root "
               "box, a larger domain than Triangle's).\n")
     if poly_rows:
