@@ -54,18 +54,18 @@ typedef struct vstate {
                      * never forbidden again), 3 moves first when a crossing is near */
 } vstate;
 
-/* Open-addressing hash from a point (bit pattern) to an index. */
+/* Open-addressing hash from a point to its index i in a coordinate array (the point
+ * is xy[2i], xy[2i+1]: the mesh's own coordinates, not a copy). */
 typedef struct phash {
     size_t cap;        /* power of two */
     size_t n;
-    double *xy;        /* 2*cap */
     uint32_t *val;     /* cap, UINT32_MAX empty */
 } phash;
 
 typedef struct leaf {
-    int L;
-    qtm_key k;
     qtm_key anchor;    /* key at level `finest` of the lower-left corner: Morton order */
+    uint64_t x, y;     /* the box's integer position at its level (the key, decoded) */
+    int L;
     int mask;
     uint32_t c0, c1;   /* candidate segments: cand[c0 .. c1-1] */
 } leaf;
@@ -117,6 +117,7 @@ typedef struct pm {
     uint32_t *canon_u;     /* raw point -> unique index */
     uint32_t *u_canon;     /* unique index -> canonical raw index */
     qtm_root root;
+    double hs[128];        /* qtm_root_box_side by level (ldexp once, not per corner) */
     int finest;
     qtm_tree tree;
     uint64_t *pos;
@@ -187,52 +188,46 @@ static uint64_t hbits(double x, double y)
     return h ^ (h >> 31);
 }
 
-static int phash_grow(phash *h)
+static int phash_grow(phash *h, const double *xy)
 {
     size_t nc = h->cap ? 2 * h->cap : 1024;
-    double *xy = malloc(2 * nc * sizeof *xy);
     uint32_t *val = malloc(nc * sizeof *val);
-    if (!xy || !val) {
-        free(xy);
-        free(val);
+    if (!val)
         return -1;
-    }
     for (size_t i = 0; i < nc; i++)
         val[i] = UINT32_MAX;
     for (size_t i = 0; i < h->cap; i++) {
-        if (h->val[i] == UINT32_MAX)
+        uint32_t v = h->val[i];
+        if (v == UINT32_MAX)
             continue;
-        size_t j = hbits(h->xy[2 * i], h->xy[2 * i + 1]) & (nc - 1);
+        size_t j = hbits(xy[2 * (size_t)v], xy[2 * (size_t)v + 1]) & (nc - 1);
         while (val[j] != UINT32_MAX)
             j = (j + 1) & (nc - 1);
-        xy[2 * j] = h->xy[2 * i];
-        xy[2 * j + 1] = h->xy[2 * i + 1];
-        val[j] = h->val[i];
+        val[j] = v;
     }
-    free(h->xy);
     free(h->val);
-    h->xy = xy;
     h->val = val;
     h->cap = nc;
     return 0;
 }
 
-/* Finds (x, y); when absent and ins != UINT32_MAX inserts it with value ins. Returns the
- * value, UINT32_MAX when absent (not inserted), UINT32_MAX - 1 out of memory. */
-static uint32_t phash_get(phash *h, double x, double y, uint32_t ins)
+/* Finds (x, y) among the points xy[2 val] of the table; when absent and ins !=
+ * UINT32_MAX inserts it with value ins (the caller then stores the point as xy[2 ins]
+ * before the next call). Returns the value, UINT32_MAX when absent (not inserted),
+ * UINT32_MAX - 1 out of memory. */
+static uint32_t phash_get(phash *h, const double *xy, double x, double y, uint32_t ins)
 {
-    if ((h->n + 1) * 2 > h->cap && phash_grow(h))
+    if ((h->n + 1) * 2 > h->cap && phash_grow(h, xy))
         return UINT32_MAX - 1;
     size_t j = hbits(x, y) & (h->cap - 1);
     while (h->val[j] != UINT32_MAX) {
-        if (h->xy[2 * j] == x && h->xy[2 * j + 1] == y)
+        const double *p = xy + 2 * (size_t)h->val[j];
+        if (p[0] == x && p[1] == y)
             return h->val[j];
         j = (j + 1) & (h->cap - 1);
     }
     if (ins == UINT32_MAX)
         return UINT32_MAX;
-    h->xy[2 * j] = x;
-    h->xy[2 * j + 1] = y;
     h->val[j] = ins;
     h->n++;
     return ins;
@@ -240,7 +235,6 @@ static uint32_t phash_get(phash *h, double x, double y, uint32_t ins)
 
 static void phash_free(phash *h)
 {
-    free(h->xy);
     free(h->val);
     memset(h, 0, sizeof *h);
 }
@@ -278,16 +272,33 @@ static int clip(const double *a, const double *b, double x0, double y0, double x
     return 1;
 }
 
+/* qtm_root_box_side and qtm_root_coord, the same values from the table */
+static double bside(const pm *s, int L) { return L >= 0 && L < 128 ? s->hs[L] : qtm_root_box_side(&s->root, L); }
+static double gcoord(const pm *s, int axis, int L, uint64_t k) { return s->root.origin[axis] + (double)k * s->hs[L]; }
+
 static void box_of(const pm *s, int L, qtm_key k, double *x0, double *y0, double *h)
 {
     uint64_t x[2];
     qtm_key_decode(2, k, x);
-    *x0 = qtm_root_coord(&s->root, 0, L, x[0]);
-    *y0 = qtm_root_coord(&s->root, 1, L, x[1]);
-    *h = qtm_root_box_side(&s->root, L);
+    *x0 = gcoord(s, 0, L, x[0]);
+    *y0 = gcoord(s, 1, L, x[1]);
+    *h = bside(s, L);
 }
 
 static qtm_key anchor_of(const pm *s, int L, qtm_key k) { return k << (2 * (s->finest - L)); }
+
+static void leaf_box(const pm *s, const leaf *f, double *x0, double *y0, double *h)
+{
+    *x0 = gcoord(s, 0, f->L, f->x);
+    *y0 = gcoord(s, 1, f->L, f->y);
+    *h = bside(s, f->L);
+}
+
+static qtm_key leaf_key(const leaf *f)
+{
+    uint64_t x[2] = {f->x, f->y};
+    return qtm_key_encode(2, x);
+}
 
 /* ---- segment / leaf incidence ------------------------------------------------ */
 
@@ -350,7 +361,7 @@ static int required_level(const pm *s, double nn2)
 {
     int L = 0;
     while (L < s->finest - 1) {
-        double l = qtm_root_box_side(&s->root, L);
+        double l = bside(s, L);
         if (SEP2 * l * l * (1.0 + 1e-9) < nn2)
             break;
         L++;
@@ -609,7 +620,7 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
     if (h > lim) {
         int Lt = L + 1;
         if (far)
-            while (qtm_root_box_side(&s->root, Lt) > lim)
+            while (bside(s, Lt) > lim)
                 Lt++;
         if (Lt >= s->finest - 1)
             st = too_fine(s, x0, y0);
@@ -680,7 +691,7 @@ static qtm_status refine(pm *s)
     for (size_t u = 0; u < nu; u++) {
         double nn2 = qtm_pslg_foreign_dist2_vertex(g, s->u_canon[u]);
         s->level[u] = required_level(s, nn2);
-        double l = qtm_root_box_side(&s->root, s->level[u]);
+        double l = bside(s, s->level[u]);
         if (!(SEP2 * l * l * (1.0 + 1e-9) < nn2))
             return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
@@ -763,6 +774,7 @@ static qtm_status refine(pm *s)
     free(order);
     if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
         st = nomem(s);
+    qtm_tree_trim(&s->tree); /* complete: only looked up from here on */
     return st;
 }
 
@@ -772,17 +784,14 @@ static qtm_status refine(pm *s)
 static int collect_leaf(void *user, qtm_walk *w, int L, qtm_key b)
 {
     pm *s = user;
-    if (s->nl == s->lcap) {
-        size_t c = s->lcap ? 2 * s->lcap : 4096;
-        leaf *p = realloc(s->lv, c * sizeof *p);
-        if (!p)
-            return 1;
-        s->lv = p;
-        s->lcap = c;
-    }
+    if (s->nl == s->lcap) /* (sized by qtm_tree_num_leaves) */
+        return 1;
     leaf *f = &s->lv[s->nl++];
+    uint64_t x[2];
+    qtm_key_decode(2, b, x);
     f->L = L;
-    f->k = b;
+    f->x = x[0];
+    f->y = x[1];
     f->anchor = anchor_of(s, L, b);
     f->mask = qtm_walk_split_sides2(w, L, b);
     f->c0 = f->c1 = 0;
@@ -806,7 +815,9 @@ static qtm_status leaf_faces(pm *s);
 
 static qtm_status build_leaves(pm *s)
 {
-    if (qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
+    s->lcap = qtm_tree_num_leaves(&s->tree);
+    s->lv = malloc((s->lcap ? s->lcap : 1) * sizeof *s->lv);
+    if (!s->lv || qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
         return nomem(s);
     inclist il = {0};
     for (uint32_t e = 0; e < s->g->nseg; e++)
@@ -879,8 +890,7 @@ static qtm_status leaf_faces(pm *s)
         const leaf *f = &s->lv[i];
         if (f->c0 != f->c1)
             continue;
-        uint64_t x[2], side = 1ULL << f->L;
-        qtm_key_decode(2, f->k, x);
+        uint64_t x[2] = {f->x, f->y}, side = 1ULL << f->L;
         for (int d = 0; d < 4; d++) {
             if ((dir[d][0] < 0 && x[0] == 0) || (dir[d][1] < 0 && x[1] == 0) ||
                 (dir[d][0] > 0 && x[0] + 1 >= side) || (dir[d][1] > 0 && x[1] + 1 >= side))
@@ -906,7 +916,7 @@ static qtm_status leaf_faces(pm *s)
             continue;
         }
         double x0, y0, h; /* the first leaf of its class */
-        box_of(s, f->L, f->k, &x0, &y0, &h);
+        leaf_box(s, f, &x0, &y0, &h);
         if ((s->lface[i] = box_face(s, x0, y0, h)) < 0) {
             free(up);
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: no face for the box near (%.17g, %.17g)", x0,
@@ -940,7 +950,9 @@ static int32_t piece_face(const pm *s, const leaf *f, const double c[2], double 
 static uint32_t new_vstate(pm *s, double x, double y)
 {
     if (s->nvs == s->vcap) {
-        size_t c = s->vcap ? 2 * s->vcap : 4096;
+        /* first about one per leaf (1.09 per leaf on uniform points in their hull), then
+         * 1.5x: the largest array of the construction */
+        size_t c = s->vcap ? s->vcap + s->vcap / 2 : s->nl + s->nl / 8 + 1024;
         vstate *p = realloc(s->vs, c * sizeof *p);
         if (!p)
             return UINT32_MAX;
@@ -1007,10 +1019,8 @@ static uint32_t *owner_slot(pm *s, size_t hint, uint64_t px, uint64_t py)
     uint64_t N = 1ULL << s->finest;
     size_t b = leaf_near(s, hint, px < N ? px : px - 1, py < N ? py : py - 1);
     const leaf *B = &s->lv[b];
-    uint64_t x[2];
-    qtm_key_decode(2, B->k, x);
     int sh = s->finest - B->L - 1; /* half a side is 2^sh finest cells */
-    uint64_t half = 1ULL << sh, dx = px - (x[0] << (sh + 1)), dy = py - (x[1] << (sh + 1));
+    uint64_t half = 1ULL << sh, dx = px - (B->x << (sh + 1)), dy = py - (B->y << (sh + 1));
     if ((dx & (half - 1)) || (dy & (half - 1)) || dx > 2 * half || dy > 2 * half)
         return NULL;
     int p = pos_of[dy >> sh][dx >> sh];
@@ -1040,16 +1050,14 @@ static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8])
     size_t li = (size_t)(f - s->lv);
     uint32_t *sl = s->lslot + 8 * li;
     int n = 0;
-    uint64_t x[2];
-    if (!s->lvn[li])
-        qtm_key_decode(2, f->k, x);
+    uint64_t x[2] = {f->x, f->y};
     int sh = s->finest - f->L - 1;
     for (int p = 0; p < 8; p++) {
         if ((p & 1) && !(f->mask & (1 << (p >> 1))))
             continue;
         if (sl[p] == UINT32_MAX) {
             uint64_t X = 2 * x[0] + (uint64_t)pos_xy[p][0], Y = 2 * x[1] + (uint64_t)pos_xy[p][1];
-            double gx = qtm_root_coord(&s->root, 0, f->L + 1, X), gy = qtm_root_coord(&s->root, 1, f->L + 1, Y);
+            double gx = gcoord(s, 0, f->L + 1, X), gy = gcoord(s, 1, f->L + 1, Y);
             /* the lower-left corner and the lower and left midpoints are the leaf's own */
             uint32_t v = p == 0 || p == 1 || p == 7 ? (sl[p] = new_vstate(s, gx, gy))
                                                     : grid_vertex(s, li, X << sh, Y << sh, gx, gy);
@@ -1229,12 +1237,12 @@ static qtm_status warp(pm *s)
     for (size_t u = 0; u < s->nu; u++) {
         int L = s->level[u];
         uint64_t bx = s->pos[2 * u] >> (s->finest - L), by = s->pos[2 * u + 1] >> (s->finest - L);
-        double l = qtm_root_box_side(&s->root, L);
-        double ux = (s->upts[2 * u] - qtm_root_coord(&s->root, 0, L, bx)) / l;
-        double uy = (s->upts[2 * u + 1] - qtm_root_coord(&s->root, 1, L, by)) / l;
+        double l = bside(s, L);
+        double ux = (s->upts[2 * u] - gcoord(s, 0, L, bx)) / l;
+        double uy = (s->upts[2 * u + 1] - gcoord(s, 1, L, by)) / l;
         uint64_t cx = bx + (ux >= 0.5 ? 1 : 0), cy = by + (uy >= 0.5 ? 1 : 0);
-        uint32_t v = grid_vertex(s, 0, cx << (s->finest - L), cy << (s->finest - L), qtm_root_coord(&s->root, 0, L, cx),
-                                 qtm_root_coord(&s->root, 1, L, cy));
+        uint32_t v = grid_vertex(s, 0, cx << (s->finest - L), cy << (s->finest - L), gcoord(s, 0, L, cx),
+                                 gcoord(s, 1, L, cy));
         if (v >= UINT32_MAX - 1)
             return v == UINT32_MAX ? nomem(s) : QTM_ERR_INTERNAL;
         if (s->vs[v].tag != TAG_FREE)
@@ -1260,7 +1268,7 @@ static qtm_status warp(pm *s)
             free(tr);
             return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
         }
-        double side = qtm_root_box_side(&s->root, f->L);
+        double side = bside(s, f->L);
         unsigned char mid[8]; /* vid[k] is the midpoint of a split side (leaf_grid's order) */
         for (int p = 0, k = 0; p < 8; p++)
             if (!(p & 1) || (f->mask & (1 << (p >> 1))))
@@ -1387,7 +1395,7 @@ typedef struct pvert {
 static uint32_t mesh_vertex(pm *s, double x, double y)
 {
     qtm_mesh *m = s->m;
-    uint32_t id = phash_get(&s->mv, x, y, (uint32_t)m->nv);
+    uint32_t id = phash_get(&s->mv, m->coords, x, y, (uint32_t)m->nv);
     if (id >= UINT32_MAX - 1)
         return UINT32_MAX;
     if (id == m->nv) {
@@ -1568,7 +1576,7 @@ static int size_check(pm *s, const leaf *f, const double *a, const double *b, co
     int big_a = marea > 0 && !(A <= marea * (1 + 1e-12));
     if (!long_e && !big_a)
         return 1;
-    double l = qtm_root_box_side(&s->root, f->L);
+    double l = bside(s, f->L);
     if ((!long_e || l * NEAR_FACTOR <= s->max_edge) &&
         (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea)) {
         qtm__fail(s->ctx, QTM_ERR_INTERNAL,
@@ -1577,7 +1585,8 @@ static int size_check(pm *s, const leaf *f, const double *a, const double *b, co
                   a[0], a[1], l, e, s->max_edge, A, marea);
         return -2;
     }
-    if (s->nmiss && s->miss[s->nmiss - 1].L == f->L && s->miss[s->nmiss - 1].k == f->k)
+    qtm_key fk = leaf_key(f);
+    if (s->nmiss && s->miss[s->nmiss - 1].L == f->L && s->miss[s->nmiss - 1].k == fk)
         return 0;
     if (s->nmiss == s->misscap) {
         size_t nc = s->misscap ? 2 * s->misscap : 64;
@@ -1588,7 +1597,7 @@ static int size_check(pm *s, const leaf *f, const double *a, const double *b, co
         s->misscap = nc;
     }
     s->miss[s->nmiss].L = f->L;
-    s->miss[s->nmiss++].k = f->k;
+    s->miss[s->nmiss++].k = fk;
     return 0;
 }
 
@@ -1903,7 +1912,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     if (n < 0)
         return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
     double x0, y0, h;
-    box_of(s, f->L, f->k, &x0, &y0, &h);
+    leaf_box(s, f, &x0, &y0, &h);
     pvert pv[MAX_PV];
     int np = 0;
     if (nc == 0) {
@@ -2130,6 +2139,8 @@ static qtm_status run(pm *s)
     if (qtm_root_init_2d(s->ctx, &s->root, s->nu, s->upts) != QTM_OK)
         return QTM_ERR_INPUT;
     s->finest = s->root.finest;
+    for (int L = 0; L < 128; L++)
+        s->hs[L] = qtm_root_box_side(&s->root, L);
     double beta = g->min_angle_domain;
     s->acute = beta < 90.0;
     const double pi = 3.14159265358979323846;

@@ -167,6 +167,25 @@ int qtm_tree_close(qtm_tree *t, int balance)
     return rc;
 }
 
+void qtm_tree_trim(qtm_tree *t)
+{
+    for (int L = 0; L <= t->nlevels; L++) {
+        if (t->cap[L] == t->n[L])
+            continue;
+        if (t->n[L] == 0) {
+            free(t->split[L]);
+            t->split[L] = NULL;
+            t->cap[L] = 0;
+            continue;
+        }
+        qtm_key *p = realloc(t->split[L], t->n[L] * sizeof *p);
+        if (p) { /* (a failed shrink keeps the old block) */
+            t->split[L] = p;
+            t->cap[L] = t->n[L];
+        }
+    }
+}
+
 int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k)
 {
     if (L < 0 || L >= t->nlevels)

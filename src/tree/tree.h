@@ -44,6 +44,10 @@ static inline int qtm_tree_add_node(qtm_tree *t, int L, qtm_key k)
  * memory. */
 int qtm_tree_close(qtm_tree *t, int balance);
 
+/* Returns the spare capacity of the level arrays (closing reserves room for every
+ * box a new split may force): for a tree that is complete and kept a while. */
+void qtm_tree_trim(qtm_tree *t);
+
 int qtm_tree_is_split(const qtm_tree *t, int L, qtm_key k);
 /* The same, galloping from *hint (an index into level L's array) and leaving there the
  * position of k or of the next larger key: O(log distance) for lookups near the
