@@ -394,13 +394,18 @@ static int block_check(const qtm_tree *t, int L, qtm_key b, int r, size_t *hints
     uint64_t x[2];
     qtm_key_decode(2, b, x);
     uint64_t side = 1ULL << L;
+    qtm_key col[5], row[5]; /* the key is its x bits | its y bits: 2(2r+1) encodings, not (2r+1)^2 */
+    for (int d = -r; d <= r; d++) {
+        uint64_t cx[2] = {x[0] + (uint64_t)(int64_t)d, 0}, cy[2] = {0, x[1] + (uint64_t)(int64_t)d};
+        col[d + r] = qtm_key_encode(2, cx);
+        row[d + r] = qtm_key_encode(2, cy);
+    }
     for (int dy = -r; dy <= r; dy++)
         for (int dx = -r; dx <= r; dx++) {
             if ((dx < 0 && x[0] < (uint64_t)(-dx)) || (dy < 0 && x[1] < (uint64_t)(-dy)) ||
                 (dx > 0 && x[0] + (uint64_t)dx >= side) || (dy > 0 && x[1] + (uint64_t)dy >= side))
                 continue;
-            uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
-            if (qtm_tree_is_split_near(t, L, qtm_key_encode(2, y), &hints[L]))
+            if (qtm_tree_is_split_near(t, L, col[dx + r] | row[dy + r], &hints[L]))
                 return 1;
         }
     return 0;
@@ -868,7 +873,7 @@ static uint32_t uf_find(uint32_t *up, uint32_t x)
     return x;
 }
 
-static size_t leaf_near(const pm *s, size_t i, uint64_t cx, uint64_t cy);
+static size_t leaf_near(const pm *s, size_t i, qtm_key a);
 
 /* A leaf without candidate segments has none within its side of its box, so that
  * expanded box lies in one face, and two such leaves sharing part of a side have
@@ -895,9 +900,14 @@ static qtm_status leaf_faces(pm *s)
             if ((dir[d][0] < 0 && x[0] == 0) || (dir[d][1] < 0 && x[1] == 0) ||
                 (dir[d][0] > 0 && x[0] + 1 >= side) || (dir[d][1] > 0 && x[1] + 1 >= side))
                 continue;
-            uint64_t y[2] = {x[0] + (uint64_t)(int64_t)dir[d][0], x[1] + (uint64_t)(int64_t)dir[d][1]};
-            int sh = s->finest - f->L;
-            size_t j = leaf_near(s, i, y[0] << sh, y[1] << sh);
+            /* the neighbour's lower-left finest cell: the anchor moved by one side in
+             * Morton arithmetic (no encoding) */
+            qtm_key u = qtm_key2_xunit(s->finest - f->L);
+            qtm_key nk = d == 0   ? qtm_key2_add_x(f->anchor, u)
+                         : d == 1 ? qtm_key2_sub_x(f->anchor, u)
+                         : d == 2 ? qtm_key2_add_y(f->anchor, u << 1)
+                                  : qtm_key2_sub_y(f->anchor, u << 1);
+            size_t j = leaf_near(s, i, nk);
             if (s->lv[j].c0 != s->lv[j].c1)
                 continue;
             uint32_t a = uf_find(up, (uint32_t)i), b = uf_find(up, (uint32_t)j);
@@ -968,12 +978,10 @@ static uint32_t new_vstate(pm *s, double x, double y)
     return (uint32_t)s->nvs++;
 }
 
-/* The leaf containing the finest cell (cx, cy): the last leaf whose anchor is not
- * above the cell's (Morton order), by galloping from leaf i (neighbours are near). */
-static size_t leaf_near(const pm *s, size_t i, uint64_t cx, uint64_t cy)
+/* The leaf containing the finest cell of key a: the last leaf whose anchor is not
+ * above a (Morton order), by galloping from leaf i (neighbours are near). */
+static size_t leaf_near(const pm *s, size_t i, qtm_key a)
 {
-    uint64_t c[2] = {cx, cy};
-    qtm_key a = qtm_key_encode(2, c);
     size_t lo, hi, step = 1; /* lv[lo].anchor <= a < lv[hi].anchor (hi = nl: none) */
     if (s->lv[i].anchor <= a) {
         for (lo = i;; step *= 2) {
@@ -1013,11 +1021,15 @@ static size_t leaf_near(const pm *s, size_t i, uint64_t cx, uint64_t cy)
  * below is taken, and the point is a corner or side midpoint of that leaf). NULL if
  * the point is none of the leaf's positions. Replaces a hash of positions: the
  * lookups follow the Morton order of the leaves. */
-static uint32_t *owner_slot(pm *s, size_t hint, uint64_t px, uint64_t py)
+static uint32_t *owner_slot(pm *s, size_t hint, uint64_t px, uint64_t py, qtm_key pk)
 {
     static const signed char pos_of[3][3] = {{0, 1, 2}, {7, -1, 3}, {6, 5, 4}}; /* [dy][dx] */
     uint64_t N = 1ULL << s->finest;
-    size_t b = leaf_near(s, hint, px < N ? px : px - 1, py < N ? py : py - 1);
+    if (px >= N) /* pk: the key of (px, py), one lane past the root (finest <= 62) */
+        pk = qtm_key2_sub_x(pk, 1);
+    if (py >= N)
+        pk = qtm_key2_sub_y(pk, 2);
+    size_t b = leaf_near(s, hint, pk);
     const leaf *B = &s->lv[b];
     int sh = s->finest - B->L - 1; /* half a side is 2^sh finest cells */
     uint64_t half = 1ULL << sh, dx = px - (B->x << (sh + 1)), dy = py - (B->y << (sh + 1));
@@ -1031,9 +1043,9 @@ static uint32_t *owner_slot(pm *s, size_t hint, uint64_t px, uint64_t py)
 
 /* The vstate of a grid point (owner_slot), created when new: UINT32_MAX on OOM,
  * UINT32_MAX - 1 (message set) when the point is no leaf vertex. */
-static uint32_t grid_vertex(pm *s, size_t hint, uint64_t px, uint64_t py, double x, double y)
+static uint32_t grid_vertex(pm *s, size_t hint, uint64_t px, uint64_t py, qtm_key pk, double x, double y)
 {
-    uint32_t *o = owner_slot(s, hint, px, py);
+    uint32_t *o = owner_slot(s, hint, px, py, pk);
     if (!o) {
         qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: the grid point (%.17g, %.17g) is no leaf vertex", x, y);
         return UINT32_MAX - 1;
@@ -1059,8 +1071,17 @@ static int leaf_grid(pm *s, const leaf *f, uint32_t vid[8])
             uint64_t X = 2 * x[0] + (uint64_t)pos_xy[p][0], Y = 2 * x[1] + (uint64_t)pos_xy[p][1];
             double gx = gcoord(s, 0, f->L + 1, X), gy = gcoord(s, 1, f->L + 1, Y);
             /* the lower-left corner and the lower and left midpoints are the leaf's own */
-            uint32_t v = p == 0 || p == 1 || p == 7 ? (sl[p] = new_vstate(s, gx, gy))
-                                                    : grid_vertex(s, li, X << sh, Y << sh, gx, gy);
+            uint32_t v;
+            if (p == 0 || p == 1 || p == 7) {
+                v = sl[p] = new_vstate(s, gx, gy);
+            } else { /* the point's key from the anchor: offsets of 0, 1 or 2 half sides */
+                qtm_key k = f->anchor;
+                if (pos_xy[p][0])
+                    k = qtm_key2_add_x(k, qtm_key2_xunit(sh + pos_xy[p][0] - 1));
+                if (pos_xy[p][1])
+                    k = qtm_key2_add_y(k, qtm_key2_xunit(sh + pos_xy[p][1] - 1) << 1);
+                v = grid_vertex(s, li, X << sh, Y << sh, k, gx, gy);
+            }
             if (v >= UINT32_MAX - 1)
                 return v == UINT32_MAX ? -1 : -2;
             sl[p] = v;
@@ -1241,7 +1262,8 @@ static qtm_status warp(pm *s)
         double ux = (s->upts[2 * u] - gcoord(s, 0, L, bx)) / l;
         double uy = (s->upts[2 * u + 1] - gcoord(s, 1, L, by)) / l;
         uint64_t cx = bx + (ux >= 0.5 ? 1 : 0), cy = by + (uy >= 0.5 ? 1 : 0);
-        uint32_t v = grid_vertex(s, 0, cx << (s->finest - L), cy << (s->finest - L), gcoord(s, 0, L, cx),
+        uint64_t pc[2] = {cx << (s->finest - L), cy << (s->finest - L)};
+        uint32_t v = grid_vertex(s, 0, pc[0], pc[1], qtm_key_encode(2, pc), gcoord(s, 0, L, cx),
                                  gcoord(s, 1, L, cy));
         if (v >= UINT32_MAX - 1)
             return v == UINT32_MAX ? nomem(s) : QTM_ERR_INTERNAL;
