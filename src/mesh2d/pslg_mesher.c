@@ -52,6 +52,7 @@ typedef struct vstate {
     uint32_t inp;
     int forbid;     /* repair passes: 1 must not move onto a segment, 2 released (may move,
                      * never forbidden again), 3 moves first when a crossing is near */
+    uint32_t mid;   /* its mesh vertex once looked up in this build (UINT32_MAX: not yet) */
 } vstate;
 
 /* Open-addressing hash from a point to its index i in a coordinate array (the point
@@ -975,6 +976,7 @@ static uint32_t new_vstate(pm *s, double x, double y)
     v->tag = TAG_FREE;
     v->inp = 0;
     v->forbid = 0;
+    v->mid = UINT32_MAX;
     return (uint32_t)s->nvs++;
 }
 
@@ -1757,9 +1759,18 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         return tq ? QTM_OK : check_piece(s, pv, idx, n, tri, nt, cxy); /* tq: all meet the bound */
     double attr = s->g->face_attr[face], marea = s->g->face_max_area[face];
     uint32_t id[QTM_POLY_MAX + 1];
-    for (int k = 0; k < n; k++)
-        if ((id[k] = mesh_vertex(s, pv[idx[k]].x, pv[idx[k]].y)) == UINT32_MAX)
+    for (int k = 0; k < n; k++) {
+        /* a grid vertex keeps its mesh vertex: one hash lookup per point, not per leaf
+         * using it (the position is final while the mesh is made) */
+        const pvert *q = &pv[idx[k]];
+        uint32_t *mid = q->grid >= 0 ? &s->vs[q->grid].mid : NULL;
+        if (mid && *mid != UINT32_MAX)
+            id[k] = *mid;
+        else if ((id[k] = mesh_vertex(s, q->x, q->y)) == UINT32_MAX)
             return nomem(s);
+        else if (mid)
+            *mid = id[k];
+    }
     if (centre && (id[n] = mesh_vertex(s, cxy[0], cxy[1])) == UINT32_MAX)
         return nomem(s);
     qtm_mesh *m = s->m;
@@ -2130,6 +2141,8 @@ static qtm_status begin_mesh(pm *s)
     s->worst_aspect = 0;
     s->worst_angle = 180;
     s->nmiss = 0; /* size misses are recorded while the mesh is made */
+    for (size_t i = 0; i < s->nvs; i++)
+        s->vs[i].mid = UINT32_MAX;
     s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
     if (!s->m)
         return nomem(s);
