@@ -61,6 +61,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     opt.guarantee = mode ? QTM_GUARANTEE_NONOBTUSE : QTM_GUARANTEE_ASPECT;
     opt.max_vertices = 2000000;
     int ext = (data[0] & 0x80) != 0, polygonal = 0;
+    /* the corpus was grown for the root box as the default domain: keep it so (the
+     * hull is fuzzed through the extended flags below); the reduction stays on */
+    opt.domain = QTM_DOMAIN_ROOT;
     uint32_t *seg = NULL;
     size_t nseg = 0;
     if (ext) {
@@ -119,6 +122,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (qtm_check_mesh_pslg(ctx, m, p, nin, nseg ? &pslg : NULL, &rep) != QTM_OK)
                 abort();
             double bound = mode ? 2.0 : 4.0;
+            qtm_mesh_info info; /* the bounds the construction claims: every triangle meets them */
+            qtm_mesh_get_info(m, &info);
+            polygonal = info.domain != QTM_DOMAIN_ROOT;
             if (!rep.valid || rep.num_missing_input || rep.num_missing_segments) {
 #ifdef QTM_FUZZ_MAIN
                 fprintf(stderr, "valid %d, missing input %zu, missing segments %zu\n", rep.valid,
@@ -129,6 +135,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!polygonal && (rep.quality.max_aspect > bound * (1 + 1e-9) ||
                                (mode && rep.quality.max_angle_deg > 90 + 1e-9)))
                 abort();
+            if (rep.quality.max_aspect > info.max_aspect * (1 + 1e-9) ||
+                rep.quality.min_angle_deg < info.min_angle_deg - 1e-9 ||
+                rep.quality.max_angle_deg > info.max_angle_deg + 1e-9) {
+#ifdef QTM_FUZZ_MAIN
+                fprintf(stderr, "bounds: aspect %.17g (<= %g), angles %.17g .. %.17g (%g .. %g)\n",
+                        rep.quality.max_aspect, info.max_aspect, rep.quality.min_angle_deg,
+                        rep.quality.max_angle_deg, info.min_angle_deg, info.max_angle_deg);
+#endif
+                abort();
+            }
             if (opt.max_size > 0) {
                 const double *c = qtm_mesh_vertices(m);
                 for (size_t t = 0; t < m->ne; t++)

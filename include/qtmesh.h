@@ -48,10 +48,14 @@ typedef enum qtm_guarantee {
  * PSLG: the boundary as segments with marker 1 through every input point on it, the
  * other points as interior vertices (docs/pslg-input.md section 7). */
 typedef enum qtm_domain {
-    QTM_DOMAIN_ROOT = 0,        /* the whole root box of the quadtree (default) */
+    QTM_DOMAIN_ROOT = 0,        /* the whole root box of the quadtree (the paper's) */
     QTM_DOMAIN_BOX = 1,         /* the points' axis-aligned bounding box; its corners
                                    are added after the input points when needed */
-    QTM_DOMAIN_HULL = 2         /* the points' convex hull (as Triangle meshes them) */
+    QTM_DOMAIN_HULL = 2,        /* the points' convex hull (as Triangle meshes them) */
+    QTM_DOMAIN_AUTO = 3,        /* default: the hull for the aspect guarantee, the root
+                                   box for nonobtuse and acute (no hull mesher yet) */
+    QTM_DOMAIN_POLYGON = 4      /* reported only (qtm_mesh_info): the domain the
+                                   input's segments bound (Triangle -p) */
 } qtm_domain;
 
 /* Per-thread state: error message, allocation counters. */
@@ -126,10 +130,13 @@ typedef struct qtm_options {
     double max_size;          /* user size field, constant part: no element edge longer
                                  than this (0 = off, default) */
     /* ---- size reduction (src/improve/coarsen.c, docs/coarsening.md) ---- */
-    int coarsen;              /* 0: off (default); 1: remove Steiner vertices while
-                                 keeping the guarantee (aspect and angle bounds,
-                                 input points, the root box, max_size) */
-    int domain;               /* a qtm_domain, default QTM_DOMAIN_ROOT; box and hull
+    int coarsen;              /* 1 (default): remove Steiner vertices while keeping the
+                                 guarantee (angle and aspect bounds, input points and
+                                 segments, markers, regions, the domain, max_size);
+                                 0: the paper's construction untouched ("raw"). The
+                                 acute guarantee has no reduction yet: its meshes are
+                                 raw either way (qtm_mesh_info.reduced says so) */
+    int domain;               /* a qtm_domain, default QTM_DOMAIN_AUTO; box and hull
                                  need a point set (no segments) and the aspect
                                  guarantee, else QTM_ERR_USAGE */
 } qtm_options;
@@ -157,6 +164,21 @@ QTM_API size_t qtm_mesh_num_input_vertices(const qtm_mesh *m);
  * duplicates several input indices map to one vertex: input_to_vertex[i]. */
 QTM_API const uint32_t *qtm_mesh_input_map(const qtm_mesh *m);
 QTM_API size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m);
+
+/* What a generated mesh is and which bounds its construction guarantees (every
+ * triangle meets them; qtm_mesh_quality measures them). */
+typedef struct qtm_mesh_info {
+    int domain;                 /* qtm_domain meshed: ROOT, BOX, HULL or POLYGON */
+    int reduced;                /* 1: the size reduction ran; 0: the raw construction */
+    qtm_guarantee guarantee;
+    double max_aspect;          /* every triangle: aspect ratio <= this */
+    double min_angle_deg;       /* every triangle: smallest angle >= this (0: none) */
+    double max_angle_deg;       /* every triangle: largest angle <= this (180: none) */
+    double input_angle_deg;     /* polygonal domains: the smallest input angle b the
+                                   bounds depend on (360: none); else 0 */
+} qtm_mesh_info;
+/* Fills *info for a mesh made by qtm_generate (all zero for one read from a file). */
+QTM_API void qtm_mesh_get_info(const qtm_mesh *m, qtm_mesh_info *info);
 
 /* ---- quality report --------------------------------------------------------- */
 typedef struct qtm_quality {

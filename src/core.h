@@ -75,6 +75,13 @@ struct qtm_mesh {
     uint32_t *input_map;        /* n_input_raw entries: input index -> vertex, or NULL */
     size_t n_input_raw;         /* number of points the user gave */
     size_t n_dup;               /* duplicates merged */
+    /* what was made (qtm_mesh_get_info): set by qtm_generate and the meshers */
+    int generated;              /* 1: made by qtm_generate (the fields below are set) */
+    int guarantee;              /* the qtm_guarantee it was made for */
+    int domain;                 /* a qtm_domain (QTM_DOMAIN_POLYGON for segment input) */
+    int reduced;                /* 1 after the size reduction (src/improve/coarsen.c) */
+    double input_angle;         /* smallest input angle b in degrees (polygonal
+                                   domains; 360 when there is none) */
 };
 
 /* Allocates an empty mesh with room for nv vertices and ne elements (both may be 0).

@@ -6,7 +6,9 @@
 #include "mesh2d/pslg_mesher.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
+#include "geom/predicates.h"
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,8 +19,8 @@ void qtm_options_init(qtm_options *opt)
     opt->max_vertices = 0;
     opt->strict = 0;
     opt->max_size = 0.0;
-    opt->coarsen = 0;
-    opt->domain = QTM_DOMAIN_ROOT;
+    opt->coarsen = 1;
+    opt->domain = QTM_DOMAIN_AUTO;
 }
 
 typedef struct order_ctx {
@@ -136,6 +138,7 @@ static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qt
     qtm_status st = qtm_mesh_pslg(ctx, in, opt, out);
     if (st != QTM_OK || !opt->coarsen)
         return st;
+    (*out)->reduced = 1;
     int area_limits = 0;
     for (size_t r = 0; r < in->nregion; r++)
         area_limits |= in->regions[4 * r + 3] > 0.0;
@@ -156,6 +159,7 @@ static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qt
 static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
     const char *name = opt->domain == QTM_DOMAIN_BOX ? "box" : "hull";
+    int domain = opt->domain == QTM_DOMAIN_BOX ? QTM_DOMAIN_BOX : QTM_DOMAIN_HULL;
     if (opt->guarantee != QTM_GUARANTEE_ASPECT)
         return qtm__fail(ctx, QTM_ERR_USAGE,
                          "--domain %s: only the aspect-ratio guarantee is implemented for polygonal domains "
@@ -168,24 +172,83 @@ static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_o
     qtm_mesh *m = NULL;
     qtm_status st = dedupe(ctx, in, opt, &uniq, &nu, &map, &ndup);
     if (st == QTM_OK)
-        st = qtm_domain_from_points(ctx, opt->domain, nu, uniq, &pg, &nadd);
+        st = qtm_domain_from_points(ctx, domain, nu, uniq, &pg, &nadd);
     if (st == QTM_OK)
         st = mesh_polygonal(ctx, pg, opt, &m);
     qtm_input_free(pg);
-    free(uniq);
     if (st == QTM_OK && (m->n_input != nu + nadd || m->n_dup != 0)) {
         st = qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: %zu input vertices in the %s mesh, expected %zu",
                        m->n_input, name, nu + nadd);
         qtm_mesh_free(m);
+    } else if (st == QTM_OK && memcmp(m->coords, uniq, 2 * nu * sizeof *uniq) != 0) {
+        /* the input points must come back bit-exact as the first vertices (a fuzzed
+         * hull with coordinates 1e-31 .. 1e155 did not); refuse rather than lie */
+        size_t k = 0;
+        while (k < 2 * nu && m->coords[k] == uniq[k])
+            k++;
+        st = qtm__fail(ctx, QTM_ERR_INTERNAL,
+                       "internal error: the %s mesh moved input point (%.17g, %.17g) to (%.17g, %.17g)", name,
+                       uniq[k & ~(size_t)1], uniq[k | 1], m->coords[k & ~(size_t)1], m->coords[k | 1]);
+        qtm_mesh_free(m);
+    } else if (st == QTM_OK) {
+        /* and each is a corner of some triangle (a fuzzed hull spanning 1e-31 .. 1e155
+         * left one out) */
+        uint8_t *used = calloc(nu ? nu : 1, 1);
+        size_t unused = nu;
+        if (!used) {
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory checking the %s mesh", name);
+        } else {
+            for (size_t k = 0; k < 3 * m->ne; k++)
+                if (m->elems[k] < nu && !used[m->elems[k]]) {
+                    used[m->elems[k]] = 1;
+                    unused--;
+                }
+            size_t k = 0;
+            while (k < nu && used[k])
+                k++;
+            if (unused)
+                st = qtm__fail(ctx, QTM_ERR_INTERNAL,
+                               "internal error: input point (%.17g, %.17g) is in no triangle of the %s mesh",
+                               uniq[2 * k], uniq[2 * k + 1], name);
+        }
+        free(used);
+        if (st != QTM_OK)
+            qtm_mesh_free(m);
     }
+    free(uniq);
     if (st != QTM_OK) {
         free(map);
         return st;
     }
     attach_map(ctx, m, in, map, ndup);
     m->n_input = nu;
+    m->domain = domain;
     *out = m;
     return QTM_OK;
+}
+
+/* Are all points on one line (or one point)? Exact orientation tests against the
+ * first two distinct points. */
+static int all_collinear(const qtm_input *in)
+{
+    const double *p = in->pts;
+    size_t j = 1;
+    while (j < in->n && p[2 * j] == p[0] && p[2 * j + 1] == p[1])
+        j++;
+    for (size_t k = j + 1; k < in->n; k++)
+        if (qtm_pred_orient2d(p, p + 2 * j, p + 2 * k) != 0)
+            return 0;
+    return 1;
+}
+
+static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+
+/* The mesh records what it is (qtm_mesh_get_info). */
+static void stamp(qtm_mesh *m, const qtm_options *opt, int domain)
+{
+    m->generated = 1;
+    m->guarantee = (int)opt->guarantee;
+    m->domain = domain;
 }
 
 qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
@@ -211,12 +274,13 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
                              in->pts[i]);
-    if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_BOX && opt->domain != QTM_DOMAIN_HULL)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "domain %d is not root (0), box (1) or hull (2)", opt->domain);
+    if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_BOX && opt->domain != QTM_DOMAIN_HULL &&
+        opt->domain != QTM_DOMAIN_AUTO)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "domain %d is not root (0), box (1), hull (2) or auto (3)", opt->domain);
     if (in->nseg > 0 || in->nhole > 0 || in->nregion > 0) {
         /* Theorems 6-8: polygonal domains (src/mesh2d/pslg_mesher.c) */
-        if (opt->domain != QTM_DOMAIN_ROOT)
-            return qtm__fail(ctx, QTM_ERR_USAGE, "--domain applies to point sets; a .poly defines its own domain");
+        if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_AUTO)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "domain box/hull applies to point sets; a .poly defines its own domain");
         if (opt->guarantee != QTM_GUARANTEE_ASPECT)
             return qtm__fail(ctx, QTM_ERR_USAGE,
                              "the input has segments: only the aspect-ratio guarantee is implemented for "
@@ -224,13 +288,57 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (in->nseg == 0)
             return qtm__fail(ctx, QTM_ERR_INPUT, "the input has %zu holes and %zu regions but no segments",
                              in->nhole, in->nregion);
-        return mesh_polygonal(ctx, in, opt, out);
+        qtm_status st = mesh_polygonal(ctx, in, opt, out);
+        if (st == QTM_OK) {
+            stamp(*out, opt, QTM_DOMAIN_POLYGON);
+            if ((*out)->input_angle == 0.0)
+                (*out)->input_angle = 360.0;
+        }
+        return st;
     }
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE &&
         opt->guarantee != QTM_GUARANTEE_ACUTE)
         return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
-    if (opt->domain != QTM_DOMAIN_ROOT)
-        return mesh_domain(ctx, in, opt, out);
+    int domain = opt->domain;
+    if (domain == QTM_DOMAIN_AUTO) {
+        /* Triangle's convention for a point set is its convex hull; the nonobtuse and
+         * acute constructions exist for the root box only, and collinear points have
+         * no hull: those are meshed in the root box (reported by qtm_mesh_get_info) */
+        domain = opt->guarantee == QTM_GUARANTEE_ASPECT && !all_collinear(in) ? QTM_DOMAIN_HULL : QTM_DOMAIN_ROOT;
+    }
+    if (domain != QTM_DOMAIN_ROOT) {
+        qtm_options o2 = *opt;
+        o2.domain = domain;
+        qtm_status st = mesh_domain(ctx, in, &o2, out);
+        if (st == QTM_OK) {
+            stamp(*out, opt, domain);
+            return st;
+        }
+        /* The default domain only: when the polygon mesher refuses the hull (points too
+         * close for double precision next to the hull's segments, a box budget, an
+         * internal error at extreme coordinates: a bug, but not the user's), the
+         * point mesher may still mesh the root box; a warning and the mesh's info say
+         * which domain it is. A user's explicit --domain hull, out of memory and a
+         * cancel are final. */
+        if (opt->domain != QTM_DOMAIN_AUTO || (st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT && st != QTM_ERR_INTERNAL) ||
+            (ctx && strcmp(ctx->msg, "cancelled") == 0))
+            return st;
+        char why[QTM_MSG_LEN];
+        snprintf(why, sizeof why, "%s", ctx ? ctx->msg : "");
+        if (ctx)
+            ctx->msg[0] = '\0';
+        qtm_status st2 = generate_root(ctx, in, opt, out);
+        if (st2 != QTM_OK)
+            return st2;
+        qtm__warn(ctx, "the convex hull could not be meshed (%s); meshed in the root box instead", why);
+        return QTM_OK;
+    }
+    return generate_root(ctx, in, opt, out);
+}
+
+/* A point set in the root box (Theorems 1, 2 and 4), then the reduction. */
+static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
     double *uniq = NULL;
     uint32_t *map = NULL;
     size_t nu = 0, ndup = 0;
@@ -247,6 +355,8 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (st != QTM_OK) {
             qtm_mesh_free(m);
             m = NULL;
+        } else {
+            m->reduced = 1;
         }
     }
     free(uniq);
@@ -255,6 +365,44 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         return st;
     }
     attach_map(ctx, m, in, map, ndup);
+    stamp(m, opt, QTM_DOMAIN_ROOT);
     *out = m;
     return QTM_OK;
+}
+
+void qtm_mesh_get_info(const qtm_mesh *m, qtm_mesh_info *info)
+{
+    memset(info, 0, sizeof *info);
+    if (!m || !m->generated)
+        return;
+    const double deg = 180.0 / 3.14159265358979323846;
+    info->domain = m->domain;
+    info->reduced = m->reduced;
+    info->guarantee = (qtm_guarantee)m->guarantee;
+    info->max_angle_deg = 180.0;
+    switch (m->guarantee) {
+    case QTM_GUARANTEE_NONOBTUSE:
+        info->max_aspect = 2.0;
+        info->max_angle_deg = 90.0;
+        break;
+    case QTM_GUARANTEE_ACUTE:
+        info->max_aspect = 5.0 / 3.0;
+        info->min_angle_deg = atan(0.75) * deg;
+        info->max_angle_deg = 80.0;
+        return;
+    default:
+        if (m->domain == QTM_DOMAIN_ROOT) {
+            info->max_aspect = 4.0;
+        } else {
+            /* Theorems 6-8: aspect <= max(5, 1/sin b), angles >= min(atan(1/3), b) */
+            double b = m->input_angle;
+            info->input_angle_deg = b;
+            info->max_aspect = b < 90.0 ? fmax(5.0, 1.0 / sin(b / deg)) : 5.0;
+            info->min_angle_deg = fmin(atan(1.0 / 3.0) * deg, b);
+            return;
+        }
+    }
+    /* aspect <= A alone implies a smallest angle >= atan(1/A): the altitude onto the
+     * longest side is longest / A, and its foot is on that side */
+    info->min_angle_deg = atan(1.0 / info->max_aspect) * deg;
 }

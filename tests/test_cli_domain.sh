@@ -37,8 +37,18 @@ for d in root box hull; do
     "$Q" check "$T/$d.ele" --input "$IN" >"$T/rep" || { say "check --domain $d"; cat "$T/rep"; }
     grep -q "result: valid" "$T/rep" || say "--domain $d: check report"
 done
+# the default domain of a point set (aspect guarantee) is its convex hull
 "$Q" mesh "$IN" -o "$T/plain.ele" --quiet
-cmp -s "$T/plain.ele" "$T/root.ele" && cmp -s "$T/plain.node" "$T/root.node" || say "--domain root differs from the default"
+cmp -s "$T/plain.ele" "$T/hull.ele" && cmp -s "$T/plain.node" "$T/hull.node" || say "--domain hull differs from the default"
+"$Q" mesh "$IN" -o "$T/auto.ele" --domain auto --quiet
+cmp -s "$T/auto.ele" "$T/hull.ele" || say "--domain auto differs from the default"
+"$Q" mesh "$IN" -o "$T/plain.ele" 2>"$T/err" >/dev/null
+grep -q "convex hull, reduced, bounds: aspect <= 5, angles >= 18.43" "$T/err" || { say "summary lacks the domain and bounds"; cat "$T/err"; }
+# nonobtuse and acute have no hull mesher: their default is the root box, and says so
+"$Q" mesh "$IN" -o "$T/no.ele" --guarantee nonobtuse 2>"$T/err" >/dev/null || say "nonobtuse default"
+grep -q "root box, reduced, bounds: aspect <= 2" "$T/err" || { say "nonobtuse summary"; cat "$T/err"; }
+"$Q" mesh "$IN" -o "$T/ac.ele" --guarantee acute 2>"$T/err" >/dev/null || say "acute default"
+grep -q "root box, raw (not reduced), bounds: aspect <= 1.667, angles >= 36.87 and <= 80" "$T/err" || { say "acute summary"; cat "$T/err"; }
 [ ! -e "$T/root.edge" ] || say "--domain root wrote an .edge file"
 A=$(area "$T/box");  [ "$A" = 64 ] || say "box area $A, expected 64"
 A=$(area "$T/hull"); [ "$A" = 32 ] || say "hull area $A, expected 32"
@@ -65,21 +75,37 @@ expect_fail() { # expect_fail STATUS TEXT ARGS...: exit STATUS, TEXT on stderr, 
     grep -q -- "$text" "$T/err" || { say "mesh $*: message lacks '$text'"; cat "$T/err"; }
     ! ls "$T"/out* >/dev/null 2>&1 || say "mesh $*: output left behind"
 }
-expect_fail 2 "--domain must be root, box or hull" "$IN" --domain disk
+expect_fail 2 "--domain must be hull, box, root or auto" "$IN" --domain disk
 expect_fail 2 "" "$IN" --domain
 expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain hull --guarantee nonobtuse
 expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain box --guarantee acute
 { echo "4 2 0 0"; echo "1 0 0"; echo "2 1 0"; echo "3 1 1"; echo "4 0 1"
   echo "4 0"; echo "1 1 2"; echo "2 2 3"; echo "3 3 4"; echo "4 4 1"; echo "0"; } >"$T/sq.poly"
 expect_fail 2 "a .poly defines its own domain" "$T/sq.poly" --domain hull
-# --coarsen on a polygonal domain is reported as not applied, for .poly and --domain alike
+# polygonal domains are reduced by default (--coarsen is the default, accepted); --raw
+# is the untouched construction, larger; both pass the checker against the input
 for args in "$T/sq.poly" "$IN --domain hull"; do
     # shellcheck disable=SC2086
-    "$Q" mesh $args --coarsen -o "$T/c.msh" 2>"$T/err" >/dev/null || say "mesh $args --coarsen failed"
-    grep -q "coarsen is not implemented for polygonal domains" "$T/err" || say "mesh $args --coarsen: no warning"
+    "$Q" mesh $args --coarsen -o "$T/c.ele" --quiet || say "mesh $args --coarsen failed"
+    # shellcheck disable=SC2086
+    "$Q" mesh $args -o "$T/d.ele" --quiet || say "mesh $args failed"
+    # shellcheck disable=SC2086
+    "$Q" mesh $args --raw -o "$T/r.ele" --quiet || say "mesh $args --raw failed"
+    cmp -s "$T/c.ele" "$T/d.ele" || say "mesh $args: --coarsen differs from the default"
+    inp=${args%% *}
+    for k in c r; do
+        "$Q" check "$T/$k.ele" --input "$inp" | grep -q "result: valid" || say "mesh $args ($k): check"
+    done
+    nc=$(head -1 "$T/c.ele" | awk '{print $1}'); nr=$(head -1 "$T/r.ele" | awk '{print $1}')
+    [ "$nc" -lt "$nr" ] || say "mesh $args: reduced $nc triangles, raw $nr"
 done
+expect_fail 2 "contradict" "$IN" --raw --coarsen
+expect_fail 2 "the acute guarantee has no size reduction yet" "$IN" --guarantee acute --coarsen
 { echo "3 2 0 0"; echo "1 0 0"; echo "2 1 1"; echo "3 2 2"; } >"$T/line.node"
 expect_fail 1 "collinear" "$T/line.node" --domain hull
+# collinear points have no hull: the default meshes them in the root box, and says so
+"$Q" mesh "$T/line.node" -o "$T/lineout.ele" 2>"$T/err" >/dev/null || say "collinear default"
+grep -q "root box" "$T/err" || { say "collinear default: summary"; cat "$T/err"; }
 { echo "3 2 0 0"; echo "1 2 0"; echo "2 2 1"; echo "3 2 3"; } >"$T/vline.node"
 expect_fail 1 "the box has no area" "$T/vline.node" --domain box
 # a domain 1e-13 wide and 3e-5 tall needs ~1e8 boxes: --max-vertices stops it at once

@@ -24,7 +24,7 @@ grep -q "</svg>" "$T/m.svg" || say "svg footer"
 grep -q 'NumberOfCells=' "$T/m.vtu" || say "vtu header"
 # both mesh files check valid against the input, bit-exact points
 for f in m.msh m.ele; do
-    "$Q" check "$T/$f" --input "$IN" --require aspect4 >"$T/rep" || { say "check $f"; cat "$T/rep"; }
+    "$Q" check "$T/$f" --input "$IN" --require polygon >"$T/rep" || { say "check $f"; cat "$T/rep"; }
 done
 # the two formats hold the same mesh: convert each to .ele and compare bytes
 "$Q" convert "$T/m.msh" "$T/c.ele" || say "convert msh -> ele"
@@ -40,7 +40,7 @@ grep -q "input_points  *1000" "$T/stats" || say "--stats input points"
 "$Q" mesh "$IN" -o "$T/j.msh" --stats --json --quiet >"$T/json" || say "--stats --json"
 PY=python3; [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
 if command -v $PY >/dev/null; then
-    $PY -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["valid"] and r["meets"]["aspect4"] and r["max_aspect"] <= 4, r' "$T/json" || say "json report"
+    $PY -c 'import json,sys; r=json.load(open(sys.argv[1])); c=r["construction"]; assert r["valid"] and r["meets"]["polygon"] and r["max_aspect"] <= 5 and r["bounds_hold"] and c["domain"] == "hull" and c["reduced"] and c["max_aspect"] == 5, r' "$T/json" || say "json report"
 fi
 # summary on stderr unless --quiet
 "$Q" mesh "$IN" -o "$T/v.msh" 2>"$T/err" >/dev/null

@@ -27,6 +27,8 @@ static void pair(const char *name, size_t n, const double *pts, qtm_guarantee g,
     char label[64];
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.guarantee = g;
     snprintf(label, sizeof label, "%s", name);
     tma_result a = tma_mesh_and_check(label, n, pts, &opt, bound);
@@ -60,6 +62,8 @@ static void determinism(void)
     double *p = tps_make_clusters(n, 5, 7);
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.coarsen = 1;
     qtm_mesh *a = gen(n, p, &opt), *b = gen(n, p, &opt);
     TMA_CHECK(a && b, "determinism: generate");
@@ -82,6 +86,8 @@ static void max_size(void)
     double *p = tps_make_uniform(n, 11);
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.max_size = 0.05;
     opt.coarsen = 1;
     tma_mesh_and_check("uniform max_size 0.05", n, p, &opt, 4.0);
@@ -113,6 +119,8 @@ static void duplicates(void)
     }
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.coarsen = 1;
     tma_mesh_and_check("uniform with 100 duplicates", n, p, &opt, 4.0);
     free(p);
@@ -126,6 +134,8 @@ static void direct(void)
     double *p = tps_make_uniform(n, 3);
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     qtm_mesh *m = gen(n, p, &opt);
     TMA_CHECK(m != NULL, "direct");
     if (!m) {
@@ -208,7 +218,7 @@ static void pinch(void)
 }
 
 /* A k x k grid of unit squares, each cut by a diagonal, no input points: the result is
- * still valid and covers the square; with edges (a PSLG mesh) nothing is touched. */
+ * still valid and covers the square; with a segment chain and two regions, both kept. */
 static void grid_no_input(void)
 {
     enum { K = 16 };
@@ -243,16 +253,61 @@ static void grid_no_input(void)
         TMA_CHECK(s.ne_after < s.ne_before / 4, "grid: only %zu -> %zu", s.ne_before, s.ne_after);
     }
     qtm_mesh_free(m);
+    /* A segment chain along the middle row (marker 7) splitting two regions (attributes
+     * 1 below, 2 above): after coarsening the records still cover exactly that row,
+     * each is a mesh edge with marker 7, no triangle crosses it and every triangle keeps
+     * the attribute of its side. */
     m = hand_mesh((K + 1) * (K + 1), xy, nt, tri, 0);
     if (m) {
-        m->edges = malloc(2 * sizeof(uint32_t));
-        m->nedges = 1;
-        if (m->edges) {
-            m->edges[0] = 0;
-            m->edges[1] = 1;
+        m->edges = malloc(2 * K * sizeof(uint32_t));
+        m->edge_marker = malloc(K * sizeof(int32_t));
+        m->elem_attr = malloc(nt * sizeof(int32_t));
+        TMA_CHECK(m->edges && m->edge_marker && m->elem_attr, "grid: out of memory");
+        if (m->edges && m->edge_marker && m->elem_attr) {
+            m->nedges = K;
+            for (int i = 0; i < K; i++) {
+                m->edges[2 * i] = (uint32_t)((K / 2) * (K + 1) + i);
+                m->edges[2 * i + 1] = m->edges[2 * i] + 1;
+                m->edge_marker[i] = 7;
+            }
+            for (size_t t = 0; t < nt; t++) {
+                double cy = (xy[2 * tri[3 * t] + 1] + xy[2 * tri[3 * t + 1] + 1] + xy[2 * tri[3 * t + 2] + 1]) / 3;
+                m->elem_attr[t] = cy < K / 2 ? 1 : 2;
+            }
+            TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "grid with a segment: coarsen");
+            qtm_check_report rep;
+            TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+                          rep.quality.area == (double)(K * K),
+                      "grid with a segment: invalid mesh");
+            TMA_CHECK(m->ne < nt / 2, "grid with a segment: only %zu -> %zu", (size_t)nt, m->ne);
+            double len = 0;
+            for (size_t e = 0; e < m->nedges; e++) {
+                const double *a = &m->coords[2 * m->edges[2 * e]], *b = &m->coords[2 * m->edges[2 * e + 1]];
+                TMA_CHECK(a[1] == K / 2 && b[1] == K / 2 && m->edge_marker[e] == 7, "grid: record %zu moved", e);
+                len += fabs(b[0] - a[0]);
+                int found = 0;
+                for (size_t t = 0; t < m->ne && !found; t++)
+                    for (int k = 0; k < 3; k++) {
+                        uint32_t p = m->elems[3 * t + k], q = m->elems[3 * t + (k + 1) % 3];
+                        found |= (p == m->edges[2 * e] && q == m->edges[2 * e + 1]) ||
+                                 (q == m->edges[2 * e] && p == m->edges[2 * e + 1]);
+                    }
+                TMA_CHECK(found, "grid: record %zu is not a mesh edge", e);
+            }
+            TMA_CHECK(len == K, "grid: the records cover %g of the row, not %d", len, K);
+            for (size_t t = 0; t < m->ne; t++) {
+                double lo = INFINITY, hi = -INFINITY;
+                for (int k = 0; k < 3; k++) {
+                    lo = fmin(lo, m->coords[2 * m->elems[3 * t + k] + 1]);
+                    hi = fmax(hi, m->coords[2 * m->elems[3 * t + k] + 1]);
+                }
+                TMA_CHECK(hi <= K / 2 || lo >= K / 2, "grid: triangle %zu crosses the segment", t);
+                TMA_CHECK(m->elem_attr[t] == (hi <= K / 2 ? 1 : 2), "grid: triangle %zu has attribute %d", t,
+                          m->elem_attr[t]);
+            }
+            printf("  grid %dx%d with a segment and two regions: %zu -> %zu triangles, %d -> %zu records\n", K, K,
+                   (size_t)nt, m->ne, K, m->nedges);
         }
-        TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK && m->ne == nt && s.removed == 0,
-                  "grid with edges was changed");
     }
     qtm_mesh_free(m);
     qtm_context_free(ctx);
@@ -269,6 +324,8 @@ static void *run_job(void *arg)
     job *j = arg;
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.coarsen = 1;
     j->m = gen(j->n, j->pts, &opt);
     return NULL;
@@ -324,6 +381,8 @@ static void cancel(void)
     int calls = 0;
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the raw construction in the root box, unless set below */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.coarsen = 1;
     qtm_context_set_progress(ctx, cancel_in_coarsen, &calls);
     TMA_CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, p) == QTM_OK, "cancel");
@@ -332,6 +391,51 @@ static void cancel(void)
     qtm_input_free(in);
     qtm_context_free(ctx);
     free(p);
+}
+
+/* The default options (hull domain, reduced): on hard point sets every triangle meets
+ * Theorems 6-8's bound checked here directly (aspect <= 5, angles >= atan(1/3); a hull
+ * has no angle below that here), the mesh is valid with every input point, covers the
+ * hull's area, says what it is (qtm_mesh_get_info), and is at most `per_point`
+ * triangles per input point (Triangle -q20 makes about 3.2 on uniform points in the hull;
+ * docs/benchmarks.md has the measured comparison). */
+static void default_economy(const char *name, size_t n, const double *pts, double per_point)
+{
+    qtm_options opt;
+    qtm_options_init(&opt);
+    TMA_CHECK(opt.coarsen == 1 && opt.domain == QTM_DOMAIN_AUTO, "defaults: coarsen %d domain %d", opt.coarsen,
+              opt.domain);
+    qtm_mesh *m = gen(n, pts, &opt);
+    TMA_CHECK(m != NULL, "%s: default mesh", name);
+    if (!m)
+        return;
+    qtm_mesh_info info;
+    qtm_mesh_get_info(m, &info);
+    TMA_CHECK(info.domain == QTM_DOMAIN_HULL && info.reduced == 1 && info.max_aspect == 5.0 &&
+                  fabs(info.min_angle_deg - 18.434948822922) < 1e-9,
+              "%s: info domain %d reduced %d aspect %g angle %g", name, info.domain, info.reduced, info.max_aspect,
+              info.min_angle_deg);
+    qtm_context *ctx = qtm_context_new();
+    qtm_check_report rep;
+    TMA_CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0,
+              "%s: default mesh invalid", name);
+    double worst_aspect = 0, worst_angle = 180;
+    for (size_t t = 0; t < m->ne; t++) {
+        const double *a = &m->coords[2 * m->elems[3 * t]], *b = &m->coords[2 * m->elems[3 * t + 1]],
+                     *c = &m->coords[2 * m->elems[3 * t + 2]];
+        double ang[3];
+        qtm_tri_angles(a, b, c, ang);
+        worst_angle = fmin(worst_angle, fmin(ang[0], fmin(ang[1], ang[2])));
+        worst_aspect = fmax(worst_aspect, qtm_tri_aspect(a, b, c));
+    }
+    TMA_CHECK(worst_aspect <= 5.0 * (1 + 1e-9) && worst_angle >= 18.434948822922 - 1e-9,
+              "%s: aspect %.6g, smallest angle %.6g", name, worst_aspect, worst_angle);
+    double tpp = (double)m->ne / (double)n;
+    printf("  %-26s default: %zu triangles (%.2f per point, limit %.2f), aspect %.4f, min angle %.3f\n", name, m->ne,
+           tpp, per_point, worst_aspect, worst_angle);
+    TMA_CHECK(tpp <= per_point, "%s: %.3f triangles per point > %.2f", name, tpp, per_point);
+    qtm_context_free(ctx);
+    qtm_mesh_free(m);
 }
 
 int main(int argc, char **argv)
@@ -343,6 +447,13 @@ int main(int argc, char **argv)
 
     p = tps_make_uniform(5000, 42);
     pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
+    default_economy("uniform 5000", 5000, p, 3.8);
+    free(p);
+    p = tps_make_clusters(5000, 8, 9);
+    default_economy("clusters 5000", 5000, p, 3.6);
+    free(p);
+    p = tps_make_circle(2000);
+    default_economy("circle 2000", 2000, p, 7.0);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
     pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
@@ -378,6 +489,8 @@ int main(int argc, char **argv)
     {
         qtm_options o1, o2;
         qtm_options_init(&o1);
+        o1.coarsen = 0; /* the raw construction in the root box, unless set below */
+        o1.domain = QTM_DOMAIN_ROOT;
         o1.guarantee = QTM_GUARANTEE_ACUTE;
         o2 = o1;
         o2.coarsen = 1;

@@ -340,7 +340,7 @@ static void degenerate_cases(void)
     hull.domain = QTM_DOMAIN_HULL;
     qtm_options def;
     qtm_options_init(&def);
-    CHECK(def.domain == QTM_DOMAIN_ROOT, "default domain %d", def.domain);
+    CHECK(def.domain == QTM_DOMAIN_AUTO && def.coarsen == 1, "default domain %d, coarsen %d", def.domain, def.coarsen);
     const double line[] = {0, 0, 3, 1.5, 1, 0.5, 2, 1, 1, 0.5};     /* collinear, one duplicate */
     const double vert[] = {2, 0, 2, 1, 2, -3};                     /* x = 2 */
     const double one[] = {0.25, 0.5, 0.25, 0.5, 0.25, 0.5};         /* one distinct point */
@@ -362,11 +362,11 @@ static void degenerate_cases(void)
     o.guarantee = QTM_GUARANTEE_ACUTE;
     refuse("acute box", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "only the aspect-ratio guarantee");
     o = hull;
-    o.domain = 3;
-    refuse("domain 3", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "is not root");
+    o.domain = 7;
+    refuse("domain 7", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "is not root");
     const uint32_t seg[] = {0, 1, 1, 2, 2, 3, 3, 0};
     refuse("segments + hull", 5, sq, seg, 4, &hull, QTM_ERR_USAGE, "a .poly defines its own domain");
-    /* --coarsen is not applied to polygonal domains: a warning says so */
+    /* polygonal domains are reduced too, without a warning */
     qtm_context *ctx = qtm_context_new();
     qtm_input *in = NULL;
     qtm_mesh *m = NULL;
@@ -374,8 +374,11 @@ static void degenerate_cases(void)
     o.coarsen = 1;
     qtm_input_new(ctx, 2, &in);
     qtm_input_add_points(ctx, in, 5, sq);
-    CHECK(qtm_generate(ctx, in, &o, &m) == QTM_OK && strstr(qtm_context_warnings(ctx), "--coarsen"),
-          "coarsen warning: '%s' '%s'", qtm_context_message(ctx), qtm_context_warnings(ctx));
+    qtm_mesh_info info;
+    CHECK(qtm_generate(ctx, in, &o, &m) == QTM_OK, "hull coarsen: %s", qtm_context_message(ctx));
+    qtm_mesh_get_info(m, &info);
+    CHECK(info.reduced == 1 && info.domain == QTM_DOMAIN_HULL && qtm_context_warnings(ctx)[0] == '\0',
+          "hull coarsen: reduced %d domain %d warnings '%s'", info.reduced, info.domain, qtm_context_warnings(ctx));
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);

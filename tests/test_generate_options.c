@@ -37,6 +37,8 @@ int main(void)
 {
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     char msg[2048];
     qtm_mesh *m = NULL;
 

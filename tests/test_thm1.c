@@ -6,5 +6,7 @@ int main(void)
 {
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     return hard_inputs_suite(&opt, 4.0, 1);
 }

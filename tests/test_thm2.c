@@ -28,6 +28,8 @@ static void exact_suite(const char *name, size_t n, const double *pts, size_t *r
 {
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
     tma_mesh_and_check(name, n, pts, &opt, 2.0); /* validity, coverage, input points */
     qtm_context *ctx = qtm_context_new();
@@ -95,6 +97,8 @@ int main(void)
 {
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
     tma_max_angle = 90.0;
     int rc = hard_inputs_suite(&opt, 2.0, 1);

@@ -34,6 +34,8 @@ static size_t run_k(const char *name, size_t n, double *p, int force_k)
         return 0;
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.guarantee = QTM_GUARANTEE_ACUTE;
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
@@ -147,6 +149,8 @@ static void options_test(void)
         return;
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     opt.guarantee = QTM_GUARANTEE_ACUTE;
     opt.max_size = 0.3;
     qtm_context *ctx = qtm_context_new();
@@ -216,6 +220,8 @@ int main(int argc, char **argv)
     if (strcmp(mode, "generate") == 0) { /* the full hard-input suite through qtm_generate */
         qtm_options opt;
         qtm_options_init(&opt);
+        opt.coarsen = 0; /* the paper's construction, in the root box */
+        opt.domain = QTM_DOMAIN_ROOT;
         opt.guarantee = QTM_GUARANTEE_ACUTE;
         tma_min_angle = 36.87;
         tma_max_angle = 80.0;

@@ -23,6 +23,8 @@ static void *run(void *arg)
     qtm_input *in = NULL;
     qtm_options opt;
     qtm_options_init(&opt);
+    opt.coarsen = 0; /* the paper's construction, in the root box */
+    opt.domain = QTM_DOMAIN_ROOT;
     qtm_input_new(ctx, 2, &in);
     qtm_input_add_points(ctx, in, j->n, j->pts);
     j->st = qtm_generate(ctx, in, &opt, &j->mesh);

@@ -55,7 +55,13 @@ qtm_status cli_check_against(qtm_context *ctx, const qtm_mesh *m, const qtm_inpu
 
 /* Prints the check report as text or JSON (stdout). */
 void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
-                      const char *mesh_name);
+                      const char *mesh_name, const qtm_mesh_info *info);
+/* "hull domain, reduced, aspect <= 5, angles >= 18.43" for a generated mesh. */
+void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info);
+/* 1 when the measured quality q meets the bounds info claims (1e-9 tolerance). */
+int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q);
+/* The construction as a JSON object (no trailing newline). */
+void cli_info_json(FILE *f, const qtm_mesh_info *info);
 /* The verdict: valid and (if require) meets it. require: NULL, "aspect4", "nonobtuse",
  * "acute". */
 int cli_report_ok(const qtm_check_report *r, const char *require);

@@ -1,4 +1,4 @@
-/* qtmesh check MESH [--input IN] [--json] [--require aspect4|nonobtuse|acute]
+/* qtmesh check MESH [--input IN] [--json] [--require aspect4|polygon|nonobtuse|acute]
  * qtmesh convert MESH OUTPUT */
 #include "cli.h"
 #include "io/mesh_reader.h"
@@ -24,7 +24,9 @@ static void check_help(FILE *f)
           "Options:\n"
           "  --input FILE    the .node or .poly the mesh was made from: every input point\n"
           "                  must be a mesh vertex, bit-exact\n"
-          "  --require KIND  aspect4 (aspect ratio <= 4), nonobtuse (angles <= 90),\n"
+          "  --require KIND  aspect4 (aspect ratio <= 4: the root box), polygon (aspect\n"
+          "                  <= 5 and angles >= 18.43: a hull, box or .poly domain whose\n"
+          "                  input angles are all >= 18.43), nonobtuse (angles <= 90),\n"
           "                  acute (angles in [36.87, 80] and aspect <= 5/3)\n"
           "  --json          print the report as JSON\n"
           "  -h, --help      this help\n"
@@ -55,8 +57,8 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         case C_REQ:
             require = a.vals[i];
             if (strcmp(require, "aspect4") && strcmp(require, "nonobtuse") &&
-                strcmp(require, "acute")) {
-                fprintf(stderr, "qtmesh %s: --require must be aspect4, nonobtuse or acute, "
+                strcmp(require, "acute") && strcmp(require, "polygon")) {
+                fprintf(stderr, "qtmesh %s: --require must be aspect4, polygon, nonobtuse or acute, "
                                 "got '%s'\n", cmd, require);
                 return EXIT_USAGE;
             }
@@ -101,7 +103,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
         goto done;
     }
-    cli_print_report(stdout, &rep, require, json, path);
+    cli_print_report(stdout, &rep, require, json, path, NULL);
     rc = stats_only || cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
 done:
     qtm_mesh_free(m);

@@ -10,13 +10,13 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
-    {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},
+    {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
     {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
@@ -30,21 +30,28 @@ static void mesh_help(FILE *f)
           "\n"
           "Options:\n"
           "  -o, --output FILE      where to write the mesh (required)\n"
-          "  --guarantee KIND       aspect (default: aspect ratio <= 4), nonobtuse (no angle\n"
-          "                         above 90 degrees), acute (angles in [36.87, 80])\n"
+          "  --guarantee KIND       aspect (default: aspect ratio <= 4 in the root box,\n"
+          "                         <= max(5, 1/sin b) and angles >= min(18.43, b) in a hull,\n"
+          "                         box or .poly domain, b its smallest input angle),\n"
+          "                         nonobtuse (no angle above 90 degrees, aspect <= 2),\n"
+          "                         acute (angles in [36.87, 80], aspect <= 5/3)\n"
           "  --stats                check the mesh and print the quality report (stdout)\n"
           "  --json                 print the report (or summary) as JSON\n"
           "  --strict               duplicate input points are an error (default: merged)\n"
           "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
           "  --max-size H           no element edge longer than H\n"
-          "  --domain KIND          what a point set (.node) is meshed in: root (default: the\n"
-          "                         whole quadtree root box), box (the points' bounding box)\n"
-          "                         or hull (their convex hull, as Triangle does); box and\n"
-          "                         hull write BASE.edge (boundary, marker 1) with .node/.ele\n"
-          "                         and support only --guarantee aspect\n"
-          "  --coarsen              remove Steiner vertices while every guarantee still holds\n"
-          "                         (aspect and nonobtuse modes; about 25x fewer triangles on\n"
-          "                         uniform points, several times slower)\n"
+          "  --domain KIND          what a point set (.node) is meshed in: hull (default for\n"
+          "                         --guarantee aspect: the convex hull, as Triangle does;\n"
+          "                         collinear points: the root box), box (the bounding box)\n"
+          "                         or root (the quadtree root box, the paper's; the default\n"
+          "                         for nonobtuse and acute, which have no hull mesher yet);\n"
+          "                         box and hull write BASE.edge (boundary, marker 1) with\n"
+          "                         .node/.ele and support only --guarantee aspect\n"
+          "  --raw                  the paper's construction untouched: no size reduction\n"
+          "                         (about 25x more triangles)\n"
+          "  --coarsen              the size reduction (the default; accepted for old scripts):\n"
+          "                         Steiner vertices removed while every bound still holds\n"
+          "                         (aspect and nonobtuse; acute meshes are always raw)\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
           "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
@@ -93,7 +100,7 @@ int cli_mesh(int argc, char **argv)
     if (cli_parse("mesh", argc, argv, mesh_opts, &a))
         return EXIT_USAGE;
     const char *out = NULL;
-    int stats = 0, json = 0, quiet = 0;
+    int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0;
     qtm_options opt;
     qtm_options_init(&opt);
     for (int i = 0; i < a.nopt; i++) {
@@ -104,7 +111,8 @@ int cli_mesh(int argc, char **argv)
         case O_STATS: stats = 1; break;
         case O_JSON: json = 1; break;
         case O_QUIET: quiet = 1; break;
-        case O_COARSEN: opt.coarsen = 1; break;
+        case O_COARSEN: coarsen_flag = 1; break;
+        case O_RAW: raw_flag = 1; break;
         case O_STRICT: opt.strict = 1; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
@@ -126,8 +134,10 @@ int cli_mesh(int argc, char **argv)
                 opt.domain = QTM_DOMAIN_BOX;
             else if (strcmp(v, "hull") == 0)
                 opt.domain = QTM_DOMAIN_HULL;
+            else if (strcmp(v, "auto") == 0)
+                opt.domain = QTM_DOMAIN_AUTO;
             else {
-                fprintf(stderr, "qtmesh mesh: --domain must be root, box or hull, got '%s'\n", v);
+                fprintf(stderr, "qtmesh mesh: --domain must be hull, box, root or auto, got '%s'\n", v);
                 return EXIT_USAGE;
             }
             break;
@@ -144,6 +154,18 @@ int cli_mesh(int argc, char **argv)
         }
         }
     }
+    if (coarsen_flag && raw_flag) {
+        fprintf(stderr, "qtmesh mesh: --raw and --coarsen contradict each other (the reduction is "
+                        "the default; --raw turns it off)\n");
+        return EXIT_USAGE;
+    }
+    if (coarsen_flag && opt.guarantee == QTM_GUARANTEE_ACUTE) {
+        fprintf(stderr, "qtmesh mesh: --coarsen: the acute guarantee has no size reduction yet (its "
+                        "mesh is the raw Theorem 4 construction); drop --coarsen\n");
+        return EXIT_USAGE;
+    }
+    if (raw_flag)
+        opt.coarsen = 0;
     if (a.npos != 1) {
         fprintf(stderr, "qtmesh mesh: %s\nTry 'qtmesh mesh --help'.\n",
                 a.npos == 0 ? "missing INPUT file" : "more than one INPUT file given");
@@ -219,8 +241,10 @@ int cli_mesh(int argc, char **argv)
             rc = cli_exit_code(st);
             goto done;
         }
-        cli_print_report(stdout, &rep, NULL, json, out);
-        if (!rep.valid) {
+        qtm_mesh_info info;
+        qtm_mesh_get_info(m, &info);
+        cli_print_report(stdout, &rep, NULL, json, out, &info);
+        if (!rep.valid || !cli_info_holds(&info, &rep.quality)) {
             fprintf(stderr, "qtmesh mesh: internal error: the generated mesh fails the check "
                             "(not written); please report this with the input\n");
             rc = EXIT_LIMIT;
@@ -242,6 +266,8 @@ int cli_mesh(int argc, char **argv)
         goto done;
     }
     double t4 = now();
+    qtm_mesh_info info;
+    qtm_mesh_get_info(m, &info);
     if (json && !stats) {
         fputs("{\"input\": ", stdout);
         cli_json_string(stdout, in_path);
@@ -249,14 +275,19 @@ int cli_mesh(int argc, char **argv)
         cli_json_string(stdout, out);
         printf(", \"input_points\": %zu, \"vertices\": %zu, \"triangles\": %zu, "
                "\"duplicates_merged\": %zu, \"seconds_read\": %.3f, \"seconds_mesh\": %.3f, "
-               "\"seconds_write\": %.3f}\n",
+               "\"seconds_write\": %.3f, \"construction\": ",
                qtm_input_num_points(in), qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m),
                qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1, t4 - t3);
+        cli_info_json(stdout, &info);
+        fputs("}\n", stdout);
     }
-    else if (!quiet)
-        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles "
+    else if (!quiet) {
+        char buf[256];
+        cli_info_text(buf, sizeof buf, &info);
+        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles; %s "
                         "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),
-                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), t1 - t0, t2 - t1, t4 - t3);
+                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), buf, t1 - t0, t2 - t1, t4 - t3);
+    }
 done:
     qtm_mesh_free(m);
     qtm_input_free(in);

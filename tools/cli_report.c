@@ -15,6 +15,8 @@ int cli_report_ok(const qtm_check_report *r, const char *require)
         return r->meets_nonobtuse;
     if (strcmp(require, "acute") == 0)
         return r->meets_acute;
+    if (strcmp(require, "polygon") == 0)
+        return r->meets_polygon;
     return 0;
 }
 
@@ -47,8 +49,55 @@ typedef struct row {
     int fails;
 } row;
 
+static const char *domain_name(int d)
+{
+    switch (d) {
+    case QTM_DOMAIN_ROOT: return "root box";
+    case QTM_DOMAIN_BOX: return "bounding box";
+    case QTM_DOMAIN_HULL: return "convex hull";
+    case QTM_DOMAIN_POLYGON: return "polygonal domain";
+    default: return "unknown domain";
+    }
+}
+
+static const char *guarantee_name(int g)
+{
+    return g == QTM_GUARANTEE_NONOBTUSE ? "nonobtuse" : g == QTM_GUARANTEE_ACUTE ? "acute" : "aspect";
+}
+
+void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info)
+{
+    int k = snprintf(buf, n, "%s, %s, bounds: aspect <= %.4g, angles >= %.4g", domain_name(info->domain),
+                     info->reduced ? "reduced" : "raw (not reduced)", info->max_aspect, info->min_angle_deg);
+    if (k >= 0 && (size_t)k < n && info->max_angle_deg < 180.0)
+        snprintf(buf + k, n - (size_t)k, " and <= %.4g", info->max_angle_deg);
+}
+
+int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q)
+{
+    return q->max_aspect <= info->max_aspect * (1 + 1e-9) && q->min_angle_deg >= info->min_angle_deg - 1e-9 &&
+           q->max_angle_deg <= info->max_angle_deg + 1e-9;
+}
+
+void cli_info_json(FILE *f, const qtm_mesh_info *info)
+{
+    fprintf(f, "{\"guarantee\": \"%s\", \"domain\": \"%s\", \"reduced\": %s, \"max_aspect\": ",
+            guarantee_name(info->guarantee), info->domain == QTM_DOMAIN_ROOT ? "root" : info->domain == QTM_DOMAIN_BOX ? "box" : info->domain == QTM_DOMAIN_HULL ? "hull" : "polygon",
+            info->reduced ? "true" : "false");
+    jnum(f, info->max_aspect);
+    fprintf(f, ", \"min_angle_deg\": ");
+    jnum(f, info->min_angle_deg);
+    fprintf(f, ", \"max_angle_deg\": ");
+    jnum(f, info->max_angle_deg);
+    if (info->input_angle_deg > 0) {
+        fprintf(f, ", \"input_angle_deg\": ");
+        jnum(f, info->input_angle_deg);
+    }
+    fprintf(f, "}");
+}
+
 void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
-                      const char *mesh_name)
+                      const char *mesh_name, const qtm_mesh_info *info)
 {
     const qtm_quality *q = &r->quality;
     row rows[] = {
@@ -102,11 +151,16 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         fprintf(f, "    \"input_points\": %zu,\n    \"winding_samples\": %zu,\n"
                    "    \"overlap\": %s\n  },\n",
                 r->num_input, r->num_winding_samples, r->overlap ? "true" : "false");
-        fprintf(f, "  \"meets\": {\"aspect4\": %s, \"nonobtuse\": %s, \"acute\": %s}",
-                r->meets_aspect4 ? "true" : "false", r->meets_nonobtuse ? "true" : "false",
-                r->meets_acute ? "true" : "false");
+        fprintf(f, "  \"meets\": {\"aspect4\": %s, \"polygon\": %s, \"nonobtuse\": %s, \"acute\": %s}",
+                r->meets_aspect4 ? "true" : "false", r->meets_polygon ? "true" : "false",
+                r->meets_nonobtuse ? "true" : "false", r->meets_acute ? "true" : "false");
         if (require)
             fprintf(f, ",\n  \"require\": \"%s\"", require);
+        if (info) {
+            fprintf(f, ",\n  \"construction\": ");
+            cli_info_json(f, info);
+            fprintf(f, ",\n  \"bounds_hold\": %s", cli_info_holds(info, q) ? "true" : "false");
+        }
         fprintf(f, "\n}\n");
         return;
     }
@@ -155,9 +209,15 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         fprintf(f, "  first hole point inside a triangle: %lld (0-based)\n", r->first_covered_hole);
     if (r->first_missing_input >= 0)
         fprintf(f, "  first missing input point: %lld (0-based)\n", r->first_missing_input);
-    fprintf(f, "meets: aspect4 %s, nonobtuse %s, acute %s\n", r->meets_aspect4 ? "yes" : "no",
-            r->meets_nonobtuse ? "yes" : "no", r->meets_acute ? "yes" : "no");
+    fprintf(f, "meets: aspect4 %s, polygon %s, nonobtuse %s, acute %s\n", r->meets_aspect4 ? "yes" : "no",
+            r->meets_polygon ? "yes" : "no", r->meets_nonobtuse ? "yes" : "no", r->meets_acute ? "yes" : "no");
     if (require)
         fprintf(f, "required: %s: %s\n", require, ok ? "yes" : "NO");
+    if (info) {
+        char buf[256];
+        cli_info_text(buf, sizeof buf, info);
+        fprintf(f, "construction: %s guarantee, %s: %s\n", guarantee_name(info->guarantee), buf,
+                cli_info_holds(info, q) ? "hold" : "NOT MET");
+    }
     fprintf(f, "result: %s\n", !r->valid ? "INVALID" : ok ? "valid" : "valid, but requirement not met");
 }

@@ -65,6 +65,8 @@ typedef struct qtm_check_report {
     int meets_nonobtuse;            /* max angle <= 90 + 1e-9 */
     int meets_acute;                /* angles in [36.87-1e-9, 80+1e-9], aspect <= 5/3+1e-12 */
     int meets_aspect4;              /* aspect <= 4 (1 + 1e-12) */
+    int meets_polygon;              /* aspect <= 5 (1 + 1e-12), angles >= atan(1/3) = 18.43
+                                       (Theorems 6-8's bound when no input angle is smaller) */
     size_t num_segments;            /* input segments checked (qtm_check_mesh_pslg) */
     size_t num_missing_segments;    /* segments that are not a chain of mesh edges */
     size_t num_holes;               /* hole points checked */

@@ -186,4 +186,7 @@ void qtm_check_requirements(qtm_check_report *rep)
                        q->max_angle_deg <= 80.0 + QTM_CHECK_ANGLE_TOL &&
                        q->max_aspect <= 5.0 / 3.0 + 1e-12;
     rep->meets_aspect4 = any && q->max_aspect <= 4.0 * (1.0 + 1e-12);
+    /* Theorems 6-8 when every input angle is >= atan(1/3): the default hull/.poly mesh */
+    rep->meets_polygon = any && q->max_aspect <= 5.0 * (1.0 + 1e-12) &&
+                         q->min_angle_deg >= 18.434948822922010 - QTM_CHECK_ANGLE_TOL;
 }

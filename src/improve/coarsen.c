@@ -129,10 +129,19 @@ static int tri_ok(const cz *c, const double *a, const double *b, const double *d
     if (c->cos_min < 1.0) {
         /* the smallest angle is opposite the shortest side c0: cos = (l1 + l2 - l0) /
          * (2 sqrt(l1 l2)) with squared lengths; it must not exceed cos_min */
-        double l[3];
+        double l[3], e[3][2], big = 0.0;
         const double *q[3] = {a, b, d};
         for (int i = 0; i < 3; i++) {
-            double dx = q[(i + 1) % 3][0] - q[i][0], dy = q[(i + 1) % 3][1] - q[i][1];
+            e[i][0] = q[(i + 1) % 3][0] - q[i][0];
+            e[i][1] = q[(i + 1) % 3][1] - q[i][1];
+            big = fmax(big, fmax(fabs(e[i][0]), fabs(e[i][1])));
+        }
+        if (!(big > 0.0) || !isfinite(big))
+            return 0;
+        /* scaled to the largest component first: squares of coordinates near 1e160
+         * overflow, and of those near 1e-160 underflow */
+        for (int i = 0; i < 3; i++) {
+            double dx = e[i][0] / big, dy = e[i][1] / big;
             l[i] = dx * dx + dy * dy;
         }
         int k = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);

@@ -599,6 +599,8 @@ qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm
     qtm_status st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g);
     if (st == QTM_OK)
         st = acute_inner(ctx, in, opt, g, out);
+    if (st == QTM_OK)
+        (*out)->input_angle = g->min_angle_domain; /* the bound's b, not the cut input's */
     qtm_pslg_free(g);
     return st;
 }

@@ -2423,6 +2423,8 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
         if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
             break;
     }
+    if (st == QTM_OK)
+        (*out)->input_angle = g->min_angle_domain; /* b of the bound (qtm_mesh_get_info) */
     qtm_pslg_free(g);
     if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)
         return st;
