@@ -26,9 +26,14 @@
 #   raw        qtmesh mesh IN -o OUT.ele --raw            (if the CLI has no --raw, the
 #                                                          old default, i.e. the default
 #                                                          run, is used and noted)
-# and for a .node also, on Triangle's domain (the convex hull):
+# and for a .node also
+#   root_raw   qtmesh mesh IN -o OUT.ele --raw --domain root   (the paper's construction
+#                                                          in the quadtree root box)
+# or, with an old CLI that has no --raw (its default domain is the root box), on
+# Triangle's domain, the convex hull:
 #   hull       qtmesh mesh IN -o OUT.ele --domain hull
-#   raw_hull   qtmesh mesh IN -o OUT.ele --raw --domain hull
+# The domain qtmesh used is read from its summary line (the default falls back to the
+# root box, with a warning, when the hull mesher refuses an input).
 # Each output with at most QTM_ECON_CHECK_MAX_TRI triangles (default 2e7) is checked
 # with `qtmesh check OUT.ele --input IN --json` (validity, max aspect, min angle).
 # Triangle (triangle_count.js) runs with zq20Q and zq30Q on a .node (convex hull) and
@@ -226,9 +231,14 @@ while read -r c in; do
   else echo "the CLI has no --raw: raw = default (the old default, no flags)" >"$d/raw.fallback"; fi
   case "$in" in
     *.node)
-      run_qtmesh "$c" hull "$in" --domain hull
-      if [ $HAVE_RAW = 1 ]; then run_qtmesh "$c" raw_hull "$in" --raw --domain hull
-      else echo "the CLI has no --raw: raw_hull = hull" >"$d/raw_hull.fallback"; fi ;;
+      if [ $HAVE_RAW = 1 ]; then
+        # the paper's construction in the quadtree root box (the old default)
+        run_qtmesh "$c" root_raw "$in" --raw --domain root
+      else
+        # old CLI: its default is the root box; Triangle's domain needs --domain hull
+        run_qtmesh "$c" hull "$in" --domain hull
+        echo "the CLI has no --raw: raw_hull = hull" >"$d/raw_hull.fallback"
+      fi ;;
   esac
   if [ $HAVE_TRI = 1 ]; then
     run_triangle "$c" 20 "$in"

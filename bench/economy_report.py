@@ -18,6 +18,7 @@ import statistics
 import sys
 
 SUMMARY = re.compile(r"-> (\d+) vertices, (\d+) triangles")
+DOMAIN = re.compile(r"triangles; ([a-z ]+?)(?:, |\s*\()")
 
 
 def read(path, default=None):
@@ -65,6 +66,7 @@ class Run:
         self.status = "not run"
         self.check = None
         self.check_status = "-"
+        self.domain = None
         if not self.present:
             return
         rc = int((read(os.path.join(d, name + ".rc"), "-1").strip() or "-1"))
@@ -75,6 +77,8 @@ class Run:
                 self.wall, self.rss_kib = float(t[0]), int(t[1])
             except ValueError:
                 pass
+        dm = DOMAIN.findall(err)
+        self.domain = dm[-1] if dm else None
         m = SUMMARY.findall(err)
         if m:
             self.vert, self.tri = int(m[-1][0]), int(m[-1][1])
@@ -197,11 +201,13 @@ def main():
         npts, nseg = input_size(path)
         t20, t30 = Tri(d, 20), Tri(d, 30)
         is_poly = path.endswith(".poly")
-        root = Run(d, "default")
+        new_cli = meta.get("have_raw") != "0"
         if is_poly:
-            dflt, raw = root, Run(d, "raw")
+            dflt, raw, root = Run(d, "default"), Run(d, "raw"), None
+        elif new_cli:
+            dflt, raw, root = Run(d, "default"), Run(d, "raw"), Run(d, "root_raw")
         else:
-            dflt, raw = Run(d, "hull"), Run(d, "raw_hull")
+            dflt, raw, root = Run(d, "hull"), Run(d, "raw_hull"), Run(d, "default")
         if raw.fallback:
             raw_txt = ("%s (=)" % ftri(dflt)) if dflt.ok else "(= default)"
             raw_tri = dflt.tri if dflt.ok else None
@@ -218,11 +224,20 @@ def main():
         if not raw.fallback and raw.ok:
             valid += " / " + raw.check_status
         row = [name, fnum(npts) if nseg is None else "%s / %s" % (fnum(npts), fnum(nseg))]
-        if not is_poly:
-            row.append(ftri(root))
-        row += [ftri(dflt), raw_txt, t20s, t30s, fratio(dflt.tri if dflt.ok else None, t20.tri),
+        dtxt = ftri(dflt)
+        if not is_poly and dflt.ok and dflt.domain and dflt.domain != "convex hull":
+            dtxt += " (%s)" % dflt.domain
+        if raw.ok and not raw.fallback and raw.domain and raw.domain != "convex hull" and not is_poly:
+            raw_txt += " (%s)" % raw.domain
+        row += [dtxt, raw_txt, t20s, t30s, fratio(dflt.tri if dflt.ok else None, t20.tri),
                 fratio(raw_tri, t20.tri), fwall(dflt), fmib(dflt),
                 fcheck(dflt, "max_aspect", 3), fcheck(dflt, "min_angle_deg", 2), valid]
+        if not is_poly and dflt.ok and dflt.domain and dflt.domain != "convex hull":
+            row[-7] += " (other domain)"
+        if not is_poly and raw_ok and not raw.fallback and raw.domain and raw.domain != "convex hull":
+            row[-6] += " (other domain)"
+        if root is not None:
+            row.insert(4, ftri(root))
         if is_poly:
             poly_rows.append(row)
             if r is not None:
@@ -237,17 +252,30 @@ def main():
     tail = ["default / q20", "raw / q20", "qtmesh wall s", "peak RSS MiB", "max aspect",
             "min angle", "qtmesh check (default / raw)"]
     if point_rows:
-        print("#### Point sets (.node): qtmesh `--domain hull` against Triangle `-zq` (both mesh the convex hull)\n")
-        hdr = ["input", "points", "qtmesh default, root box", "qtmesh `--domain hull`",
-               "qtmesh `--raw --domain hull`", "Triangle q20", "Triangle q30"] + tail
+        if meta.get("have_raw") != "0":
+            print("#### Point sets (.node): qtmesh against Triangle `-zq` (convex hull)\n")
+            hdr = ["input", "points", "qtmesh default", "qtmesh `--raw`",
+                   "qtmesh `--raw --domain root`", "Triangle q20", "Triangle q30"] + tail
+        else:
+            print("#### Point sets (.node): qtmesh `--domain hull` against Triangle `-zq` (both mesh the convex hull)\n")
+            hdr = ["input", "points", "qtmesh `--domain hull`", "qtmesh `--raw --domain hull`",
+                   "qtmesh default, root box", "Triangle q20", "Triangle q30"] + tail
         print("| " + " | ".join(hdr) + " |")
         print("|" + "|".join(["---"] + ["---:"] * (len(hdr) - 2) + ["---"]) + "|")
         for row in point_rows:
             print("| " + " | ".join(row) + " |")
-        print("\nThe ratios, time, memory and check columns are of the `--domain hull` run (time and "
-              "memory also when it failed: until it failed); the "
-              "root-box column is qtmesh with no flags at all (it meshes the whole quadtree root "
-              "box, a larger domain than Triangle's).\n")
+        if meta.get("have_raw") != "0":
+            print("\nqtmesh's default and `--raw` mesh the convex hull, Triangle's domain, unless marked "
+                  "(the default falls back to the root box, with a warning, when the hull mesher "
+                  "refuses the input); `--raw --domain root` is the paper's construction in the whole "
+                  "quadtree root box, a larger domain, for reference. The ratios, time, memory and "
+                  "check columns are of the default run (time and memory also when it failed: until "
+                  "it failed).\n")
+        else:
+            print("\nThe ratios, time, memory and check columns are of the `--domain hull` run (time and "
+                  "memory also when it failed: until it failed); the "
+                  "root-box column is qtmesh with no flags at all (it meshes the whole quadtree root "
+                  "box, a larger domain than Triangle's).\n")
     if poly_rows:
         print("#### PSLGs (.poly, bench/gen_poly.py): qtmesh against Triangle `-pzq`\n")
         hdr = ["input", "points / segments", "qtmesh default", "qtmesh `--raw`",
