@@ -304,10 +304,16 @@ static int try_remove(cz *c, uint32_t u)
         return 0;
     uint32_t merged = NONE; /* the segment edge record the new edge keeps */
     if (nsp == 2) {
-        if (qtm_pred_orient2d(&X[2 * link[sp[0]]], &X[2 * u], &X[2 * link[sp[1]]]) != 0)
-            return 0; /* a corner of the domain or of a segment chain */
         if ((spid[0] == BOUNDARY) != (spid[1] == BOUNDARY))
             return 0;
+        /* An unrecorded boundary (the root box) must stay straight: exactly collinear.
+         * Two segment records at a Steiner vertex are two pieces of one input segment
+         * (segments do not cross, and their ends are input vertices), so the new edge
+         * is a piece of it too; the vertex, placed on it in floating point, is off the
+         * line by a rounding error, and the new edge is closer to the segment. */
+        if (spid[0] == BOUNDARY &&
+            qtm_pred_orient2d(&X[2 * link[sp[0]]], &X[2 * u], &X[2 * link[sp[1]]]) != 0)
+            return 0; /* a corner of the domain */
         if (spid[0] != BOUNDARY) {
             if (c->em && c->em[spid[0]] != c->em[spid[1]])
                 return 0; /* the markers differ: keep the vertex between them */
@@ -350,6 +356,12 @@ static int try_remove(cz *c, uint32_t u)
             v[j][0] = X[2 * w];
             v[j][1] = X[2 * w + 1];
         }
+        /* An open sector's chain strictly on the inner side of its closing edge: then
+         * the closing edge meets the (simple) chain only at its ends, and the sector
+         * is a simple polygon, as the tiling argument needs (docs/coarsening.md). */
+        for (int j = 1; j + 1 < S->np && !S->closed; j++)
+            if (qtm_pred_orient2d(v[S->np - 1], v[0], v[j]) <= 0)
+                return 0;
         double worst = star_triangulate(S->np, (const double(*)[2])v, c->bound, S->tri);
         if (!(worst <= c->bound))
             return 0;
@@ -800,7 +812,7 @@ int qtm_coarsen_params_for_polygon(const qtm_options *opt, int keep_area, qtm_co
     memset(p, 0, sizeof *p);
     if (opt->guarantee != QTM_GUARANTEE_ASPECT)
         return -1;
-    p->max_rounds = 4;
+    p->max_rounds = 12;
     p->smooth = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
     /* Theorems 6-8's bound for triangles away from small input angles, a hair inside */
