@@ -447,13 +447,13 @@ int main(int argc, char **argv)
 
     p = tps_make_uniform(5000, 42);
     pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
-    default_economy("uniform 5000", 5000, p, 3.8);
+    default_economy("uniform 5000", 5000, p, 3.45);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
-    default_economy("clusters 5000", 5000, p, 3.6);
+    default_economy("clusters 5000", 5000, p, 3.45);
     free(p);
     p = tps_make_circle(2000);
-    default_economy("circle 2000", 2000, p, 7.0);
+    default_economy("circle 2000", 2000, p, 2.5);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
     pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
