@@ -92,7 +92,9 @@ class Run:
         else:
             what = {124: "timeout", 137: "killed (SIGKILL)", 2: "rejected (usage)"}.get(rc, "failed")
             msg = re.sub(r"^qtmesh mesh: [^:]*: ", "", last_line(err)).replace("|", "/")
-            self.status = "%s, rc %d%s" % (what, rc, (": " + msg[:160]) if msg else "")
+            if len(msg) > 160:
+                msg = msg[:160].rsplit(" ", 1)[0] + " ..."
+            self.status = "%s, rc %d%s" % (what, rc, (": " + msg) if msg else "")
         skipped = read(os.path.join(d, name + ".check.skipped"))
         if skipped:
             self.check_status = skipped.strip()
