@@ -14,6 +14,26 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef QTM_COARSEN_TIMING /* development only: CPU time of the phases on stderr */
+#include <stdio.h>
+#include <time.h>
+static double cz_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+#define CZ_TICK(name)                                                                        \
+    do {                                                                                     \
+        double now_ = cz_cpu();                                                              \
+        fprintf(stderr, "coarsen %-10s %.3f s\n", name, now_ - tick_);                     \
+        tick_ = now_;                                                                        \
+    } while (0)
+#define CZ_TICK0 double tick_ = cz_cpu()
+#else
+#define CZ_TICK(name) ((void)0)
+#define CZ_TICK0 ((void)0)
+#endif
 
 #define NONE UINT32_MAX
 /* Stars with more triangles than this are not removed (the link polygon of an
@@ -108,13 +128,70 @@ static int angle_not_obtuse(const double *o, const double *p, const double *q)
     return 1; /* exactly a right angle */
 }
 
+/* Inline copies of qtm_tri_aspect and of the floating-point filter of
+ * qtm_pred_orient2d: the same operations in the same order (ISO C mode, no
+ * contraction), so the same results bit for bit; the filter's undecided cases go to
+ * qtm_pred_orient2d itself. */
+static inline double sq_dist(const double a[2], const double b[2])
+{
+    return (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
+}
+
+/* qtm_tri_aspect(a, b, c) given ab = |b - a|^2, bc = |c - b|^2, ca = |a - c|^2 */
+static inline double aspect_l(double ab, double bc, double ca, const double a[2], const double b[2],
+                              const double c[2])
+{
+    double l2 = ab > bc ? ab : bc;
+    if (ca > l2)
+        l2 = ca;
+    double ar2 = fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    if (!(ar2 > 0.0))
+        return INFINITY;
+    return l2 / ar2;
+}
+
+static inline double aspect3(const double a[2], const double b[2], const double c[2])
+{
+    return aspect_l(sq_dist(a, b), sq_dist(b, c), sq_dist(c, a), a, b, c);
+}
+
+/* the sign of qtm_pred_orient2d(a, b, c) */
+static inline int orient_pos(const double a[2], const double b[2], const double c[2])
+{
+    double detleft = (a[0] - c[0]) * (b[1] - c[1]);
+    double detright = (a[1] - c[1]) * (b[0] - c[0]);
+    double det = detleft - detright;
+    double detsum = fabs(detleft) + fabs(detright);
+    if (detsum >= 0x1p-900 && detsum <= 0x1p1020) {
+        double errbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * detsum + 0x1p-1060;
+        if (det > errbound)
+            return 1;
+        if (-det > errbound)
+            return -1;
+    }
+    return qtm_pred_orient2d(a, b, c);
+}
+
+/* fmax for operands that are never NaN */
+static inline double max_nn(double a, double b)
+{
+    return a > b ? a : b;
+}
+
 /* Does the triangle a, b, c meet every requirement of a new triangle? */
+static int tri_ok_rest(const cz *c, const double *a, const double *b, const double *d);
 static int tri_ok(const cz *c, const double *a, const double *b, const double *d)
 {
-    if (qtm_pred_orient2d(a, b, d) <= 0)
+    if (orient_pos(a, b, d) <= 0)
         return 0;
-    if (!(qtm_tri_aspect(a, b, d) <= c->bound))
+    if (!(aspect3(a, b, d) <= c->bound))
         return 0;
+    return tri_ok_rest(c, a, b, d);
+}
+
+/* The requirements after the orientation and the aspect ratio. */
+static int tri_ok_rest(const cz *c, const double *a, const double *b, const double *d)
+{
     if (c->edge2 > 0.0) {
         const double *q[3] = {a, b, d};
         for (int i = 0; i < 3; i++) {
@@ -155,7 +232,7 @@ static int tri_ok(const cz *c, const double *a, const double *b, const double *d
 
 static double tri_aspect_idx(const cz *c, uint32_t a, uint32_t b, uint32_t d)
 {
-    return qtm_tri_aspect(&c->X[2 * a], &c->X[2 * b], &c->X[2 * d]);
+    return aspect3(&c->X[2 * a], &c->X[2 * b], &c->X[2 * d]);
 }
 
 /* The star of u, counterclockwise: tris[j] with u at corner cor[j], link vertex
@@ -189,19 +266,31 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], unsigned c
     }
     /* on the boundary: the rest of the star, clockwise from t0 (across u -> a) */
     *bnd = 1;
+    /* collected clockwise in bt/bc/bl, then put in front of the counterclockwise part */
+    uint32_t bt[MAX_STAR], bl[MAX_STAR];
+    unsigned bc[MAX_STAR];
+    int d0 = d, m = 0;
     for (t = nb[3 * t0 + cor[0]]; t != NONE;) {
-        if (d >= MAX_STAR)
+        if (d0 + m >= MAX_STAR)
             return -1;
         unsigned i = corner_of(T, t, u);
-        memmove(tris + 1, tris, (size_t)d * sizeof *tris);
-        memmove(cor + 1, cor, (size_t)d * sizeof *cor);
-        memmove(link + 1, link, (size_t)d * sizeof *link);
-        tris[0] = t;
-        cor[0] = i;
-        link[0] = T[3 * t + (i + 1) % 3];
-        d++;
+        bt[m] = t;
+        bc[m] = i;
+        bl[m] = T[3 * t + (i + 1) % 3];
+        m++;
         t = nb[3 * t + i];
     }
+    if (m > 0) {
+        memmove(tris + m, tris, (size_t)d0 * sizeof *tris);
+        memmove(cor + m, cor, (size_t)d0 * sizeof *cor);
+        memmove(link + m, link, (size_t)d0 * sizeof *link);
+        for (int j = 0; j < m; j++) {
+            tris[m - 1 - j] = bt[j];
+            cor[m - 1 - j] = bc[j];
+            link[m - 1 - j] = bl[j];
+        }
+    }
+    d = d0 + m;
     link[d] = last;
     return d;
 }
@@ -217,24 +306,32 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
 {
     double best[QTM_POLY_MAX][QTM_POLY_MAX];
     signed char arg[QTM_POLY_MAX][QTM_POLY_MAX];
+    /* squared side lengths of every pair, as qtm_tri_aspect computes them (the
+     * difference of two doubles is the exact negative of the reversed one, so the
+     * square does not depend on the order): L[p][q] = L[q][p] */
+    double L[QTM_POLY_MAX][QTM_POLY_MAX];
+    for (int p = 0; p < n; p++)
+        for (int q = p + 1; q < n; q++)
+            L[p][q] = L[q][p] = sq_dist(v[p], v[q]);
     for (int gap = 1; gap < n; gap++)
         for (int i = 0; i + gap < n; i++) {
             int j = i + gap;
             arg[i][j] = -1;
-            best[i][j] = gap == 1 ? 0.0 : INFINITY;
+            double bij = gap == 1 ? 0.0 : INFINITY;
             for (int k = i + 1; k < j; k++) {
-                double w = fmax(best[i][k], best[k][j]);
-                if (!(w < best[i][j]))
+                double w = max_nn(best[i][k], best[k][j]);
+                if (!(w < bij))
                     continue;
-                double a = qtm_tri_aspect(v[i], v[k], v[j]);
-                if (!(a <= bound) || !(a < best[i][j]) || qtm_pred_orient2d(v[i], v[k], v[j]) <= 0)
+                double a = aspect_l(L[i][k], L[k][j], L[j][i], v[i], v[k], v[j]);
+                if (!(a <= bound) || !(a < bij) || orient_pos(v[i], v[k], v[j]) <= 0)
                     continue;
-                w = fmax(w, a);
-                if (w < best[i][j]) {
-                    best[i][j] = w;
+                w = max_nn(w, a);
+                if (w < bij) {
+                    bij = w;
                     arg[i][j] = (signed char)k;
                 }
             }
+            best[i][j] = bij;
         }
     if (!(best[0][n - 1] <= bound))
         return INFINITY;
@@ -360,14 +457,16 @@ static int try_remove(cz *c, uint32_t u)
          * the closing edge meets the (simple) chain only at its ends, and the sector
          * is a simple polygon, as the tiling argument needs (docs/coarsening.md). */
         for (int j = 1; j + 1 < S->np && !S->closed; j++)
-            if (qtm_pred_orient2d(v[S->np - 1], v[0], v[j]) <= 0)
+            if (orient_pos(v[S->np - 1], v[0], v[j]) <= 0)
                 return 0;
         double worst = star_triangulate(S->np, (const double(*)[2])v, c->bound, S->tri);
         if (!(worst <= c->bound))
             return 0;
         for (int t = 0; t < S->np - 2; t++) {
             const double *a = v[S->tri[t][0]], *b = v[S->tri[t][1]], *e = v[S->tri[t][2]];
-            if (!tri_ok(c, a, b, e))
+            /* tri[t] = (i, k, j) of the dynamic program, which accepted exactly these
+             * orientation and aspect tests on the same arguments: the rest of tri_ok */
+            if (!tri_ok_rest(c, a, b, e))
                 return 0;
             if (c->keep_area && !(0.5 * fabs(qtm_tri_area2(a, b, e)) <= S->maxarea))
                 return 0;
@@ -566,7 +665,7 @@ static size_t smooth_sweep(cz *c)
         double old = 0.0, q[2] = {0.0, 0.0}, bigarea = 0.0;
         for (int j = 0; j < d; j++) {
             const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
-            old = fmax(old, qtm_tri_aspect(&X[2 * u], a, b));
+            old = fmax(old, aspect3(&X[2 * u], a, b));
             bigarea = fmax(bigarea, 0.5 * fabs(qtm_tri_area2(&X[2 * u], a, b)));
             q[0] += a[0];
             q[1] += a[1];
@@ -578,7 +677,7 @@ static size_t smooth_sweep(cz *c)
         for (int j = 0; j < d && ok; j++) {
             const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
             ok = tri_ok(c, q, a, b) && (!c->keep_area || 0.5 * fabs(qtm_tri_area2(q, a, b)) <= bigarea);
-            nw = fmax(nw, qtm_tri_aspect(q, a, b));
+            nw = fmax(nw, aspect3(q, a, b));
         }
         if (!ok || !(nw < old * (1.0 - 1e-9)) || !isfinite(q[0]) || !isfinite(q[1]))
             continue;
@@ -846,6 +945,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     for (size_t k = 0; k < 3 * m->ne; k++)
         if (m->elems[k] >= m->nv)
             return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen: element corner %u out of range", m->elems[k]);
+    CZ_TICK0;
     cz c;
     memset(&c, 0, sizeof c);
     c.ctx = ctx;
@@ -881,10 +981,12 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     }
     if (rc == -2)
         goto done; /* not a manifold mesh: leave it alone */
+    CZ_TICK("adjacency");
     if (c.ce && build_constraints(&c, m)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu segment edges", m->nedges);
         goto done;
     }
+    CZ_TICK("segments");
     for (uint32_t v = (uint32_t)c.n_input; v < c.nv; v++)
         push(&c, v);
     for (int r = 0; r < p->max_rounds; r++) {
@@ -902,6 +1004,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
             }
         }
         stats->rounds = r + 1;
+        CZ_TICK("removal");
         if (st != QTM_OK)
             break;
         if (qtm__progress(ctx, "coarsen", (r + 1.0) / p->max_rounds)) {
@@ -914,6 +1017,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         stats->flips += f;
         size_t mv = p->smooth ? smooth_sweep(&c) : 0;
         stats->moved += mv;
+        CZ_TICK("flip+smooth");
         if (f == 0 && mv == 0 && stats->removed == removed0)
             break;
     }
@@ -922,7 +1026,9 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         stats->flips += flip_sweep(&c);
         stats->moved += smooth_sweep(&c);
     }
+    CZ_TICK("last sweep");
     compact(&c, m, c.queue);
+    CZ_TICK("compact");
     stats->nv_after = m->nv;
     stats->ne_after = m->ne;
 done:
