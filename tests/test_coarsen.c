@@ -397,7 +397,7 @@ static void cancel(void)
  * Theorems 6-8's bound checked here directly (aspect <= 5, angles >= atan(1/3); a hull
  * has no angle below that here), the mesh is valid with every input point, covers the
  * hull's area, says what it is (qtm_mesh_get_info), and is at most `per_point`
- * triangles per input point (Triangle -q20 makes about 3.2 on uniform points in the hull;
+ * triangles per input point (Triangle -q20 makes 3.17 on uniform 1e4 points in the hull;
  * docs/benchmarks.md has the measured comparison). */
 static void default_economy(const char *name, size_t n, const double *pts, double per_point)
 {
@@ -447,13 +447,13 @@ int main(int argc, char **argv)
 
     p = tps_make_uniform(5000, 42);
     pair("uniform 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);
-    default_economy("uniform 5000", 5000, p, 3.45);
+    default_economy("uniform 5000", 5000, p, 3.15);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
-    default_economy("clusters 5000", 5000, p, 3.45);
+    default_economy("clusters 5000", 5000, p, 3.1);
     free(p);
     p = tps_make_circle(2000);
-    default_economy("circle 2000", 2000, p, 2.5);
+    default_economy("circle 2000", 2000, p, 2.15);
     free(p);
     p = tps_make_clusters(5000, 8, 9);
     pair("clusters 5000", 5000, p, QTM_GUARANTEE_ASPECT, 4.0, 16.0);

@@ -572,6 +572,191 @@ static int try_remove(cz *c, uint32_t u)
     return 1;
 }
 
+/* Replaces the old triangles slots[0..nold-1] (together a closed polygon region) by
+ * nnew triangles over polygon-local corners (pl maps them to mesh vertices); the
+ * polygon edge j -> j+1 (mod np) has outer neighbour outer[j] (edge back[j] of it
+ * points back) and constraint oce[j]. nnew <= nold. */
+static void replace_region(cz *c, const uint32_t *slots, int nold, int np, const uint32_t *pl, const uint32_t *outer,
+                           const unsigned *back, const uint32_t *oce, int (*tri)[3], int nnew)
+{
+    uint32_t *T = c->T, *nb = c->nb;
+    for (int t = 0; t < nnew; t++)
+        for (unsigned e = 0; e < 3; e++)
+            T[3 * slots[t] + e] = pl[tri[t][e]];
+    for (int t = 0; t < nnew; t++)
+        for (unsigned e = 0; e < 3; e++) {
+            int x = tri[t][e], y = tri[t][(e + 1) % 3];
+            uint32_t he = 3 * slots[t] + e;
+            if (x < np && y == (x + 1) % np) {
+                nb[he] = outer[x];
+                if (c->ce)
+                    c->ce[he] = oce[x];
+                if (outer[x] != NONE)
+                    nb[3 * outer[x] + back[x]] = slots[t];
+            } else {
+                uint32_t other = NONE;
+                for (int t2 = 0; t2 < nnew && other == NONE; t2++)
+                    for (int e2 = 0; e2 < 3; e2++)
+                        if (tri[t2][e2] == y && tri[t2][(e2 + 1) % 3] == x) {
+                            other = slots[t2];
+                            break;
+                        }
+                nb[he] = other;
+                if (c->ce)
+                    c->ce[he] = NONE;
+            }
+            c->vt[pl[x]] = slots[t];
+        }
+    for (int s = nnew; s < nold; s++) {
+        T[3 * slots[s]] = NONE;
+        nb[3 * slots[s]] = nb[3 * slots[s] + 1] = nb[3 * slots[s] + 2] = NONE;
+    }
+}
+
+static int spoke_free(const cz *c, int d, const uint32_t *tris, const unsigned *cor)
+{
+    for (int j = 0; j < d && c->ce; j++)
+        if (c->ce[3 * tris[j] + cor[j]] != NONE)
+            return 0;
+    return 1;
+}
+
+/* Edge collapse: for an interior Steiner vertex w and an interior Steiner neighbour u,
+ * the two stars together are the link polygon of edge uw; triangulate it without
+ * either (both removed), or fan it from the midpoint of uw (u moved there, w removed),
+ * when every new triangle passes tri_ok. Returns 1 when w was removed. */
+static int try_collapse(cz *c, uint32_t w)
+{
+    uint32_t tw[MAX_STAR + 1], lw[MAX_STAR + 2], tu[MAX_STAR + 1], lu[MAX_STAR + 2];
+    unsigned cw[MAX_STAR + 1], cu[MAX_STAR + 1];
+    int bw, bu;
+    if (w < c->n_input || c->vt[w] == NONE || c->inq[w] == 2)
+        return 0;
+    int dw = star(c, w, tw, cw, lw, &bw);
+    if (dw < 3 || bw || !spoke_free(c, dw, tw, cw))
+        return 0;
+    for (int i = 0; i < dw; i++) {
+        uint32_t u = lw[i];
+        if (u < c->n_input || c->inq[u] == 2 || c->vt[u] == NONE)
+            continue;
+        int du = star(c, u, tu, cu, lu, &bu);
+        if (du < 3 || bu || !spoke_free(c, du, tu, cu))
+            continue;
+        int np = du + dw - 4;
+        if (np < 3 || np > QTM_POLY_MAX)
+            continue;
+        int a = 0;
+        while (a < du && lu[a] != w)
+            a++;
+        if (a == du)
+            continue;
+        uint32_t pl[QTM_POLY_MAX + 1], outer[QTM_POLY_MAX], oce[QTM_POLY_MAX], slots[2 * MAX_STAR];
+        unsigned back[QTM_POLY_MAX];
+        uint32_t otri[QTM_POLY_MAX];
+        int k = 0, ok = 1;
+        for (int j = 0; j < du - 2; j++) {
+            int jj = (a + 1 + j) % du;
+            pl[k] = lu[jj];
+            otri[k] = tu[jj];
+            unsigned he = 3 * tu[jj] + (cu[jj] + 1) % 3;
+            outer[k] = c->nb[he];
+            oce[k] = c->ce ? c->ce[he] : NONE;
+            k++;
+        }
+        for (int j = 0; j < dw - 2; j++) {
+            int jj = (i + 1 + j) % dw;
+            pl[k] = lw[jj];
+            otri[k] = tw[jj];
+            unsigned he = 3 * tw[jj] + (cw[jj] + 1) % 3;
+            outer[k] = c->nb[he];
+            oce[k] = c->ce ? c->ce[he] : NONE;
+            k++;
+        }
+        /* consistency: the u part ends where the w part starts */
+        if (lu[(a + du - 1) % du] != lw[(i + 1) % dw] || lw[(i + dw - 1) % dw] != lu[(a + 1) % du])
+            continue;
+        for (int j = 0; j < np && ok; j++) {
+            back[j] = 0;
+            if (outer[j] != NONE) {
+                unsigned q = 0;
+                while (q < 3 && c->nb[3 * outer[j] + q] != otri[j])
+                    q++;
+                if (q == 3)
+                    ok = 0;
+                back[j] = q;
+            }
+            for (int j2 = 0; j2 < j; j2++)
+                if (pl[j2] == pl[j])
+                    ok = 0; /* the polygon touches itself */
+        }
+        if (!ok)
+            continue;
+        int nold = 0;
+        for (int j = 0; j < du; j++)
+            slots[nold++] = tu[j];
+        for (int j = 0; j < dw; j++)
+            if (tw[j] != tw[(i + dw - 1) % dw] && tw[j] != tw[i])
+                slots[nold++] = tw[j];
+        if (nold != du + dw - 2)
+            continue;
+        /* one region (no segment inside: always so), and the area limit of keep_area */
+        double maxarea = 0.0;
+        for (int j = 0; j < nold && ok; j++) {
+            uint32_t t = slots[j];
+            ok = !c->attr || c->attr[t] == c->attr[slots[0]];
+            if (c->keep_area)
+                maxarea = fmax(maxarea, tri_area_idx(c, c->T[3 * t], c->T[3 * t + 1], c->T[3 * t + 2]));
+        }
+        if (!ok)
+            continue;
+        double v[QTM_POLY_MAX][2];
+        for (int j = 0; j < np; j++) {
+            v[j][0] = c->X[2 * pl[j]];
+            v[j][1] = c->X[2 * pl[j] + 1];
+        }
+        int tri[QTM_POLY_MAX][3];
+        double worst = star_triangulate(np, (const double(*)[2])v, c->bound, tri);
+        int good = worst <= c->bound;
+        for (int t = 0; t < np - 2 && good; t++)
+            good = tri_ok(c, v[tri[t][0]], v[tri[t][1]], v[tri[t][2]]) &&
+                   (!c->keep_area || 0.5 * fabs(qtm_tri_area2(v[tri[t][0]], v[tri[t][1]], v[tri[t][2]])) <= maxarea);
+        if (good) {
+            replace_region(c, slots, nold, np, pl, outer, back, oce, tri, np - 2);
+            c->vt[u] = NONE;
+            c->vt[w] = NONE;
+            c->st->removed += 2;
+            for (int j = 0; j < np; j++)
+                push(c, pl[j]);
+            return 1;
+        }
+        /* fan from the midpoint */
+        double q[2] = {0.5 * (c->X[2 * u] + c->X[2 * w]), 0.5 * (c->X[2 * u + 1] + c->X[2 * w + 1])};
+        good = 1;
+        for (int j = 0; j < np && good; j++)
+            good = tri_ok(c, q, v[j], v[(j + 1) % np]) &&
+                   (!c->keep_area || 0.5 * fabs(qtm_tri_area2(q, v[j], v[(j + 1) % np])) <= maxarea);
+        if (!good || np > nold)
+            continue;
+        int ft[QTM_POLY_MAX][3];
+        for (int j = 0; j < np; j++) {
+            ft[j][0] = np;
+            ft[j][1] = j;
+            ft[j][2] = (j + 1) % np;
+        }
+        pl[np] = u;
+        c->X[2 * u] = q[0];
+        c->X[2 * u + 1] = q[1];
+        replace_region(c, slots, nold, np, pl, outer, back, oce, ft, np);
+        c->vt[w] = NONE;
+        c->st->removed++;
+        push(c, u);
+        for (int j = 0; j < np; j++)
+            push(c, pl[j]);
+        return 1;
+    }
+    return 0;
+}
+
 /* One sweep of improving flips over all live triangles. Returns the number of flips. */
 static size_t flip_sweep(cz *c)
 {
@@ -888,6 +1073,7 @@ int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
     memset(p, 0, sizeof *p);
     p->max_rounds = 4;
     p->smooth = 1;
+    p->collapse = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
     switch (opt->guarantee) {
     case QTM_GUARANTEE_ASPECT:
@@ -913,6 +1099,7 @@ int qtm_coarsen_params_for_polygon(const qtm_options *opt, int keep_area, qtm_co
         return -1;
     p->max_rounds = 12;
     p->smooth = 1;
+    p->collapse = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
     /* Theorems 6-8's bound for triangles away from small input angles, a hair inside */
     p->max_aspect = 5.0 * (1.0 - 1e-12);
@@ -997,7 +1184,11 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
             c.qhead = (c.qhead + 1) % c.nv;
             c.qlen--;
             c.inq[u] = 0; /* (locked vertices are never pushed) */
-            try_remove(&c, u);
+            /* from the second round on, a vertex that cannot go alone may go with a
+             * neighbour (edge collapse); the first round's plain removals are the
+             * cheap bulk of the work, and collapsing earlier gave larger meshes */
+            if (!try_remove(&c, u) && p->collapse && r >= 1)
+                try_collapse(&c, u);
             if ((++ops & 0xfffff) == 0 && qtm__progress(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
                 st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
                 break;

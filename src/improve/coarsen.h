@@ -23,6 +23,10 @@ typedef struct qtm_coarsen_params {
     int max_rounds;     /* rounds of (removals, flip sweep, smoothing sweep); >= 1 */
     int smooth;         /* 1: move Steiner vertices off the boundary to the centroid
                            of their link when that improves their star */
+    int collapse;       /* 1: also collapse edges between two interior Steiner
+                           vertices (both removed and their joint link polygon
+                           re-triangulated, or one moved to the edge's midpoint and
+                           its link fanned from there), from the second round on */
     double min_angle_deg; /* every new triangle: smallest angle >= this (0: no test) */
     int keep_area;      /* 1: no new triangle larger than the largest one it replaces
                            (keeps per-region area limits without knowing them) */
