@@ -34,7 +34,9 @@
 #include <string.h>
 
 #define SEP2 (s->sep2)   /* C1/C3: nearest foreign > 2 sqrt(2) l (8), or more on the retry */
-#define MAX_CAND 64      /* segments near one leaf */
+#define MAX_ON 64        /* segments one leaf polygon reaches (bits of pvert.on); a leaf may
+                          * have any number of candidates (its box expanded by its side
+                          * meets them), mesh_leaf keeps those its polygon touches */
 #define MAX_PV 64        /* vertices of one leaf polygon */
 #ifndef FAR_MOVE
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
@@ -847,11 +849,6 @@ static qtm_status build_leaves(pm *s)
             free(il.a);
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: segment incidence names no leaf");
         }
-        if (j - i > MAX_CAND) {
-            free(il.a);
-            return qtm__fail(s->ctx, QTM_ERR_LIMIT, "more than %d segments meet the neighbourhood of one box",
-                             MAX_CAND);
-        }
         s->lv[li].c0 = (uint32_t)nc;
         for (size_t a = i; a < j; a++)
             s->cand[nc++] = il.a[a].s;
@@ -1410,7 +1407,8 @@ static qtm_status warp(pm *s)
 
 typedef struct pvert {
     double x, y;
-    uint64_t on;      /* bit c: on candidate segment f->c0 + c */
+    uint64_t on;      /* bit c: on segment cs[c] of mesh_leaf's list (the leaf's candidates
+                       * its polygon touches, in candidate order) */
     int32_t grid;     /* vstate index, or -1 for a crossing point */
     int32_t seg;      /* crossing: its segment */
     uint32_t ea, eb;  /* crossing: the grid vertices of its edge */
@@ -1697,7 +1695,7 @@ static int choose_tri(const pm *s, int n, const double (*v)[2], int (*tri)[3], i
  * triangulation when known (an unwarped leaf's template), with tq its triangles'
  * aspect ratios and smallest angles when those are known too. */
 static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv, const int *idx, int n, double x0,
-                             double y0, double h, const leaf_tpl *tp, const double (*tq)[2])
+                             double y0, double h, const leaf_tpl *tp, const double (*tq)[2], const uint32_t *cs)
 {
     if (n > QTM_POLY_MAX)
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: a face near (%.17g, %.17g) has %d vertices", x0,
@@ -1837,7 +1835,7 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         int bit = 0;
         while (!(com >> bit & 1))
             bit++;
-        if (push_edge(s, id[k], id[k1], s->cand[f->c0 + (uint32_t)bit]))
+        if (push_edge(s, id[k], id[k1], cs[bit]))
             return nomem(s);
     }
     return QTM_OK;
@@ -1948,10 +1946,39 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     leaf_box(s, f, &x0, &y0, &h);
     pvert pv[MAX_PV];
     int np = 0;
+    /* the segments this leaf's polygon may touch: all its candidates, or, when they
+     * are more than the bits of pvert.on (a large box beside a long run of short
+     * segments, say outside a lattice's hull: its box expanded by its side meets them
+     * all, its polygon none or a few), those some grid vertex lies on or some polygon
+     * edge meets, in candidate order (so the bits and the lowest common bit, the
+     * segment an edge is recorded on, are as with the full list) */
+    const uint32_t *cs = s->cand + f->c0;
+    uint32_t csbuf[MAX_ON];
+    if (nc > MAX_ON) {
+        uint32_t na = 0;
+        for (uint32_t c = 0; c < nc; c++) {
+            uint32_t e = s->cand[f->c0 + c];
+            int touch = 0;
+            for (int k = 0; k < n && !touch; k++) {
+                uint32_t first;
+                double t, q[2];
+                touch = on_seg(s, vid[k], e) || crossing(s, vid[k], vid[(k + 1) % n], e, &first, &t, q) != 0;
+            }
+            if (!touch)
+                continue;
+            if (na >= MAX_ON)
+                return qtm__fail(s->ctx, QTM_ERR_LIMIT, "more than %d segments meet one box near (%.17g, %.17g)",
+                                 MAX_ON, x0, y0);
+            csbuf[na++] = e;
+        }
+        cs = csbuf;
+        nc = na;
+    }
     if (nc == 0) {
         const leaf_tpl *tp = leaf_template(s, f, vid, n, x0, y0, h, pv);
         if (tp)
-            return emit_piece(s, f, face, pv, ident, n, x0, y0, h, tp, template_quality(s, f, tp, pv, x0, y0, h));
+            return emit_piece(s, f, face, pv, ident, n, x0, y0, h, tp, template_quality(s, f, tp, pv, x0, y0, h),
+                              NULL);
     }
     for (int k = 0; k < n; k++) {
         uint32_t a = vid[k], b = vid[(k + 1) % n];
@@ -1962,19 +1989,19 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
         p->seg = -1;
         p->on = 0;
         for (uint32_t c = 0; c < nc; c++)
-            if (on_seg(s, a, s->cand[f->c0 + c]))
+            if (on_seg(s, a, cs[c]))
                 p->on |= (uint64_t)1 << c;
         /* crossings on this edge, sorted along a -> b */
         int first_np = np;
         for (uint32_t c = 0; c < nc; c++) {
             uint32_t first;
             double t, q[2];
-            int r = crossing(s, a, b, s->cand[f->c0 + c], &first, &t, q);
+            int r = crossing(s, a, b, cs[c], &first, &t, q);
             if (r < 0)
                 return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                                  "internal error: segment %u touches a box edge at a degenerate position near "
                                  "(%.17g, %.17g)",
-                                 s->cand[f->c0 + c] + 1, p->x, p->y);
+                                 cs[c] + 1, p->x, p->y);
             if (r == 0)
                 continue;
             if (np >= MAX_PV)
@@ -1983,7 +2010,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
             qv->x = q[0];
             qv->y = q[1];
             qv->grid = -1;
-            qv->seg = (int32_t)s->cand[f->c0 + c];
+            qv->seg = (int32_t)cs[c];
             qv->on = (uint64_t)1 << c;
             qv->ea = a;
             qv->eb = b;
@@ -2025,7 +2052,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
     for (uint32_t c = 0; c < nc; c++) {
         projsort ps[MAX_PV];
         int m = 0;
-        const double *A = seg_a(s, s->cand[f->c0 + c]), *B = seg_b(s, s->cand[f->c0 + c]);
+        const double *A = seg_a(s, cs[c]), *B = seg_b(s, cs[c]);
         for (int k = 0; k < np; k++)
             if (pv[k].on >> c & 1) {
                 ps[m].t = (pv[k].x - A[0]) * (B[0] - A[0]) + (pv[k].y - A[1]) * (B[1] - A[1]);
@@ -2089,7 +2116,7 @@ static qtm_status mesh_leaf(pm *s, const leaf *f)
         }
     }
     for (int P = 0; P < npoly; P++) {
-        qtm_status st = emit_piece(s, f, face, pv, polys[P], plen[P], x0, y0, h, NULL, NULL);
+        qtm_status st = emit_piece(s, f, face, pv, polys[P], plen[P], x0, y0, h, NULL, NULL, cs);
         if (st != QTM_OK)
             return st;
     }

@@ -4,6 +4,9 @@
  * a vertex of it and never inside a segment. */
 #include "domain_from_points.h"
 #include "../geom/predicates.h"
+#include "../tree/root_box.h"
+#include "../tree/tree_key.h"
+#include <math.h>
 #include <stdlib.h>
 
 typedef struct item {
@@ -115,6 +118,134 @@ static qtm_status box(qtm_context *ctx, size_t n, const double *pts, qtm_input *
     return st;
 }
 
+/* A point strictly inside the hull but within rounding of a hull edge (a rotated
+ * lattice: the points (i cos a, i sin a) of its bottom row are collinear only before
+ * rounding, so the exact hull passes through some and leaves the others 1e-17 inside)
+ * would be a feature closer to that edge than any box the mesher can make: its finest
+ * box is 2^12 ulps of the root box's largest coordinate, and a vertex's leaf must be
+ * under 1 / (2 sqrt 2) of its distance to the nearest foreign feature (C1, C3), so a
+ * point within sqrt 2 (first attempt) to sqrt 32 (last) boxes of the level above the
+ * finest of a hull edge is refused as too fine for double precision. Such a point is put on the boundary instead: each hull edge AB gets the
+ * points within tol (SNAP_ULPS, SNAP_EXT) of it that project strictly inside it, in
+ * order along AB, as boundary vertices
+ * between A and B. The boundary then passes through them with reflex angles of 180
+ * degrees plus at most ~2 tol / |AB| radians; it stays within tol of the exact hull and
+ * every other point stays strictly inside (a point between AB and its new chain would be
+ * within tol of AB: it is on the chain). A point near two edges goes to the nearer
+ * one. When nothing is that close (every input before this rule), the cycle is the
+ * exact hull's. */
+#define SNAP_BOXES 4.0 /* tol in finest boxes: the first separation the mesher tries needs
+                        * sqrt 2 boxes of the level above the finest, 2.83 (SEPS) */
+
+typedef struct snapc {
+    double t;    /* along the edge */
+    uint32_t e;  /* edge: h[e] -> h[e + 1] */
+    uint32_t i;  /* point */
+} snapc;
+
+static int cmp_snap(const void *p, const void *q)
+{
+    const snapc *x = p, *y = q;
+    if (x->e != y->e)
+        return x->e < y->e ? -1 : 1;
+    if (x->t != y->t)
+        return x->t < y->t ? -1 : 1;
+    return x->i < y->i ? -1 : x->i > y->i;
+}
+
+/* it: the points sorted by (x, y); *h: the hull cycle of *k vertices (array of 2n). */
+static qtm_status snap_near_hull(qtm_context *ctx, size_t n, const double *pts, const item *it, uint32_t **hp,
+                                 size_t *kp)
+{
+    uint32_t *h = *hp;
+    size_t k = *kp;
+    qtm_root r; /* the mesher's root box and finest level (the same points) */
+    if (qtm_root_init(&r, 2, n, pts, qtm_key_max_level(2)))
+        return QTM_OK; /* not finite or no extent: refused later, by the mesher */
+    const double tol = SNAP_BOXES * ldexp(r.side, -r.finest);
+    unsigned char *on = calloc(n, 1);
+    double *best = malloc(n * sizeof *best);
+    snapc *c = NULL;
+    size_t nc = 0, ccap = 0;
+    if (!on || !best) {
+        free(on);
+        free(best);
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory building the hull of %zu points", n);
+    }
+    for (size_t j = 0; j < k; j++)
+        on[h[j]] = 1;
+    for (size_t i = 0; i < n; i++)
+        best[i] = INFINITY;
+    qtm_status st = QTM_OK;
+    /* per edge, the points of its x slab (expanded by tol): the lower and the upper
+     * chain each cover [x0, x1] once, so this scans each point about twice (plus the
+     * columns of vertical edges) */
+    for (int pass = 0; pass < 2 && st == QTM_OK; pass++) {
+        for (size_t e = 0; e < k && st == QTM_OK; e++) {
+            const double *A = pts + 2 * (size_t)h[e], *B = pts + 2 * (size_t)h[(e + 1) % k];
+            double ux = B[0] - A[0], uy = B[1] - A[1], uu = ux * ux + uy * uy, len = sqrt(uu);
+            double lo = fmin(A[0], B[0]) - tol, hi = fmax(A[0], B[0]) + tol;
+            size_t a = 0, b = n; /* first point with x >= lo */
+            while (a < b) {
+                size_t mid = a + (b - a) / 2;
+                if (it[mid].a < lo)
+                    a = mid + 1;
+                else
+                    b = mid;
+            }
+            for (size_t j = a; j < n && it[j].a <= hi; j++) {
+                uint32_t i = it[j].i;
+                if (on[i])
+                    continue;
+                const double *P = pts + 2 * (size_t)i;
+                double wx = P[0] - A[0], wy = P[1] - A[1];
+                double d = fabs(ux * wy - uy * wx) / len, tt = (ux * wx + uy * wy) / uu;
+                if (!(d <= tol) || !(tt > 0 && tt < 1))
+                    continue;
+                if (pass == 0) { /* the nearest edge of each point */
+                    best[i] = fmin(best[i], d);
+                    continue;
+                }
+                if (d != best[i])
+                    continue;
+                best[i] = -1; /* taken (ties: the first edge) */
+                if (nc == ccap) {
+                    size_t cc = ccap ? 2 * ccap : 64;
+                    snapc *q = realloc(c, cc * sizeof *q);
+                    if (!q) {
+                        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory building the hull of %zu points", n);
+                        break;
+                    }
+                    c = q;
+                    ccap = cc;
+                }
+                c[nc++] = (snapc){tt, (uint32_t)e, i};
+            }
+        }
+    }
+    if (st == QTM_OK && nc) {
+        qsort(c, nc, sizeof *c, cmp_snap);
+        uint32_t *nh = malloc((k + nc) * sizeof *nh);
+        if (!nh) {
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory building the hull of %zu points", n);
+        } else {
+            size_t m = 0, q = 0;
+            for (size_t e = 0; e < k; e++) {
+                nh[m++] = h[e];
+                while (q < nc && c[q].e == e)
+                    nh[m++] = c[q++].i;
+            }
+            free(h);
+            *hp = nh;
+            *kp = m;
+        }
+    }
+    free(c);
+    free(on);
+    free(best);
+    return st;
+}
+
 /* Hull: Andrew's monotone chain over the points sorted by (x, y), popping only on a
  * strict right turn so that points exactly on a hull edge stay in the chain. (With
  * all points collinear the two chains would retrace each other; that case is refused
@@ -157,9 +288,11 @@ static qtm_status hull(qtm_context *ctx, size_t n, const double *pts, qtm_input 
         }
         k--; /* the last point starts the other chain (or is the first point again) */
     }
+    qtm_status st = snap_near_hull(ctx, n, pts, it, &h, &k);
     free(it);
     *nadded = 0;
-    qtm_status st = make_input(ctx, n, pts, 0, NULL, h, k, out);
+    if (st == QTM_OK)
+        st = make_input(ctx, n, pts, 0, NULL, h, k, out);
     free(h);
     return st;
 }
