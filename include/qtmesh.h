@@ -53,7 +53,9 @@ typedef enum qtm_domain {
                                    are added after the input points when needed */
     QTM_DOMAIN_HULL = 2,        /* the points' convex hull (as Triangle meshes them) */
     QTM_DOMAIN_AUTO = 3,        /* default: the hull for the aspect guarantee, the root
-                                   box for nonobtuse and acute (no hull mesher yet) */
+                                   box for nonobtuse and acute (no hull mesher yet),
+                                   for collinear points, and (with a warning) when
+                                   the hull mesher refuses the input */
     QTM_DOMAIN_POLYGON = 4      /* reported only (qtm_mesh_info): the domain the
                                    input's segments bound (Triangle -p) */
 } qtm_domain;
