@@ -36,6 +36,12 @@ static double cz_cpu(void)
 #endif
 
 #define NONE UINT32_MAX
+#if defined(__GNUC__) || defined(__clang__)
+#define QTM_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define QTM_PREFETCH(p) ((void)0)
+#endif
+#define PF_AHEAD 8 /* queue entries between a prefetch and the pop that uses it */
 /* Stars with more triangles than this are not removed (the link polygon of an
  * interior vertex has one vertex per triangle, a boundary one has one more). */
 #define MAX_STAR (QTM_POLY_MAX)
@@ -63,12 +69,30 @@ typedef struct cz {
     int keep_area;      /* new triangles no larger than the largest they replace */
     double cos_min;     /* smallest angle >= acos(cos_min) (cos_min >= 1: no test) */
     qtm_coarsen_stats *st;
+    /* Sweep memo (exact: a decision is a function of the state it reads). tclean[t] = 1:
+     * the flip sweep tested every edge of t to a higher neighbour and flipped none, and
+     * neither t nor a neighbour nor a corner's position changed since; vclean[v] = 1:
+     * the smoothing sweep left v where it is and no triangle at v changed since. */
+    uint8_t *tclean, *vclean;
 } cz;
 
 static unsigned corner_of(const uint32_t *T, uint32_t t, uint32_t v)
 {
     /* branch-free: which corner holds v is unpredictable */
     return (unsigned)(T[3 * t + 1] == v) + 2u * (unsigned)(T[3 * t + 2] == v);
+}
+
+/* Triangle t was rewritten or one of its corners moved: the flip decisions of t and
+ * of its neighbours, and the smoothing decisions of its corners, are stale. */
+static void touch(cz *c, uint32_t t)
+{
+    c->tclean[t] = 0;
+    for (unsigned k = 0; k < 3; k++) {
+        uint32_t n = c->nb[3 * t + k];
+        if (n != NONE)
+            c->tclean[n] = 0;
+        c->vclean[c->T[3 * t + k]] = 0;
+    }
 }
 
 static void push(cz *c, uint32_t v)
@@ -250,6 +274,8 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], unsigned c
     for (;;) {
         if (d >= MAX_STAR)
             return -1;
+        /* the neighbour line is fetched while the corners are (no semantic effect) */
+        QTM_PREFETCH(&nb[3 * t]);
         unsigned i = corner_of(T, t, u);
         tris[d] = t;
         cor[d] = i;
@@ -565,6 +591,8 @@ static int try_remove(cz *c, uint32_t u)
         T[3 * tris[s]] = NONE;
         nb[3 * tris[s]] = nb[3 * tris[s] + 1] = nb[3 * tris[s] + 2] = NONE;
     }
+    for (int s = 0; s < used; s++)
+        touch(c, tris[s]);
     c->vt[u] = NONE;
     c->st->removed++;
     for (int j = 0; j <= (bnd ? d : d - 1); j++)
@@ -611,6 +639,8 @@ static void replace_region(cz *c, const uint32_t *slots, int nold, int np, const
         T[3 * slots[s]] = NONE;
         nb[3 * slots[s]] = nb[3 * slots[s] + 1] = nb[3 * slots[s] + 2] = NONE;
     }
+    for (int t = 0; t < nnew; t++)
+        touch(c, slots[t]);
 }
 
 static int spoke_free(const cz *c, int d, const uint32_t *tris, const unsigned *cor)
@@ -764,8 +794,9 @@ static size_t flip_sweep(cz *c)
     const double *X = c->X;
     size_t flips = 0;
     for (uint32_t t1 = 0; t1 < c->nt; t1++) {
-        if (T[3 * t1] == NONE)
+        if (T[3 * t1] == NONE || c->tclean[t1])
             continue;
+        int flipped = 0;
         for (unsigned e = 0; e < 3; e++) {
             uint32_t t2 = nb[3 * t1 + e];
             if (t2 == NONE || t2 < t1 || (c->ce && c->ce[3 * t1 + e] != NONE))
@@ -818,9 +849,14 @@ static size_t flip_sweep(cz *c)
             push(c, b);
             push(c, d1);
             push(c, d2);
+            touch(c, t1);
+            touch(c, t2);
             flips++;
+            flipped = 1;
             break; /* t1 changed: go on with the next triangle */
         }
+        if (!flipped)
+            c->tclean[t1] = 1;
     }
     return flips;
 }
@@ -837,8 +873,9 @@ static size_t smooth_sweep(cz *c)
     double *X = c->X;
     size_t moved = 0;
     for (uint32_t u = (uint32_t)c->n_input; u < c->nv; u++) {
-        if (c->vt[u] == NONE || c->inq[u] == 2)
+        if (c->vt[u] == NONE || c->inq[u] == 2 || c->vclean[u])
             continue;
+        c->vclean[u] = 1; /* cleared below (touch) when u moves */
         int d = star(c, u, tris, cor, link, &bnd);
         if (d < 3 || bnd)
             continue;
@@ -868,6 +905,8 @@ static size_t smooth_sweep(cz *c)
             continue;
         X[2 * u] = q[0];
         X[2 * u + 1] = q[1];
+        for (int j = 0; j < d; j++)
+            touch(c, tris[j]);
         moved++;
         push(c, u);
         for (int j = 0; j < d; j++)
@@ -1156,8 +1195,10 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     c.vt = malloc(c.nv * sizeof *c.vt);
     c.queue = malloc(c.nv * sizeof *c.queue);
     c.inq = calloc(c.nv, 1);
+    c.tclean = calloc(c.nt, 1);
+    c.vclean = calloc(c.nv, 1);
     qtm_status st = QTM_OK;
-    if (!c.nb || !c.vt || !c.queue || !c.inq || (m->nedges && !c.ce)) {
+    if (!c.nb || !c.vt || !c.queue || !c.inq || !c.tclean || !c.vclean || (m->nedges && !c.ce)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
         goto done;
     }
@@ -1181,6 +1222,18 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         size_t ops = 0;
         while (c.qlen > 0) {
             uint32_t u = c.queue[c.qhead];
+            if (c.qlen > PF_AHEAD) {
+                /* prefetch the first triangle of a vertex a few pops ahead (no
+                 * semantic effect: the order of work is unchanged) */
+                uint32_t ua = c.queue[(c.qhead + PF_AHEAD) % c.nv], ta = c.vt[ua];
+                if (ta != NONE) {
+                    QTM_PREFETCH(&c.T[3 * (size_t)ta]);
+                    QTM_PREFETCH(&c.nb[3 * (size_t)ta]);
+                    if (c.ce)
+                        QTM_PREFETCH(&c.ce[3 * (size_t)ta]);
+                }
+                QTM_PREFETCH(&c.X[2 * (size_t)ua]);
+            }
             c.qhead = (c.qhead + 1) % c.nv;
             c.qlen--;
             c.inq[u] = 0; /* (locked vertices are never pushed) */
@@ -1227,6 +1280,8 @@ done:
     free(c.vt);
     free(c.queue);
     free(c.inq);
+    free(c.tclean);
+    free(c.vclean);
     free(c.ce);
     return st;
 }
