@@ -138,7 +138,6 @@ static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qt
     qtm_status st = qtm_mesh_pslg(ctx, in, opt, out);
     if (st != QTM_OK || !opt->coarsen)
         return st;
-    (*out)->reduced = 1;
     int area_limits = 0;
     for (size_t r = 0; r < in->nregion; r++)
         area_limits |= in->regions[4 * r + 3] > 0.0;
@@ -148,6 +147,8 @@ static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qt
         if (st != QTM_OK) {
             qtm_mesh_free(*out);
             *out = NULL;
+        } else {
+            (*out)->reduced = 1;
         }
     }
     return st;
