@@ -276,10 +276,13 @@ static int star(const cz *c, uint32_t u, uint32_t tris[MAX_STAR + 1], unsigned c
             return -1;
         /* the neighbour line is fetched while the corners are (no semantic effect) */
         QTM_PREFETCH(&nb[3 * t]);
+        if (c->ce)
+            QTM_PREFETCH(&c->ce[3 * t]);
         unsigned i = corner_of(T, t, u);
         tris[d] = t;
         cor[d] = i;
         link[d] = T[3 * t + (i + 1) % 3];
+        QTM_PREFETCH(&c->X[2 * (size_t)link[d]]);
         d++;
         uint32_t o = nb[3 * t + (i + 2) % 3];
         if (o == t0)
@@ -747,8 +750,8 @@ static int try_collapse(cz *c, uint32_t w)
         int tri[QTM_POLY_MAX][3];
         double worst = star_triangulate(np, (const double(*)[2])v, c->bound, tri);
         int good = worst <= c->bound;
-        for (int t = 0; t < np - 2 && good; t++)
-            good = tri_ok(c, v[tri[t][0]], v[tri[t][1]], v[tri[t][2]]) &&
+        for (int t = 0; t < np - 2 && good; t++) /* (i, k, j): the DP's tests passed */
+            good = tri_ok_rest(c, v[tri[t][0]], v[tri[t][1]], v[tri[t][2]]) &&
                    (!c->keep_area || 0.5 * fabs(qtm_tri_area2(v[tri[t][0]], v[tri[t][1]], v[tri[t][2]])) <= maxarea);
         if (good) {
             replace_region(c, slots, nold, np, pl, outer, back, oce, tri, np - 2);
