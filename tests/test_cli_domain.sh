@@ -106,6 +106,14 @@ expect_fail 1 "collinear" "$T/line.node" --domain hull
 # collinear points have no hull: the default meshes them in the root box, and says so
 "$Q" mesh "$T/line.node" -o "$T/lineout.ele" 2>"$T/err" >/dev/null || say "collinear default"
 grep -q "root box" "$T/err" || { say "collinear default: summary"; cat "$T/err"; }
+# a sliver hull (49 collinear points and one 1e-9 off their line): whatever domain the
+# default ends in, the mesh is valid, and a root box instead of the hull is announced
+{ echo "50 2 0 0"; for k in $(seq 1 49); do echo "$k $k 0"; done; echo "50 25 1e-9"; } >"$T/sliver.node"
+"$Q" mesh "$T/sliver.node" -o "$T/sliverout.ele" --stats 2>"$T/err" >"$T/rep" || { say "sliver default"; cat "$T/err"; }
+grep -q "result: valid" "$T/rep" || say "sliver default: check"
+if grep -q "construction: .*root box" "$T/rep"; then
+    grep -q "warning: the convex hull could not be meshed" "$T/err" || say "sliver: root box without a warning"
+fi
 { echo "3 2 0 0"; echo "1 2 0"; echo "2 2 1"; echo "3 2 3"; } >"$T/vline.node"
 expect_fail 1 "the box has no area" "$T/vline.node" --domain box
 # a domain 1e-13 wide and 3e-5 tall needs ~1e8 boxes: --max-vertices stops it at once
