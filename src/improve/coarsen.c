@@ -930,7 +930,8 @@ static int build_adjacency(cz *c)
 {
     size_t nv = c->nv, nt = c->nt;
     const uint32_t *T = c->T;
-    size_t *start = calloc(nv + 1, sizeof *start);
+    /* corner counts and offsets fit 32 bits: 3 nt < 2^32 (qtm_coarsen checks nt) */
+    uint32_t *start = calloc(nv + 1, sizeof *start);
     uint32_t *inc = malloc((nt > 0 ? 3 * nt : 1) * sizeof *inc); /* 3 t + corner */
     if (!start || !inc) {
         free(start);
@@ -1198,10 +1199,8 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     c.vt = malloc(c.nv * sizeof *c.vt);
     c.queue = malloc(c.nv * sizeof *c.queue);
     c.inq = calloc(c.nv, 1);
-    c.tclean = calloc(c.nt, 1);
-    c.vclean = calloc(c.nv, 1);
     qtm_status st = QTM_OK;
-    if (!c.nb || !c.vt || !c.queue || !c.inq || !c.tclean || !c.vclean || (m->nedges && !c.ce)) {
+    if (!c.nb || !c.vt || !c.queue || !c.inq || (m->nedges && !c.ce)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
         goto done;
     }
@@ -1215,6 +1214,14 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     CZ_TICK("adjacency");
     if (c.ce && build_constraints(&c, m)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu segment edges", m->nedges);
+        goto done;
+    }
+    /* allocated once the temporaries of the two tables above are freed, so that they
+     * do not add to the peak */
+    c.tclean = calloc(c.nt, 1);
+    c.vclean = calloc(c.nv, 1);
+    if (!c.tclean || !c.vclean) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
         goto done;
     }
     CZ_TICK("segments");
