@@ -688,6 +688,147 @@ static qtm_status size_refine(pm *s)
     return st;
 }
 
+/* The split boxes of the tree at a C1 check (snap) and those added since (delta), per
+ * level: the tree only gains splits, so a point whose block had no split box at its
+ * level then has one now iff one of delta is in it. delta is a qtm_tree view (split,
+ * n, nlevels only) so that block_check runs on it unchanged. */
+typedef struct c1_memo {
+    qtm_key **snap;
+    size_t *nsnap, *capsnap;
+    qtm_tree delta;
+    size_t *capdelta;
+} c1_memo;
+
+static void c1_memo_free(c1_memo *c)
+{
+    int nl = c->delta.nlevels;
+    for (int L = 0; L < nl; L++) {
+        if (c->snap)
+            free(c->snap[L]);
+        if (c->delta.split)
+            free(c->delta.split[L]);
+    }
+    free(c->snap);
+    free(c->nsnap);
+    free(c->capsnap);
+    free(c->delta.split);
+    free(c->delta.n);
+    free(c->capdelta);
+}
+
+static int c1_memo_init(c1_memo *c, const qtm_tree *t)
+{
+    memset(c, 0, sizeof *c);
+    int nl = t->nlevels;
+    c->delta.d = t->d;
+    c->delta.nlevels = nl;
+    c->snap = calloc((size_t)nl + 1, sizeof *c->snap);
+    c->nsnap = calloc((size_t)nl + 1, sizeof *c->nsnap);
+    c->capsnap = calloc((size_t)nl + 1, sizeof *c->capsnap);
+    c->delta.split = calloc((size_t)nl + 1, sizeof *c->delta.split);
+    c->delta.n = calloc((size_t)nl + 1, sizeof *c->delta.n);
+    c->capdelta = calloc((size_t)nl + 1, sizeof *c->capdelta);
+    if (!c->snap || !c->nsnap || !c->capsnap || !c->delta.split || !c->delta.n || !c->capdelta) {
+        c1_memo_free(c);
+        return -1;
+    }
+    return 0;
+}
+
+static int grow_keys(qtm_key **a, size_t *cap, size_t need)
+{
+    if (need <= *cap)
+        return 0;
+    size_t c = *cap ? *cap : 64;
+    while (c < need)
+        c *= 2;
+    qtm_key *p = realloc(*a, c * sizeof *p);
+    if (!p)
+        return -1;
+    *a = p;
+    *cap = c;
+    return 0;
+}
+
+/* delta = the closed tree's splits not in snap (both sorted and unique; snap is a
+ * subset of the tree's). */
+static int c1_memo_delta(c1_memo *c, const qtm_tree *t)
+{
+    for (int L = 0; L < t->nlevels; L++) {
+        const qtm_key *a = t->split[L], *b = c->snap[L];
+        size_t na = t->n[L], nb = c->nsnap[L], m = 0;
+        if (grow_keys(&c->delta.split[L], &c->capdelta[L], na - nb + 1))
+            return -1;
+        qtm_key *d = c->delta.split[L];
+        for (size_t i = 0, j = 0; i < na; i++) {
+            if (j < nb && b[j] == a[i]) {
+                j++;
+                continue;
+            }
+            d[m++] = a[i];
+        }
+        c->delta.n[L] = m;
+    }
+    return 0;
+}
+
+static int c1_memo_snap(c1_memo *c, const qtm_tree *t)
+{
+    for (int L = 0; L < t->nlevels; L++) {
+        if (grow_keys(&c->snap[L], &c->capsnap[L], t->n[L] + 1))
+            return -1;
+        if (t->n[L])
+            memcpy(c->snap[L], t->split[L], t->n[L] * sizeof *t->split[L]);
+        c->nsnap[L] = t->n[L];
+    }
+    return 0;
+}
+
+/* For the levels with fewer new splits than points (marked[L] = 1): dirty[k] = 1 for
+ * every point order[k] at level L whose block holds a new split, i.e. whose box is in
+ * the block of a new split (the relation is symmetric); smk: the points' finest keys
+ * in that order, so a box's points are a contiguous run. Levels with more new splits
+ * than points are left to block_check on delta. */
+static void c1_mark(const pm *s, const c1_memo *c, const qtm_key *smk, const uint32_t *order, unsigned char *dirty,
+                    unsigned char *marked)
+{
+    size_t nu = s->nu, cnt[128] = {0};
+    for (size_t u = 0; u < nu; u++)
+        if (s->level[u] < 128)
+            cnt[s->level[u]]++;
+    for (int L = 0; L < c->delta.nlevels && L < 128; L++) {
+        size_t nd = c->delta.n[L];
+        if (nd == 0 || cnt[L] == 0 || nd >= cnt[L])
+            continue;
+        marked[L] = 1;
+        int sh = 2 * (s->finest - L);
+        uint64_t side = 1ULL << L;
+        for (size_t i = 0; i < nd; i++) {
+            uint64_t x[2];
+            qtm_key_decode(2, c->delta.split[L][i], x);
+            for (int dy = -2; dy <= 2; dy++)
+                for (int dx = -2; dx <= 2; dx++) {
+                    if ((dx < 0 && x[0] < (uint64_t)(-dx)) || (dy < 0 && x[1] < (uint64_t)(-dy)) ||
+                        (dx > 0 && x[0] + (uint64_t)dx >= side) || (dy > 0 && x[1] + (uint64_t)dy >= side))
+                        continue;
+                    uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
+                    qtm_key b = qtm_key_encode(2, y), lo = b << sh, hi = (b + 1) << sh;
+                    size_t a = 0, z = nu; /* first point with key >= lo */
+                    while (a < z) {
+                        size_t mid = a + (z - a) / 2;
+                        if (smk[mid] < lo)
+                            a = mid + 1;
+                        else
+                            z = mid;
+                    }
+                    for (; a < nu && smk[a] < hi; a++)
+                        if (s->level[order[a]] == L)
+                            dirty[a] = 1;
+                }
+        }
+    }
+}
+
 static qtm_status refine(pm *s)
 {
     const size_t nu = s->nu;
@@ -724,26 +865,48 @@ static qtm_status refine(pm *s)
         mk[u] = qtm_point_box(2, s->pos + 2 * u, s->finest, s->finest);
     }
     int srt = qtm_key_sort_index(mk, order, nu, 2 * s->finest);
+    qtm_key *smk = srt ? NULL : malloc((nu ? nu : 1) * sizeof *smk); /* the finest keys in that order */
+    unsigned char *dirty = srt ? NULL : calloc(nu ? nu : 1, 1);       /* by position in order */
+    if (smk)
+        for (size_t k = 0; k < nu; k++)
+            smk[k] = mk[order[k]];
     free(mk);
-    if (srt) {
+    if (srt || !smk || !dirty) {
+        free(smk);
+        free(dirty);
         free(seeded);
         free(order);
         return nomem(s);
     }
     for (size_t u = 0; u < nu; u++)
         seeded[u] = -1;
+    c1_memo memo;
+    if (c1_memo_init(&memo, &s->tree)) {
+        free(smk);
+        free(dirty);
+        free(seeded);
+        free(order);
+        return nomem(s);
+    }
+    int first = 1; /* no check made yet: every point is checked */
     while (st == QTM_OK) {
         for (size_t u = 0; u < nu; u++) {
             if (seeded[u] == s->level[u])
                 continue;
             seeded[u] = s->level[u];
             if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2)) {
+                c1_memo_free(&memo);
+                free(smk);
+                free(dirty);
                 free(seeded);
                 free(order);
                 return nomem(s);
             }
         }
-        if (qtm_tree_close(&s->tree, 2)) {
+        if (qtm_tree_close(&s->tree, 2) || (!first && c1_memo_delta(&memo, &s->tree))) {
+            c1_memo_free(&memo);
+            free(smk);
+            free(dirty);
             free(seeded);
             free(order);
             return nomem(s);
@@ -752,9 +915,26 @@ static qtm_status refine(pm *s)
          * others': the order is free; a point that gets too fine is reported as
          * before, the first one in input order */
         int changed = 0;
-        size_t hints[128] = {0}, bad = SIZE_MAX;
+        size_t hints[128] = {0}, dhints[128] = {0}, bad = SIZE_MAX;
+        unsigned char marked[128] = {0};
+        if (!first)
+            c1_mark(s, &memo, smk, order, dirty, marked);
         for (size_t k = 0; k < nu; k++) {
             size_t u = order[k];
+            /* after the last check every point's block had no split box at its level
+             * (else its level rose, or the run stopped): only a split added since can
+             * be in it now */
+            if (!first) {
+                int L = s->level[u];
+                if (L >= memo.delta.nlevels || memo.delta.n[L] == 0)
+                    continue;
+                if (marked[L]) { /* the new splits of level L marked the points near them */
+                    if (!dirty[k])
+                        continue;
+                    dirty[k] = 0;
+                } else if (!block_check(&memo.delta, L, qtm_point_box(2, s->pos + 2 * u, s->finest, L), 2, dhints))
+                    continue;
+            }
             while (block_check(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2,
                                hints)) {
                 changed = 1;
@@ -766,6 +946,15 @@ static qtm_status refine(pm *s)
         }
         if (bad != SIZE_MAX)
             st = too_fine(s, s->upts[2 * bad], s->upts[2 * bad + 1]);
+        else if (c1_memo_snap(&memo, &s->tree)) {
+            c1_memo_free(&memo);
+            free(smk);
+            free(dirty);
+            free(seeded);
+            free(order);
+            return nomem(s);
+        }
+        first = 0;
         if (st != QTM_OK || changed)
             continue;
         for (size_t u = 0; u < nu && st == QTM_OK; u++) {
@@ -778,6 +967,9 @@ static qtm_status refine(pm *s)
         if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.1))
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
     }
+    c1_memo_free(&memo);
+    free(smk);
+    free(dirty);
     free(seeded);
     free(order);
     if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
