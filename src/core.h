@@ -80,6 +80,8 @@ struct qtm_mesh {
     int guarantee;              /* the qtm_guarantee it was made for */
     int domain;                 /* a qtm_domain (QTM_DOMAIN_POLYGON for segment input) */
     int reduced;                /* 1 after the size reduction (src/improve/coarsen.c) */
+    int covers_root;            /* polygon mesher: 1 when the segments bound no face
+                                   (Theorem 6 in the root box), 0 for a domain */
     double input_angle;         /* smallest input angle b in degrees (polygonal
                                    domains; 360 when there is none) */
 };

@@ -291,7 +291,8 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
                              in->nhole, in->nregion);
         qtm_status st = mesh_polygonal(ctx, in, opt, out);
         if (st == QTM_OK) {
-            stamp(*out, opt, QTM_DOMAIN_POLYGON);
+            /* open polylines and loose segments (Theorem 6) are meshed in the root box */
+            stamp(*out, opt, (*out)->covers_root ? QTM_DOMAIN_ROOT : QTM_DOMAIN_POLYGON);
             if ((*out)->input_angle == 0.0)
                 (*out)->input_angle = 360.0;
         }
@@ -392,7 +393,7 @@ void qtm_mesh_get_info(const qtm_mesh *m, qtm_mesh_info *info)
         info->max_angle_deg = 80.0;
         return;
     default:
-        if (m->domain == QTM_DOMAIN_ROOT) {
+        if (m->domain == QTM_DOMAIN_ROOT && m->input_angle == 0.0) { /* the point mesher */
             info->max_aspect = 4.0;
         } else {
             /* Theorems 6-8: aspect <= max(5, 1/sin b), angles >= min(atan(1/3), b) */

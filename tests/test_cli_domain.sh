@@ -99,6 +99,10 @@ for args in "$T/sq.poly" "$IN --domain hull"; do
     nc=$(head -1 "$T/c.ele" | awk '{print $1}'); nr=$(head -1 "$T/r.ele" | awk '{print $1}')
     [ "$nc" -lt "$nr" ] || say "mesh $args: reduced $nc triangles, raw $nr"
 done
+# an open polyline bounds no face: Theorem 6 meshes the root box, and the summary says so
+printf '4 2 0 0\n1 0 0\n2 1 0.2\n3 2 0\n4 3 0.5\n3 0\n1 1 2\n2 2 3\n3 3 4\n0\n' >"$T/open.poly"
+"$Q" mesh "$T/open.poly" -o "$T/open.ele" 2>"$T/err" >/dev/null || say "open polyline"
+grep -q "root box, reduced, bounds: aspect <= 5, angles >= 18.43" "$T/err" || { say "open polyline summary"; cat "$T/err"; }
 expect_fail 2 "contradict" "$IN" --raw --coarsen
 expect_fail 2 "the acute guarantee has no size reduction yet" "$IN" --guarantee acute --coarsen
 { echo "3 2 0 0"; echo "1 0 0"; echo "2 1 1"; echo "3 2 2"; } >"$T/line.node"

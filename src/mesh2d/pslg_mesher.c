@@ -2621,7 +2621,9 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     *out = NULL;
     qtm_pslg *g = NULL;
     qtm_status st = qtm_pslg_build(ctx, in, 0, &g);
+    int covers_root = 1;
     if (st == QTM_OK && (g->nfaces > 1 || in->nhole || in->nregion)) {
+        covers_root = 0;
         qtm_pslg_free(g);
         g = NULL;
         st = qtm_pslg_build(ctx, in, QTM_PSLG_DOMAIN, &g);
@@ -2642,8 +2644,10 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
         if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
             break;
     }
-    if (st == QTM_OK)
+    if (st == QTM_OK) {
         (*out)->input_angle = g->min_angle_domain; /* b of the bound (qtm_mesh_get_info) */
+        (*out)->covers_root = covers_root;
+    }
     qtm_pslg_free(g);
     if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)
         return st;
