@@ -11,6 +11,7 @@
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX, qtm_poly_unwind */
+#include "../tree/key_sort.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -368,6 +369,53 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
     return best[0][n - 1];
 }
 
+/* Writes nnew triangles over a polygon's local corners into slots[0..nnew-1] and
+ * rewires them: polygon edge x -> x+1 gets outer neighbour outer[x] (whose edge
+ * back[x] points back) and constraint oce[x]; diagonals pair up among the new
+ * triangles. An open polygon's closing edge np-1 -> 0 gets no neighbour and
+ * constraint closing_ce, and its slot and edge are returned in *cl_slot, *cl_e (the
+ * caller links it to the other side). Corners have a polygon index < np, or np for an
+ * extra vertex pl[np] (a fan centre). */
+static void write_polygon(cz *c, const uint32_t *slots, int np, int closed, const uint32_t *pl, const uint32_t *outer,
+                          const unsigned *back, const uint32_t *oce, int (*tri)[3], int nnew, uint32_t closing_ce,
+                          uint32_t *cl_slot, unsigned *cl_e)
+{
+    uint32_t *T = c->T, *nb = c->nb;
+    for (int t = 0; t < nnew; t++)
+        for (unsigned e = 0; e < 3; e++)
+            T[3 * slots[t] + e] = pl[tri[t][e]];
+    for (int t = 0; t < nnew; t++)
+        for (unsigned e = 0; e < 3; e++) {
+            int x = tri[t][e], y = tri[t][(e + 1) % 3];
+            uint32_t he = 3 * slots[t] + e;
+            if (x < np && y == (x + 1) % np && (closed || x != np - 1)) {
+                nb[he] = outer[x];
+                if (c->ce)
+                    c->ce[he] = oce[x];
+                if (outer[x] != NONE)
+                    nb[3 * outer[x] + back[x]] = slots[t];
+            } else if (!closed && x == np - 1 && y == 0) {
+                nb[he] = NONE;
+                if (c->ce)
+                    c->ce[he] = closing_ce;
+                *cl_slot = slots[t];
+                *cl_e = e;
+            } else {
+                uint32_t other = NONE;
+                for (int t2 = 0; t2 < nnew && other == NONE; t2++)
+                    for (int e2 = 0; e2 < 3; e2++)
+                        if (tri[t2][e2] == y && tri[t2][(e2 + 1) % 3] == x) {
+                            other = slots[t2];
+                            break;
+                        }
+                nb[he] = other;
+                if (c->ce)
+                    c->ce[he] = NONE;
+            }
+            c->vt[pl[x]] = slots[t];
+        }
+}
+
 /* The star of u cut at its constraint spokes (segment edges, and the domain boundary)
  * into sectors, each re-triangulated on its own: spokes s..s+k of the star, triangles
  * s..s+k-1; a closed sector (an unconstrained interior vertex) is the whole link
@@ -521,7 +569,8 @@ static int try_remove(cz *c, uint32_t u)
             back[j] = k;
         }
     }
-    /* write the new triangles into the old slots, sector by sector */
+    /* write the new triangles into the old slots, sector by sector (polygon-local
+     * copies of the outer edges: the slots of one sector may be another's old ones) */
     uint32_t *T = c->T, *nb = c->nb;
     uint32_t cl_slot[2] = {NONE, NONE};
     unsigned cl_e[2] = {0, 0};
@@ -529,53 +578,20 @@ static int try_remove(cz *c, uint32_t u)
     for (int i = 0; i < nsec; i++) {
         sector *S = &sec[i];
         int np = S->np, nnew = np - 2;
-        uint32_t pl[QTM_POLY_MAX]; /* polygon-local vertex -> mesh vertex */
-        for (int j = 0; j < np; j++)
-            pl[j] = bnd ? link[j] : link[(S->s + j) % d];
-        uint32_t *slot = &tris[used]; /* tris[used..] are free to overwrite: consumed below */
-        uint32_t slots[QTM_POLY_MAX];
-        for (int t = 0; t < nnew; t++)
-            slots[t] = slot[t];
-        for (int t = 0; t < nnew; t++)
-            for (unsigned e = 0; e < 3; e++)
-                T[3 * slots[t] + e] = pl[S->tri[t][e]];
-        for (int t = 0; t < nnew; t++) {
-            if (c->attr)
-                c->attr[slots[t]] = S->attr;
-            for (unsigned e = 0; e < 3; e++) {
-                int x = S->tri[t][e], y = S->tri[t][(e + 1) % 3];
-                uint32_t he = 3 * slots[t] + e;
-                if (y == (x + 1) % np && (S->closed || x != np - 1)) {
-                    int j = (S->s + x) % d; /* old triangle of this link edge */
-                    if (bnd)
-                        j = x;
-                    nb[he] = outer[j];
-                    if (c->ce)
-                        c->ce[he] = oce[j];
-                    if (outer[j] != NONE)
-                        nb[3 * outer[j] + back[j]] = slots[t];
-                } else if (!S->closed && x == np - 1 && y == 0) {
-                    nb[he] = NONE; /* the closing edge: linked to the other sector below */
-                    if (c->ce)
-                        c->ce[he] = merged;
-                    cl_slot[i] = slots[t];
-                    cl_e[i] = e;
-                } else {
-                    uint32_t other = NONE;
-                    for (int t2 = 0; t2 < nnew && other == NONE; t2++)
-                        for (int e2 = 0; e2 < 3; e2++)
-                            if (S->tri[t2][e2] == y && S->tri[t2][(e2 + 1) % 3] == x) {
-                                other = slots[t2];
-                                break;
-                            }
-                    nb[he] = other;
-                    if (c->ce)
-                        c->ce[he] = NONE;
-                }
-                c->vt[pl[x]] = slots[t];
+        uint32_t pl[QTM_POLY_MAX], po[QTM_POLY_MAX], pc[QTM_POLY_MAX];
+        unsigned pb[QTM_POLY_MAX];
+        for (int x = 0; x < np; x++) {
+            int j = bnd ? x : (S->s + x) % d; /* link vertex x; old triangle of edge x -> x+1 */
+            pl[x] = link[j];
+            if (x < S->k) {
+                po[x] = outer[j];
+                pb[x] = back[j];
+                pc[x] = oce[j];
             }
         }
-        /* outer[] and oce[] were read before: the slots of this sector may be reused */
+        for (int t = 0; t < nnew && c->attr; t++)
+            c->attr[tris[used + t]] = S->attr;
+        write_polygon(c, &tris[used], np, S->closed, pl, po, pb, pc, S->tri, nnew, merged, &cl_slot[i], &cl_e[i]);
         used += nnew;
     }
     if (nsec == 2) {
@@ -610,37 +626,10 @@ static int try_remove(cz *c, uint32_t u)
 static void replace_region(cz *c, const uint32_t *slots, int nold, int np, const uint32_t *pl, const uint32_t *outer,
                            const unsigned *back, const uint32_t *oce, int (*tri)[3], int nnew)
 {
-    uint32_t *T = c->T, *nb = c->nb;
-    for (int t = 0; t < nnew; t++)
-        for (unsigned e = 0; e < 3; e++)
-            T[3 * slots[t] + e] = pl[tri[t][e]];
-    for (int t = 0; t < nnew; t++)
-        for (unsigned e = 0; e < 3; e++) {
-            int x = tri[t][e], y = tri[t][(e + 1) % 3];
-            uint32_t he = 3 * slots[t] + e;
-            if (x < np && y == (x + 1) % np) {
-                nb[he] = outer[x];
-                if (c->ce)
-                    c->ce[he] = oce[x];
-                if (outer[x] != NONE)
-                    nb[3 * outer[x] + back[x]] = slots[t];
-            } else {
-                uint32_t other = NONE;
-                for (int t2 = 0; t2 < nnew && other == NONE; t2++)
-                    for (int e2 = 0; e2 < 3; e2++)
-                        if (tri[t2][e2] == y && tri[t2][(e2 + 1) % 3] == x) {
-                            other = slots[t2];
-                            break;
-                        }
-                nb[he] = other;
-                if (c->ce)
-                    c->ce[he] = NONE;
-            }
-            c->vt[pl[x]] = slots[t];
-        }
+    write_polygon(c, slots, np, 1, pl, outer, back, oce, tri, nnew, NONE, NULL, NULL);
     for (int s = nnew; s < nold; s++) {
-        T[3 * slots[s]] = NONE;
-        nb[3 * slots[s]] = nb[3 * slots[s] + 1] = nb[3 * slots[s] + 2] = NONE;
+        c->T[3 * slots[s]] = NONE;
+        c->nb[3 * slots[s]] = c->nb[3 * slots[s] + 1] = c->nb[3 * slots[s] + 2] = NONE;
     }
     for (int t = 0; t < nnew; t++)
         touch(c, slots[t]);
@@ -882,11 +871,8 @@ static size_t smooth_sweep(cz *c)
         int d = star(c, u, tris, cor, link, &bnd);
         if (d < 3 || bnd)
             continue;
-        int fixed = 0; /* on a segment: stays put */
-        for (int j = 0; j < d && !fixed && c->ce; j++)
-            fixed = c->ce[3 * tris[j] + cor[j]] != NONE;
-        if (fixed)
-            continue;
+        if (!spoke_free(c, d, tris, cor))
+            continue; /* on a segment: stays put */
         double old = 0.0, q[2] = {0.0, 0.0}, bigarea = 0.0;
         for (int j = 0; j < d; j++) {
             const double *a = &X[2 * link[j]], *b = &X[2 * link[(j + 1) % d]];
@@ -991,10 +977,9 @@ static int build_adjacency(cz *c)
     return rc;
 }
 
-static int cmp_u64(const void *a, const void *b)
+static qtm_key edge_key(uint32_t a, uint32_t b)
 {
-    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-    return (x > y) - (x < y);
+    return a < b ? (qtm_key)a << 32 | b : (qtm_key)b << 32 | a;
 }
 
 /* ce[] from the segment edges m->edges: each half-edge of a triangle looks its
@@ -1004,65 +989,40 @@ static int cmp_u64(const void *a, const void *b)
 static int build_constraints(cz *c, const qtm_mesh *m)
 {
     size_t ne = m->nedges;
-    uint64_t *key = malloc((ne ? ne : 1) * sizeof *key);
+    qtm_key *key = malloc((ne ? ne : 1) * sizeof *key), *sorted = malloc((ne ? ne : 1) * sizeof *sorted);
     uint32_t *id = malloc((ne ? ne : 1) * sizeof *id);
     uint8_t *seen = calloc(ne ? ne : 1, 1);
-    if (!key || !id || !seen) {
-        free(key);
-        free(id);
-        free(seen);
-        return -1;
+    int rc = key && sorted && id && seen ? 0 : -1;
+    for (size_t k = 0; k < ne && !rc; k++) {
+        key[k] = edge_key(c->E[2 * k], c->E[2 * k + 1]);
+        id[k] = (uint32_t)k;
     }
-    uint64_t *pair = malloc((ne ? 2 * ne : 1) * sizeof *pair); /* (key, record) */
-    if (!pair) {
-        free(key);
-        free(id);
-        free(seen);
-        return -1;
-    }
-    for (size_t k = 0; k < ne; k++) {
-        uint32_t a = c->E[2 * k], b = c->E[2 * k + 1];
-        pair[2 * k] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
-        pair[2 * k + 1] = k;
-    }
-    qsort(pair, ne, 2 * sizeof *pair, cmp_u64); /* by key: the first word of a pair */
-    for (size_t k = 0; k < ne; k++) {
-        key[k] = pair[2 * k];
-        id[k] = (uint32_t)pair[2 * k + 1];
-    }
-    free(pair);
-    for (size_t k = 0; k + 1 < ne; k++)
-        if (key[k] == key[k + 1]) {
-            c->inq[key[k] >> 32] = 2;
-            c->inq[key[k] & 0xffffffffu] = 2;
+    if (!rc)
+        rc = qtm_key_sort_index(key, id, ne, 64); /* stable: equal keys by record */
+    for (size_t k = 0; k < ne && !rc; k++)
+        sorted[k] = key[id[k]];
+    for (size_t k = 0; !rc && k + 1 < ne; k++)
+        if (sorted[k] == sorted[k + 1]) {
+            c->inq[c->E[2 * id[k]]] = 2;
+            c->inq[c->E[2 * id[k] + 1]] = 2;
         }
-    for (size_t t = 0; t < c->nt; t++)
+    for (size_t t = 0; t < c->nt && !rc; t++)
         for (unsigned e = 0; e < 3; e++) {
-            uint32_t a = c->T[3 * t + e], b = c->T[3 * t + (e + 1) % 3];
-            uint64_t q = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
-            size_t lo = 0, hi = ne;
-            while (lo < hi) {
-                size_t mid = lo + (hi - lo) / 2;
-                if (key[mid] < q)
-                    lo = mid + 1;
-                else
-                    hi = mid;
-            }
-            c->ce[3 * t + e] = NONE;
-            if (lo < ne && key[lo] == q) {
-                c->ce[3 * t + e] = id[lo];
-                seen[id[lo]] = 1;
-            }
+            ptrdiff_t at = qtm_key_find(sorted, ne, edge_key(c->T[3 * t + e], c->T[3 * t + (e + 1) % 3]));
+            c->ce[3 * t + e] = at < 0 ? NONE : id[at];
+            if (at >= 0)
+                seen[id[at]] = 1;
         }
-    for (size_t k = 0; k < ne; k++)
+    for (size_t k = 0; k < ne && !rc; k++)
         if (!seen[k] && c->E[2 * k] < c->nv && c->E[2 * k + 1] < c->nv) {
             c->inq[c->E[2 * k]] = 2;
             c->inq[c->E[2 * k + 1]] = 2;
         }
     free(key);
+    free(sorted);
     free(id);
     free(seen);
-    return 0;
+    return rc;
 }
 
 /* Squeezes out removed triangles and vertices. */
