@@ -813,15 +813,7 @@ static void c1_mark(const pm *s, const c1_memo *c, const qtm_key *smk, const uin
                         continue;
                     uint64_t y[2] = {x[0] + (uint64_t)dx, x[1] + (uint64_t)dy};
                     qtm_key b = qtm_key_encode(2, y), lo = b << sh, hi = (b + 1) << sh;
-                    size_t a = 0, z = nu; /* first point with key >= lo */
-                    while (a < z) {
-                        size_t mid = a + (z - a) / 2;
-                        if (smk[mid] < lo)
-                            a = mid + 1;
-                        else
-                            z = mid;
-                    }
-                    for (; a < nu && smk[a] < hi; a++)
+                    for (size_t a = qtm_key_lower_bound(smk, nu, lo); a < nu && smk[a] < hi; a++)
                         if (s->level[order[a]] == L)
                             dirty[a] = 1;
                 }
@@ -895,21 +887,15 @@ static qtm_status refine(pm *s)
                 continue;
             seeded[u] = s->level[u];
             if (block_split(&s->tree, s->level[u], qtm_point_box(2, s->pos + 2 * u, s->finest, s->level[u]), 2)) {
-                c1_memo_free(&memo);
-                free(smk);
-                free(dirty);
-                free(seeded);
-                free(order);
-                return nomem(s);
+                st = nomem(s);
+                break;
             }
         }
+        if (st != QTM_OK)
+            break;
         if (qtm_tree_close(&s->tree, 2) || (!first && c1_memo_delta(&memo, &s->tree))) {
-            c1_memo_free(&memo);
-            free(smk);
-            free(dirty);
-            free(seeded);
-            free(order);
-            return nomem(s);
+            st = nomem(s); /* freed after the loop */
+            break;
         }
         /* the tree does not change here, so each point's test is independent of the
          * others': the order is free; a point that gets too fine is reported as
@@ -947,12 +933,8 @@ static qtm_status refine(pm *s)
         if (bad != SIZE_MAX)
             st = too_fine(s, s->upts[2 * bad], s->upts[2 * bad + 1]);
         else if (c1_memo_snap(&memo, &s->tree)) {
-            c1_memo_free(&memo);
-            free(smk);
-            free(dirty);
-            free(seeded);
-            free(order);
-            return nomem(s);
+            st = nomem(s);
+            break;
         }
         first = 0;
         if (st != QTM_OK || changed)

@@ -52,7 +52,7 @@ size_t qtm_key_sort_unique(qtm_key *a, size_t n, int bits, qtm_key *tmp)
     return m;
 }
 
-ptrdiff_t qtm_key_find(const qtm_key *a, size_t n, qtm_key k)
+size_t qtm_key_lower_bound(const qtm_key *a, size_t n, qtm_key k)
 {
     size_t lo = 0, hi = n;
     while (lo < hi) {
@@ -62,6 +62,12 @@ ptrdiff_t qtm_key_find(const qtm_key *a, size_t n, qtm_key k)
         else
             hi = mid;
     }
+    return lo;
+}
+
+ptrdiff_t qtm_key_find(const qtm_key *a, size_t n, qtm_key k)
+{
+    size_t lo = qtm_key_lower_bound(a, n, k);
     return (lo < n && a[lo] == k) ? (ptrdiff_t)lo : -1;
 }
 
