@@ -82,8 +82,10 @@ struct qtm_mesh {
     int reduced;                /* 1 after the size reduction (src/improve/coarsen.c) */
     int covers_root;            /* polygon mesher: 1 when the segments bound no face
                                    (Theorem 6 in the root box), 0 for a domain */
-    double input_angle;         /* smallest input angle b in degrees (polygonal
-                                   domains; 360 when there is none) */
+    double input_angle;         /* polygon mesher: the smallest input angle b in
+                                   degrees (360 when there is none); 0 for the point
+                                   meshers (Theorems 1, 2, 4): qtm_mesh_get_info
+                                   tells the two bounds apart by it */
 };
 
 /* Allocates an empty mesh with room for nv vertices and ne elements (both may be 0).

@@ -293,8 +293,6 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (st == QTM_OK) {
             /* open polylines and loose segments (Theorem 6) are meshed in the root box */
             stamp(*out, opt, (*out)->covers_root ? QTM_DOMAIN_ROOT : QTM_DOMAIN_POLYGON);
-            if ((*out)->input_angle == 0.0)
-                (*out)->input_angle = 360.0;
         }
         return st;
     }

@@ -49,14 +49,15 @@ typedef struct row {
     int fails;
 } row;
 
-static const char *domain_name(int d)
+/* The domain's name in the text report (full) and in JSON (short). */
+static const char *domain_name(int d, int json)
 {
     switch (d) {
-    case QTM_DOMAIN_ROOT: return "root box";
-    case QTM_DOMAIN_BOX: return "bounding box";
-    case QTM_DOMAIN_HULL: return "convex hull";
-    case QTM_DOMAIN_POLYGON: return "polygonal domain";
-    default: return "unknown domain";
+    case QTM_DOMAIN_ROOT: return json ? "root" : "root box";
+    case QTM_DOMAIN_BOX: return json ? "box" : "bounding box";
+    case QTM_DOMAIN_HULL: return json ? "hull" : "convex hull";
+    case QTM_DOMAIN_POLYGON: return json ? "polygon" : "polygonal domain";
+    default: return "unknown";
     }
 }
 
@@ -67,7 +68,7 @@ static const char *guarantee_name(int g)
 
 void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info)
 {
-    int k = snprintf(buf, n, "%s, %s, bounds: aspect <= %.4g, angles >= %.4g", domain_name(info->domain),
+    int k = snprintf(buf, n, "%s, %s, bounds: aspect <= %.4g, angles >= %.4g", domain_name(info->domain, 0),
                      info->reduced ? "reduced" : "raw (not reduced)", info->max_aspect, info->min_angle_deg);
     if (k >= 0 && (size_t)k < n && info->max_angle_deg < 180.0)
         snprintf(buf + k, n - (size_t)k, " and <= %.4g", info->max_angle_deg);
@@ -82,7 +83,7 @@ int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q)
 void cli_info_json(FILE *f, const qtm_mesh_info *info)
 {
     fprintf(f, "{\"guarantee\": \"%s\", \"domain\": \"%s\", \"reduced\": %s, \"max_aspect\": ",
-            guarantee_name(info->guarantee), info->domain == QTM_DOMAIN_ROOT ? "root" : info->domain == QTM_DOMAIN_BOX ? "box" : info->domain == QTM_DOMAIN_HULL ? "hull" : "polygon",
+            guarantee_name(info->guarantee), domain_name(info->domain, 1),
             info->reduced ? "true" : "false");
     jnum(f, info->max_aspect);
     fprintf(f, ", \"min_angle_deg\": ");
