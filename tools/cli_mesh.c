@@ -234,6 +234,8 @@ int cli_mesh(int argc, char **argv)
             s += n + (e ? 1 : 0);
         }
     }
+    qtm_mesh_info info; /* what was made and the bounds it claims */
+    qtm_mesh_get_info(m, &info);
     if (stats) {
         qtm_check_report rep;
         st = cli_check_against(ctx, m, in, &rep);
@@ -242,8 +244,6 @@ int cli_mesh(int argc, char **argv)
             rc = cli_exit_code(st);
             goto done;
         }
-        qtm_mesh_info info;
-        qtm_mesh_get_info(m, &info);
         cli_print_report(stdout, &rep, NULL, json, out, &info);
         if (!rep.valid || !cli_info_holds(&info, &rep.quality)) {
             fprintf(stderr, "qtmesh mesh: internal error: the generated mesh fails the check "
@@ -267,8 +267,6 @@ int cli_mesh(int argc, char **argv)
         goto done;
     }
     double t4 = now();
-    qtm_mesh_info info;
-    qtm_mesh_get_info(m, &info);
     if (json && !stats) {
         fputs("{\"input\": ", stdout);
         cli_json_string(stdout, in_path);
