@@ -1071,13 +1071,19 @@ static void compact(cz *c, qtm_mesh *m, uint32_t *newidx)
     }
 }
 
-int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
+/* What every mode's reduction shares: smoothing, edge collapse, the user's edge limit. */
+static void common_params(const qtm_options *opt, int rounds, qtm_coarsen_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->max_rounds = 4;
+    p->max_rounds = rounds;
     p->smooth = 1;
     p->collapse = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
+}
+
+int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
+{
+    common_params(opt, 4, p);
     switch (opt->guarantee) {
     case QTM_GUARANTEE_ASPECT:
         /* a hair below 4, so that any checker's rounding still sees <= 4 */
@@ -1097,13 +1103,9 @@ int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)
 
 int qtm_coarsen_params_for_polygon(const qtm_options *opt, int keep_area, qtm_coarsen_params *p)
 {
-    memset(p, 0, sizeof *p);
+    common_params(opt, 12, p);
     if (opt->guarantee != QTM_GUARANTEE_ASPECT)
         return -1;
-    p->max_rounds = 12;
-    p->smooth = 1;
-    p->collapse = 1;
-    p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
     /* Theorems 6-8's bound for triangles away from small input angles, a hair inside */
     p->max_aspect = 5.0 * (1.0 - 1e-12);
     p->min_angle_deg = atan(1.0 / 3.0) * (180.0 / 3.14159265358979323846) + 1e-10;
