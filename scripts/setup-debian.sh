@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs what building and testing qtmesh needs on Debian 12, if it is missing.
-# Needed: a C compiler, cmake, make. Optional (tests skip without them): python3-meshio,
+# Needed: a C compiler, cmake, make; python3-venv, -pip, -setuptools, -wheel and -numpy
+# for the Python binding's test (tests/test_python.sh). Optional (tests skip without them): python3-meshio,
 # python3-numpy (writer checks against a real reader). Benchmarks also use qhull-bin
 # and libcgal-dev (bench/run.sh installs them itself).
 set -euo pipefail
 need=()
-for pkg in gcc make cmake libc6-dev python3 python3-numpy python3-meshio; do
+for pkg in gcc make cmake libc6-dev python3 python3-numpy python3-meshio \
+    python3-venv python3-pip python3-setuptools python3-wheel; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then
