@@ -94,9 +94,10 @@ QTM_API const double *qtm_input_points(const qtm_input *in);
 /* ---- segments, holes, regions (PSLG input; Theorems 6-8) -------------------- */
 /* A planar straight-line graph: the points above plus segments between them, hole
  * points and region points, with Triangle's -p meaning (docs/pslg-input.md). The
- * segments must not cross or overlap, and no segment may pass through a point; this
- * is checked when the input is meshed, with messages naming the segments by their
- * 1-based index (and file line when read from a .poly file). */
+ * segments must not cross or overlap; a segment through an input point is split there
+ * (with a warning, docs/pslg-input.md 3a). This is checked when the input is meshed,
+ * with messages naming the segments by their 1-based index (and file line when read
+ * from a .poly file). */
 /* Appends nseg segments: endpoints holds 2*nseg 0-based point indices (the points may
  * be added before or after; indices are checked when meshing). markers holds nseg
  * boundary markers, or is NULL for all 0. Values are copied. */

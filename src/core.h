@@ -43,6 +43,8 @@ struct qtm_input {
     uint32_t *seg;              /* 2*nseg 0-based endpoint indices */
     int32_t *seg_marker;        /* nseg boundary markers */
     uint32_t *seg_line;         /* nseg source lines */
+    uint32_t *seg_orig;         /* nseg: the user's segment each one is a piece of, for
+                                   messages (src/pslg/split_segments.c); NULL: itself */
     size_t nhole, hole_cap;
     double *holes;              /* 2*nhole */
     uint32_t *hole_line;

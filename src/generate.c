@@ -4,6 +4,7 @@
 #include "mesh2d/acute_mesher.h"
 #include "mesh2d/aspect_mesher.h"
 #include "mesh2d/pslg_mesher.h"
+#include "pslg/split_segments.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
 #include "geom/predicates.h"
@@ -289,7 +290,12 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         if (in->nseg == 0)
             return qtm__fail(ctx, QTM_ERR_INPUT, "the input has %zu holes and %zu regions but no segments",
                              in->nhole, in->nregion);
-        qtm_status st = mesh_polygonal(ctx, in, opt, out);
+        /* segments through input vertices are split there (Triangle does the same) */
+        qtm_split_input sp;
+        qtm_status st = qtm_pslg_split_at_vertices(ctx, in, &sp);
+        if (st == QTM_OK)
+            st = mesh_polygonal(ctx, &sp.view, opt, out);
+        qtm_pslg_split_free(&sp);
         if (st == QTM_OK) {
             /* open polylines and loose segments (Theorem 6) are meshed in the root box */
             stamp(*out, opt, (*out)->covers_root ? QTM_DOMAIN_ROOT : QTM_DOMAIN_POLYGON);

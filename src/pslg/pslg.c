@@ -20,6 +20,13 @@ static uint32_t seg_line(const qtm_input *in, size_t s)
     return in->seg_line ? in->seg_line[s] : 0;
 }
 
+/* 1-based index of segment s in the user's input (pieces of a segment split at a
+ * vertex, split_segments.c, are named after the segment they came from). */
+static unsigned seg_no(const qtm_input *in, size_t s)
+{
+    return (unsigned)(in->seg_orig ? in->seg_orig[s] : s) + 1;
+}
+
 /* "FILE:LINE: " of segment s followed by the formatted text. */
 static qtm_status seg_fail(qtm_context *ctx, const qtm_input *in, size_t s, const char *fmt,
                            ...)
@@ -44,7 +51,7 @@ static const char *other_line(const qtm_input *in, size_t s, char *buf, size_t l
 {
     buf[0] = '\0';
     if (seg_line(in, s))
-        snprintf(buf, len, " (segment %zu is on line %u)", s + 1, (unsigned)seg_line(in, s));
+        snprintf(buf, len, " (segment %u is on line %u)", seg_no(in, s), (unsigned)seg_line(in, s));
     return buf;
 }
 
@@ -252,7 +259,29 @@ static void build_node(qbuild *b, int32_t ni, const uint32_t *items, size_t n, i
 typedef struct violation {
     int rank;          /* 0 none, 1 crossing, 2 overlap, 3 segment through a vertex */
     uint32_t a, b;     /* segments (a < b), or segment a and vertex b */
+    /* collect mode (qtm_pslg_vertices_on_segments): every (segment, vertex) pair of
+     * rank 3 is listed here instead of being a violation */
+    int collect, nomem;
+    uint32_t *pairs;
+    size_t npairs, cap;
 } violation;
+
+static void collect_pair(violation *v, uint32_t s, uint32_t w)
+{
+    if (v->npairs == v->cap) {
+        size_t cap = v->cap ? 2 * v->cap : 64;
+        uint32_t *p = realloc(v->pairs, 2 * cap * sizeof *p);
+        if (!p) {
+            v->nomem = 1;
+            return;
+        }
+        v->pairs = p;
+        v->cap = cap;
+    }
+    v->pairs[2 * v->npairs] = s;
+    v->pairs[2 * v->npairs + 1] = w;
+    v->npairs++;
+}
 
 static void note(violation *v, int rank, uint32_t a, uint32_t b)
 {
@@ -287,8 +316,12 @@ static void check_leaf(const qtm_pslg *g, const qtm_pslg_node *nd, violation *v)
                 uint32_t w = t - (uint32_t)g->nseg;
                 if (w == s0 || w == s1)
                     continue;
-                if (qtm_pred_on_segment_interior(P(g, s0), P(g, s1), P(g, w)))
-                    note(v, 3, s, w);
+                if (qtm_pred_on_segment_interior(P(g, s0), P(g, s1), P(g, w))) {
+                    if (v->collect)
+                        collect_pair(v, s, w);
+                    else
+                        note(v, 3, s, w);
+                }
             }
         }
     }
@@ -495,6 +528,7 @@ void qtm_pslg_free(qtm_pslg *g)
     free(g->hole_face);
     free(g->nodes);
     free(g->items);
+    free(g->on_segment);
     free(g);
 }
 
@@ -528,8 +562,8 @@ static qtm_status validate_and_index(qtm_context *ctx, const qtm_input *in, qtm_
     for (size_t s = 0; s < ns; s++)
         for (int k = 0; k < 2; k++)
             if (in->seg[2 * s + (size_t)k] >= nv)
-                return seg_fail(ctx, in, s, "segment %zu: endpoint index %u does not exist "
-                                "(there are %zu points)", s + 1,
+                return seg_fail(ctx, in, s, "segment %u: endpoint index %u does not exist "
+                                "(there are %zu points)", seg_no(in, s),
                                 (unsigned)in->seg[2 * s + (size_t)k], nv);
     /* coincident points share the smallest index */
     pt_key *keys = malloc((nv ? nv : 1) * sizeof *keys);
@@ -559,8 +593,8 @@ static qtm_status validate_and_index(qtm_context *ctx, const qtm_input *in, qtm_
         g->seg[2 * s + 1] = g->canon[in->seg[2 * s + 1]];
         if (g->seg[2 * s] == g->seg[2 * s + 1]) {
             const double *p = P(g, g->seg[2 * s]);
-            return seg_fail(ctx, in, s, "segment %zu has zero length (both endpoints at "
-                            "(%.17g, %.17g))", s + 1, p[0], p[1]);
+            return seg_fail(ctx, in, s, "segment %u has zero length (both endpoints at "
+                            "(%.17g, %.17g))", seg_no(in, s), p[0], p[1]);
         }
     }
     /* duplicates */
@@ -587,13 +621,13 @@ static qtm_status validate_and_index(qtm_context *ctx, const qtm_input *in, qtm_
     free(sk);
     if (dup_b != NONE) {
         char buf[128];
-        return seg_fail(ctx, in, dup_b, "segment %zu duplicates segment %zu%s", dup_b + 1,
-                        dup_a + 1, other_line(in, dup_a, buf, sizeof buf));
+        return seg_fail(ctx, in, dup_b, "segment %u duplicates segment %u%s", seg_no(in, dup_b),
+                        seg_no(in, dup_a), other_line(in, dup_a, buf, sizeof buf));
     }
     return QTM_OK;
 }
 
-static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g)
+static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g, violation *v)
 {
     size_t nv = g->nv, ns = g->nseg;
     if (nv == 0)
@@ -637,9 +671,9 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g)
     b.tp = tp;
     for (size_t s = 0; s < ns; s++)
         items[nitems++] = (uint32_t)s;
-    for (size_t v = 0; v < nv; v++)
-        if (g->canon[v] == v)
-            items[nitems++] = (uint32_t)(ns + v);
+    for (size_t w = 0; w < nv; w++)
+        if (g->canon[w] == w)
+            items[nitems++] = (uint32_t)(ns + w);
     int32_t root = new_nodes(&b, 1);
     if (root >= 0) {
         qtm_pslg_node *r = &g->nodes[root];
@@ -656,29 +690,30 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g)
     if (b.nomem)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory indexing segments");
 
-    violation v = {0, 0, 0};
     for (size_t i = 0; i < g->nnodes; i++)
         if (g->nodes[i].child < 0)
-            check_leaf(g, &g->nodes[i], &v);
+            check_leaf(g, &g->nodes[i], v);
+    if (v->nomem)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory validating segments");
     char buf[160];
-    if (v.rank == 1 || v.rank == 2) {
-        const double *a = P(g, g->seg[2 * v.a]), *c = P(g, g->seg[2 * v.b]);
-        const double *bb = P(g, g->seg[2 * v.a + 1]), *d = P(g, g->seg[2 * v.b + 1]);
-        if (v.rank == 2)
-            return seg_fail(ctx, in, v.a, "segments %u and %u overlap (collinear, sharing a "
-                            "piece of positive length)%s", v.a + 1, v.b + 1,
-                            other_line(in, v.b, buf, sizeof buf));
+    if (v->rank == 1 || v->rank == 2) {
+        const double *a = P(g, g->seg[2 * v->a]), *c = P(g, g->seg[2 * v->b]);
+        const double *bb = P(g, g->seg[2 * v->a + 1]), *d = P(g, g->seg[2 * v->b + 1]);
+        if (v->rank == 2)
+            return seg_fail(ctx, in, v->a, "segments %u and %u overlap (collinear, sharing a "
+                            "piece of positive length)%s", seg_no(in, v->a), seg_no(in, v->b),
+                            other_line(in, v->b, buf, sizeof buf));
         /* approximate crossing point, for the message only */
         double den = (bb[0] - a[0]) * (d[1] - c[1]) - (bb[1] - a[1]) * (d[0] - c[0]);
         double t = ((c[0] - a[0]) * (d[1] - c[1]) - (c[1] - a[1]) * (d[0] - c[0])) / den;
-        return seg_fail(ctx, in, v.a, "segments %u and %u cross near (%.17g, %.17g)%s",
-                        v.a + 1, v.b + 1, a[0] + t * (bb[0] - a[0]), a[1] + t * (bb[1] - a[1]),
-                        other_line(in, v.b, buf, sizeof buf));
+        return seg_fail(ctx, in, v->a, "segments %u and %u cross near (%.17g, %.17g)%s",
+                        seg_no(in, v->a), seg_no(in, v->b), a[0] + t * (bb[0] - a[0]),
+                        a[1] + t * (bb[1] - a[1]), other_line(in, v->b, buf, sizeof buf));
     }
-    if (v.rank == 3) {
-        const double *p = P(g, v.b);
-        return seg_fail(ctx, in, v.a, "segment %u passes through vertex %u at (%.17g, %.17g)",
-                        v.a + 1, v.b + 1, p[0], p[1]);
+    if (v->rank == 3) {
+        const double *p = P(g, v->b);
+        return seg_fail(ctx, in, v->a, "segment %u passes through vertex %u at (%.17g, %.17g)",
+                        seg_no(in, v->a), v->b + 1, p[0], p[1]);
     }
     return QTM_OK;
 }
@@ -972,9 +1007,15 @@ qtm_status qtm_pslg_build(qtm_context *ctx, const qtm_input *in, unsigned flags,
     qtm_status st;
     if (!g->canon || !g->seg || !g->out_start || !g->out || !g->he_next || !g->he_cycle)
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
-    else if (!(st = validate_and_index(ctx, in, g)) && !(st = build_tree(ctx, in, g)) &&
-             !(st = build_faces(ctx, g)) && !(st = classify(ctx, in, flags, g)))
-        measure(g);
+    else {
+        violation v = {0};
+        v.collect = (flags & QTM_PSLG_COLLECT_ON_SEGMENT) != 0;
+        if (!(st = validate_and_index(ctx, in, g)) && !(st = build_tree(ctx, in, g, &v)) &&
+            !v.collect && !(st = build_faces(ctx, g)) && !(st = classify(ctx, in, flags, g)))
+            measure(g);
+        g->on_segment = v.pairs;
+        g->n_on_segment = v.npairs;
+    }
     if (st) {
         qtm_pslg_free(g);
         return st;

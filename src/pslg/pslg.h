@@ -21,6 +21,9 @@
                             * the segments enclose nothing inside the domain, when a hole
                             * or region point is outside (or on a segment). Without it,
                             * only the segments are validated and faces classified. */
+#define QTM_PSLG_COLLECT_ON_SEGMENT 2u /* validate only: list the input vertices lying on
+                            * segment interiors in on_segment instead of failing (the
+                            * other checks still fail); no faces are built */
 
 typedef struct qtm_pslg_node qtm_pslg_node; /* bucketing quadtree node (private) */
 
@@ -62,6 +65,10 @@ typedef struct qtm_pslg {
     qtm_pslg_node *nodes;
     size_t nnodes;
     uint32_t *items;          /* leaf item lists: s < nseg segment, nseg + v vertex */
+    /* QTM_PSLG_COLLECT_ON_SEGMENT: (segment, canonical vertex) pairs, the vertex on
+     * the segment's interior; unordered, possibly repeated */
+    uint32_t *on_segment;
+    size_t n_on_segment;
 } qtm_pslg;
 
 /* Validates and classifies the input's PSLG. On failure *out is NULL and the message

@@ -6,6 +6,7 @@
 #include "geom/tri_quality.h"
 #include "io/poly_reader.h"
 #include "pslg/pslg.h"
+#include "pslg/split_segments.h"
 #include "test_check.h"
 #include <math.h>
 #include <stdio.h>
@@ -107,8 +108,15 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
 int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in, const qtm_mesh *m,
                         int covers_box, double max_size, tpc_stats *st_out)
 {
+    /* the domain (faces, area, smallest angle) of the input with its segments split at
+     * the vertices on them, as qtm_generate meshes it; the chains below are checked
+     * against the user's own segments */
+    qtm_split_input sp;
     qtm_pslg *g = NULL;
-    qtm_status st = qtm_pslg_build(ctx, in, covers_box ? 0 : QTM_PSLG_DOMAIN, &g);
+    qtm_status st = qtm_pslg_split_at_vertices(ctx, in, &sp);
+    if (st == QTM_OK)
+        st = qtm_pslg_build(ctx, &sp.view, covers_box ? 0 : QTM_PSLG_DOMAIN, &g);
+    qtm_pslg_split_free(&sp);
     CHECK(st == QTM_OK, "%s: pslg", name);
     if (st != QTM_OK) {
         int f = failures;
