@@ -115,7 +115,10 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         {"missing_input_points", r->num_missing_input, 1},
         {"missing_segments", r->num_missing_segments, 1},
         {"covered_holes", r->num_covered_holes, 1},
+        {"area_mismatch", (size_t)r->area_mismatch, 1},
         {"unused_vertices", r->num_unused_vertices, 0},
+        {"input_points_outside", r->num_input_outside, 0},
+        {"segments_outside", r->num_segments_outside, 0},
     };
     const size_t nrows = sizeof rows / sizeof rows[0];
     int ok = cli_report_ok(r, require);
@@ -182,11 +185,15 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         fprintf(f, "  %-22s %12zu  %s\n", rows[i].name, rows[i].count,
                 rows[i].count == 0 ? "ok" : rows[i].fails ? "FAIL" : "note");
     if (r->num_input)
-        fprintf(f, "  %-22s %12zu  (%zu present bit-exact)\n", "input_points", r->num_input,
-                r->num_input - r->num_missing_input);
+        fprintf(f, "  %-22s %12zu  (%zu present bit-exact%s)\n", "input_points", r->num_input,
+                r->num_input - r->num_missing_input,
+                r->num_input_outside ? "; some outside the domain, in no triangle" : "");
     if (r->num_segments)
-        fprintf(f, "  %-22s %12zu  (%zu chains of mesh edges)\n", "input_segments",
-                r->num_segments, r->num_segments - r->num_missing_segments);
+        fprintf(f, "  %-22s %12zu  (%zu chains of mesh edges%s)\n", "input_segments", r->num_segments,
+                r->num_segments - r->num_missing_segments - r->num_segments_outside,
+                r->num_segments_outside ? "; the others have the domain on neither side" : "");
+    if (r->domain_area > 0)
+        fprintf(f, "  %-22s %12.6g  (meshed %.17g)\n", "domain_area", r->domain_area, r->area_sum_abs);
     if (r->num_holes)
         fprintf(f, "  %-22s %12zu  (%zu empty)\n", "holes", r->num_holes,
                 r->num_holes - r->num_covered_holes);

@@ -6,6 +6,7 @@
  * whose two directions do not cancel) drives the geometric checks, which use exact
  * orientation tests and bounding-box hierarchies (bvh.h) instead of O(n^2) scans. */
 #include "mesh_check.h"
+#include "domain_required.h"
 #include "bvh.h"
 #include "predicates.h"
 #include <float.h>
@@ -236,7 +237,6 @@ static size_t hash_xy(double x, double y, size_t mask)
     return (size_t)h & mask;
 }
 
-static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
 /* ---- main ---------------------------------------------------------------------------- */
 
@@ -254,6 +254,41 @@ static void init_report(qtm_check_report *rep, const qtm_mesh *m)
 }
 
 /* ---- segments and holes ------------------------------------------------------------ */
+
+/* The vertices in no element, sorted by their coordinates' bits, to find input points
+ * outside the domain (kept in the vertex list as Triangle does). */
+typedef struct xy_bits {
+    uint64_t x, y;
+} xy_bits;
+
+static int cmp_xy_bits(const void *pa, const void *pb)
+{
+    const xy_bits *a = pa, *b = pb;
+    if (a->x != b->x)
+        return a->x < b->x ? -1 : 1;
+    return (a->y > b->y) - (a->y < b->y);
+}
+
+/* 1 when an unused vertex sits bit-exact at (x, y); builds *unused on first use
+ * (-1 when out of memory). */
+static int unused_vertex_at(const chk *c, const unsigned char *used, xy_bits **unused, size_t *nu,
+                            double x, double y)
+{
+    if (!*unused) {
+        *unused = malloc((c->m->nv ? c->m->nv : 1) * sizeof **unused);
+        if (!*unused)
+            return -1;
+        *nu = 0;
+        for (size_t v = 0; v < c->m->nv; v++)
+            if (!used[v]) {
+                (*unused)[*nu].x = bits_of(c->xy[2 * v]);
+                (*unused)[(*nu)++].y = bits_of(c->xy[2 * v + 1]);
+            }
+        qsort(*unused, *nu, sizeof **unused, cmp_xy_bits);
+    }
+    xy_bits key = {bits_of(x), bits_of(y)};
+    return bsearch(&key, *unused, *nu, sizeof key, cmp_xy_bits) != NULL;
+}
 
 /* Walks mesh edges from vertex u to vertex w along the segment uw: each step goes to
  * the neighbour with the smallest parameter t > t(current) among those within tol of
@@ -365,6 +400,10 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
     c.off = calloc(nv + 1, sizeof *c.off);
     uint32_t *table = NULL;
     uint32_t *in_vert = NULL; /* vertex of each input point (segments), or UINT32_MAX */
+    qtm_check_required req;   /* which input points and segments the domain needs */
+    memset(&req, 0, sizeof req);
+    xy_bits *unused = NULL;   /* vertices in no element (built when needed) */
+    size_t n_unused = 0;
     const int want_segs = pslg && pslg->nseg && input_pts;
     qtm_check_bvh ct = {0};
     uint32_t *ids = NULL;
@@ -517,6 +556,8 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
         }
         if (input_pts) {
             rep->num_input = n_input;
+            if (pslg && qtm_check_required_init(input_pts, n_input, pslg, &req))
+                goto nomem;
             if (want_segs) {
                 in_vert = malloc((n_input ? n_input : 1) * sizeof *in_vert);
                 if (!in_vert)
@@ -531,14 +572,22 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
                          h = (h + 1) & mask) {
                         const double *o = P(&c, table[h]);
                         if (o[0] == qx && o[1] == qy) {
-                            found = same_bits(o[0], qx) && same_bits(o[1], qy);
-                            at = found ? table[h] : UINT32_MAX;
+                            /* equal doubles have the same bits, but for -0 == +0: the
+                             * same point, merged as a duplicate keeping the first */
+                            found = 1;
+                            at = table[h];
                             break;
                         }
                     }
                 if (in_vert)
                     in_vert[i] = at;
-                if (!found && rep->num_missing_input++ == 0)
+                int outside = 0;
+                if (!found && req.known && !req.pt[i] &&
+                    (outside = unused_vertex_at(&c, used, &unused, &n_unused, qx, qy)) < 0)
+                    goto nomem;
+                if (outside)
+                    rep->num_input_outside++; /* Triangle's rule: kept, in no triangle */
+                else if (!found && rep->num_missing_input++ == 0)
                     rep->first_missing_input = (long long)i;
             }
         }
@@ -639,8 +688,16 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
                      in_vert[b] != UINT32_MAX &&
                      (in_vert[a] == in_vert[b] ||
                       segment_is_chain(&c, in_vert[a], in_vert[b], seg_tol));
-            if (!ok && rep->num_missing_segments++ == 0)
+            if (!ok && req.known && !req.seg[i])
+                rep->num_segments_outside++; /* the domain on neither side */
+            else if (!ok && rep->num_missing_segments++ == 0)
                 rep->first_missing_segment = (long long)i;
+        }
+        /* the meshed area is the domain's (a lost or extra region shows here) */
+        if (req.known) {
+            rep->domain_area = req.domain_area;
+            rep->area_mismatch = !(fabs(rep->area_sum_abs - req.domain_area) <=
+                                   QTM_CHECK_AREA_TOL * req.domain_area);
         }
         rep->num_holes = pslg->nholes;
         if (pslg->nholes > 4 && ne > 0) {
@@ -690,7 +747,7 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
                  rep->num_zero_area == 0 && rep->num_nonmanifold_edges == 0 &&
                  rep->num_folded_edges == 0 && rep->num_hanging == 0 && !rep->overlap &&
                  rep->num_missing_input == 0 && rep->num_missing_segments == 0 &&
-                 rep->num_covered_holes == 0;
+                 rep->num_covered_holes == 0 && !rep->area_mismatch;
     qtm_check_requirements(rep);
     st = QTM_OK;
     goto done;
@@ -701,6 +758,8 @@ done:
     free(ids);
     free(table);
     free(in_vert);
+    qtm_check_required_free(&req);
+    free(unused);
     free(used);
     free(c.off);
     free(c.he);

@@ -19,7 +19,7 @@
  *    triangle next to each boundary edge (up to QTM_CHECK_MAX_SAMPLES of them, fewer
  *    when there are very many boundary edges) is covered exactly once (winding number
  *    of the boundary chain == 1);
- *  - with input points: every input point is a vertex, bit-exact;
+ *  - with input points: every input point is a vertex, bit-exact (-0 and +0 are one point);
  *  - with a PSLG (qtm_check_mesh_pslg): every segment is a chain of mesh edges through
  *    vertices within QTM_CHECK_SEGMENT_TOL * diameter of it; hole points are uncovered.
  * Unused vertices are counted but do not make a mesh invalid.
@@ -36,6 +36,8 @@
  * input points) from the segment: Steiner points splitting a slanted segment are
  * rounded to doubles. Same rule and value as meshcheck.py. */
 #define QTM_CHECK_SEGMENT_TOL 1e-9
+/* Relative tolerance of the meshed area against the domain's area (rounding only). */
+#define QTM_CHECK_AREA_TOL 1e-9
 
 typedef struct qtm_check_report {
     qtm_quality quality;            /* the qtm_mesh_quality report; its angle histogram
@@ -57,7 +59,7 @@ typedef struct qtm_check_report {
     size_t num_winding_bad;         /* samples covered by != 1 layer */
     size_t num_unused_vertices;     /* vertices in no element (not an error) */
     size_t num_input;               /* input points checked (0 without input) */
-    size_t num_missing_input;       /* input points not found bit-exact */
+    size_t num_missing_input;       /* input points not found bit-exact (-0 == +0) */
     double area_sum_abs;            /* sum of |triangle area| */
     double area_boundary;           /* signed area enclosed by the boundary chain */
     int overlap;                    /* boundary crossings or bad windings found */
@@ -71,6 +73,13 @@ typedef struct qtm_check_report {
     size_t num_missing_segments;    /* segments that are not a chain of mesh edges */
     size_t num_holes;               /* hole points checked */
     size_t num_covered_holes;       /* hole points strictly inside some triangle */
+    /* Triangle's rule for a polygonal domain (src/check/domain_required.h): input
+     * points and segments with the domain on neither side need not be meshed */
+    size_t num_input_outside;       /* input points in the vertex list, in no triangle */
+    size_t num_segments_outside;    /* segments with the domain on neither side, not meshed */
+    double domain_area;             /* the input's domain area (0: not known) */
+    int area_mismatch;              /* area_sum_abs differs from domain_area by more
+                                       than QTM_CHECK_AREA_TOL relative */
     /* First offender of each kind, for messages (-1: none). */
     long long first_bad_element, first_inverted, first_zero_area;
     long long first_nonmanifold[2], first_folded[2], first_hanging, first_hanging_edge[2];

@@ -2594,6 +2594,23 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_ps
  * more level near every feature: other configurations of segments in boxes). */
 static const double SEPS[] = {2.0, 8.0, 32.0};
 
+/* Triangle's rule, said out loud: segments with the domain on neither side (a hole
+ * point's region reaches them) are in no triangle; their vertices stay in the vertex
+ * list, unused (src/check/domain_required.h checks the same rule). */
+static void warn_outside_segments(qtm_context *ctx, const qtm_input *in, const qtm_pslg *g)
+{
+    size_t n = 0, first = 0;
+    for (size_t p = 0; p < g->nseg; p++)
+        if (!g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p))] &&
+            !g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p + 1))] && n++ == 0)
+            first = in->seg_orig ? in->seg_orig[p] : p;
+    if (n)
+        qtm__warn(ctx, "%zu segment%s (the first: segment %zu) %s the domain on neither side (a hole's region "
+                  "reaches %s): in no triangle, %s vertices kept in the vertex list unused", n,
+                  n == 1 ? "" : "s", first + 1, n == 1 ? "has" : "have", n == 1 ? "it" : "them",
+                  n == 1 ? "its" : "their");
+}
+
 qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
     /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
@@ -2629,6 +2646,8 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     if (st == QTM_OK) {
         (*out)->input_angle = g->min_angle_domain; /* b of the bound (qtm_mesh_get_info) */
         (*out)->covers_root = covers_root;
+        if (!covers_root)
+            warn_outside_segments(ctx, in, g);
     }
     qtm_pslg_free(g);
     if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)

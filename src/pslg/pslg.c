@@ -486,6 +486,12 @@ void qtm_pslg_locate(const qtm_pslg *g, const double p[2], qtm_pslg_loc *loc)
     loc->face = h == NONE ? 0 : qtm_pslg_he_face(g, h);
 }
 
+int32_t qtm_pslg_isolated_vertex_face(const qtm_pslg *g, uint32_t v)
+{
+    uint32_t h = shoot(g, P(g, v), +1);
+    return h == NONE ? 0 : qtm_pslg_he_face(g, h);
+}
+
 int qtm_pslg_in_domain(const qtm_pslg *g, const double p[2])
 {
     qtm_pslg_loc loc;

@@ -87,6 +87,10 @@ typedef struct qtm_pslg_loc {
 } qtm_pslg_loc;
 void qtm_pslg_locate(const qtm_pslg *g, const double p[2], qtm_pslg_loc *loc);
 
+/* The face containing canonical vertex v, which must be on no segment (an isolated
+ * vertex: qtm_pslg_locate reports it as on a vertex, face -1). */
+int32_t qtm_pslg_isolated_vertex_face(const qtm_pslg *g, uint32_t v);
+
 /* 1 strictly inside the domain, 0 outside or in a hole, 2 on a segment or vertex. */
 int qtm_pslg_in_domain(const qtm_pslg *g, const double p[2]);
 
