@@ -2,6 +2,10 @@
 # gets the qtmesh binary and the test data folder as arguments.
 find_package(Threads REQUIRED)
 file(GLOB QTM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+if(QTM_SANITIZE)
+  # replaces malloc itself, which ASan owns
+  list(FILTER QTM_TEST_SOURCES EXCLUDE REGEX "test_alloc_fail[.]c$")
+endif()
 file(GLOB QTM_TEST_HELPERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
 foreach(src ${QTM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

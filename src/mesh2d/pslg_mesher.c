@@ -2074,8 +2074,13 @@ static const double (*template_quality(pm *s, const leaf *f, const leaf_tpl *tp,
         size_t nq = 16 * ((size_t)s->finest + 1);
         s->tplq = malloc(nq * sizeof *s->tplq);
         s->tplq_st = calloc(nq, 1);
-        if (!s->tplq || !s->tplq_st)
-            return NULL; /* computed per leaf instead */
+        if (!s->tplq || !s->tplq_st) { /* computed per leaf instead */
+            free(s->tplq);
+            free(s->tplq_st);
+            s->tplq = NULL;
+            s->tplq_st = NULL;
+            return NULL;
+        }
     }
     size_t qi = (size_t)(f->mask & 15) * ((size_t)s->finest + 1) + (size_t)f->L;
     if (s->tplq_st[qi] == 0) {
@@ -2347,9 +2352,13 @@ static qtm_status begin_mesh(pm *s)
     s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
     if (!s->m)
         return nomem(s);
-    for (size_t u = 0; u < s->nu; u++)
-        if (mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]) != u)
+    for (size_t u = 0; u < s->nu; u++) {
+        uint32_t id = mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]);
+        if (id == UINT32_MAX)
+            return nomem(s);
+        if (id != u)
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
+    }
     return QTM_OK;
 }
 
