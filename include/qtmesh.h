@@ -19,13 +19,28 @@
 extern "C" {
 #endif
 
-#define QTM_VERSION "0.1.0"
+/* The version, written only here: CMake reads these three numbers for project()
+ * (cmake/qtmesh_version.cmake), and the string is built from them. qtm_version()
+ * returns the string the library was built with. */
+#define QTM_VERSION_MAJOR 0
+#define QTM_VERSION_MINOR 1
+#define QTM_VERSION_PATCH 0
+#define QTM_VERSION_STR_(x) #x
+#define QTM_VERSION_XSTR_(x) QTM_VERSION_STR_(x)
+#define QTM_VERSION_STRING                                                              \
+    QTM_VERSION_XSTR_(QTM_VERSION_MAJOR) "." QTM_VERSION_XSTR_(QTM_VERSION_MINOR) "."    \
+    QTM_VERSION_XSTR_(QTM_VERSION_PATCH)
+#define QTM_VERSION QTM_VERSION_STRING /* the older name */
 
 #if defined(__GNUC__)
 #define QTM_API __attribute__((visibility("default")))
 #else
 #define QTM_API
 #endif
+
+/* The library's version, "MAJOR.MINOR.PATCH": compare with QTM_VERSION_STRING to see
+ * whether the library at run time is the one the header came from. */
+QTM_API const char *qtm_version(void);
 
 typedef enum qtm_status {
     QTM_OK = 0,

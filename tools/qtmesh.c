@@ -32,7 +32,7 @@ int main(int argc, char **argv)
         return EXIT_OK;
     }
     if (strcmp(cmd, "--version") == 0) {
-        printf("qtmesh %s\n", QTM_VERSION);
+        printf("qtmesh %s\n", qtm_version());
         return EXIT_OK;
     }
     if (strcmp(cmd, "mesh") == 0)
