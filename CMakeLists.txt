@@ -1,10 +1,20 @@
 cmake_minimum_required(VERSION 3.18)
-project(qtmesh VERSION 0.1.0 LANGUAGES C)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/qtmesh_version.cmake)
+project(qtmesh VERSION ${QTM_HEADER_VERSION} LANGUAGES C)
+
+# Built on its own or as a part of another project (add_subdirectory): only the top
+# level decides the build type, the tests and the benchmarks by default.
+# (PROJECT_IS_TOP_LEVEL needs CMake 3.21.)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(QTM_TOP_LEVEL ON)
+else()
+  set(QTM_TOP_LEVEL OFF)
+endif()
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
+if(QTM_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
@@ -17,35 +27,55 @@ if(QTM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 # The library: every .c under src/ (one job per file).
-file(GLOB_RECURSE QTM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
+file(GLOB_RECURSE QTM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
 add_library(qtmesh_obj OBJECT ${QTM_SOURCES})
-target_include_directories(qtmesh_obj PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(qtmesh_obj PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(qtmesh_obj PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 
+# Both libraries are installed as libqtmesh; the exported names are qtmesh::qtmesh
+# (shared) and qtmesh::qtmesh_static, with the same aliases for add_subdirectory users.
+# The static one needs libm from its user (Libs.private in qtmesh.pc).
 add_library(qtmesh_static STATIC $<TARGET_OBJECTS:qtmesh_obj>)
-set_target_properties(qtmesh_static PROPERTIES OUTPUT_NAME qtmesh)
-target_include_directories(qtmesh_static PUBLIC ${CMAKE_SOURCE_DIR}/include)
+set_target_properties(qtmesh_static PROPERTIES OUTPUT_NAME qtmesh EXPORT_NAME qtmesh_static)
+target_include_directories(qtmesh_static PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(qtmesh_static PUBLIC m)
+add_library(qtmesh::qtmesh_static ALIAS qtmesh_static)
 
 add_library(qtmesh_shared SHARED $<TARGET_OBJECTS:qtmesh_obj>)
-set_target_properties(qtmesh_shared PROPERTIES OUTPUT_NAME qtmesh VERSION ${PROJECT_VERSION} SOVERSION 0)
-target_include_directories(qtmesh_shared PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(qtmesh_shared PUBLIC m)
+set_target_properties(qtmesh_shared PROPERTIES OUTPUT_NAME qtmesh EXPORT_NAME qtmesh
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(qtmesh_shared PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(qtmesh_shared PRIVATE m)
+add_library(qtmesh::qtmesh ALIAS qtmesh_shared)
 
 # The command-line tool links the static library (it also uses internal modules:
 # readers, writers, checker, which are not part of the public API).
-file(GLOB QTM_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.c)
+file(GLOB QTM_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.c)
 add_executable(qtmesh ${QTM_TOOL_SOURCES})
-target_include_directories(qtmesh PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(qtmesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(qtmesh PRIVATE qtmesh_static)
 
-install(TARGETS qtmesh qtmesh_static qtmesh_shared)
-install(FILES include/qtmesh.h DESTINATION include)
+option(QTM_INSTALL "Add the install rules (library, header, qtmesh.pc, CMake package, man page)"
+       ${QTM_TOP_LEVEL})
+if(QTM_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/qtmesh_install.cmake)
+endif()
 
-enable_testing()
-add_subdirectory(tests)
-option(QTM_BUILD_BENCH "Build the benchmark programs in bench/" ON)
-if(QTM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+# Tests: BUILD_TESTING (from CTest, default ON) at the top level; off in a parent
+# project unless it sets QTM_BUILD_TESTING (and has BUILD_TESTING on).
+if(QTM_TOP_LEVEL)
+  include(CTest)
+endif()
+option(QTM_BUILD_TESTING "Build qtmesh's tests (when BUILD_TESTING is on)" ${QTM_TOP_LEVEL})
+if(QTM_BUILD_TESTING AND BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+option(QTM_BUILD_BENCH "Build the benchmark programs in bench/" ${QTM_TOP_LEVEL})
+if(QTM_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

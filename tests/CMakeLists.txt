@@ -6,12 +6,13 @@ file(GLOB QTM_TEST_HELPERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support
 foreach(src ${QTM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${QTM_TEST_HELPERS})
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE qtmesh_static Threads::Threads m)
   add_test(NAME ${name} COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
 file(GLOB QTM_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
+list(FILTER QTM_TEST_SCRIPTS EXCLUDE REGEX "/test_install\\.sh$")
 foreach(script ${QTM_TEST_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:qtmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -20,9 +21,22 @@ endforeach()
 
 # Replays the fuzz corpus of the mesher (fuzz/corpus_generate) with the fuzz target
 # built as a plain program: every input must mesh validly or fail with a message.
-add_executable(fuzz_generate_replay ${CMAKE_SOURCE_DIR}/fuzz/fuzz_generate.c)
+add_executable(fuzz_generate_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_generate.c)
 target_compile_definitions(fuzz_generate_replay PRIVATE QTM_FUZZ_MAIN)
-target_include_directories(fuzz_generate_replay PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(fuzz_generate_replay PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_generate_replay PRIVATE qtmesh_static m)
-add_test(NAME fuzz_generate_replay COMMAND fuzz_generate_replay ${CMAKE_SOURCE_DIR}/fuzz/corpus_generate)
+add_test(NAME fuzz_generate_replay COMMAND fuzz_generate_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus_generate)
 set_tests_properties(fuzz_generate_replay PROPERTIES TIMEOUT 900)
+
+# Installs this build into a temporary prefix and builds small programs against it
+# (pkg-config shared and static, find_package), and a parent project that uses
+# add_subdirectory; renders the man page. It builds with the same tools as this build.
+add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh
+         ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER})
+# A sanitized library needs its users built with the same runtime.
+set(QTM_INSTALL_TEST_FLAGS "")
+if(QTM_SANITIZE)
+  set(QTM_INSTALL_TEST_FLAGS "-fsanitize=address,undefined")
+endif()
+set_tests_properties(test_install PROPERTIES TIMEOUT 900
+                     ENVIRONMENT "QTM_TEST_FLAGS=${QTM_INSTALL_TEST_FLAGS}")
