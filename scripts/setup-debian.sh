@@ -2,10 +2,11 @@
 # Installs what building and testing qtmesh needs on Debian 12, if it is missing.
 # Needed: a C compiler, cmake, make. Optional (tests skip without them): python3-meshio,
 # python3-numpy (writer checks against a real reader). Benchmarks also use qhull-bin
-# and libcgal-dev (bench/run.sh installs them itself).
+# and libcgal-dev (bench/run.sh installs them itself). tests/test_install.sh needs
+# pkgconf (pkg-config) and binutils (readelf), and renders the man page with groff-base.
 set -euo pipefail
 need=()
-for pkg in gcc make cmake libc6-dev python3 python3-numpy python3-meshio; do
+for pkg in gcc make cmake libc6-dev binutils pkgconf groff-base python3 python3-numpy python3-meshio; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then
