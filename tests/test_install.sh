@@ -183,7 +183,8 @@ for c in $cmds; do
   "$prefix/bin/qtmesh" "$c" --help >>"$tmp/help.txt" || fail "qtmesh $c --help failed"
 done
 for o in $(grep -oE -- '--[a-z][a-z-]*' <<<"$help"$'\n'"$(cat "$tmp/help.txt")" | sort -u); do
-  grep -qF -- "${o//-/\\-}" "$man1" || fail "qtmesh.1 does not document $o (listed by --help)"
+  # roff writes a - as \-; the option must not be a prefix of a longer word
+  grep -qE -- "${o//-/\\\\-}([^a-z\\]|\$)" "$man1" || fail "qtmesh.1 does not document $o (listed by --help)"
 done
 echo "ok: qtmesh.1 lists the commands and options of --help"
 echo "test_install: all ok"
