@@ -179,12 +179,12 @@ help=$("$prefix/bin/qtmesh" --help)
 cmds=$(sed -n '/^Commands:/,/^$/p' <<<"$help" | awk 'NR > 1 && NF { print $1 }')
 [ -n "$cmds" ] || fail "no commands found in qtmesh --help"
 for c in $cmds; do
-  grep -qx "\.B $c" "$man1" || fail "qtmesh.1 has no entry for the command $c"
+  grep -qx "\.B $c" "$man1" || fail "qtmesh.1 has no entry for the command $c: add it to man/qtmesh.1.in"
   "$prefix/bin/qtmesh" "$c" --help >>"$tmp/help.txt" || fail "qtmesh $c --help failed"
 done
 for o in $(grep -oE -- '--[a-z][a-z-]*' <<<"$help"$'\n'"$(cat "$tmp/help.txt")" | sort -u); do
   # roff writes a - as \-; the option must not be a prefix of a longer word
-  grep -qE -- "${o//-/\\\\-}([^a-z\\]|\$)" "$man1" || fail "qtmesh.1 does not document $o (listed by --help)"
+  grep -qE -- "${o//-/\\\\-}([^a-z\\]|\$)" "$man1" || fail "qtmesh.1 does not document $o, which --help lists: add it to man/qtmesh.1.in"
 done
 echo "ok: qtmesh.1 lists the commands and options of --help"
 echo "test_install: all ok"
