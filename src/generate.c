@@ -261,13 +261,25 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         qtm_options_init(&defaults);
         opt = &defaults;
     }
-    *out = NULL;
     if (ctx) {
         ctx->msg[0] = '\0';
         ctx->warn[0] = '\0';
     }
-    if (!in || in->dim != 2)
+    if (!out)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "generate: out is NULL");
+    *out = NULL;
+    if (!in)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "generate: input is NULL");
+    if (in->dim != 2)
         return qtm__fail(ctx, QTM_ERR_USAGE, "only 2D input is supported");
+    /* options out of range are the caller's mistake, never silently clamped */
+    if (!(opt->max_size >= 0) || isinf(opt->max_size))
+        return qtm__fail(ctx, QTM_ERR_USAGE, "max_size must be 0 (off) or a finite positive length, not %g",
+                         opt->max_size);
+    if (opt->coarsen != 0 && opt->coarsen != 1)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen must be 0 (raw) or 1 (reduced), not %d", opt->coarsen);
+    if (opt->strict != 0 && opt->strict != 1)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "strict must be 0 or 1, not %d", opt->strict);
     if (in->n == 0)
         return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
     if (in->n >= UINT32_MAX / 4)
@@ -304,7 +316,7 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
     }
     if (opt->guarantee != QTM_GUARANTEE_ASPECT && opt->guarantee != QTM_GUARANTEE_NONOBTUSE &&
         opt->guarantee != QTM_GUARANTEE_ACUTE)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not implemented yet", (int)opt->guarantee);
+        return qtm__fail(ctx, QTM_ERR_USAGE, "guarantee %d is not aspect (0), nonobtuse (1) or acute (2)", (int)opt->guarantee);
     int domain = opt->domain;
     if (domain == QTM_DOMAIN_AUTO) {
         /* Triangle's convention for a point set is its convex hull; the nonobtuse and

@@ -5,6 +5,8 @@
 
 qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out)
 {
+    if (!out)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "input_new: out is NULL");
     *out = NULL;
     if (dim != 2)
         return qtm__fail(ctx, QTM_ERR_USAGE, "dimension %d is not supported (only 2)", dim);
@@ -27,8 +29,12 @@ void qtm_input_free(qtm_input *in)
 
 qtm_status qtm_input_add_points(qtm_context *ctx, qtm_input *in, size_t n, const double *coords)
 {
+    if (!in)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "add_points: input is NULL");
     if (n == 0)
         return QTM_OK;
+    if (!coords)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "add_points: coords is NULL for %zu points", n);
     if (n > (SIZE_MAX / sizeof(double)) / (size_t)in->dim - in->n)
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu)", n);
     size_t need = in->n + n;
@@ -47,6 +53,7 @@ qtm_status qtm_input_add_points(qtm_context *ctx, qtm_input *in, size_t n, const
     return QTM_OK;
 }
 
-size_t qtm_input_num_points(const qtm_input *in) { return in->n; }
-int qtm_input_dim(const qtm_input *in) { return in->dim; }
-const double *qtm_input_points(const qtm_input *in) { return in->pts; }
+/* Getters accept NULL (0 / NULL), like every _free. */
+size_t qtm_input_num_points(const qtm_input *in) { return in ? in->n : 0; }
+int qtm_input_dim(const qtm_input *in) { return in ? in->dim : 0; }
+const double *qtm_input_points(const qtm_input *in) { return in ? in->pts : NULL; }

@@ -100,6 +100,8 @@ static void corner(acc *s, double x, double d)
 
 qtm_status qtm_mesh_quality(qtm_context *ctx, const qtm_mesh *m, qtm_quality *q)
 {
+    if (!q)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "mesh_quality: q is NULL");
     memset(q, 0, sizeof *q);
     if (!m)
         return qtm__fail(ctx, QTM_ERR_USAGE, "no mesh given");

@@ -188,11 +188,15 @@ const char *qtm_pslg_input_where(const qtm_input *in, uint32_t line, char *buf, 
 qtm_status qtm_input_add_segments(qtm_context *ctx, qtm_input *in, size_t nseg,
                                   const uint32_t *endpoints, const int32_t *markers)
 {
+    if (!in)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "add_segments: input is NULL");
     return qtm_pslg_input_add_segments(ctx, in, nseg, endpoints, markers, NULL);
 }
 
 qtm_status qtm_input_add_holes(qtm_context *ctx, qtm_input *in, size_t n, const double *xy)
 {
+    if (!in || (n && !xy))
+        return qtm__fail(ctx, QTM_ERR_USAGE, "add_holes: %s is NULL", in ? "xy" : "input");
     return qtm_pslg_input_add_holes(ctx, in, n, xy, NULL);
 }
 
@@ -200,13 +204,15 @@ qtm_status qtm_input_add_regions(qtm_context *ctx, qtm_input *in, size_t n,
                                  const double *xy, const double *attr,
                                  const double *max_area)
 {
+    if (!in || (n && !xy))
+        return qtm__fail(ctx, QTM_ERR_USAGE, "add_regions: %s is NULL", in ? "xy" : "input");
     return qtm_pslg_input_add_regions(ctx, in, n, xy, attr, max_area, NULL);
 }
 
-size_t qtm_input_num_segments(const qtm_input *in) { return in->nseg; }
-const uint32_t *qtm_input_segments(const qtm_input *in) { return in->seg; }
-const int32_t *qtm_input_segment_markers(const qtm_input *in) { return in->seg_marker; }
-size_t qtm_input_num_holes(const qtm_input *in) { return in->nhole; }
-const double *qtm_input_holes(const qtm_input *in) { return in->holes; }
-size_t qtm_input_num_regions(const qtm_input *in) { return in->nregion; }
-const double *qtm_input_regions(const qtm_input *in) { return in->regions; }
+size_t qtm_input_num_segments(const qtm_input *in) { return !in ? 0 : in->nseg; }
+const uint32_t *qtm_input_segments(const qtm_input *in) { return !in ? NULL : in->seg; }
+const int32_t *qtm_input_segment_markers(const qtm_input *in) { return !in ? NULL : in->seg_marker; }
+size_t qtm_input_num_holes(const qtm_input *in) { return !in ? 0 : in->nhole; }
+const double *qtm_input_holes(const qtm_input *in) { return !in ? NULL : in->holes; }
+size_t qtm_input_num_regions(const qtm_input *in) { return !in ? 0 : in->nregion; }
+const double *qtm_input_regions(const qtm_input *in) { return !in ? NULL : in->regions; }
