@@ -650,7 +650,7 @@ qtm_status qtm_check_mesh_pslg(qtm_context *ctx, const qtm_mesh *m, const double
             uint32_t h = c.chain[i], t = h / 3;
             const uint32_t *e = m->elems + 3 * (size_t)t;
             const double *a = P(&c, e[0]), *b = P(&c, e[1]), *d = P(&c, e[2]);
-            ray_query rq = {&c, {(a[0] + b[0] + d[0]) / 3.0, (a[1] + b[1] + d[1]) / 3.0}, 0};
+            ray_query rq = {&c, {a[0] / 3.0 + b[0] / 3.0 + d[0] / 3.0, a[1] / 3.0 + b[1] / 3.0 + d[1] / 3.0}, 0};
             int o = qtm_check_orient2d(a, b, d);
             if (o == 0)
                 continue;
