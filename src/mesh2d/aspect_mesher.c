@@ -76,6 +76,8 @@ static qtm_status build_patterns(mesher *s)
  * instead: the shifted construction with cell side h lies within 4h of its point in
  * each axis, the coarse one with cell side h within 1.5h, and a region within nn/2 of
  * its point keeps the regions of two points disjoint (docs/theorem2.md). */
+#define ASPECT_MIN_BOX_ULPS_LOG2 2 /* boxes of 4 ulps: half boxes of 2 */
+
 static double separation2(const mesher *s)
 {
     return s->nonobtuse ? 64.0 : 8.0; /* Theorem 2: nn_max > 8h */
@@ -500,6 +502,12 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
         return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);
     if (qtm_root_init_2d(ctx, &s.root, n, pts) != QTM_OK)
         return QTM_ERR_INPUT;
+    /* Theorem 1's vertices are box corners, corners of the level below (hanging
+     * vertices, pattern centres) and the input points themselves: all exact while the
+     * half box is at least an ulp, so its boxes may go down to 2^ASPECT_MIN_BOX_ULPS_LOG2
+     * ulps (docs/theorem1.md, "precision"). Theorem 2 keeps the default margin. */
+    if (!s.nonobtuse)
+        qtm_root_set_min_box(&s.root, ASPECT_MIN_BOX_ULPS_LOG2, qtm_key_max_level(2));
     qtm_status st = build_patterns(&s);
     if (st == QTM_OK)
         st = refine(&s);

@@ -41,14 +41,21 @@ int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_l
         r->origin[a] = floor((c - r->side / 2.0) / q) * q;
         M = fmax(M, fmax(fabs(r->origin[a]), fabs(r->origin[a] + r->side)));
     }
-    /* Deepest level whose boxes are at least 2^12 ulps of the largest coordinate wide. */
-    /* ... and never below 2^-1000, so box sides and their squares stay normal numbers. */
-    double ulp = ldexp(1.0, ilogb(M) - 52), floor_side = fmax(ldexp(ulp, 12), ldexp(1.0, -1000));
+    r->max_coord = M;
+    qtm_root_set_min_box(r, QTM_ROOT_MIN_BOX_ULPS_LOG2, key_max_level);
+    return 0;
+}
+
+void qtm_root_set_min_box(qtm_root *r, int ulps_log2, int key_max_level)
+{
+    /* Deepest level whose boxes are at least 2^ulps_log2 ulps of the largest coordinate
+     * wide, and never below 2^-1000, so box sides and their squares stay normal. */
+    double ulp = ldexp(1.0, ilogb(r->max_coord) - 52);
+    double floor_side = fmax(ldexp(ulp, ulps_log2), ldexp(1.0, -1000));
     int finest = 0;
     while (finest < key_max_level - 1 && ldexp(r->side, -(finest + 1)) >= floor_side)
         finest++;
     r->finest = finest;
-    return 0;
 }
 
 double qtm_root_box_side(const qtm_root *r, int level)

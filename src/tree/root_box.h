@@ -20,11 +20,21 @@ typedef struct qtm_root {
     double origin[3];
     double side;        /* a power of two */
     int finest;         /* deepest usable level */
+    double max_coord;   /* largest |coordinate| of the root box: the ulp scale */
 } qtm_root;
+
+/* The default smallest box: 2^12 ulps of the root box's largest coordinate, a margin
+ * for constructions that place points at fractions of a box (acute tiles, segment
+ * crossings). A construction whose vertices are all box corners, their midpoints and
+ * input points (Theorem 1) may go down to a few ulps (qtm_root_set_min_box). */
+#define QTM_ROOT_MIN_BOX_ULPS_LOG2 12
 
 /* Returns 0; -1 if the points have zero extent or are not finite; -2 if the root box
  * (8 to 16 times the bounding square) would overflow. */
 int qtm_root_init(qtm_root *r, int d, size_t n, const double *pts, int key_max_level);
+/* Sets finest to the deepest level whose boxes are at least 2^ulps_log2 ulps wide
+ * (and below key_max_level). */
+void qtm_root_set_min_box(qtm_root *r, int ulps_log2, int key_max_level);
 /* The 2D meshers' call: qtm_root_init at the 2D key depth, its failures turned into
  * QTM_ERR_INPUT with the message users see. */
 qtm_status qtm_root_init_2d(qtm_context *ctx, qtm_root *r, size_t n, const double *pts);
