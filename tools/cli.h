@@ -24,21 +24,52 @@ typedef struct cli_opt {
 typedef struct cli_args {
     int npos;
     const char *pos[8];
-    /* parsed options, in order */
+    /* parsed options, in order; each at most once */
     int nopt;
     int ids[64];
     const char *vals[64];
 } cli_args;
 
+/* The running command, for its messages: "qtmesh NAME: ..." on stderr and, when json
+ * (--json was given), the error also as {"ok": false, ...} on stdout. */
+typedef struct cli_cmd {
+    const char *name;
+    int json;
+} cli_cmd;
+
+/* Prints "qtmesh CMD: message" (printf format) to stderr and, with c->json,
+ * {"ok": false, "command": CMD, "error": message, "exit": code} to stdout; returns
+ * code. */
+int cli_fail(const cli_cmd *c, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* cli_fail(c, EXIT_USAGE, ...) followed by "Try 'qtmesh CMD --help'." on stderr. */
+int cli_usage(const cli_cmd *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* Parses argv[0..argc) against opts (NULL-terminated by name). "--opt=value" and
- * "--opt value" both work; "--" ends options. On error prints
- * "qtmesh CMD: message" plus a hint to stderr and returns -1. */
-int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_args *out);
+ * "--opt value" both work; "--" ends options. Sets c->json when opts has "json" and
+ * it is given (before parsing, so that parse errors are JSON too). An option given
+ * twice is an error. On error prints the message (with a did-you-mean suggestion for
+ * an unknown option, or what Triangle's switches correspond to) and returns -1. */
+int cli_parse(cli_cmd *c, int argc, char **argv, const cli_opt *opts, cli_args *out);
+
+/* Suggestions for the unknown word[0..n): the names (NULL-terminated) it abbreviates,
+ * else the closest ones by edit distance (at most 1 for short words, 2 otherwise).
+ * Writes "; did you mean DASHname?" (or "... a or b?") to buf, "" when none is
+ * close; returns the number of names suggested. */
+size_t cli_suggest(const char *word, size_t n, const char *const *names, const char *dash,
+                   char *buf, size_t bufn);
+/* When tok reads as Triangle's switches ("-pq30a0.1", "-Y"), writes what each one
+ * corresponds to in qtmesh to buf (several lines, no trailing newline) and returns
+ * 1; else returns 0. */
+int cli_triangle_switches(const char *tok, char *buf, size_t bufn);
 
 /* Whole-token numbers (any strtod syntax). Print a usage error and return -1 on
  * failure. */
-int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out);
-int cli_count(const char *cmd, const char *opt, const char *s, size_t *out);
+int cli_number(const cli_cmd *c, const char *opt, const char *s, double lo, double hi, double *out);
+int cli_count(const cli_cmd *c, const char *opt, const char *s, size_t *out);
+
+/* Parses a --svg-view value ("mesh" or "input") into *view (QTM_SVG_VIEW_*). */
+int cli_svg_view(const cli_cmd *c, const char *s, int *view);
 
 /* Reads an input file (.node or .poly). Returns a library status. */
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);
@@ -77,6 +108,11 @@ typedef struct cli_progress {
 } cli_progress;
 void cli_progress_install(qtm_context *ctx, cli_progress *ps, int display);
 int cli_interrupted(void);
+
+/* qtmesh check --svg: writes the angle and aspect-ratio histograms of r (a report on
+ * m) as an SVG picture to path (atomically). Returns an exit code (errors printed). */
+int cli_write_histogram(const cli_cmd *c, const char *path, const qtm_mesh *m,
+                        const qtm_check_report *r, const char *mesh_name);
 
 int cli_mesh(int argc, char **argv);
 int cli_check(int argc, char **argv);

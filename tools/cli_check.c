@@ -1,21 +1,23 @@
 /* qtmesh check MESH [--input IN] [--json] [--require aspect4|polygon|nonobtuse|acute]
- * qtmesh convert MESH OUTPUT */
+ *              [--svg HISTOGRAM.svg]
+ * qtmesh convert MESH OUTPUT [--svg-view mesh|input] */
 #include "cli.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
 #include <string.h>
 
-enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP };
+enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP, C_SVG, C_SVGVIEW };
 
 static const cli_opt check_opts[] = {{"input", 0, 1, C_INPUT},
                                      {"json", 0, 0, C_JSON},
                                      {"require", 0, 1, C_REQ},
+                                     {"svg", 0, 1, C_SVG},
                                      {"help", 'h', 0, C_HELP},
                                      {NULL, 0, 0, 0}};
 
 static void check_help(FILE *f)
 {
-    fputs("Usage: qtmesh check MESH [--input INPUT] [--json] [--require KIND]\n"
+    fputs("Usage: qtmesh check MESH [--input INPUT] [--json] [--require KIND] [--svg FILE]\n"
           "Checks a triangle mesh (.ele/.node pair or .msh): orientation, degenerate and\n"
           "inverted triangles, edges in more than two triangles, hanging vertices,\n"
           "overlaps, duplicate and unused vertices, and prints its quality (angles,\n"
@@ -29,6 +31,8 @@ static void check_help(FILE *f)
           "                  input angles are all >= 18.43), nonobtuse (angles <= 90),\n"
           "                  acute (angles in [36.87, 80] and aspect <= 5/3)\n"
           "  --json          print the report as JSON\n"
+          "  --svg FILE      also draw the quality as bar charts (.svg): the angle\n"
+          "                  histogram and the aspect ratios, every bar labelled\n"
           "  -h, --help      this help\n"
           "Exit status: 0 valid (and meets --require), 1 invalid or unreadable, 2 usage\n"
           "error, 3 out of memory.\n",
@@ -39,10 +43,11 @@ static void check_help(FILE *f)
 static int check_or_stats(int argc, char **argv, int stats_only)
 {
     const char *cmd = stats_only ? "stats" : "check";
+    cli_cmd c = {cmd, 0};
     cli_args a;
-    if (cli_parse(cmd, argc, argv, check_opts, &a))
+    if (cli_parse(&c, argc, argv, check_opts, &a))
         return EXIT_USAGE;
-    const char *input = NULL, *require = NULL;
+    const char *input = NULL, *require = NULL, *svg = NULL;
     int json = 0;
     for (int i = 0; i < a.nopt; i++) {
         switch (a.ids[i]) {
@@ -54,37 +59,30 @@ static int check_or_stats(int argc, char **argv, int stats_only)
             return EXIT_OK;
         case C_INPUT: input = a.vals[i]; break;
         case C_JSON: json = 1; break;
+        case C_SVG: svg = a.vals[i]; break;
         case C_REQ:
             require = a.vals[i];
             if (strcmp(require, "aspect4") && strcmp(require, "nonobtuse") &&
-                strcmp(require, "acute") && strcmp(require, "polygon")) {
-                fprintf(stderr, "qtmesh %s: --require must be aspect4, polygon, nonobtuse or acute, "
-                                "got '%s'\n", cmd, require);
-                return EXIT_USAGE;
-            }
+                strcmp(require, "acute") && strcmp(require, "polygon"))
+                return cli_fail(&c, EXIT_USAGE, "--require must be aspect4, polygon, nonobtuse or "
+                                "acute, got '%s'", require);
             break;
         }
     }
-    if (a.npos != 1) {
-        fprintf(stderr, "qtmesh %s: %s\nTry 'qtmesh %s --help'.\n", cmd,
-                a.npos == 0 ? "missing MESH file" : "more than one MESH file given", cmd);
-        return EXIT_USAGE;
-    }
+    if (a.npos != 1)
+        return cli_usage(&c, "%s", a.npos == 0 ? "missing MESH file" : "more than one MESH file given");
     const char *path = a.pos[0];
     if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
-          qtm_io_has_ext(path, ".msh"))) {
-        fprintf(stderr, "qtmesh %s: %s: unknown mesh format (expected .ele, .node or .msh)\n",
-                cmd, path);
-        return EXIT_USAGE;
-    }
-    if (input && !cli_is_input_ext(input)) {
-        fprintf(stderr, "qtmesh %s: %s: unknown input format (expected .node or .poly)\n", cmd,
-                input);
-        return EXIT_USAGE;
-    }
+          qtm_io_has_ext(path, ".msh")))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown mesh format (expected .ele, .node or .msh)",
+                        path);
+    if (input && !cli_is_input_ext(input))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown input format (expected .node or .poly)", input);
+    if (svg && !qtm_io_has_ext(svg, ".svg"))
+        return cli_fail(&c, EXIT_USAGE, "--svg %s: the picture is an .svg file", svg);
     qtm_context *ctx = qtm_context_new();
     if (!ctx)
-        return EXIT_LIMIT;
+        return cli_fail(&c, EXIT_LIMIT, "out of memory");
     qtm_mesh *m = NULL;
     qtm_input *in = NULL;
     int rc;
@@ -92,17 +90,20 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     if (st == QTM_OK && input)
         st = cli_read_input(ctx, input, &in);
     if (st) {
-        fprintf(stderr, "qtmesh %s: %s\n", cmd, qtm_context_message(ctx));
-        rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
+        rc = cli_fail(&c, st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD, "%s",
+                      qtm_context_message(ctx));
         goto done;
     }
     qtm_check_report rep;
     st = cli_check_against(ctx, m, in, &rep);
     if (st) {
-        fprintf(stderr, "qtmesh %s: %s: %s\n", cmd, path, qtm_context_message(ctx));
-        rc = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD;
+        rc = cli_fail(&c, st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD,
+                      "%s: %s", path, qtm_context_message(ctx));
         goto done;
     }
+    /* the picture first: when it cannot be written, the error is the only output */
+    if (svg && (rc = cli_write_histogram(&c, svg, m, &rep, path)) != EXIT_OK)
+        goto done;
     cli_print_report(stdout, &rep, require, json, path, NULL);
     rc = stats_only || cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
 done:
@@ -115,45 +116,52 @@ done:
 int cli_check(int argc, char **argv) { return check_or_stats(argc, argv, 0); }
 int cli_stats(int argc, char **argv) { return check_or_stats(argc, argv, 1); }
 
-static const cli_opt convert_opts[] = {{"help", 'h', 0, C_HELP}, {NULL, 0, 0, 0}};
+static const cli_opt convert_opts[] = {
+    {"help", 'h', 0, C_HELP}, {"svg-view", 0, 1, C_SVGVIEW}, {NULL, 0, 0, 0}};
 
 int cli_convert(int argc, char **argv)
 {
+    cli_cmd c = {"convert", 0};
     cli_args a;
-    if (cli_parse("convert", argc, argv, convert_opts, &a))
+    if (cli_parse(&c, argc, argv, convert_opts, &a))
         return EXIT_USAGE;
-    if (a.nopt) {
-        fputs("Usage: qtmesh convert MESH OUTPUT\n"
-              "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
-              "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg).\n",
-              stdout);
-        return EXIT_OK;
+    int view = QTM_SVG_VIEW_MESH;
+    for (int i = 0; i < a.nopt; i++) {
+        if (a.ids[i] == C_HELP) {
+            fputs("Usage: qtmesh convert MESH OUTPUT [--svg-view VIEW]\n"
+                  "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
+                  "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg).\n"
+                  "\n"
+                  "Options:\n"
+                  "  --svg-view VIEW  what an .svg shows: mesh (the default: the whole mesh) or\n"
+                  "                   input (the input points of a .node/.ele pair, 5% margin)\n"
+                  "  -h, --help       this help\n",
+                  stdout);
+            return EXIT_OK;
+        }
+        if (a.ids[i] == C_SVGVIEW && cli_svg_view(&c, a.vals[i], &view))
+            return EXIT_USAGE;
     }
-    if (a.npos != 2) {
-        fprintf(stderr, "qtmesh convert: expected MESH and OUTPUT\nTry 'qtmesh convert --help'.\n");
-        return EXIT_USAGE;
-    }
-    if (!cli_is_output_ext(a.pos[1])) {
-        fprintf(stderr, "qtmesh convert: %s: unknown output format (use .node, .ele, .msh, "
-                        ".vtu, .vtk, .mesh, .off or .svg)\n", a.pos[1]);
-        return EXIT_USAGE;
-    }
+    if (a.npos != 2)
+        return cli_usage(&c, "expected MESH and OUTPUT");
+    if (!cli_is_output_ext(a.pos[1]))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .msh, "
+                        ".vtu, .vtk, .mesh, .off or .svg)", a.pos[1]);
     qtm_context *ctx = qtm_context_new();
     if (!ctx)
-        return EXIT_LIMIT;
+        return cli_fail(&c, EXIT_LIMIT, "out of memory");
     qtm_mesh *m = NULL;
     cli_progress ps;
     cli_progress_install(ctx, &ps, 0);
     qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
     if (st == QTM_OK)
-        st = qtm_io_write_mesh(ctx, m, a.pos[1]);
+        st = qtm_io_has_ext(a.pos[1], ".svg") ? qtm_io_write_svg_view(ctx, m, a.pos[1], view)
+                                              : qtm_io_write_mesh(ctx, m, a.pos[1]);
     int rc = cli_exit_code(st);
-    if (cli_interrupted()) {
-        fprintf(stderr, "qtmesh convert: interrupted (no output written)\n");
-        rc = 128 + cli_interrupted();
-    } else if (st) {
-        fprintf(stderr, "qtmesh convert: %s\n", qtm_context_message(ctx));
-    }
+    if (cli_interrupted())
+        rc = cli_fail(&c, 128 + cli_interrupted(), "interrupted (no output written)");
+    else if (st)
+        cli_fail(&c, rc, "%s", qtm_context_message(ctx));
     qtm_mesh_free(m);
     qtm_context_free(ctx);
     return rc;

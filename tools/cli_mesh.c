@@ -10,14 +10,14 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
-    {NULL, 0, 0, 0}};
+    {"svg-view", 0, 1, O_SVGVIEW},  {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
 {
@@ -53,6 +53,9 @@ static void mesh_help(FILE *f)
           "  --coarsen              the size reduction (the default; accepted for old scripts):\n"
           "                         Steiner vertices removed while every bound still holds\n"
           "                         (aspect and nonobtuse; acute meshes are always raw)\n"
+          "  --svg-view VIEW        what an .svg output shows: mesh (the default: the whole\n"
+          "                         mesh) or input (the input points with a 5% margin; the\n"
+          "                         triangles around them are cut off at the edge)\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
           "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
@@ -97,11 +100,12 @@ static double now(void)
 
 int cli_mesh(int argc, char **argv)
 {
+    cli_cmd c = {"mesh", 0};
     cli_args a;
-    if (cli_parse("mesh", argc, argv, mesh_opts, &a))
+    if (cli_parse(&c, argc, argv, mesh_opts, &a))
         return EXIT_USAGE;
     const char *out = NULL;
-    int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0;
+    int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0, svg_view = QTM_SVG_VIEW_MESH;
     qtm_options opt;
     qtm_options_init(&opt);
     for (int i = 0; i < a.nopt; i++) {
@@ -122,11 +126,9 @@ int cli_mesh(int argc, char **argv)
                 opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
             else if (strcmp(v, "acute") == 0)
                 opt.guarantee = QTM_GUARANTEE_ACUTE;
-            else {
-                fprintf(stderr, "qtmesh mesh: --guarantee must be aspect, nonobtuse or acute, "
-                                "got '%s'\n", v);
-                return EXIT_USAGE;
-            }
+            else
+                return cli_fail(&c, EXIT_USAGE, "--guarantee must be aspect, nonobtuse or acute, "
+                                "got '%s'", v);
             break;
         case O_DOMAIN:
             if (strcmp(v, "root") == 0)
@@ -137,75 +139,59 @@ int cli_mesh(int argc, char **argv)
                 opt.domain = QTM_DOMAIN_HULL;
             else if (strcmp(v, "auto") == 0)
                 opt.domain = QTM_DOMAIN_AUTO;
-            else {
-                fprintf(stderr, "qtmesh mesh: --domain must be hull, box, root or auto, got '%s'\n", v);
+            else
+                return cli_fail(&c, EXIT_USAGE, "--domain must be hull, box, root or auto, got '%s'", v);
+            break;
+        case O_SVGVIEW:
+            if (cli_svg_view(&c, v, &svg_view))
                 return EXIT_USAGE;
-            }
             break;
         case O_MAXV:
-            if (cli_count("mesh", "--max-vertices", v, &opt.max_vertices))
+            if (cli_count(&c, "--max-vertices", v, &opt.max_vertices))
                 return EXIT_USAGE;
             break;
         case O_MAXS: {
             double h;
-            if (cli_number("mesh", "--max-size", v, 0.0, 1.7976931348623157e308, &h))
+            if (cli_number(&c, "--max-size", v, 0.0, 1.7976931348623157e308, &h))
                 return EXIT_USAGE;
             opt.max_size = h;
             break;
         }
         }
     }
-    if (coarsen_flag && raw_flag) {
-        fprintf(stderr, "qtmesh mesh: --raw and --coarsen contradict each other (the reduction is "
-                        "the default; --raw turns it off)\n");
-        return EXIT_USAGE;
-    }
-    if (coarsen_flag && opt.guarantee == QTM_GUARANTEE_ACUTE) {
-        fprintf(stderr, "qtmesh mesh: --coarsen: the acute guarantee has no size reduction yet (its "
-                        "mesh is the raw Theorem 4 construction); drop --coarsen\n");
-        return EXIT_USAGE;
-    }
+    if (coarsen_flag && raw_flag)
+        return cli_fail(&c, EXIT_USAGE, "--raw and --coarsen contradict each other (the reduction "
+                        "is the default; --raw turns it off)");
+    if (coarsen_flag && opt.guarantee == QTM_GUARANTEE_ACUTE)
+        return cli_fail(&c, EXIT_USAGE, "--coarsen: the acute guarantee has no size reduction yet "
+                        "(its mesh is the raw Theorem 4 construction); drop --coarsen");
     if (raw_flag)
         opt.coarsen = 0;
-    if (a.npos != 1) {
-        fprintf(stderr, "qtmesh mesh: %s\nTry 'qtmesh mesh --help'.\n",
-                a.npos == 0 ? "missing INPUT file" : "more than one INPUT file given");
-        return EXIT_USAGE;
-    }
+    if (a.npos != 1)
+        return cli_usage(&c, "%s", a.npos == 0 ? "missing INPUT file" : "more than one INPUT file given");
     const char *in_path = a.pos[0];
-    if (!out) {
-        fprintf(stderr, "qtmesh mesh: missing -o OUTPUT\nTry 'qtmesh mesh --help'.\n");
-        return EXIT_USAGE;
-    }
-    if (!cli_is_input_ext(in_path)) {
-        fprintf(stderr, "qtmesh mesh: %s: unknown input format (expected .node or .poly)\n",
-                in_path);
-        return EXIT_USAGE;
-    }
-    if (!cli_is_output_ext(out)) {
-        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .msh, .vtu, "
-                        ".vtk, .mesh, .off or .svg)\n", out);
-        return EXIT_USAGE;
-    }
+    if (!out)
+        return cli_usage(&c, "missing -o OUTPUT");
+    if (!cli_is_input_ext(in_path))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown input format (expected .node or .poly)",
+                        in_path);
+    if (!cli_is_output_ext(out))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .msh, .vtu, "
+                        ".vtk, .mesh, .off or .svg)", out);
 
-    if (output_hits_input(out, in_path)) {
-        fprintf(stderr, "qtmesh mesh: writing %s would replace the input %s; choose another "
-                        "output name\n", out, in_path);
-        return EXIT_USAGE;
-    }
+    if (output_hits_input(out, in_path))
+        return cli_fail(&c, EXIT_USAGE, "writing %s would replace the input %s; choose another "
+                        "output name", out, in_path);
     qtm_context *ctx = qtm_context_new();
-    if (!ctx) {
-        fprintf(stderr, "qtmesh mesh: out of memory\n");
-        return EXIT_LIMIT;
-    }
+    if (!ctx)
+        return cli_fail(&c, EXIT_LIMIT, "out of memory");
     int rc = EXIT_OK;
     qtm_input *in = NULL;
     qtm_mesh *m = NULL;
     double t0 = now();
     qtm_status st = cli_read_input(ctx, in_path, &in);
     if (st) {
-        fprintf(stderr, "qtmesh mesh: %s\n", qtm_context_message(ctx));
-        rc = cli_exit_code(st);
+        rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
         goto done;
     }
     cli_progress ps;
@@ -216,13 +202,11 @@ int cli_mesh(int argc, char **argv)
         fputs("\r\033[K", stderr);
     double t2 = now();
     if (cli_interrupted()) {
-        fprintf(stderr, "qtmesh mesh: interrupted\n");
-        rc = 128 + cli_interrupted();
+        rc = cli_fail(&c, 128 + cli_interrupted(), "interrupted");
         goto done;
     }
     if (st) {
-        fprintf(stderr, "qtmesh mesh: %s: %s\n", in_path, qtm_context_message(ctx));
-        rc = cli_exit_code(st);
+        rc = cli_fail(&c, cli_exit_code(st), "%s: %s", in_path, qtm_context_message(ctx));
         goto done;
     }
     const char *warn = qtm_context_warnings(ctx);
@@ -240,8 +224,7 @@ int cli_mesh(int argc, char **argv)
         qtm_check_report rep;
         st = cli_check_against(ctx, m, in, &rep);
         if (st) {
-            fprintf(stderr, "qtmesh mesh: checking the mesh: %s\n", qtm_context_message(ctx));
-            rc = cli_exit_code(st);
+            rc = cli_fail(&c, cli_exit_code(st), "checking the mesh: %s", qtm_context_message(ctx));
             goto done;
         }
         cli_print_report(stdout, &rep, NULL, json, out, &info);
@@ -253,17 +236,16 @@ int cli_mesh(int argc, char **argv)
         }
     }
     double t3 = now();
-    st = qtm_io_write_mesh(ctx, m, out);
+    st = qtm_io_has_ext(out, ".svg") ? qtm_io_write_svg_view(ctx, m, out, svg_view)
+                                     : qtm_io_write_mesh(ctx, m, out);
     if (ps.shown)
         fputs("\r\033[K", stderr);
     if (cli_interrupted()) {
-        fprintf(stderr, "qtmesh mesh: interrupted (no output written)\n");
-        rc = 128 + cli_interrupted();
+        rc = cli_fail(&c, 128 + cli_interrupted(), "interrupted (no output written)");
         goto done;
     }
     if (st) {
-        fprintf(stderr, "qtmesh mesh: %s\n", qtm_context_message(ctx));
-        rc = cli_exit_code(st);
+        rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
         goto done;
     }
     double t4 = now();

@@ -1,11 +1,13 @@
 /* Option parsing, number parsing and input dispatch for the qtmesh tool. */
 #include "cli.h"
 #include "io/mesh_reader.h"
+#include "io/mesh_writer.h"
 #include "io/node_reader.h"
 #include "io/poly_reader.h"
 #include <errno.h>
-#include <signal.h>
 #include <math.h>
+#include <signal.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,22 +21,119 @@ int cli_exit_code(qtm_status st)
     }
 }
 
-static int usage_error(const char *cmd, const char *what, const char *arg)
+static void vfail(const cli_cmd *c, int code, int hint, const char *fmt, va_list ap)
 {
-    fprintf(stderr, "qtmesh %s: %s%s%s%s\nTry 'qtmesh %s --help'.\n", cmd, what, arg ? " '" : "",
-            arg ? arg : "", arg ? "'" : "", cmd);
-    return -1;
+    char msg[4096];
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    fprintf(stderr, "qtmesh %s: %s\n", c->name, msg);
+    if (hint)
+        fprintf(stderr, "Try 'qtmesh %s --help'.\n", c->name);
+    if (c->json) {
+        fputs("{\"ok\": false, \"command\": ", stdout);
+        cli_json_string(stdout, c->name);
+        fputs(", \"error\": ", stdout);
+        cli_json_string(stdout, msg);
+        printf(", \"exit\": %d}\n", code);
+        fflush(stdout);
+    }
 }
 
-int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_args *out)
+int cli_fail(const cli_cmd *c, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vfail(c, code, 0, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+int cli_usage(const cli_cmd *c, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vfail(c, EXIT_USAGE, 1, fmt, ap);
+    va_end(ap);
+    return EXIT_USAGE;
+}
+
+/* The option a long name (name[0..n)) or a short letter names, or NULL. */
+static const cli_opt *find_long(const cli_opt *opts, const char *name, size_t n)
+{
+    for (const cli_opt *p = opts; p->name; p++)
+        if (strlen(p->name) == n && strncmp(p->name, name, n) == 0)
+            return p;
+    return NULL;
+}
+
+static const cli_opt *find_short(const cli_opt *opts, char c)
+{
+    for (const cli_opt *p = opts; p->name; p++)
+        if (p->short_name && p->short_name == c)
+            return p;
+    return NULL;
+}
+
+/* "unknown option 'TOK'" with a did-you-mean for word[0..n) (a long name typed with
+ * one or two dashes), or what Triangle's switches are in qtmesh. */
+static int unknown_option(const cli_cmd *c, const char *tok, const char *word, size_t n,
+                          const cli_opt *opts)
+{
+    const char *names[40];
+    size_t k = 0;
+    for (const cli_opt *p = opts; p->name && k + 1 < sizeof names / sizeof names[0]; p++)
+        names[k++] = p->name;
+    names[k] = NULL;
+    char hint[256], tri[4096];
+    int one_dash = tok[1] != '-';
+    /* "-quiet": a long option with one dash (checked before Triangle's letters,
+     * which would otherwise claim it) */
+    if (one_dash && n >= 3 && find_long(opts, word, n))
+        return cli_usage(c, "unknown option '%s'; did you mean --%.*s?", tok, (int)n, word);
+    if (one_dash && cli_triangle_switches(tok, tri, sizeof tri))
+        return cli_usage(c, "%s", tri);
+    if (one_dash && n < 3)
+        return cli_usage(c, "unknown option '%s' (options are long, like --help)", tok);
+    cli_suggest(word, n, names, "--", hint, sizeof hint);
+    return cli_usage(c, "unknown option '%s'%s", tok, hint);
+}
+
+/* Sets c->json when "--json" is one of the options (values of other options and
+ * everything after "--" do not count). */
+static void scan_json(cli_cmd *c, int argc, char **argv, const cli_opt *opts)
+{
+    const cli_opt *json = find_long(opts, "json", 4);
+    for (int i = 0; json && i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--") == 0)
+            return;
+        if (strcmp(a, "--json") == 0) {
+            c->json = 1;
+            return;
+        }
+        const cli_opt *o = NULL;
+        if (a[0] == '-' && a[1] == '-' && !strchr(a, '='))
+            o = find_long(opts, a + 2, strlen(a + 2));
+        else if (a[0] == '-' && a[1] && a[2] == '\0')
+            o = find_short(opts, a[1]);
+        if (o && o->has_arg)
+            i++;
+    }
+}
+
+int cli_parse(cli_cmd *c, int argc, char **argv, const cli_opt *opts, cli_args *out)
 {
     memset(out, 0, sizeof *out);
+    scan_json(c, argc, argv, opts);
+    const char *spelled[64]; /* how each parsed option was written, for "given twice" */
+    size_t spelled_len[64];
     int only_pos = 0;
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
         if (only_pos || a[0] != '-' || a[1] == '\0') {
-            if (out->npos == (int)(sizeof out->pos / sizeof out->pos[0]))
-                return usage_error(cmd, "too many arguments, starting at", a);
+            if (out->npos == (int)(sizeof out->pos / sizeof out->pos[0])) {
+                cli_usage(c, "too many arguments, starting at '%s'", a);
+                return -1;
+            }
             out->pos[out->npos++] = a;
             continue;
         }
@@ -44,38 +143,57 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_a
         }
         const cli_opt *o = NULL;
         const char *val = NULL;
+        size_t len; /* of the option itself in a, without "=value" / the glued value */
         if (a[1] == '-') {
             const char *name = a + 2, *eq = strchr(name, '=');
             size_t n = eq ? (size_t)(eq - name) : strlen(name);
-            for (const cli_opt *p = opts; p->name; p++)
-                if (strlen(p->name) == n && strncmp(p->name, name, n) == 0)
-                    o = p;
-            if (!o)
-                return usage_error(cmd, "unknown option", a);
+            o = find_long(opts, name, n);
+            if (!o) {
+                unknown_option(c, a, name, n, opts);
+                return -1;
+            }
             if (eq) {
-                if (!o->has_arg)
-                    return usage_error(cmd, "this option takes no value:", a);
+                if (!o->has_arg) {
+                    cli_usage(c, "this option takes no value: '%s'", a);
+                    return -1;
+                }
                 val = eq + 1;
             }
+            len = n + 2;
         } else {
-            for (const cli_opt *p = opts; p->name; p++)
-                if (p->short_name && p->short_name == a[1])
-                    o = p;
-            if (!o)
-                return usage_error(cmd, "unknown option (options are long, like --help)", a);
-            if (a[2] != '\0') {
-                if (!o->has_arg)
-                    return usage_error(cmd, "unknown option", a);
-                val = a + 2;
+            o = find_short(opts, a[1]);
+            if (!o || (a[2] != '\0' && !o->has_arg)) {
+                unknown_option(c, a, a + 1, strlen(a + 1), opts);
+                return -1;
             }
+            if (a[2] != '\0')
+                val = a + 2;
+            len = 2;
         }
         if (o->has_arg && !val) {
-            if (i + 1 >= argc)
-                return usage_error(cmd, "missing value for option", a);
+            if (i + 1 >= argc) {
+                cli_usage(c, "missing value for option '%s'", a);
+                return -1;
+            }
             val = argv[++i];
         }
-        if (out->nopt == (int)(sizeof out->ids / sizeof out->ids[0]))
-            return usage_error(cmd, "too many options", NULL);
+        /* the same option twice: which one was meant is a guess, so refuse it */
+        for (int j = 0; j < out->nopt; j++) {
+            if (out->ids[j] != o->id)
+                continue;
+            if (spelled_len[j] == len && strncmp(spelled[j], a, len) == 0)
+                cli_usage(c, "option %.*s given twice", (int)len, a);
+            else
+                cli_usage(c, "option %.*s given twice (first as %.*s)", (int)len, a,
+                          (int)spelled_len[j], spelled[j]);
+            return -1;
+        }
+        if (out->nopt == (int)(sizeof out->ids / sizeof out->ids[0])) {
+            cli_usage(c, "too many options");
+            return -1;
+        }
+        spelled[out->nopt] = a;
+        spelled_len[out->nopt] = len;
         out->ids[out->nopt] = o->id;
         out->vals[out->nopt] = val;
         out->nopt++;
@@ -83,33 +201,46 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, cli_a
     return 0;
 }
 
-int cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi, double *out)
+int cli_number(const cli_cmd *c, const char *opt, const char *s, double lo, double hi, double *out)
 {
     char *end;
     errno = 0;
     double v = strtod(s, &end);
     if (end == s || *end != '\0' || !isfinite(v)) {
-        fprintf(stderr, "qtmesh %s: %s needs a finite number, got '%s'\n", cmd, opt, s);
+        cli_fail(c, EXIT_USAGE, "%s needs a finite number, got '%s'", opt, s);
         return -1;
     }
     if (v < lo || v > hi) {
-        fprintf(stderr, "qtmesh %s: %s must be in [%g, %g], got '%s'\n", cmd, opt, lo, hi, s);
+        cli_fail(c, EXIT_USAGE, "%s must be in [%g, %g], got '%s'", opt, lo, hi, s);
         return -1;
     }
     *out = v;
     return 0;
 }
 
-int cli_count(const char *cmd, const char *opt, const char *s, size_t *out)
+int cli_count(const cli_cmd *c, const char *opt, const char *s, size_t *out)
 {
     double v;
-    if (cli_number(cmd, opt, s, 0, 9007199254740992.0, &v))
+    if (cli_number(c, opt, s, 0, 9007199254740992.0, &v))
         return -1;
     if (v != floor(v)) {
-        fprintf(stderr, "qtmesh %s: %s needs a whole number, got '%s'\n", cmd, opt, s);
+        cli_fail(c, EXIT_USAGE, "%s needs a whole number, got '%s'", opt, s);
         return -1;
     }
     *out = (size_t)v;
+    return 0;
+}
+
+int cli_svg_view(const cli_cmd *c, const char *s, int *view)
+{
+    if (strcmp(s, "mesh") == 0)
+        *view = QTM_SVG_VIEW_MESH;
+    else if (strcmp(s, "input") == 0)
+        *view = QTM_SVG_VIEW_INPUT;
+    else {
+        cli_fail(c, EXIT_USAGE, "--svg-view must be mesh or input, got '%s'", s);
+        return -1;
+    }
     return 0;
 }
 

@@ -43,6 +43,14 @@ int main(int argc, char **argv)
         return cli_stats(argc - 2, argv + 2);
     if (strcmp(cmd, "convert") == 0)
         return cli_convert(argc - 2, argv + 2);
-    fprintf(stderr, "qtmesh: unknown command '%s'\nTry 'qtmesh --help'.\n", cmd);
+    static const char *const commands[] = {"mesh", "check", "stats", "convert", "help", NULL};
+    char hint[128];
+    cli_suggest(cmd, strlen(cmd), commands, "", hint, sizeof hint);
+    if (cmd[0] == '-') /* options before the command, e.g. Triangle's "-pq in.poly" */
+        fprintf(stderr, "qtmesh: '%s': the command comes first: qtmesh mesh INPUT -o OUTPUT "
+                        "[options]\n", cmd);
+    else
+        fprintf(stderr, "qtmesh: unknown command '%s'%s\n", cmd, hint);
+    fputs("Try 'qtmesh --help'.\n", stderr);
     return EXIT_USAGE;
 }

@@ -22,8 +22,12 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
 /* VTK XML UnstructuredGrid, ASCII; cell data "region" when elem_attr is present. */
 qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *path);
 /* SVG picture, about 1000 px: triangles filled by smallest angle (red 0 deg -> green
- * 30 deg -> blue 60 deg), thin edges, input vertices as dots. 2D triangles only. */
+ * 30 deg -> blue 60 deg), thin edges, input vertices as dots. 2D triangles only.
+ * Shows the whole mesh (QTM_SVG_VIEW_MESH, what qtm_io_write_svg does) or the input
+ * points with a 5% margin (QTM_SVG_VIEW_INPUT; triangles beyond it are cut off). */
+enum { QTM_SVG_VIEW_MESH = 0, QTM_SVG_VIEW_INPUT = 1 };
 qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path);
+qtm_status qtm_io_write_svg_view(qtm_context *ctx, const qtm_mesh *m, const char *path, int view);
 
 /* Legacy VTK ASCII unstructured grid (cell data "region" when present). */
 qtm_status qtm_io_write_vtk(qtm_context *ctx, const qtm_mesh *m, const char *path);

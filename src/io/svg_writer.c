@@ -2,7 +2,8 @@
  * their smallest angle (5-degree steps from 0 to 60) and each class is one <path>, so
  * the file stays compact (about 30 bytes per triangle) and loads with 1e5+ triangles.
  * Coordinates are integers in units of 1/100 px (viewBox), y flipped upward. The picture
- * frames the input points (the root box of a quadtree mesh is much larger). */
+ * frames the whole mesh, or (QTM_SVG_VIEW_INPUT) the input points: the root box of a
+ * quadtree mesh can be much larger than they are. */
 #include "../geom/tri_quality.h"
 #include "mesh_writer.h"
 #include "outbuf.h"
@@ -14,18 +15,89 @@
 #define SVG_PX 1000.0
 #define SVG_UNIT 100.0 /* viewBox units per px */
 #define NCLASS 12
+#define SVG_MAX_UNITS 1e15 /* clamp for points far outside the frame (fits long long) */
 
+/* px = (x * 2^-e - x0) * s, py = (y1 - y * 2^-e) * s. Scaling every coordinate by
+ * 2^-e first (exact for all but the tiniest) puts the framed points in [-1, 1], so
+ * extents neither overflow (+-1e308) nor vanish (5e-324). */
 typedef struct frame {
-    double x0, y1, s; /* px = (x - x0) * s, py = (y1 - y) * s */
+    int e;
+    double x0, y1, s;
 } frame;
+
+static double scaled(const frame *f, double v) { return ldexp(v, -f->e); }
+
+static long long to_units(double v)
+{
+    if (!(v == v))
+        return 0;
+    v = v > SVG_MAX_UNITS ? SVG_MAX_UNITS : v < -SVG_MAX_UNITS ? -SVG_MAX_UNITS : v;
+    return llround(v);
+}
 
 static char *put_xy(char *p, const frame *f, const double *c)
 {
-    long long x = llround((c[0] - f->x0) * f->s * SVG_UNIT);
-    long long y = llround((f->y1 - c[1]) * f->s * SVG_UNIT);
+    long long x = to_units((scaled(f, c[0]) - f->x0) * f->s * SVG_UNIT);
+    long long y = to_units((f->y1 - scaled(f, c[1])) * f->s * SVG_UNIT);
     p = qtm_io_fmt_i64(p, x);
     *p++ = ' ';
     return qtm_io_fmt_i64(p, y);
+}
+
+/* Bounds of the finite points among coords[0..n) in the frame's scaled coordinates;
+ * 0 when there are none. */
+static int bounds(const frame *f, const double *coords, size_t n, double lo[2], double hi[2])
+{
+    int any = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *c = coords + 2 * i;
+        if (!isfinite(c[0]) || !isfinite(c[1]))
+            continue;
+        for (int d = 0; d < 2; d++) {
+            double v = scaled(f, c[d]);
+            if (!any || v < lo[d]) lo[d] = v;
+            if (!any || v > hi[d]) hi[d] = v;
+        }
+        any = 1;
+    }
+    return any;
+}
+
+/* The frame around coords[0..n) (margin: a fraction of the extent, pad: px). Returns
+ * 0 when the points have no extent (none, or all at one point). */
+static int make_frame(const double *coords, size_t n, double margin, double pad, frame *f,
+                      double lo[2], double hi[2], long long *W, long long *H)
+{
+    double mx = 0;
+    for (size_t i = 0; i < 2 * n; i++)
+        if (isfinite(coords[i]) && fabs(coords[i]) > mx)
+            mx = fabs(coords[i]);
+    f->e = 0;
+    if (mx > 0)
+        frexp(mx, &f->e);
+    lo[0] = lo[1] = 0;
+    hi[0] = hi[1] = 1;
+    if (!bounds(f, coords, n, lo, hi))
+        return 0;
+    double w = hi[0] - lo[0], h = hi[1] - lo[1], ext = w > h ? w : h;
+    int extent = ext > 0;
+    /* nearly coincident points: at most 2^60 px per unit, so nothing overflows */
+    ext = ext > 0x1p-60 ? ext : 0x1p-60;
+    for (int d = 0; d < 2; d++) {
+        lo[d] -= margin * ext;
+        hi[d] += margin * ext;
+    }
+    w = hi[0] - lo[0];
+    h = hi[1] - lo[1];
+    ext *= 1 + 2 * margin;
+    f->s = SVG_PX / ext;
+    f->x0 = lo[0] - pad / f->s;
+    f->y1 = hi[1] + pad / f->s;
+    *W = llround(w * f->s + 2 * pad);
+    *H = llround(h * f->s + 2 * pad);
+    *W = *W > 0 ? *W : 1;
+    *H = *H > 0 ? *H : 1;
+    return extent;
 }
 
 /* Colour of class i: hue from red (0 deg smallest angle) to blue (60 deg). */
@@ -45,46 +117,23 @@ static void class_colour(int i, char out[8])
 
 qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path)
 {
+    return qtm_io_write_svg_view(ctx, m, path, QTM_SVG_VIEW_MESH);
+}
+
+qtm_status qtm_io_write_svg_view(qtm_context *ctx, const qtm_mesh *m, const char *path, int view)
+{
     if (m->dim != 2 || m->npe != 3)
         return qtm__fail(ctx, QTM_ERR_USAGE, "%s: SVG pictures need a 2D triangle mesh", path);
-    /* Frame: the input points (first n_input vertices) with a 5% margin when there are
-     * any, since the quadtree's root box is much larger than the input; else all
-     * vertices. Triangles entirely outside the frame are left out. */
-    double lo[2] = {0, 0}, hi[2] = {1, 1};
-    int any = 0;
-    size_t nframe = m->n_input >= 2 && m->n_input <= m->nv ? m->n_input : m->nv;
-    for (int pass = 0; pass < 2 && !any; pass++) {
-        for (size_t i = 0; i < nframe; i++) {
-            const double *c = m->coords + 2 * i;
-            if (!isfinite(c[0]) || !isfinite(c[1]))
-                continue;
-            for (int d = 0; d < 2; d++) {
-                if (!any || c[d] < lo[d]) lo[d] = c[d];
-                if (!any || c[d] > hi[d]) hi[d] = c[d];
-            }
-            any = 1;
-        }
-        if (any && nframe < m->nv) {
-            double mw = hi[0] - lo[0] > hi[1] - lo[1] ? hi[0] - lo[0] : hi[1] - lo[1];
-            if (!(mw > 0)) {
-                any = 0; /* all input points coincide: frame the whole mesh */
-                nframe = m->nv;
-                continue;
-            }
-            for (int d = 0; d < 2; d++) {
-                lo[d] -= 0.05 * mw;
-                hi[d] += 0.05 * mw;
-            }
-        }
-    }
-    double w = hi[0] - lo[0], h = hi[1] - lo[1], ext = w > h ? w : h;
-    if (!(ext > 0))
-        ext = 1.0;
-    frame f = {lo[0], hi[1], SVG_PX / ext};
-    double pad = nframe < m->nv ? 0.0 : 10.0; /* px */
-    long long W = llround(w * f.s + 2 * pad), H = llround(h * f.s + 2 * pad);
-    f.x0 -= pad / f.s;
-    f.y1 += pad / f.s;
+    /* The input view frames the input points (the first n_input vertices) with a 5%
+     * margin and leaves out the triangles entirely outside; when there are fewer than
+     * two input points or they coincide, the whole mesh is shown. */
+    frame f;
+    double lo[2], hi[2];
+    long long W, H;
+    int crop = view == QTM_SVG_VIEW_INPUT && m->n_input >= 2 && m->n_input <= m->nv &&
+               make_frame(m->coords, m->n_input, 0.05, 0.0, &f, lo, hi, &W, &H);
+    if (!crop)
+        make_frame(m->coords, m->nv, 0.0, 10.0, &f, lo, hi, &W, &H);
 
     unsigned char *cls = malloc(m->ne ? m->ne : 1);
     if (!cls)
@@ -95,12 +144,17 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
         cls[t] = 255;
         if (e[0] >= m->nv || e[1] >= m->nv || e[2] >= m->nv)
             continue;
-        const double *p0 = m->coords + 2 * (size_t)e[0], *p1 = m->coords + 2 * (size_t)e[1],
-                     *p2 = m->coords + 2 * (size_t)e[2];
-        if ((p0[0] < lo[0] && p1[0] < lo[0] && p2[0] < lo[0]) ||
-            (p0[0] > hi[0] && p1[0] > hi[0] && p2[0] > hi[0]) ||
-            (p0[1] < lo[1] && p1[1] < lo[1] && p2[1] < lo[1]) ||
-            (p0[1] > hi[1] && p1[1] > hi[1] && p2[1] > hi[1]))
+        int out = 0; /* bit per side of the frame all three corners are beyond */
+        for (int d = 0; crop && d < 2; d++) {
+            int below = 1, above = 1;
+            for (int k = 0; k < 3; k++) {
+                double v = scaled(&f, m->coords[2 * (size_t)e[k] + d]);
+                below = below && v < lo[d];
+                above = above && v > hi[d];
+            }
+            out |= below | above;
+        }
+        if (out)
             continue; /* outside the frame */
         double deg[3];
         qtm_tri_angles(m->coords + 2 * (size_t)e[0], m->coords + 2 * (size_t)e[1],
