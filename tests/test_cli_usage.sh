@@ -1,6 +1,8 @@
 #!/bin/bash
 # Command-line usage: help and version, and every kind of usage error gives exit
-# status 2 with a message on stderr (never silently ignored) and writes nothing.
+# status 2 with a message on stderr (never silently ignored) and writes nothing;
+# unknown options get a did-you-mean, Triangle's switches an explanation, an option
+# given twice is refused, and with --json every error is also JSON on stdout.
 # Usage: bash test_cli_usage.sh QTMESH DATA_DIR
 Q=$1
 D=$2
@@ -57,6 +59,78 @@ expect 2 "check: bad require" -- check "$T/x.msh" --require=square
 expect 2 "check: missing mesh" -- check
 expect 2 "check: missing --input value" -- check "$T/x.msh" --input
 expect 2 "convert: one argument" -- convert "$T/x.msh"
+says() { # says REGEX: the stderr of the last expect matches it
+    grep -Eq -- "$1" "$T/stderr" || { echo "FAIL: stderr lacks /$1/:"; cat "$T/stderr"; fail=1; }
+}
+# did you mean: typos, abbreviations, one dash for two, commands
+expect 2 "typo" -- mesh "$IN" -o "$T/out.msh" --coarse
+says "unknown option '--coarse'; did you mean --coarsen\?"
+expect 2 "typo with value" -- mesh "$IN" -o "$T/out.msh" --gurantee=acute
+says "did you mean --guarantee\?"
+expect 2 "ambiguous abbreviation" -- mesh "$IN" -o "$T/out.msh" --max 5
+says "did you mean --max-vertices or --max-size\?"
+expect 2 "one dash" -- mesh "$IN" -o "$T/out.msh" -quiet
+says "did you mean --quiet\?"
+expect 2 "check: typo" -- check "$T/x.msh" --reqire acute
+says "did you mean --require\?"
+expect 2 "no suggestion for nonsense" -- mesh "$IN" -o "$T/out.msh" --frobnicate
+grep -q "did you mean" "$T/stderr" && { echo "FAIL: a suggestion for --frobnicate"; fail=1; }
+expect 2 "command typo" -- mehs "$IN"
+says "unknown command 'mehs'; did you mean mesh\?"
+# Triangle's switches: what each one is in qtmesh
+expect 2 "Triangle -q" -- mesh "$IN" -o "$T/out.msh" -q
+says "looks like Triangle's switches"
+says "-q: quality is always guaranteed.*--guarantee"
+expect 2 "Triangle -pq30a0.1" -- mesh "$IN" -o "$T/out.msh" -pq30a0.1
+says "^  -p: a .poly INPUT is always meshed"
+says "^  -q30: quality is always guaranteed"
+says "^  -a0.1: .*--max-size H.*maximum area for a region"
+expect 2 "Triangle -Y" -- mesh "$IN" -o "$T/out.msh" -Y
+says "^  -Y: "
+expect 2 "Triangle -Q" -- mesh "$IN" -o "$T/out.msh" -Q
+says "^  -Q: --quiet"
+# the same option twice: refused, whichever spelling
+expect 2 "-o twice" -- mesh "$IN" -o "$T/out.msh" -o "$T/out2.msh"
+says "option -o given twice"
+expect 2 "-o and --output" -- mesh "$IN" -o "$T/out.msh" --output="$T/out2.msh"
+says "option --output given twice \(first as -o\)"
+expect 2 "flag twice" -- mesh "$IN" -o "$T/out.msh" --stats --stats
+says "option --stats given twice"
+expect 2 "check: --require twice" -- check "$T/x.msh" --require acute --require aspect4
+says "option --require given twice"
+# --json: errors as {"ok": false, "error": ..., "exit": N} on stdout, message on stderr
+PY=/usr/bin/python3
+[ -x $PY ] || PY=$(command -v python3)
+json_error() { # json_error EXIT: stdout is one JSON error object with that exit code
+    if [ -n "$PY" ]; then
+        $PY -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["ok"] is False and r["exit"]==int(sys.argv[2]) and r["error"], r' "$T/stdout" "$1" \
+            || { echo "FAIL: stdout is not the JSON error:"; cat "$T/stdout"; fail=1; }
+    else
+        grep -q "\"ok\": false.*\"exit\": $1}" "$T/stdout" || { echo "FAIL: no JSON error"; fail=1; }
+    fi
+    [ -s "$T/stderr" ] || { echo "FAIL: --json error without a message on stderr"; fail=1; }
+}
+expect 2 "json: unknown option" -- mesh "$IN" -o "$T/out.msh" --json --coarse
+json_error 2
+grep -q 'did you mean --coarsen' "$T/stdout" || { echo "FAIL: JSON error lacks the suggestion"; fail=1; }
+expect 2 "json: error before --json" -- mesh "$IN" -o "$T/out.msh" -o "$T/out2.msh" --json
+json_error 2
+expect 2 "json: Triangle switches" -- mesh "$IN" -o "$T/out.msh" -pq30 --json
+json_error 2
+expect 2 "json: bad value" -- mesh "$IN" -o "$T/out.msh" --json --guarantee=pretty
+json_error 2
+expect 1 "json: missing input file" -- mesh "$T/none.node" -o "$T/out.msh" --json
+json_error 1
+expect 2 "json: check usage" -- check "$T/x.msh" --json --require=square
+json_error 2
+expect 1 "json: check unreadable mesh" -- check "$T/none.msh" --json
+json_error 1
+expect 2 "a value --json is not --json" -- mesh "$IN" -o --json
+[ -s "$T/stdout" ] && { echo "FAIL: -o --json printed JSON"; fail=1; }
+expect 0 "json: success unchanged" -- mesh "$IN" -o "$T/out.msh" --json
+grep -q '"ok": false' "$T/stdout" && { echo "FAIL: error JSON on success"; fail=1; }
+grep -q '^{"input": ' "$T/stdout" || { echo "FAIL: JSON summary changed"; cat "$T/stdout"; fail=1; }
+rm -f "$T"/out*
 # an output that would replace the input (directly or as the .node half of a pair)
 cp "$IN" "$T/pts.node"
 expect 2 "output replaces input (pair)" -- mesh "$T/pts.node" -o "$T/pts.ele"
