@@ -1,12 +1,12 @@
 /* qtmesh check MESH [--input IN] [--json] [--require aspect4|polygon|nonobtuse|acute]
  *              [--svg HISTOGRAM.svg]
- * qtmesh convert MESH OUTPUT [--svg-view mesh|input] */
+ * qtmesh convert MESH OUTPUT */
 #include "cli.h"
 #include "io/mesh_reader.h"
 #include "io/mesh_writer.h"
 #include <string.h>
 
-enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP, C_SVG, C_SVGVIEW };
+enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP, C_SVG };
 
 static const cli_opt check_opts[] = {{"input", 0, 1, C_INPUT},
                                      {"json", 0, 0, C_JSON},
@@ -30,7 +30,7 @@ static void check_help(FILE *f)
           "                  <= 5 and angles >= 18.43: a hull, box or .poly domain whose\n"
           "                  input angles are all >= 18.43), nonobtuse (angles <= 90),\n"
           "                  acute (angles in [36.87, 80] and aspect <= 5/3)\n"
-          "  --json          print the report as JSON\n"
+          "  --json          print the report as JSON (an error as {\"ok\": false, ...})\n"
           "  --svg FILE      also draw the quality as bar charts (.svg): the angle\n"
           "                  histogram and the aspect ratios, every bar labelled\n"
           "  -h, --help      this help\n"
@@ -116,8 +116,8 @@ done:
 int cli_check(int argc, char **argv) { return check_or_stats(argc, argv, 0); }
 int cli_stats(int argc, char **argv) { return check_or_stats(argc, argv, 1); }
 
-static const cli_opt convert_opts[] = {
-    {"help", 'h', 0, C_HELP}, {"svg-view", 0, 1, C_SVGVIEW}, {NULL, 0, 0, 0}};
+/* No --svg-view: a mesh read from a file has no input points to frame. */
+static const cli_opt convert_opts[] = {{"help", 'h', 0, C_HELP}, {NULL, 0, 0, 0}};
 
 int cli_convert(int argc, char **argv)
 {
@@ -125,22 +125,15 @@ int cli_convert(int argc, char **argv)
     cli_args a;
     if (cli_parse(&c, argc, argv, convert_opts, &a))
         return EXIT_USAGE;
-    int view = QTM_SVG_VIEW_MESH;
-    for (int i = 0; i < a.nopt; i++) {
-        if (a.ids[i] == C_HELP) {
-            fputs("Usage: qtmesh convert MESH OUTPUT [--svg-view VIEW]\n"
-                  "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
-                  "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg).\n"
-                  "\n"
-                  "Options:\n"
-                  "  --svg-view VIEW  what an .svg shows: mesh (the default: the whole mesh) or\n"
-                  "                   input (the input points of a .node/.ele pair, 5% margin)\n"
-                  "  -h, --help       this help\n",
-                  stdout);
-            return EXIT_OK;
-        }
-        if (a.ids[i] == C_SVGVIEW && cli_svg_view(&c, a.vals[i], &view))
-            return EXIT_USAGE;
+    if (a.nopt) {
+        fputs("Usage: qtmesh convert MESH OUTPUT\n"
+              "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
+              "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg: the whole mesh).\n"
+              "\n"
+              "Options:\n"
+              "  -h, --help  this help\n",
+              stdout);
+        return EXIT_OK;
     }
     if (a.npos != 2)
         return cli_usage(&c, "expected MESH and OUTPUT");
@@ -155,8 +148,7 @@ int cli_convert(int argc, char **argv)
     cli_progress_install(ctx, &ps, 0);
     qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
     if (st == QTM_OK)
-        st = qtm_io_has_ext(a.pos[1], ".svg") ? qtm_io_write_svg_view(ctx, m, a.pos[1], view)
-                                              : qtm_io_write_mesh(ctx, m, a.pos[1]);
+        st = qtm_io_write_mesh(ctx, m, a.pos[1]);
     int rc = cli_exit_code(st);
     if (cli_interrupted())
         rc = cli_fail(&c, 128 + cli_interrupted(), "interrupted (no output written)");
