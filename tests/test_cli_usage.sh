@@ -30,7 +30,7 @@ expect() { # expect STATUS DESCRIPTION -- ARGS...
 expect 0 "help" -- --help
 grep -q "Usage: qtmesh" "$T/stdout" || { echo "FAIL --help text"; fail=1; }
 expect 0 "version" -- --version
-grep -q "^qtmesh [0-9]" "$T/stdout" || { echo "FAIL --version text"; fail=1; }
+grep -Eqx "qtmesh [0-9]+\.[0-9]+\.[0-9]+.*" "$T/stdout" && [ "$(wc -l <"$T/stdout")" -eq 1 ] || { echo "FAIL --version text"; cat "$T/stdout"; fail=1; }
 expect 0 "mesh help" -- mesh --help
 grep -q -- "--guarantee" "$T/stdout" || { echo "FAIL mesh --help text"; fail=1; }
 expect 0 "check help" -- check --help

@@ -77,6 +77,21 @@ static void chart(FILE *f, const char *id, double y0, const char *title, const s
     fputs("</g>\n", f);
 }
 
+/* s as XML character data (file names may hold <, > or &). */
+static void xml_text(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        if (*s == '<')
+            fputs("&lt;", f);
+        else if (*s == '>')
+            fputs("&gt;", f);
+        else if (*s == '&')
+            fputs("&amp;", f);
+        else
+            fputc(*s, f);
+    }
+}
+
 static void picture(FILE *f, const qtm_mesh *m, const qtm_check_report *r, const char *name)
 {
     static const char *const angle_label[18] = {
@@ -95,8 +110,7 @@ static void picture(FILE *f, const qtm_mesh *m, const qtm_check_report *r, const
           "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"40\" y=\"28\" "
           "font-size=\"18\">", f);
     fputs("qtmesh check ", f);
-    for (const char *s = name; *s; s++) /* the name is text: escape XML */
-        fputs(*s == '<' ? "&lt;" : *s == '>' ? "&gt;" : *s == '&' ? "&amp;" : (char[2]){*s, 0}, f);
+    xml_text(f, name);
     fprintf(f, ": %zu vertices, %zu triangles, %s</text>\n", r->num_vertices, r->num_elements,
             r->valid ? "valid" : "INVALID");
     char title[256];
