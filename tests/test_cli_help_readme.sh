@@ -64,7 +64,9 @@ for e in $(grep -oE '\.[a-z]{3,5}\b' "$T/all.txt" | sort -u); do
     grep -qF -- "$e" "$README" || missing+=("format $e")
 done
 # stale: every option README's Command line section names is in some help text
-for o in $(grep -oE -- '(^|[^A-Za-z0-9_-])--[a-z][a-z0-9-]*' "$T/cli.md" | grep -oE -- '--[a-z][a-z0-9-]*' | sort -u); do
+# (quoted messages, like a did-you-mean for a typo, are examples, not options)
+sed 's/"[^"]*"//g' "$T/cli.md" >"$T/cli-unquoted.md"
+for o in $(grep -oE -- '(^|[^A-Za-z0-9_-])--[a-z][a-z0-9-]*' "$T/cli-unquoted.md" | grep -oE -- '--[a-z][a-z0-9-]*' | sort -u); do
     has "$T/all.txt" "$o" || missing+=("stale in README: $o (no --help lists it)")
 done
 for w in $(grep -oE 'qtmesh [a-z]+' "$T/cli.md" | awk '{ print $2 }' | sort -u); do

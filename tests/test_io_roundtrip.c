@@ -261,9 +261,12 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
             fclose(f);
         EXPECT(nz == m->ne);
     }
-    m->n_input = 5; /* framed on the first 5 vertices (bottom row): fewer triangles */
+    m->n_input = 5; /* the whole mesh by default; the input view frames the first 5
+                       vertices (bottom row): fewer triangles */
     off_t whole = sb.st_size;
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK && stat(path, &sb) == 0);
+    EXPECT(sb.st_size > whole); /* the same triangles plus the input dots */
+    EXPECT(qtm_io_write_svg_view(ctx, m, path, QTM_SVG_VIEW_INPUT) == QTM_OK && stat(path, &sb) == 0);
     EXPECT(sb.st_size > 200 && sb.st_size < whole);
     /* unknown extension */
     snprintf(path, sizeof path, "%s/g.xyz", tmp);
