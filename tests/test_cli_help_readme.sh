@@ -15,16 +15,16 @@ fail=0
 missing=()
 [ -f "$README" ] || { echo "FAIL: no README at $README"; exit 1; }
 
-# section START_REGEX: README lines from the first heading matching it to the next
-# heading of the same or a higher level
+# section START_REGEX FILE: the lines of FILE from the first heading matching the
+# regex to the next heading of the same or a higher level
 section() {
     awk -v re="$1" '
         /^#+ / { lvl = index($0, " ") - 1
                  if (on && lvl <= start) on = 0
                  if (!on && !done && $0 ~ re) { on = 1; done = 1; start = lvl; next } }
-        on' "$README"
+        on' "$2"
 }
-section '^## Command line' >"$T/cli.md"
+section '^## Command line' "$README" >"$T/cli.md"
 [ -s "$T/cli.md" ] || { echo "FAIL: README has no '## Command line' section"; exit 1; }
 # has FILE WORD: WORD appears in FILE as a whole word (not inside a longer option)
 has() { grep -Eq -- "(^|[^A-Za-z0-9_-])$2([^A-Za-z0-9_-]|$)" "$1"; }
@@ -40,7 +40,7 @@ done
 for c in $cmds; do
     "$Q" "$c" --help >"$T/$c.txt" || { missing+=("qtmesh $c --help fails"); continue; }
     cat "$T/$c.txt" >>"$T/all.txt"
-    section "^### .*qtmesh $c( |,|$)" >"$T/$c.md"
+    section "^### .*qtmesh $c( |,|$)" "$T/cli.md" >"$T/$c.md"
     if [ ! -s "$T/$c.md" ]; then
         missing+=("a '### qtmesh $c' section")
         continue
