@@ -141,7 +141,9 @@ QTM_API const double *qtm_input_regions(const qtm_input *in);
 /* ---- options ---------------------------------------------------------------- */
 typedef struct qtm_options {
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
-    size_t max_vertices;      /* 0 = no limit (default); generate fails with
+    size_t max_vertices;      /* 0 (default): what this machine's memory holds,
+                                 physical memory / 256 bytes (~100 M vertices at
+                                 24 GiB); SIZE_MAX: none. Generate fails with
                                  QTM_ERR_LIMIT and a message when exceeded */
     int strict;               /* 1: duplicate points are an error; 0 (default): merge
                                  them and record a warning */

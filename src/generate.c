@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 void qtm_options_init(qtm_options *opt)
 {
@@ -253,14 +254,47 @@ static void stamp(qtm_mesh *m, const qtm_options *opt, int domain)
     m->domain = domain;
 }
 
+/* The default vertex limit (max_vertices = 0): what this machine's memory can hold at
+ * the constructions' measured peak of about QTM_BYTES_PER_VERTEX per vertex (docs/
+ * benchmarks.md: 1e5 uniform points, 3.7 M raw vertices in 688 MB), so an input whose
+ * mesh cannot fit is refused with exit 3 and the estimate instead of being killed. */
+#define QTM_BYTES_PER_VERTEX 256.0
+
+static size_t default_vertex_limit(double *mem_bytes)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    double mem = pages > 0 && page > 0 ? (double)pages * (double)page : 0x1p34; /* unknown: 16 GiB */
+    *mem_bytes = mem;
+    double v = mem / QTM_BYTES_PER_VERTEX;
+    return v >= (double)SIZE_MAX ? SIZE_MAX : (size_t)v;
+}
+
+static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+
 qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
 {
-    qtm_options defaults;
-    const qtm_options *opt = opt_in;
-    if (!opt) {
-        qtm_options_init(&defaults);
-        opt = &defaults;
+    qtm_options eff;
+    if (opt_in)
+        eff = *opt_in;
+    else
+        qtm_options_init(&eff);
+    double mem = 0;
+    int automatic = eff.max_vertices == 0;
+    if (automatic)
+        eff.max_vertices = default_vertex_limit(&mem);
+    qtm_status st = generate_with_limit(ctx, in, &eff, out);
+    if (st == QTM_ERR_LIMIT && automatic && ctx && strstr(ctx->msg, "max-vertices")) {
+        size_t used = strlen(ctx->msg);
+        snprintf(ctx->msg + used, sizeof ctx->msg - used,
+                 " (the default limit for this machine's %.1f GiB of memory at ~%.0f bytes per vertex; "
+                 "max_vertices, --max-vertices on the command line, sets another)",
+                 mem / 0x1p30, QTM_BYTES_PER_VERTEX);
     }
+    return st;
+}
+
+static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
     if (ctx) {
         ctx->msg[0] = '\0';
         ctx->warn[0] = '\0';

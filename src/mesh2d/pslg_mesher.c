@@ -2678,10 +2678,13 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
     st = qtm__mesh_pslg_acute(ctx, in, opt, out);
     if (st == QTM_OK)
         return st;
-    if (ctx && st != QTM_ERR_NOMEM) {
+    /* a limit hit by the corner cut is reported as that limit alone (its message names
+     * the vertex count); the plain attempt's "not supported" would mislead */
+    if (ctx && st != QTM_ERR_NOMEM && st != QTM_ERR_LIMIT) {
         char m2[QTM_MSG_LEN];
         memcpy(m2, ctx->msg, sizeof m2);
         qtm__fail(ctx, QTM_ERR_INPUT, "%s; with the acute-corner cut: %s", msg, m2);
     }
-    return st == QTM_ERR_NOMEM ? st : QTM_ERR_INPUT;
+    /* running out of memory or into a limit stays what it is (exit 3), not bad input */
+    return st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? st : QTM_ERR_INPUT;
 }
