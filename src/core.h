@@ -66,7 +66,7 @@ struct qtm_mesh {
     double *coords;             /* nv*dim */
     size_t ne, ne_cap;
     uint32_t *elems;            /* ne*npe, 0-based; triangles counterclockwise */
-    int32_t *elem_attr;         /* ne region attributes, or NULL */
+    double *elem_attr;          /* ne region attributes (exact), or NULL */
     int32_t *vert_marker;       /* nv boundary markers, or NULL */
     size_t nedges;
     uint32_t *edges;            /* nedges*2 boundary/segment edges, or NULL */

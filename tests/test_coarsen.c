@@ -261,7 +261,7 @@ static void grid_no_input(void)
     if (m) {
         m->edges = malloc(2 * K * sizeof(uint32_t));
         m->edge_marker = malloc(K * sizeof(int32_t));
-        m->elem_attr = malloc(nt * sizeof(int32_t));
+        m->elem_attr = malloc(nt * sizeof(double));
         TMA_CHECK(m->edges && m->edge_marker && m->elem_attr, "grid: out of memory");
         if (m->edges && m->edge_marker && m->elem_attr) {
             m->nedges = K;
@@ -302,7 +302,7 @@ static void grid_no_input(void)
                     hi = fmax(hi, m->coords[2 * m->elems[3 * t + k] + 1]);
                 }
                 TMA_CHECK(hi <= K / 2 || lo >= K / 2, "grid: triangle %zu crosses the segment", t);
-                TMA_CHECK(m->elem_attr[t] == (hi <= K / 2 ? 1 : 2), "grid: triangle %zu has attribute %d", t,
+                TMA_CHECK(m->elem_attr[t] == (hi <= K / 2 ? 1 : 2), "grid: triangle %zu has attribute %g", t,
                           m->elem_attr[t]);
             }
             printf("  grid %dx%d with a segment and two regions: %zu -> %zu triangles, %d -> %zu records\n", K, K,

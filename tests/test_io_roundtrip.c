@@ -165,7 +165,7 @@ static int same_mesh(const qtm_mesh *a, const qtm_mesh *b, int attrs)
         return 0;
     if (memcmp(a->elems, b->elems, a->ne * 3 * sizeof(uint32_t)) != 0)
         return 0;
-    if (attrs && (!b->elem_attr || memcmp(a->elem_attr, b->elem_attr, a->ne * 4) != 0))
+    if (attrs && (!b->elem_attr || memcmp(a->elem_attr, b->elem_attr, a->ne * sizeof *a->elem_attr) != 0))
         return 0;
     return 1;
 }

@@ -66,7 +66,7 @@ typedef struct cz {
     uint32_t *ce;
     uint32_t *E;
     int32_t *em;
-    int32_t *attr;
+    double *attr;
     int keep_area;      /* new triangles no larger than the largest they replace */
     double cos_min;     /* smallest angle >= acos(cos_min) (cos_min >= 1: no test) */
     qtm_coarsen_stats *st;
@@ -425,7 +425,7 @@ typedef struct sector {
     int s, k, closed;
     int np;                     /* polygon vertices */
     double maxarea;             /* largest old triangle (keep_area) */
-    int32_t attr;
+    double attr;
     int tri[QTM_POLY_MAX][3];   /* np - 2 new triangles, polygon-local corners */
 } sector;
 

@@ -82,7 +82,7 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
     unsigned char *seen = calloc((size_t)ne ? (size_t)ne : 1, 1);
     if (!seen)
         return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory for %lld triangles", ne);
-    int attr_integral = 1, base = 0;
+    int base = 0;
     unsigned long long header_line = lx->line_no;
     long long lo = nd->base, hi = (long long)nd->n - 1 + nd->base;
     for (size_t i = 0; i < (size_t)ne; i++) {
@@ -128,12 +128,8 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
             double v;
             if ((st = qtm_io_lex_double(lx, "attribute", &v)))
                 goto done;
-            if (a == 0) {
-                if (v >= INT32_MIN && v <= INT32_MAX && v == (double)(int32_t)v)
-                    m->elem_attr[k] = (int32_t)v;
-                else
-                    attr_integral = 0;
-            }
+            if (a == 0)
+                m->elem_attr[k] = v; /* kept exactly (the first attribute only) */
         }
         if ((st = qtm_io_lex_end(lx)))
             goto done;
@@ -149,10 +145,6 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
         goto done;
     }
     m->ne = (size_t)ne;
-    if (!attr_integral) { /* non-integer regional attributes: not representable, drop */
-        free(m->elem_attr);
-        m->elem_attr = NULL;
-    }
     st = QTM_OK;
 done:
     free(seen);

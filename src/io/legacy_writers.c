@@ -3,6 +3,7 @@
  * (.off, 0-based, z = 0). Same atomic temp-file + rename discipline as the others. */
 #include "mesh_writer.h"
 #include "outbuf.h"
+#include "region_tags.h"
 #include <stdio.h>
 #include <string.h>
 
@@ -30,9 +31,10 @@ static void put_point(qtm_outbuf *ob, const qtm_mesh *m, size_t i, int with_z, c
     qtm_io_out_advance(ob, p + n);
 }
 
-/* One element line: [prefix] v+base ... [ref] newline. */
+/* One element line: [prefix] v+base ... [ref] newline; refs NULL: no reference,
+ * refs without values: reference 0. */
 static void put_elem(qtm_outbuf *ob, const qtm_mesh *m, size_t t, const char *prefix,
-                     unsigned base, int with_ref)
+                     unsigned base, const qtm_io_regions *refs)
 {
     char *p = qtm_io_out_reserve(ob, 96);
     size_t n = strlen(prefix);
@@ -44,9 +46,9 @@ static void put_elem(qtm_outbuf *ob, const qtm_mesh *m, size_t t, const char *pr
             *p++ = ' ';
         p = qtm_io_fmt_u64(p, (uint64_t)v[c] + base);
     }
-    if (with_ref) {
+    if (refs) {
         *p++ = ' ';
-        p = qtm_io_fmt_i64(p, m->elem_attr ? m->elem_attr[t] : 0);
+        p = qtm_io_fmt_i64(p, refs->n ? qtm_io_region_tag(refs, refs->idx[t]) : 0);
     }
     *p++ = '\n';
     qtm_io_out_advance(ob, p);
@@ -71,19 +73,19 @@ qtm_status qtm_io_write_vtk(qtm_context *ctx, const qtm_mesh *m, const char *pat
     qtm_io_out_str(&ob, line);
     const char *pre = m->npe == 3 ? "3 " : "4 ";
     for (size_t t = 0; t < m->ne; t++)
-        put_elem(&ob, m, t, pre, 0, 0);
+        put_elem(&ob, m, t, pre, 0, NULL);
     snprintf(line, sizeof line, "CELL_TYPES %zu\n", m->ne);
     qtm_io_out_str(&ob, line);
     const char *ty = m->npe == 3 ? "5\n" : "10\n";
     for (size_t t = 0; t < m->ne; t++)
         qtm_io_out_str(&ob, ty);
     if (m->elem_attr) {
-        snprintf(line, sizeof line, "CELL_DATA %zu\nSCALARS region int 1\nLOOKUP_TABLE default\n",
+        snprintf(line, sizeof line, "CELL_DATA %zu\nSCALARS region double 1\nLOOKUP_TABLE default\n",
                  m->ne);
         qtm_io_out_str(&ob, line);
         for (size_t t = 0; t < m->ne; t++) {
-            char *p = qtm_io_out_reserve(&ob, 24);
-            p = qtm_io_fmt_i64(p, m->elem_attr[t]);
+            char *p = qtm_io_out_reserve(&ob, 40);
+            p = qtm_io_fmt_double(p, m->elem_attr[t]);
             *p++ = '\n';
             qtm_io_out_advance(&ob, p);
         }
@@ -96,10 +98,17 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
     if (!supported(m))
         return qtm__fail(ctx, QTM_ERR_USAGE,
                          "%s: MEDIT writer needs 2D triangles or 3D tetrahedra", path);
+    /* MEDIT references are integers: the attribute itself when all are int32
+     * integers (as before attributes were doubles), else the rank of the value */
+    qtm_io_regions refs;
+    if (qtm_io_regions_build(m, 0, &refs))
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", path);
     qtm_outbuf ob;
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
-    if (st)
+    if (st) {
+        qtm_io_regions_free(&refs);
         return st;
+    }
     char line[160];
     snprintf(line, sizeof line, "MeshVersionFormatted 2\nDimension %d\nVertices\n%zu\n", m->dim,
              m->nv);
@@ -112,8 +121,9 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
     snprintf(line, sizeof line, "%s\n%zu\n", m->npe == 3 ? "Triangles" : "Tetrahedra", m->ne);
     qtm_io_out_str(&ob, line);
     for (size_t t = 0; t < m->ne; t++)
-        put_elem(&ob, m, t, "", 1, 1);
+        put_elem(&ob, m, t, "", 1, &refs);
     qtm_io_out_str(&ob, "End\n");
+    qtm_io_regions_free(&refs);
     return qtm_io_out_commit(ctx, &ob);
 }
 
@@ -131,6 +141,6 @@ qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *pat
     for (size_t i = 0; i < m->nv; i++)
         put_point(&ob, m, i, 1, "\n");
     for (size_t t = 0; t < m->ne; t++)
-        put_elem(&ob, m, t, "3 ", 0, 0);
+        put_elem(&ob, m, t, "3 ", 0, NULL);
     return qtm_io_out_commit(ctx, &ob);
 }

@@ -637,8 +637,13 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
     for (size_t i = 0; i < m->ne && !any_phys; i++)
         any_phys = s.el_phys[kind][i] != 0;
     if (any_phys) {
-        m->elem_attr = s.el_phys[kind];
-        s.el_phys[kind] = NULL;
+        m->elem_attr = malloc((m->ne ? m->ne : 1) * sizeof *m->elem_attr);
+        if (!m->elem_attr) {
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        for (size_t i = 0; i < m->ne; i++)
+            m->elem_attr[i] = s.el_phys[kind][i];
     }
     st = QTM_OK;
 done:

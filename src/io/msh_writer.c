@@ -1,15 +1,10 @@
 /* Gmsh MSH 4.1 ASCII writer. */
 #include "mesh_writer.h"
 #include "outbuf.h"
+#include "region_tags.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int cmp_i32(const void *a, const void *b)
-{
-    int32_t x = *(const int32_t *)a, y = *(const int32_t *)b;
-    return (x > y) - (x < y);
-}
 
 static void put_u(qtm_outbuf *ob, uint64_t v, char end)
 {
@@ -41,45 +36,33 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
         return qtm__fail(ctx, QTM_ERR_USAGE, "%s: MSH writer needs 2D triangles or 3D "
                                              "tetrahedra", path);
     const int edim = m->dim, type = m->npe == 3 ? 2 : 4, k = m->npe;
-    /* regions */
+    /* one entity per distinct region attribute; its physical tag is the attribute
+     * when all are positive integers, else the rank of the value (region_tags.h) */
+    qtm_io_regions R;
     size_t nreg = 1;
-    int32_t *regs = NULL;
     uint32_t *order = NULL;
     size_t *start = NULL;
-    if (m->elem_attr && m->ne) {
-        regs = malloc(m->ne * sizeof *regs);
+    if (qtm_io_regions_build(m, 1, &R))
+        goto nomem;
+    if (R.n) {
+        nreg = R.n;
         order = malloc(m->ne * sizeof *order);
-        if (!regs || !order)
-            goto nomem;
-        memcpy(regs, m->elem_attr, m->ne * sizeof *regs);
-        qsort(regs, m->ne, sizeof *regs, cmp_i32);
-        nreg = 0;
-        for (size_t i = 0; i < m->ne; i++)
-            if (i == 0 || regs[i] != regs[nreg - 1])
-                regs[nreg++] = regs[i];
         start = calloc(nreg + 1, sizeof *start);
-        if (!start)
+        size_t *fill = malloc(nreg * sizeof *fill);
+        if (!order || !start || !fill) {
+            free(fill);
             goto nomem;
-        for (size_t i = 0; i < m->ne; i++) {
-            int32_t *r = bsearch(&m->elem_attr[i], regs, nreg, sizeof *regs, cmp_i32);
-            start[(size_t)(r - regs) + 1]++;
         }
+        for (size_t i = 0; i < m->ne; i++)
+            start[R.idx[i] + 1]++;
         for (size_t r = 0; r < nreg; r++)
             start[r + 1] += start[r];
-        size_t *fill = malloc(nreg * sizeof *fill);
-        if (!fill)
-            goto nomem;
         memcpy(fill, start, nreg * sizeof *fill);
-        for (size_t i = 0; i < m->ne; i++) {
-            int32_t *r = bsearch(&m->elem_attr[i], regs, nreg, sizeof *regs, cmp_i32);
-            order[fill[r - regs]++] = (uint32_t)i;
-        }
+        for (size_t i = 0; i < m->ne; i++)
+            order[fill[R.idx[i]]++] = (uint32_t)i;
         free(fill);
     }
-    int phys_is_attr = regs != NULL;
-    for (size_t r = 0; regs && r < nreg; r++)
-        if (regs[r] <= 0)
-            phys_is_attr = 0;
+    const int regs = R.n > 0;
 
     qtm_outbuf ob;
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
@@ -91,10 +74,15 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
         qtm_io_out_str(&ob, "$PhysicalNames\n");
         put_u(&ob, nreg, '\n');
         for (size_t r = 0; r < nreg; r++) {
-            char line[96];
-            snprintf(line, sizeof line, "%d %lld \"region %ld\"\n", edim,
-                     phys_is_attr ? (long long)regs[r] : (long long)r + 1, (long)regs[r]);
-            qtm_io_out_str(&ob, line);
+            /* the name carries the exact attribute */
+            char *p = qtm_io_out_reserve(&ob, 96);
+            p = qtm_io_fmt_u64(p, (uint64_t)edim);
+            *p++ = ' ';
+            p = qtm_io_fmt_i64(p, qtm_io_region_tag(&R, r));
+            memcpy(p, " \"region ", 9);
+            p = qtm_io_fmt_double(p + 9, R.vals[r]);
+            memcpy(p, "\"\n", 2);
+            qtm_io_out_advance(&ob, p + 2);
         }
         qtm_io_out_str(&ob, "$EndPhysicalNames\n");
     }
@@ -118,7 +106,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
             put_d(&ob, hi[d], ' ');
         if (regs) {
             qtm_io_out_str(&ob, "1 ");
-            put_i(&ob, phys_is_attr ? regs[r] : (int64_t)r + 1, ' ');
+            put_i(&ob, qtm_io_region_tag(&R, r), ' ');
         } else {
             qtm_io_out_str(&ob, "0 ");
         }
@@ -183,7 +171,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
 nomem:
     st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", path);
 out:
-    free(regs);
+    qtm_io_regions_free(&R);
     free(order);
     free(start);
     return st;

@@ -74,7 +74,7 @@ static void write_elems(qtm_outbuf *ob, const qtm_mesh *m)
     const uint32_t *e = m->elems;
     int k = m->npe;
     for (size_t i = 0; i < m->ne; i++, e += k) {
-        p = qtm_io_out_reserve(ob, 24 + 12 * (size_t)k + 14);
+        p = qtm_io_out_reserve(ob, 24 + 12 * (size_t)k + 40);
         p = qtm_io_fmt_u64(p, i + 1);
         for (int c = 0; c < k; c++) {
             *p++ = ' ';
@@ -82,7 +82,7 @@ static void write_elems(qtm_outbuf *ob, const qtm_mesh *m)
         }
         if (m->elem_attr) {
             *p++ = ' ';
-            p = qtm_io_fmt_i64(p, m->elem_attr[i]);
+            p = qtm_io_fmt_double(p, m->elem_attr[i]);
         }
         *p++ = '\n';
         qtm_io_out_advance(ob, p);

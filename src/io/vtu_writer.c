@@ -70,11 +70,11 @@ qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *pat
     }
     qtm_io_out_str(&ob, "</DataArray>\n</Cells>\n");
     if (m->elem_attr) {
-        qtm_io_out_str(&ob, "<CellData Scalars=\"region\">\n<DataArray type=\"Int32\" "
+        qtm_io_out_str(&ob, "<CellData Scalars=\"region\">\n<DataArray type=\"Float64\" "
                             "Name=\"region\" format=\"ascii\">\n");
         for (size_t t = 0; t < m->ne; t++) {
-            char *p = qtm_io_out_reserve(&ob, 24);
-            p = qtm_io_fmt_i64(p, m->elem_attr[t]);
+            char *p = qtm_io_out_reserve(&ob, 40);
+            p = qtm_io_fmt_double(p, m->elem_attr[t]);
             *p++ = (t % 16 == 15 || t + 1 == m->ne) ? '\n' : ' ';
             qtm_io_out_advance(&ob, p);
         }

@@ -456,7 +456,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                 double cen[2] = {(P[0] + A[0] + B[0]) / 3, (P[1] + A[1] + B[1]) / 3};
                 qtm_pslg_region(g, cen, &attr, &marea);
                 if (m->elem_attr) {
-                    int32_t *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
+                    double *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
                     if (!ea2)
                         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
                     else
@@ -495,7 +495,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                     }
                     memcpy(m->elems + 3 * m->ne, id, sizeof id);
                     if (m->elem_attr)
-                        m->elem_attr[m->ne] = (int32_t)lround(attr);
+                        m->elem_attr[m->ne] = attr;
                     m->ne++;
                 }
             }

@@ -1959,7 +1959,7 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         size_t ncap = s->attr_cap ? 2 * s->attr_cap : 4096;
         while (ncap < m->ne + (size_t)nt)
             ncap *= 2;
-        int32_t *p = realloc(m->elem_attr, ncap * sizeof *p);
+        double *p = realloc(m->elem_attr, ncap * sizeof *p);
         if (!p)
             return nomem(s);
         m->elem_attr = p;
@@ -1997,7 +1997,7 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         T[1] = id[tri[t][1]];
         T[2] = id[tri[t][2]];
         if (m->elem_attr)
-            m->elem_attr[m->ne] = (int32_t)lround(attr);
+            m->elem_attr[m->ne] = attr;
         m->ne++;
     }
     /* segment edges on this piece's boundary */

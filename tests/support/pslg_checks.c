@@ -166,8 +166,8 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
                          *c = m->coords + 2 * (size_t)m->elems[3 * t + 2];
             double cen[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3}, attr = 0;
             qtm_pslg_region(g, cen, &attr, NULL);
-            if (m->elem_attr[t] != (int32_t)lround(attr)) {
-                CHECK(0, "%s: triangle %zu has attribute %d, its face %g", name, t, m->elem_attr[t], attr);
+            if (m->elem_attr[t] != attr) {
+                CHECK(0, "%s: triangle %zu has attribute %.17g, its face %.17g", name, t, m->elem_attr[t], attr);
                 break;
             }
         }
