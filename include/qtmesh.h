@@ -122,6 +122,18 @@ QTM_API size_t qtm_input_num_regions(const qtm_input *in);
 QTM_API const double *qtm_input_regions(const qtm_input *in);
 /* ---- end of segments, holes, regions ---------------------------------------- */
 
+/* ---- point attributes and markers (Triangle .node columns) ------------------- */
+/* Sets k attributes for each of the points added so far: attr holds num_points*k
+ * doubles (copied; k = 0 removes them). They are carried to the mesh vertices
+ * (qtm_mesh_vertex_attributes; docs/triangle-conventions.md). NULL in, or NULL attr
+ * with k > 0: QTM_ERR_USAGE. */
+QTM_API qtm_status qtm_input_set_point_attributes(qtm_context *ctx, qtm_input *in, size_t k,
+                                                  const double *attr);
+/* Sets the boundary marker of each of the points added so far (num_points values,
+ * copied). NULL in or markers: QTM_ERR_USAGE. */
+QTM_API qtm_status qtm_input_set_point_markers(qtm_context *ctx, qtm_input *in,
+                                               const int32_t *markers);
+
 /* ---- options ---------------------------------------------------------------- */
 typedef struct qtm_options {
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
@@ -166,6 +178,28 @@ QTM_API size_t qtm_mesh_num_input_vertices(const qtm_mesh *m);
  * duplicates several input indices map to one vertex: input_to_vertex[i]. */
 QTM_API const uint32_t *qtm_mesh_input_map(const qtm_mesh *m);
 QTM_API size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m);
+
+/* What the mesh carries, with Triangle's conventions (docs/triangle-conventions.md).
+ * All borrowed; a NULL mesh gives 0 / NULL. */
+/* Region attribute of each element, or NULL when the input had no regions. */
+QTM_API const double *qtm_mesh_element_attributes(const qtm_mesh *m);
+/* Vertex markers (Triangle's convention: vertices on the domain boundary get 1 when
+ * their marker is 0, vertices on an interior segment its marker, interior Steiner
+ * vertices 0); nv values, NULL only for meshes read without markers. */
+QTM_API const int32_t *qtm_mesh_vertex_markers(const qtm_mesh *m);
+/* Vertex attributes carried from the input (.node attributes): k per vertex, nv*k
+ * values (Steiner vertices: interpolated). 0 / NULL when the input had none. */
+QTM_API size_t qtm_mesh_num_vertex_attributes(const qtm_mesh *m);
+QTM_API const double *qtm_mesh_vertex_attributes(const qtm_mesh *m);
+/* Mesh edges on input segments and on the domain boundary, with markers (0 on the
+ * boundary becomes 1). */
+QTM_API size_t qtm_mesh_num_segment_edges(const qtm_mesh *m);
+QTM_API const uint32_t *qtm_mesh_segment_edges(const qtm_mesh *m);       /* 2 per edge, 0-based */
+QTM_API const int32_t *qtm_mesh_segment_edge_markers(const qtm_mesh *m);
+/* Neighbour table: out[3*t+i] = the triangle across the edge opposite vertex i of t, or
+ * -1 (boundary, or an edge in three or more triangles). out holds 3*ne values. NULL m
+ * or out, or a mesh that is not of triangles: QTM_ERR_USAGE. */
+QTM_API qtm_status qtm_mesh_neighbors(qtm_context *ctx, const qtm_mesh *m, int64_t *out);
 
 /* What a generated mesh is and which bounds its construction guarantees (every
  * triangle meets them; qtm_mesh_quality measures them). */

@@ -51,6 +51,8 @@ struct qtm_input {
     uint32_t *region_line;
     size_t npt_info;
     int32_t *pt_marker;         /* point boundary markers (from .node/.poly) */
+    size_t npt_attr, nattr;     /* the first npt_attr points have nattr attributes */
+    double *pt_attr;            /* npt_attr*nattr point attributes, or NULL */
     char *source;               /* file the input came from, or NULL */
 };
 /* Frees the PSLG part of an input and resets it to empty (idempotent); called by
@@ -68,9 +70,16 @@ struct qtm_mesh {
     uint32_t *elems;            /* ne*npe, 0-based; triangles counterclockwise */
     double *elem_attr;          /* ne region attributes (exact), or NULL */
     int32_t *vert_marker;       /* nv boundary markers, or NULL */
+    size_t nvattr;              /* attributes per vertex (0: none) */
+    double *vert_attr;          /* nv*nvattr vertex attributes, or NULL */
     size_t nedges;
     uint32_t *edges;            /* nedges*2 boundary/segment edges, or NULL */
+    size_t nedges_added;        /* the last nedges_added of them: boundary edges with
+                                   no segment under them (added by the conventions) */
     int32_t *edge_marker;       /* nedges markers, or NULL */
+    size_t nhole, nregion;      /* the input's holes and regions (for .poly output) */
+    double *holes;              /* 2*nhole, or NULL */
+    double *regions;            /* 4*nregion (x, y, attribute, max_area), or NULL */
     size_t n_input;             /* vertices 0..n_input-1 are the (merged) input points */
     uint32_t *input_map;        /* n_input_raw entries: input index -> vertex, or NULL */
     size_t n_input_raw;         /* number of points the user gave */
@@ -87,6 +96,20 @@ struct qtm_mesh {
                                    meshers (Theorems 1, 2, 4): qtm_mesh_get_info
                                    tells the two bounds apart by it */
 };
+
+/* Triangle's conventions on a generated mesh (src/mesh_conventions.c,
+ * docs/triangle-conventions.md): the domain boundary's edges added to m->edges,
+ * markers 0 on the boundary made 1, vertex markers, vertex attributes carried from
+ * the input and interpolated for Steiner vertices, the input's holes and regions
+ * copied. Changes no coordinate or triangle. QTM_ERR_NOMEM on failure (m is then
+ * unchanged but for what was already set). */
+qtm_status qtm__mesh_conventions(qtm_context *ctx, qtm_mesh *m, const qtm_input *in);
+/* The vertex attributes of qtm__mesh_conventions (src/mesh_vertex_attr.c): input
+ * vertices keep theirs, Steiner vertices on a subdivided segment get the linear
+ * interpolation of its endpoints', the others the discrete harmonic interpolation. */
+qtm_status qtm__mesh_vertex_attributes(qtm_context *ctx, qtm_mesh *m, const qtm_input *in);
+/* Neighbour table (see qtm_mesh_neighbors) of a triangle mesh; -1 out of memory. */
+int qtm__mesh_neighbors(const qtm_mesh *m, int64_t *out);
 
 /* Allocates an empty mesh with room for nv vertices and ne elements (both may be 0).
  * Returns NULL when out of memory. */

@@ -252,7 +252,22 @@ static void stamp(qtm_mesh *m, const qtm_options *opt, int domain)
     m->domain = domain;
 }
 
-qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
+static qtm_status generate_mesh(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out);
+
+qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    if (!out)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "qtm_generate: out is NULL");
+    qtm_status st = generate_mesh(ctx, in, opt, out);
+    if (st == QTM_OK && (st = qtm__mesh_conventions(ctx, *out, in)) != QTM_OK) {
+        qtm_mesh_free(*out);
+        *out = NULL;
+    }
+    return st;
+}
+
+/* The mesh of the input's guarantee and domain, before the conventions. */
+static qtm_status generate_mesh(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
 {
     qtm_options defaults;
     const qtm_options *opt = opt_in;

@@ -1,5 +1,6 @@
 /* The qtm_input object: a growable copy of the user's points. */
 #include "core.h"
+#include "pslg/input_pslg.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -50,3 +51,33 @@ qtm_status qtm_input_add_points(qtm_context *ctx, qtm_input *in, size_t n, const
 size_t qtm_input_num_points(const qtm_input *in) { return in->n; }
 int qtm_input_dim(const qtm_input *in) { return in->dim; }
 const double *qtm_input_points(const qtm_input *in) { return in->pts; }
+
+qtm_status qtm_input_set_point_attributes(qtm_context *ctx, qtm_input *in, size_t k, const double *attr)
+{
+    if (!in || (k > 0 && in->n > 0 && !attr))
+        return qtm__fail(ctx, QTM_ERR_USAGE, "qtm_input_set_point_attributes: %s is NULL", !in ? "the input" : "attr");
+    if (k > 1000)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "qtm_input_set_point_attributes: %zu attributes per point (at most 1000)",
+                         k);
+    double *a = NULL;
+    if (k > 0 && in->n > 0) {
+        if (in->n > SIZE_MAX / sizeof(double) / k)
+            return qtm__fail(ctx, QTM_ERR_LIMIT, "too many point attributes");
+        a = malloc(in->n * k * sizeof *a);
+        if (!a)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory storing point attributes");
+        memcpy(a, attr, in->n * k * sizeof *a);
+    }
+    free(in->pt_attr);
+    in->pt_attr = a;
+    in->nattr = a ? k : 0;
+    in->npt_attr = a ? in->n : 0;
+    return QTM_OK;
+}
+
+qtm_status qtm_input_set_point_markers(qtm_context *ctx, qtm_input *in, const int32_t *markers)
+{
+    if (!in || (!markers && in->n > 0))
+        return qtm__fail(ctx, QTM_ERR_USAGE, "qtm_input_set_point_markers: %s is NULL", !in ? "the input" : "markers");
+    return qtm_pslg_input_set_point_markers(ctx, in, in->n, markers);
+}

@@ -77,6 +77,9 @@ void qtm_mesh_free(qtm_mesh *m)
     free(m->vert_marker);
     free(m->edges);
     free(m->edge_marker);
+    free(m->vert_attr);
+    free(m->holes);
+    free(m->regions);
     free(m->input_map);
     free(m);
 }
@@ -90,3 +93,11 @@ const uint32_t *qtm_mesh_elements(const qtm_mesh *m) { return m->elems; }
 size_t qtm_mesh_num_input_vertices(const qtm_mesh *m) { return m->n_input; }
 const uint32_t *qtm_mesh_input_map(const qtm_mesh *m) { return m->input_map; }
 size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m) { return m->n_dup; }
+
+const double *qtm_mesh_element_attributes(const qtm_mesh *m) { return m ? m->elem_attr : NULL; }
+const int32_t *qtm_mesh_vertex_markers(const qtm_mesh *m) { return m ? m->vert_marker : NULL; }
+size_t qtm_mesh_num_vertex_attributes(const qtm_mesh *m) { return m && m->vert_attr ? m->nvattr : 0; }
+const double *qtm_mesh_vertex_attributes(const qtm_mesh *m) { return m ? m->vert_attr : NULL; }
+size_t qtm_mesh_num_segment_edges(const qtm_mesh *m) { return m ? m->nedges : 0; }
+const uint32_t *qtm_mesh_segment_edges(const qtm_mesh *m) { return m && m->nedges ? m->edges : NULL; }
+const int32_t *qtm_mesh_segment_edge_markers(const qtm_mesh *m) { return m && m->nedges ? m->edge_marker : NULL; }

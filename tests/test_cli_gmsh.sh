@@ -25,7 +25,7 @@ for b in $meshes; do
         "$Q" convert "$T/$b.$fmt.msh" "$T/$b.$fmt.ele" 2>"$T/err" ||
             { say "our reader rejects gmsh's $fmt output"; cat "$T/err"; continue; }
         paste -d' ' "$T/$b.node" "$T/$b.$fmt.node" | awk 'NR > 1 {
-            for (k = 2; k <= 3; k++) { a = $k; b = $(k + 3); d = a - b; if (d < 0) d = -d;
+            for (k = 2; k <= 3; k++) { a = $k; b = $(k + 4); d = a - b; if (d < 0) d = -d;
                 m = a < 0 ? -a : a; if (d > 1e-15 * m) bad++ } }
             END { exit bad > 0 }' || say "$b: points changed through gmsh $fmt"
         [ "$(wc -l <"$T/$b.node")" = "$(wc -l <"$T/$b.$fmt.node")" ] || say "$b: vertex count changed"

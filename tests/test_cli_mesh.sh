@@ -29,7 +29,8 @@ done
 # the two formats hold the same mesh: convert each to .ele and compare bytes
 "$Q" convert "$T/m.msh" "$T/c.ele" || say "convert msh -> ele"
 cmp -s "$T/c.ele" "$T/m.ele" || say "msh and ele differ in triangles"
-cmp -s "$T/c.node" "$T/m.node" || say "msh and ele differ in vertices"
+# (.msh has no vertex markers: compare the coordinate columns)
+cmp -s <(cut -d' ' -f1-3 "$T/c.node") <(cut -d' ' -f1-3 "$T/m.node") || say "msh and ele differ in vertices"
 # deterministic output
 "$Q" mesh "$IN" -o "$T/again.msh" --quiet
 cmp -s "$T/m.msh" "$T/again.msh" || say "output not deterministic"

@@ -1,8 +1,7 @@
 /* qtmesh check MESH [--input IN] [--json] [--require aspect4|polygon|nonobtuse|acute]
  * qtmesh convert MESH OUTPUT */
 #include "cli.h"
-#include "io/mesh_reader.h"
-#include "io/mesh_writer.h"
+#include "qtmesh_io.h"
 #include <string.h>
 
 enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP };
@@ -71,8 +70,8 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         return EXIT_USAGE;
     }
     const char *path = a.pos[0];
-    if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
-          qtm_io_has_ext(path, ".msh"))) {
+    if (!(qtm_path_has_extension(path, ".ele") || qtm_path_has_extension(path, ".node") ||
+          qtm_path_has_extension(path, ".msh"))) {
         fprintf(stderr, "qtmesh %s: %s: unknown mesh format (expected .ele, .node or .msh)\n",
                 cmd, path);
         return EXIT_USAGE;
@@ -88,7 +87,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     qtm_mesh *m = NULL;
     qtm_input *in = NULL;
     int rc;
-    qtm_status st = qtm_io_read_mesh(ctx, path, &m);
+    qtm_status st = qtm_read_mesh(ctx, path, &m);
     if (st == QTM_OK && input)
         st = cli_read_input(ctx, input, &in);
     if (st) {
@@ -144,9 +143,9 @@ int cli_convert(int argc, char **argv)
     qtm_mesh *m = NULL;
     cli_progress ps;
     cli_progress_install(ctx, &ps, 0);
-    qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
+    qtm_status st = qtm_read_mesh(ctx, a.pos[0], &m);
     if (st == QTM_OK)
-        st = qtm_io_write_mesh(ctx, m, a.pos[1]);
+        st = qtm_write_mesh(ctx, m, a.pos[1]);
     int rc = cli_exit_code(st);
     if (cli_interrupted()) {
         fprintf(stderr, "qtmesh convert: interrupted (no output written)\n");

@@ -1,7 +1,6 @@
 /* qtmesh mesh INPUT -o OUTPUT [options] */
 #include "cli.h"
-#include "io/mesh_reader.h"
-#include "io/mesh_writer.h"
+#include "qtmesh_io.h"
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,12 +67,14 @@ static int same_file(const char *path, const char *other)
            a.st_ino == b.st_ino;
 }
 
-/* 1 when writing out would replace the input file (out may be a .node/.ele pair). */
+/* 1 when writing out would replace the input file (out may name a set of Triangle
+ * files: .node/.ele/.edge/.neigh write BASE.node too). */
 static int output_hits_input(const char *out, const char *in)
 {
     if (same_file(out, in))
         return 1;
-    size_t n = strlen(out), k = qtm_io_has_ext(out, ".ele") ? 4 : qtm_io_has_ext(out, ".node") ? 5 : 0;
+    size_t n = strlen(out), k = qtm_path_has_extension(out, ".ele") ? 4 : qtm_path_has_extension(out, ".node") ? 5
+                                : qtm_path_has_extension(out, ".edge") ? 5 : qtm_path_has_extension(out, ".neigh") ? 6 : 0;
     if (!k)
         return 0;
     char *pair = malloc(n + 2);
@@ -253,7 +254,7 @@ int cli_mesh(int argc, char **argv)
         }
     }
     double t3 = now();
-    st = qtm_io_write_mesh(ctx, m, out);
+    st = qtm_write_mesh(ctx, m, out);
     if (ps.shown)
         fputs("\r\033[K", stderr);
     if (cli_interrupted()) {

@@ -1,8 +1,6 @@
 /* Option parsing, number parsing and input dispatch for the qtmesh tool. */
 #include "cli.h"
-#include "io/mesh_reader.h"
-#include "io/node_reader.h"
-#include "io/poly_reader.h"
+#include "qtmesh_io.h"
 #include <errno.h>
 #include <signal.h>
 #include <math.h>
@@ -115,32 +113,22 @@ int cli_count(const char *cmd, const char *opt, const char *s, size_t *out)
 
 int cli_is_input_ext(const char *path)
 {
-    return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".poly");
+    return qtm_path_has_extension(path, ".node") || qtm_path_has_extension(path, ".poly");
 }
 
 int cli_is_output_ext(const char *path)
 {
-    return qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".ele") ||
-           qtm_io_has_ext(path, ".msh") || qtm_io_has_ext(path, ".vtu") ||
-           qtm_io_has_ext(path, ".svg") || qtm_io_has_ext(path, ".vtk") ||
-           qtm_io_has_ext(path, ".mesh") || qtm_io_has_ext(path, ".off") ||
-           qtm_io_has_ext(path, ".edge") || qtm_io_has_ext(path, ".poly");
+    return qtm_path_has_extension(path, ".node") || qtm_path_has_extension(path, ".ele") ||
+           qtm_path_has_extension(path, ".msh") || qtm_path_has_extension(path, ".vtu") ||
+           qtm_path_has_extension(path, ".svg") || qtm_path_has_extension(path, ".vtk") ||
+           qtm_path_has_extension(path, ".mesh") || qtm_path_has_extension(path, ".off") ||
+           qtm_path_has_extension(path, ".edge") || qtm_path_has_extension(path, ".poly") ||
+           qtm_path_has_extension(path, ".neigh");
 }
 
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)
 {
-    *out = NULL;
-    /* Input formats: one branch per reader. */
-    if (qtm_io_has_ext(path, ".node"))
-        return qtm_io_read_node(ctx, path, out);
-    if (qtm_io_has_ext(path, ".poly")) {
-        qtm_status st = qtm_io_read_poly(ctx, path, out);
-        /* the poly reader reports a file it cannot open as a usage error; for the
-         * tool an unreadable input file is bad input (exit 1) */
-        return st == QTM_ERR_USAGE ? QTM_ERR_INPUT : st;
-    }
-    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown input format (expected .node or .poly)",
-                     path);
+    return qtm_read_input(ctx, path, out);
 }
 
 /* Set by SIGINT/SIGTERM; the progress callback turns it into a clean cancel (the

@@ -187,8 +187,11 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
     m->coords = nd.xy; /* hand the arrays over */
     m->nv = m->nv_cap = nd.n;
     m->vert_marker = nd.marker;
+    m->vert_attr = nd.attr;
+    m->nvattr = nd.attr ? (size_t)nd.nattr : 0;
     nd.xy = NULL;
     nd.marker = NULL;
+    nd.attr = NULL;
     memcpy(path + n, ".ele", 5);
     st = qtm_io_lex_open(ctx, path, 1, &lx);
     if (st)

@@ -9,13 +9,20 @@
 #include "../core.h"
 
 /* Chooses the format by extension: .node or .ele (writes the BASE.node + BASE.ele pair),
+ * .edge (BASE.edge and the BASE.node it names), .neigh (BASE.node, .ele and .neigh),
  * .msh (Gmsh 4.1 ASCII), .vtu (VTK XML, ASCII), .vtk (legacy VTK), .mesh (MEDIT),
  * .off, .svg (picture). */
 qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
-/* Triangle's pair BASE.node + BASE.ele: 1-based, markers and the first region
- * attribute when present. */
+/* Triangle's pair BASE.node + BASE.ele, and BASE.edge when the mesh has segment edges:
+ * 1-based; .node with the vertex attributes and always a marker column (0 when the
+ * mesh has no markers), .ele with the region attribute (exact) when present. */
 qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char *base);
+/* Any set of Triangle's files for BASE, all or nothing: QTM_IO_NODE, _ELE, _EDGE (the
+ * segment edges, or the boundary edges when the mesh has none), _EDGE_IF_ANY (only
+ * when the mesh has segment edges, not only the boundary of a root box), _NEIGH (neighbours, -1 for none). */
+enum { QTM_IO_NODE = 1, QTM_IO_ELE = 2, QTM_IO_EDGE = 4, QTM_IO_EDGE_IF_ANY = 8, QTM_IO_NEIGH = 16 };
+qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const char *base, unsigned parts);
 /* Gmsh MSH 4.1 ASCII, z = 0; one surface entity, or one per region attribute (with
  * physical tag = the attribute when all are positive, else 1, 2, ... in sorted order). */
 qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *path);
@@ -33,9 +40,9 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
 /* OFF: 0-based faces, z = 0 for 2D meshes. */
 qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
-/* Triangle .edge: the mesh's segment edges (m->edges) with their markers, 1-based. */
-qtm_status qtm_io_write_edge(qtm_context *ctx, const qtm_mesh *m, const char *path);
-/* Triangle .poly of the output: all vertices, the segment edges as segments, no holes. */
+/* Triangle .poly of the output: all vertices (attributes, markers), the segment edges
+ * as segments (the boundary edges when the mesh has none), the input's holes and
+ * regions, so that meshing it again meshes the same domain. */
 qtm_status qtm_io_write_poly(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
 #endif

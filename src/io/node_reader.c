@@ -9,8 +9,10 @@ void qtm_io_nodes_free(qtm_io_nodes *nd)
         return;
     free(nd->xy);
     free(nd->marker);
+    free(nd->attr);
     nd->xy = NULL;
     nd->marker = NULL;
+    nd->attr = NULL;
 }
 
 qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out)
@@ -57,7 +59,15 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
     unsigned char *seen = calloc((size_t)n ? (size_t)n : 1, 1);
     if (nmark)
         out->marker = malloc(((size_t)n ? (size_t)n : 1) * sizeof *out->marker);
-    if (!out->xy || !seen || (nmark && !out->marker)) {
+    if (nattr && (size_t)n > 0) {
+        if ((size_t)n > SIZE_MAX / sizeof(double) / (size_t)nattr) {
+            free(seen);
+            qtm_io_nodes_free(out);
+            return qtm__fail(lx->ctx, QTM_ERR_LIMIT, "%s: too many point attributes", lx->path);
+        }
+        out->attr = malloc((size_t)n * (size_t)nattr * sizeof *out->attr);
+    }
+    if (!out->xy || !seen || (nmark && !out->marker) || (nattr && n && !out->attr)) {
         free(seen);
         qtm_io_nodes_free(out);
         return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory reading %lld points from %s", n,
@@ -93,11 +103,9 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
         if ((st = qtm_io_lex_double(lx, "x coordinate", &out->xy[2 * k])) ||
             (st = qtm_io_lex_double(lx, "y coordinate", &out->xy[2 * k + 1])))
             goto fail;
-        for (long long a = 0; a < nattr; a++) {
-            double dummy;
-            if ((st = qtm_io_lex_double(lx, "attribute", &dummy)))
+        for (long long a = 0; a < nattr; a++)
+            if ((st = qtm_io_lex_double(lx, "attribute", &out->attr[k * (size_t)nattr + (size_t)a])))
                 goto fail;
-        }
         if (nmark) {
             long long mk;
             if ((st = qtm_io_lex_int(lx, "boundary marker", INT32_MIN, INT32_MAX, &mk)))
@@ -137,6 +145,10 @@ qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out)
         st = qtm_input_new(ctx, 2, &in);
         if (st == QTM_OK)
             st = qtm_input_add_points(ctx, in, nd.n, nd.xy);
+        if (st == QTM_OK && nd.nattr)
+            st = qtm_input_set_point_attributes(ctx, in, (size_t)nd.nattr, nd.attr);
+        if (st == QTM_OK && nd.marker)
+            st = qtm_input_set_point_markers(ctx, in, nd.marker);
         if (st == QTM_OK)
             *out = in;
         else

@@ -15,9 +15,10 @@
 typedef struct qtm_io_nodes {
     size_t n;           /* number of points */
     int base;           /* 0 or 1: number of the first point */
-    int nattr;          /* attributes per point (read and checked, not kept) */
+    int nattr;          /* attributes per point */
     int has_marker;     /* markers were present */
     double *xy;         /* n*2, in index order */
+    double *attr;       /* n*nattr attributes (exact) or NULL */
     int32_t *marker;    /* n markers or NULL */
 } qtm_io_nodes;
 
@@ -27,7 +28,8 @@ typedef struct qtm_io_nodes {
 qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out);
 void qtm_io_nodes_free(qtm_io_nodes *nd);
 
-/* Reads a .node file into a new input (the points in index order). */
+/* Reads a .node file into a new input (the points in index order, with their
+ * attributes and markers when the file has them). */
 qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out);
 
 #endif

@@ -312,6 +312,7 @@ qtm_status qtm_io_read_poly(qtm_context *ctx, const char *path, qtm_input **out)
     }
     if ((st = qtm_input_new(ctx, 2, &in)) || (st = qtm_input_add_points(ctx, in, nd.n, nd.xy)) ||
         (st = qtm_pslg_input_set_point_markers(ctx, in, nd.n, nd.marker)) ||
+        (nd.nattr && (st = qtm_input_set_point_attributes(ctx, in, (size_t)nd.nattr, nd.attr))) ||
         (st = qtm_pslg_input_add_segments(ctx, in, s.nseg, s.seg, s.seg_mark, s.seg_line)) ||
         (st = qtm_pslg_input_add_holes(ctx, in, s.nhole, s.holes, s.hole_line)) ||
         (st = qtm_pslg_input_add_regions(ctx, in, s.nreg, s.reg_xy, s.reg_attr, s.reg_area,

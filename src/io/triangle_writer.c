@@ -1,26 +1,47 @@
-/* Triangle .node/.ele writer and the writer dispatch. */
+/* Triangle's files (.node, .ele, .edge, .neigh) written as one set, and the writer
+ * dispatch. A set is all or nothing: every file goes to a temporary first and the
+ * committed ones are removed again when a later one fails. */
 #include "mesh_reader.h"
 #include "mesh_writer.h"
 #include "outbuf.h"
+#include "triangle_lines.h"
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path)
+/* Path without its extension (k characters), or NULL out of memory. */
+static char *strip_ext(const char *path, size_t k)
 {
-    if (qtm_io_has_ext(path, ".node") || qtm_io_has_ext(path, ".ele")) {
-        size_t n = strlen(path), k = qtm_io_has_ext(path, ".ele") ? 4 : 5;
-        char *base = malloc(n + 1);
-        if (!base)
-            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+    size_t n = strlen(path);
+    char *base = malloc(n + 1);
+    if (base) {
         memcpy(base, path, n - k);
         base[n - k] = '\0';
-        qtm_status st = qtm_io_write_triangle(ctx, m, base);
-        free(base);
-        return st;
     }
-    if (qtm_io_has_ext(path, ".edge"))
-        return qtm_io_write_edge(ctx, m, path);
+    return base;
+}
+
+static qtm_status write_set(qtm_context *ctx, const qtm_mesh *m, const char *path, size_t k, unsigned parts)
+{
+    char *base = strip_ext(path, k);
+    if (!base)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+    qtm_status st = qtm_io_write_triangle_set(ctx, m, base, parts);
+    free(base);
+    return st;
+}
+
+qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path)
+{
+    const unsigned ele = QTM_IO_NODE | QTM_IO_ELE | QTM_IO_EDGE_IF_ANY;
+    if (qtm_io_has_ext(path, ".node"))
+        return write_set(ctx, m, path, 5, ele);
+    if (qtm_io_has_ext(path, ".ele"))
+        return write_set(ctx, m, path, 4, ele);
+    if (qtm_io_has_ext(path, ".neigh")) /* the neighbours name triangles of BASE.ele */
+        return write_set(ctx, m, path, 6, ele | QTM_IO_NEIGH);
+    if (qtm_io_has_ext(path, ".edge")) /* the edges name vertices of BASE.node */
+        return write_set(ctx, m, path, 5, QTM_IO_NODE | QTM_IO_EDGE);
     if (qtm_io_has_ext(path, ".poly"))
         return qtm_io_write_poly(ctx, m, path);
     if (qtm_io_has_ext(path, ".msh"))
@@ -35,36 +56,53 @@ qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *pa
         return qtm_io_write_medit(ctx, m, path);
     if (qtm_io_has_ext(path, ".off"))
         return qtm_io_write_off(ctx, m, path);
-    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown output format (use .node, .ele, .edge, .poly, "
+    return qtm__fail(ctx, QTM_ERR_USAGE, "%s: unknown output format (use .node, .ele, .edge, .neigh, .poly, "
                                          ".msh, .vtu, .vtk, .mesh, .off or .svg)", path);
 }
 
-static void write_nodes(qtm_outbuf *ob, const qtm_mesh *m)
+void qtm_io_put_node_header(qtm_outbuf *ob, const qtm_mesh *m)
 {
     char *p = qtm_io_out_reserve(ob, 128);
     p = qtm_io_fmt_u64(p, m->nv);
     *p++ = ' ';
     p = qtm_io_fmt_u64(p, (uint64_t)m->dim);
-    memcpy(p, m->vert_marker ? " 0 1\n" : " 0 0\n", 5);
-    qtm_io_out_advance(ob, p + 5);
-    for (size_t i = 0; i < m->nv; i++) {
-        p = qtm_io_out_reserve(ob, 40 + 34 * (size_t)m->dim);
-        p = qtm_io_fmt_u64(p, i + 1);
-        for (int d = 0; d < m->dim; d++) {
-            *p++ = ' ';
-            p = qtm_io_fmt_double(p, m->coords[(size_t)m->dim * i + (size_t)d]);
-        }
-        if (m->vert_marker) {
-            *p++ = ' ';
-            p = qtm_io_fmt_i64(p, m->vert_marker[i]);
-        }
-        *p++ = '\n';
-        qtm_io_out_advance(ob, p);
-    }
+    *p++ = ' ';
+    p = qtm_io_fmt_u64(p, m->vert_attr ? m->nvattr : 0);
+    memcpy(p, " 1\n", 3); /* always a marker column (0 when the mesh has none) */
+    qtm_io_out_advance(ob, p + 3);
 }
 
-static void write_elems(qtm_outbuf *ob, const qtm_mesh *m)
+void qtm_io_put_node_line(qtm_outbuf *ob, const qtm_mesh *m, size_t i)
 {
+    size_t na = m->vert_attr ? m->nvattr : 0;
+    char *p = qtm_io_out_reserve(ob, 40 + 34 * ((size_t)m->dim + na));
+    p = qtm_io_fmt_u64(p, i + 1);
+    for (int d = 0; d < m->dim; d++) {
+        *p++ = ' ';
+        p = qtm_io_fmt_double(p, m->coords[(size_t)m->dim * i + (size_t)d]);
+    }
+    for (size_t a = 0; a < na; a++) {
+        *p++ = ' ';
+        p = qtm_io_fmt_double(p, m->vert_attr[na * i + a]);
+    }
+    *p++ = ' ';
+    p = qtm_io_fmt_i64(p, m->vert_marker ? m->vert_marker[i] : 0);
+    *p++ = '\n';
+    qtm_io_out_advance(ob, p);
+}
+
+static qtm_status write_nodes(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
+{
+    (void)ctx;
+    qtm_io_put_node_header(ob, m);
+    for (size_t i = 0; i < m->nv; i++)
+        qtm_io_put_node_line(ob, m, i);
+    return QTM_OK;
+}
+
+static qtm_status write_elems(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
+{
+    (void)ctx;
     char *p = qtm_io_out_reserve(ob, 128);
     p = qtm_io_fmt_u64(p, m->ne);
     *p++ = ' ';
@@ -87,65 +125,102 @@ static void write_elems(qtm_outbuf *ob, const qtm_mesh *m)
         *p++ = '\n';
         qtm_io_out_advance(ob, p);
     }
+    return QTM_OK;
+}
+
+static qtm_status write_edges(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
+{
+    return qtm_io_put_edge_lines(ctx, ob, m);
+}
+
+/* Triangle .neigh: the neighbour opposite each corner, 1-based, -1 for none. */
+static qtm_status write_neigh(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
+{
+    if (m->npe != 3)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "%s: .neigh output is for triangle meshes", ob->path);
+    int64_t *nb = malloc((m->ne ? 3 * m->ne : 1) * sizeof *nb);
+    if (!nb || qtm__mesh_neighbors(m, nb)) {
+        free(nb);
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", ob->path);
+    }
+    char *p = qtm_io_out_reserve(ob, 64);
+    p = qtm_io_fmt_u64(p, m->ne);
+    memcpy(p, " 3\n", 3);
+    qtm_io_out_advance(ob, p + 3);
+    for (size_t t = 0; t < m->ne; t++) {
+        p = qtm_io_out_reserve(ob, 100);
+        p = qtm_io_fmt_u64(p, t + 1);
+        for (int i = 0; i < 3; i++) {
+            *p++ = ' ';
+            p = qtm_io_fmt_i64(p, nb[3 * t + (size_t)i] < 0 ? -1 : nb[3 * t + (size_t)i] + 1);
+        }
+        *p++ = '\n';
+        qtm_io_out_advance(ob, p);
+    }
+    free(nb);
+    return QTM_OK;
+}
+
+qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const char *base, unsigned parts)
+{
+    static const char *const ext[4] = {".node", ".ele", ".edge", ".neigh"};
+    qtm_status (*const fn[4])(qtm_context *, qtm_outbuf *, const qtm_mesh *) = {write_nodes, write_elems,
+                                                                                write_edges, write_neigh};
+    unsigned want[4] = {parts & QTM_IO_NODE, parts & QTM_IO_ELE,
+                        (parts & QTM_IO_EDGE) || ((parts & QTM_IO_EDGE_IF_ANY) && m->nedges > m->nedges_added),
+                        parts & QTM_IO_NEIGH};
+    size_t n = strlen(base);
+    qtm_outbuf ob[4];
+    char *path[4] = {NULL, NULL, NULL, NULL};
+    int open[4] = {0, 0, 0, 0}, done[4] = {0, 0, 0, 0};
+    qtm_status st = QTM_OK;
+    for (int i = 0; i < 4 && st == QTM_OK; i++) {
+        if (!want[i])
+            continue;
+        if (!(path[i] = malloc(n + 8))) {
+            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
+            break;
+        }
+        memcpy(path[i], base, n);
+        memcpy(path[i] + n, ext[i], strlen(ext[i]) + 1);
+        if ((st = qtm_io_out_open(ctx, path[i], &ob[i])) == QTM_OK)
+            open[i] = 1;
+    }
+    if (open[0])
+        qtm_io_out_expect(&ob[0], (unsigned long long)m->nv * 45);
+    for (int i = 0; i < 4 && st == QTM_OK; i++)
+        if (open[i]) {
+            if (i == 1)
+                qtm_io_out_expect(&ob[1], (unsigned long long)m->ne * 35);
+            st = fn[i](ctx, &ob[i], m);
+        }
+    /* the smaller files first, the .node last: a failure removes what was committed */
+    for (int i = 3; i >= 0; i--) {
+        if (!open[i])
+            continue;
+        open[i] = 0;
+        if (st != QTM_OK || ob[i].failed) {
+            if (st == QTM_OK) { /* reports the write error, removes the temp */
+                st = qtm_io_out_commit(ctx, &ob[i]);
+                if (st == QTM_OK)
+                    st = qtm__fail(ctx, QTM_ERR_INTERNAL, "write failed");
+            } else {
+                qtm_io_out_abort(&ob[i]);
+            }
+            continue;
+        }
+        st = qtm_io_out_commit(ctx, &ob[i]);
+        done[i] = st == QTM_OK;
+    }
+    for (int i = 0; i < 4; i++) {
+        if (st != QTM_OK && done[i])
+            unlink(path[i]);
+        free(path[i]);
+    }
+    return st;
 }
 
 qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char *base)
 {
-    size_t n = strlen(base);
-    char *path = malloc(n + 6);
-    if (!path)
-        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
-    qtm_outbuf nodes, eles;
-    memcpy(path, base, n);
-    memcpy(path + n, ".node", 6);
-    qtm_status st = qtm_io_out_open(ctx, path, &nodes);
-    if (st) {
-        free(path);
-        return st;
-    }
-    memcpy(path + n, ".ele", 5);
-    st = qtm_io_out_open(ctx, path, &eles);
-    if (st) {
-        qtm_io_out_abort(&nodes);
-        free(path);
-        return st;
-    }
-    qtm_io_out_expect(&nodes, (unsigned long long)m->nv * 45);
-    qtm_io_out_expect(&eles, (unsigned long long)m->ne * 35);
-    write_nodes(&nodes, m);
-    write_elems(&eles, m);
-    /* Commit .ele first: if the .node commit then fails, remove the new .ele so no half
-     * of a pair is left. */
-    if (nodes.failed) { /* the .node half failed (or was cancelled): neither half */
-        qtm_io_out_abort(&eles);
-        st = qtm_io_out_commit(ctx, &nodes); /* reports the error, removes the temp */
-        free(path);
-        return st != QTM_OK ? st : qtm__fail(ctx, QTM_ERR_INTERNAL, "write failed");
-    }
-    st = qtm_io_out_commit(ctx, &eles);
-    if (st) {
-        qtm_io_out_abort(&nodes);
-    } else {
-        st = qtm_io_out_commit(ctx, &nodes);
-        if (st)
-            unlink(path);
-    }
-    if (st == QTM_OK && m->nedges > 0) { /* with segments: BASE.edge too, or nothing */
-        char *epath = malloc(n + 6);
-        if (!epath) {
-            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
-        } else {
-            memcpy(epath, base, n);
-            memcpy(epath + n, ".edge", 6);
-            st = qtm_io_write_edge(ctx, m, epath);
-            free(epath);
-        }
-        if (st) {
-            unlink(path); /* .ele */
-            memcpy(path + n, ".node", 6);
-            unlink(path);
-        }
-    }
-    free(path);
-    return st;
+    return qtm_io_write_triangle_set(ctx, m, base, QTM_IO_NODE | QTM_IO_ELE | QTM_IO_EDGE_IF_ANY);
 }

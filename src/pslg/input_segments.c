@@ -16,6 +16,7 @@ void qtm__input_free_pslg(qtm_input *in)
     free(in->regions);
     free(in->region_line);
     free(in->pt_marker);
+    free(in->pt_attr);
     free(in->source);
     in->seg = NULL;
     in->seg_marker = NULL;
@@ -25,6 +26,8 @@ void qtm__input_free_pslg(qtm_input *in)
     in->regions = NULL;
     in->region_line = NULL;
     in->pt_marker = NULL;
+    in->pt_attr = NULL;
+    in->npt_attr = in->nattr = 0;
     in->source = NULL;
     in->nseg = in->seg_cap = in->nhole = in->hole_cap = 0;
     in->nregion = in->region_cap = in->npt_info = 0;

@@ -84,9 +84,17 @@ static void check_chains(const char *name, const qtm_input *in, const qtm_mesh *
             uint32_t a = cur < best ? cur : best, b = cur < best ? best : cur;
             uint64_t key = (uint64_t)a << 32 | b;
             uint64_t *hit = bsearch(&key, ek, m->nedges, 2 * sizeof *ek, cmp_u64);
+            /* Triangle's convention: marker 0 on the domain boundary (an edge in one
+             * triangle) becomes 1 */
+            int ntri = 0;
+            for (uint32_t k = deg[cur]; k < deg[cur + 1]; k++)
+                ntri += nb[k] == best;
+            int32_t want = in->seg_marker ? in->seg_marker[s] : 0;
+            if (want == 0 && ntri == 1)
+                want = 1;
             if (!hit)
                 missing_edge++;
-            else if (in->seg_marker && m->edge_marker[hit[1]] != in->seg_marker[s])
+            else if (in->seg_marker && m->edge_marker[hit[1]] != want)
                 bad_marker++;
             cur = best;
             tcur = bt;
