@@ -243,6 +243,22 @@ static void test_files(qtm_context *ctx, const qtm_mesh *m, const char *dir)
                memcmp(qtm_mesh_vertex_attributes(r), qtm_mesh_vertex_attributes(m), 2 * nv * sizeof(double)) == 0);
     }
     qtm_mesh_free(r);
+    /* .msh: the physical tags are ranks (1.5 is no tag), the names carry the values */
+    snprintf(path, sizeof path, "%s/m.msh", dir);
+    r = NULL;
+    EXPECT(qtm_write_mesh(ctx, m, path) == QTM_OK && qtm_read_mesh(ctx, path, &r) == QTM_OK);
+    if (r) {
+        const double *a = qtm_mesh_element_attributes(r);
+        size_t n15 = 0, n3e9 = 0, nm15 = 0;
+        for (size_t t = 0; a && t < ne; t++) {
+            n15 += a[t] == 1.5;
+            n3e9 += a[t] == 3e9;
+            nm15 += qtm_mesh_element_attributes(m)[t] == 1.5;
+        }
+        EXPECT(a && n15 == nm15 && n15 + n3e9 == ne);
+    }
+    qtm_mesh_free(r);
+    unlink(path);
     /* -o X.edge: X.edge and the X.node it names, no X.ele */
     snprintf(path, sizeof path, "%s/e.edge", dir);
     EXPECT(qtm_write_mesh(ctx, m, path) == QTM_OK && access(path, F_OK) == 0);

@@ -31,6 +31,13 @@ typedef struct msh {
     uint32_t *el[2];
     int32_t *el_phys[2];
     size_t nel[2], cap[2];
+    /* physical names "region <value>" (our writer's): the exact attribute of a tag */
+    struct phys_value {
+        int dim;
+        long long tag;
+        double value;
+    } *pv;
+    size_t npv;
 } msh;
 
 static int cmp_ent(const void *a, const void *b)
@@ -518,6 +525,51 @@ static qtm_status skip_section(qtm_lexer *lx, const char *name)
     }
 }
 
+/* $PhysicalNames: a name "region <number>" gives its tag that attribute exactly
+ * (our writer names each region so, since a tag is an integer); other lines are not
+ * needed and are passed over. */
+static qtm_status read_phys_names(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    unsigned long long start = lx->line_no;
+    for (;;) {
+        int r = qtm_io_lex_next_line(lx);
+        if (r < 0)
+            return QTM_ERR_INPUT;
+        if (r == 0) {
+            lx->line_no++;
+            return qtm_io_lex_error(lx, "unexpected end of file: section $PhysicalNames (line %llu) has "
+                                        "no $EndPhysicalNames", start);
+        }
+        if (!qtm_io_lex_has_token(lx))
+            continue;
+        if (strncmp(lx->pos, "$EndPhysicalNames", 17) == 0)
+            return QTM_OK;
+        int dim, n = 0;
+        long long tag;
+        if (sscanf(lx->pos, "%d %lld \"region %n", &dim, &tag, &n) != 2 || n == 0)
+            continue;
+        char *end;
+        double v = qtm_io_parse_double(lx->pos + n, &end);
+        if (end == lx->pos + n || *end != '"')
+            continue;
+        struct phys_value *p = realloc(s->pv, (s->npv + 1) * sizeof *p);
+        if (!p)
+            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+        s->pv = p;
+        s->pv[s->npv++] = (struct phys_value){dim, tag, v};
+    }
+}
+
+/* The attribute of physical tag `tag` of dimension dim: its named value, else the tag. */
+static double phys_attr(const msh *s, int dim, int32_t tag)
+{
+    for (size_t i = 0; i < s->npv; i++) /* few regions: a scan */
+        if (s->pv[i].dim == dim && s->pv[i].tag == tag)
+            return s->pv[i].value;
+    return tag;
+}
+
 qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
 {
     *out = NULL;
@@ -581,6 +633,9 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
             }
             if ((st = expect_end(&lx, "$MeshFormat")))
                 goto done;
+        } else if (strcmp(w, "$PhysicalNames") == 0) {
+            if ((st = read_phys_names(&s)))
+                goto done;
         } else if (strcmp(w, "$Entities") == 0) {
             if ((st = read_entities(&s)))
                 goto done;
@@ -643,7 +698,7 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
             goto done;
         }
         for (size_t i = 0; i < m->ne; i++)
-            m->elem_attr[i] = s.el_phys[kind][i];
+            m->elem_attr[i] = phys_attr(&s, dim, s.el_phys[kind][i]);
     }
     st = QTM_OK;
 done:
@@ -655,6 +710,7 @@ done:
     free(s.dense);
     free(s.sorted_tag);
     free(s.sorted_idx);
+    free(s.pv);
     for (int k = 0; k < 2; k++) {
         free(s.el[k]);
         free(s.el_phys[k]);
