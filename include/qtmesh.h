@@ -125,12 +125,13 @@ QTM_API const double *qtm_input_regions(const qtm_input *in);
 /* ---- point attributes and markers (Triangle .node columns) ------------------- */
 /* Sets k attributes for each of the points added so far: attr holds num_points*k
  * doubles (copied; k = 0 removes them). They are carried to the mesh vertices
- * (qtm_mesh_vertex_attributes; docs/triangle-conventions.md). NULL in, or NULL attr
- * with k > 0: QTM_ERR_USAGE. */
+ * (qtm_mesh_vertex_attributes; docs/triangle-conventions.md); points added later
+ * get interpolated values, as Steiner vertices do. NULL in, or NULL attr with k > 0:
+ * QTM_ERR_USAGE. */
 QTM_API qtm_status qtm_input_set_point_attributes(qtm_context *ctx, qtm_input *in, size_t k,
                                                   const double *attr);
 /* Sets the boundary marker of each of the points added so far (num_points values,
- * copied). NULL in or markers: QTM_ERR_USAGE. */
+ * copied; points added later have marker 0). NULL in or markers: QTM_ERR_USAGE. */
 QTM_API qtm_status qtm_input_set_point_markers(qtm_context *ctx, qtm_input *in,
                                                const int32_t *markers);
 

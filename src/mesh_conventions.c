@@ -33,11 +33,13 @@ static int boundary_edges(qtm_mesh *m, uint8_t **bnd)
     size_t n0 = m->nedges, nnew = 0, cap = 0;
     ekey *k = malloc((n0 ? n0 : 1) * sizeof *k);
     uint32_t *cnt = calloc(n0 ? n0 : 1, sizeof *cnt), *add = NULL;
-    if (!k || !cnt)
+    uint8_t *onseg = calloc(m->nv ? m->nv : 1, 1); /* a cheap filter before the search */
+    if (!k || !cnt || !onseg)
         goto nomem;
     for (size_t i = 0; i < n0; i++) {
         k[i].key = edge_key(m->edges[2 * i], m->edges[2 * i + 1]);
         k[i].idx = i;
+        onseg[m->edges[2 * i]] = onseg[m->edges[2 * i + 1]] = 1;
     }
     qsort(k, n0, sizeof *k, cmp_ekey);
     double lo[2] = {0, 0}, hi[2] = {0, 0};
@@ -53,7 +55,7 @@ static int boundary_edges(qtm_mesh *m, uint8_t **bnd)
         for (int i = 0; i < 3; i++) {
             uint32_t a = m->elems[3 * t + (size_t)i], b = m->elems[3 * t + (size_t)(i + 1) % 3];
             ekey q = {edge_key(a, b), 0};
-            const ekey *f = n0 ? bsearch(&q, k, n0, sizeof *k, cmp_ekey) : NULL;
+            const ekey *f = onseg[a] && onseg[b] ? bsearch(&q, k, n0, sizeof *k, cmp_ekey) : NULL;
             if (f) {
                 cnt[f->idx]++;
                 continue;
@@ -101,11 +103,13 @@ static int boundary_edges(qtm_mesh *m, uint8_t **bnd)
     free(k);
     free(cnt);
     free(add);
+    free(onseg);
     return 0;
 nomem:
     free(k);
     free(cnt);
     free(add);
+    free(onseg);
     return -1;
 }
 
