@@ -92,7 +92,8 @@ static int boundary_edges(qtm_mesh *m, uint8_t **bnd)
     *bnd = malloc(n ? n : 1);
     if (!*bnd)
         goto nomem;
-    memcpy(E + 2 * n0, add, 2 * nnew * sizeof *E);
+    if (nnew)
+        memcpy(E + 2 * n0, add, 2 * nnew * sizeof *E);
     for (size_t i = 0; i < n; i++) {
         (*bnd)[i] = i >= n0 || cnt[i] == 1;
         if (i >= n0)
