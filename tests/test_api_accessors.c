@@ -305,7 +305,8 @@ static void test_points(qtm_context *ctx)
     const double p[8] = {0, 0, 1, 0, 1, 1, 0.25, 0.75};
     const double a[8] = {1.5, -2, 3e9, 4, 0.1, 0.2, 7, 8};
     const int32_t mk[4] = {0, 0, 3, 0};
-    for (int dom = 0; dom < 2; dom++) {
+    /* hull; root box with the aspect, nonobtuse and acute guarantees */
+    for (int dom = 0; dom < 4; dom++) {
         qtm_input *in = NULL;
         qtm_mesh *m = NULL;
         EXPECT(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, 4, p) == QTM_OK);
@@ -314,6 +315,7 @@ static void test_points(qtm_context *ctx)
         qtm_options opt;
         qtm_options_init(&opt);
         opt.domain = dom ? QTM_DOMAIN_ROOT : QTM_DOMAIN_HULL;
+        opt.guarantee = dom == 2 ? QTM_GUARANTEE_NONOBTUSE : dom == 3 ? QTM_GUARANTEE_ACUTE : QTM_GUARANTEE_ASPECT;
         EXPECT(qtm_generate(ctx, in, &opt, &m) == QTM_OK);
         if (!m) {
             qtm_input_free(in);
@@ -324,9 +326,26 @@ static void test_points(qtm_context *ctx)
         EXPECT(va && memcmp(va, a, sizeof a) == 0);
         const int32_t *vm = qtm_mesh_vertex_markers(m), *em = qtm_mesh_segment_edge_markers(m);
         size_t nE = qtm_mesh_num_segment_edges(m), ne = qtm_mesh_num_elements(m);
-        /* all four are on the hull (boundary: 0 becomes 1); in the root box none is */
+        /* all four are on the hull (boundary: 0 becomes 1); in the root box none is,
+         * and its Steiner vertices on the box's sides have 1, the others 0 */
         int32_t b = dom ? 0 : 1;
         EXPECT(vm && vm[0] == b && vm[1] == b && vm[2] == 3 && vm[3] == b);
+        if (dom && vm) {
+            const double *X = qtm_mesh_vertices(m);
+            size_t nv = qtm_mesh_num_vertices(m), bad = 0;
+            double lo[2] = {X[0], X[1]}, hi[2] = {X[0], X[1]};
+            for (size_t v = 0; v < nv; v++)
+                for (int d = 0; d < 2; d++) {
+                    lo[d] = fmin(lo[d], X[2 * v + (size_t)d]);
+                    hi[d] = fmax(hi[d], X[2 * v + (size_t)d]);
+                }
+            for (size_t v = 4; v < nv; v++) {
+                const double *q = X + 2 * v;
+                int side = q[0] == lo[0] || q[0] == hi[0] || q[1] == lo[1] || q[1] == hi[1];
+                bad += vm[v] != side;
+            }
+            EXPECT(bad == 0);
+        }
         size_t not1 = 0;
         for (size_t e = 0; em && e < nE; e++)
             not1 += em[e] != 1;

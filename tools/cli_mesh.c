@@ -24,8 +24,10 @@ static void mesh_help(FILE *f)
           "Meshes the points (.node) or planar straight-line graph (.poly) in INPUT with a\n"
           "quadtree mesh of guaranteed quality and writes it to OUTPUT; the format follows\n"
           "the extension: .node/.ele (Triangle pair; with segments also BASE.edge), .edge\n"
-          "(segment edges with markers), .poly (the output as a PSLG), .msh (Gmsh 4.1),\n"
-          ".vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n"
+          "(segment and boundary edges with markers, and BASE.node), .neigh (neighbours,\n"
+          "with the pair), .poly (the output as a PSLG, with the input's holes and\n"
+          "regions), .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT),\n"
+          ".off, .svg (picture). Markers and attributes follow Triangle's conventions.\n"
           "\n"
           "Options:\n"
           "  -o, --output FILE      where to write the mesh (required)\n"
@@ -184,8 +186,8 @@ int cli_mesh(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (!cli_is_output_ext(out)) {
-        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .msh, .vtu, "
-                        ".vtk, .mesh, .off or .svg)\n", out);
+        fprintf(stderr, "qtmesh mesh: %s: unknown output format (use .node, .ele, .edge, .neigh, .poly, "
+                        ".msh, .vtu, .vtk, .mesh, .off or .svg)\n", out);
         return EXIT_USAGE;
     }
 
