@@ -3,7 +3,8 @@
 # .node gives "N 2 2 1" with the input's attributes and markers bit-exact; boundary
 # vertices and edges get marker 1; -o X.edge writes X.node too (the hull's edges for a
 # .node); .neigh output agrees with the .ele; region attributes 1.5 and 3e9 are written
-# exactly; mesh -> .poly -> mesh again gives the same domain area (a hole kept).
+# exactly; mesh -> .poly -> mesh again gives the same domain area (a hole kept), also
+# from a mesh read back from a file (convert).
 # Usage: bash test_cli_conventions.sh QTMESH DATA_DIR
 Q=$1
 D=$2
@@ -110,5 +111,13 @@ awk -v a="$a1" -v b="$a3" 'BEGIN { d = a - b; e = a - 1.84; exit !(a != "" && d 
     say "area through .poly: '$a1' -> '$a3' (want 1.84 both)"
 awk 'NR > 1 { print $5 }' "$T/r3.ele" | sort -u | tr '\n' ' ' >"$T/attrs3"
 cmp -s "$T/attrs" "$T/attrs3" || say "region attributes changed through .poly"
+# a mesh read from a file carries no segments: convert derives them (boundary and the
+# region interface), a hole point and the region points, so the domain survives too
+"$Q" convert "$T/r.ele" "$T/c.poly" || say "convert r.ele c.poly"
+"$Q" mesh "$T/c.poly" -o "$T/c.ele" --stats >"$T/s4" 2>/dev/null || say "mesh the converted .poly"
+a4=$(grep -o 'area: [^ ]*' "$T/s4" | cut -d' ' -f2)
+awk -v a="$a4" 'BEGIN { e = a - 1.84; exit !(a != "" && e * e < 1e-24) }' || say "converted .poly area '$a4', want 1.84"
+awk 'NR > 1 { print $5 }' "$T/c.ele" | sort -u | tr '\n' ' ' >"$T/attrs4"
+cmp -s "$T/attrs" "$T/attrs4" || say "region attributes changed through convert .poly: $(cat "$T/attrs4")"
 [ $fail -eq 0 ] && echo "test_cli_conventions: all passed"
 exit $fail

@@ -42,7 +42,10 @@ qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *pat
 
 /* Triangle .poly of the output: all vertices (attributes, markers), the segment edges
  * as segments (the boundary edges when the mesh has none), the input's holes and
- * regions, so that meshing it again meshes the same domain. */
+ * regions, so that meshing it again meshes the same domain. A mesh that carries no
+ * segments (read from a file) gets derived ones: its boundary (marker 1) and the edges
+ * between region attributes (marker 0), a hole point beside each clockwise boundary
+ * loop and a region point per connected region (src/io/poly_domain.c). */
 qtm_status qtm_io_write_poly(qtm_context *ctx, const qtm_mesh *m, const char *path);
 
 #endif

@@ -2,6 +2,7 @@
  * .poly writer (the output as a PSLG: every mesh vertex, the segment edges as
  * segments, the input's holes and regions). */
 #include "mesh_writer.h"
+#include "poly_domain.h"
 #include "triangle_lines.h"
 #include <stdlib.h>
 #include <string.h>
@@ -89,18 +90,53 @@ static void put_points(qtm_outbuf *ob, const double *v, size_t n, size_t per)
     }
 }
 
+/* A mesh that carries no segments (read from a file): the boundary and the region
+ * interfaces as segments, hole and region points derived from the triangles. */
+static void put_derived(qtm_outbuf *ob, const qtm_mesh *m, const qtm_io_pslg *p)
+{
+    char *q = qtm_io_out_reserve(ob, 64);
+    q = qtm_io_fmt_u64(q, p->nseg);
+    memcpy(q, " 1\n", 3);
+    qtm_io_out_advance(ob, q + 3);
+    for (size_t i = 0; i < p->nseg; i++) {
+        q = qtm_io_out_reserve(ob, 80);
+        q = qtm_io_fmt_u64(q, i + 1);
+        for (int e = 0; e < 2; e++) {
+            *q++ = ' ';
+            q = qtm_io_fmt_u64(q, (uint64_t)p->seg[2 * i + (size_t)e] + 1);
+        }
+        *q++ = ' ';
+        q = qtm_io_fmt_i64(q, p->mark[i]);
+        *q++ = '\n';
+        qtm_io_out_advance(ob, q);
+    }
+    put_points(ob, p->holes, p->nhole, 2);
+    if (m->elem_attr)
+        put_points(ob, p->regs, p->nreg, 4);
+}
+
 qtm_status qtm_io_write_poly(qtm_context *ctx, const qtm_mesh *m, const char *path)
 {
-    if (m->dim != 2)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "%s: .poly output is for 2D meshes", path);
+    if (m->dim != 2 || m->npe != 3)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "%s: .poly output is for 2D triangle meshes", path);
+    qtm_io_pslg derived = {0};
+    if (m->nedges == 0 && qtm_io_derive_pslg(m, &derived))
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", path);
     qtm_outbuf ob;
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
-    if (st)
+    if (st) {
+        qtm_io_pslg_free(&derived);
         return st;
+    }
     qtm_io_out_expect(&ob, (unsigned long long)m->nv * 45 + (unsigned long long)m->nedges * 30);
     qtm_io_put_node_header(&ob, m);
     for (size_t i = 0; i < m->nv; i++)
         qtm_io_put_node_line(&ob, m, i);
+    if (m->nedges == 0) {
+        put_derived(&ob, m, &derived);
+        qtm_io_pslg_free(&derived);
+        return qtm_io_out_commit(ctx, &ob);
+    }
     st = qtm_io_put_edge_lines(ctx, &ob, m);
     if (st) {
         qtm_io_out_abort(&ob);
