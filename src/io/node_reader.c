@@ -44,9 +44,9 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
         return st;
     if (n == 0 && !allow_empty)
         return qtm_io_lex_error(lx, "the header says there are no points");
-    /* Each point line takes at least 6 bytes ("1 0 0\n"): refuse absurd counts before
-     * allocating anything. */
-    if (lx->file_size && (unsigned long long)n > lx->file_size / 6)
+    /* Each point line takes at least 6 bytes ("1 0 0\n") and 2 per attribute (" 0"):
+     * refuse absurd counts before allocating anything (attributes are kept). */
+    if (lx->file_size && (unsigned long long)n > lx->file_size / (6 + 2 * (unsigned long long)nattr))
         return qtm_io_lex_error(lx, "header claims %lld points but the file has only %llu "
                                     "bytes (truncated file or bad count)", n, lx->file_size);
     if ((unsigned long long)n >= 0xffffffffULL)
