@@ -84,15 +84,16 @@ void qtm_mesh_free(qtm_mesh *m)
     free(m);
 }
 
-int qtm_mesh_dim(const qtm_mesh *m) { return m->dim; }
-size_t qtm_mesh_num_vertices(const qtm_mesh *m) { return m->nv; }
-const double *qtm_mesh_vertices(const qtm_mesh *m) { return m->coords; }
-size_t qtm_mesh_num_elements(const qtm_mesh *m) { return m->ne; }
-int qtm_mesh_nodes_per_element(const qtm_mesh *m) { return m->npe; }
-const uint32_t *qtm_mesh_elements(const qtm_mesh *m) { return m->elems; }
-size_t qtm_mesh_num_input_vertices(const qtm_mesh *m) { return m->n_input; }
-const uint32_t *qtm_mesh_input_map(const qtm_mesh *m) { return m->input_map; }
-size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m) { return m->n_dup; }
+/* Getters: a NULL mesh gives 0 / NULL (bindings may pass one). */
+int qtm_mesh_dim(const qtm_mesh *m) { return m ? m->dim : 0; }
+size_t qtm_mesh_num_vertices(const qtm_mesh *m) { return m ? m->nv : 0; }
+const double *qtm_mesh_vertices(const qtm_mesh *m) { return m ? m->coords : NULL; }
+size_t qtm_mesh_num_elements(const qtm_mesh *m) { return m ? m->ne : 0; }
+int qtm_mesh_nodes_per_element(const qtm_mesh *m) { return m ? m->npe : 0; }
+const uint32_t *qtm_mesh_elements(const qtm_mesh *m) { return m ? m->elems : NULL; }
+size_t qtm_mesh_num_input_vertices(const qtm_mesh *m) { return m ? m->n_input : 0; }
+const uint32_t *qtm_mesh_input_map(const qtm_mesh *m) { return m ? m->input_map : NULL; }
+size_t qtm_mesh_num_duplicates_merged(const qtm_mesh *m) { return m ? m->n_dup : 0; }
 
 const double *qtm_mesh_element_attributes(const qtm_mesh *m) { return m ? m->elem_attr : NULL; }
 const int32_t *qtm_mesh_vertex_markers(const qtm_mesh *m) { return m ? m->vert_marker : NULL; }

@@ -69,6 +69,8 @@ static void test_null(qtm_context *ctx)
     EXPECT(qtm_mesh_num_vertex_attributes(NULL) == 0 && qtm_mesh_vertex_attributes(NULL) == NULL);
     EXPECT(qtm_mesh_num_segment_edges(NULL) == 0 && qtm_mesh_segment_edges(NULL) == NULL &&
            qtm_mesh_segment_edge_markers(NULL) == NULL);
+    EXPECT(qtm_mesh_num_vertices(NULL) == 0 && qtm_mesh_vertices(NULL) == NULL && qtm_mesh_elements(NULL) == NULL &&
+           qtm_mesh_num_elements(NULL) == 0 && qtm_mesh_input_map(NULL) == NULL);
     EXPECT(qtm_mesh_neighbors(ctx, NULL, buf) == QTM_ERR_USAGE);
     EXPECT(qtm_mesh_neighbors(NULL, NULL, NULL) == QTM_ERR_USAGE);
     EXPECT(qtm_input_set_point_attributes(ctx, NULL, 1, &d) == QTM_ERR_USAGE);
