@@ -75,8 +75,11 @@ static int output_hits_input(const char *out, const char *in)
 {
     if (same_file(out, in))
         return 1;
-    size_t n = strlen(out), k = qtm_path_has_extension(out, ".ele") ? 4 : qtm_path_has_extension(out, ".node") ? 5
-                                : qtm_path_has_extension(out, ".edge") ? 5 : qtm_path_has_extension(out, ".neigh") ? 6 : 0;
+    static const char *const set[] = {".ele", ".node", ".edge", ".neigh"};
+    size_t n = strlen(out), k = 0;
+    for (int i = 0; i < 4 && !k; i++)
+        if (qtm_path_has_extension(out, set[i]))
+            k = strlen(set[i]);
     if (!k)
         return 0;
     char *pair = malloc(n + 2);
