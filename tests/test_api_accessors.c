@@ -196,7 +196,30 @@ static void check_mesh(qtm_context *ctx, const qtm_mesh *m, size_t n_input)
                 badseg2 += fabs(va[2 * v] - g0) > 1e-12 || fabs(va[2 * v + 1] - g1) > 1e-11;
             badrange += !(va[2 * v] >= 0 && va[2 * v] <= 4 && va[2 * v + 1] >= 1 && va[2 * v + 1] <= 21);
         }
+        /* the rest: the mean of their neighbours, one count per triangle at the edge */
+        size_t ne2 = qtm_mesh_num_elements(m), badmean = 0, ninner = 0;
+        double *sum = calloc(2 * nv, sizeof *sum), *cnt = calloc(nv, sizeof *cnt);
+        for (size_t t = 0; va && t < ne2; t++)
+            for (int i = 0; i < 3; i++) {
+                uint32_t v = T[3 * t + (size_t)i];
+                for (int j = 1; j <= 2; j++) {
+                    uint32_t w = T[3 * t + (size_t)(i + j) % 3];
+                    sum[2 * v] += va[2 * w];
+                    sum[2 * v + 1] += va[2 * w + 1];
+                    cnt[v] += 1;
+                }
+            }
+        for (size_t v = n_input; va && v < nv; v++)
+            if (!onseg[v]) {
+                ninner++;
+                badmean += fabs(sum[2 * v] / cnt[v] - va[2 * v]) > 1e-9 * 4 ||
+                           fabs(sum[2 * v + 1] / cnt[v] - va[2 * v + 1]) > 1e-9 * 20;
+            }
+        free(sum);
+        free(cnt);
         free(onseg);
+        EXPECT(n_input > NPTS || ninner > 0); /* the first mesh has inner Steiner vertices */
+        EXPECT(badmean == 0);
         EXPECT(badin == 0);
         EXPECT(badseg2 == 0);
         EXPECT(badrange == 0);
