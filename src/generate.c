@@ -271,6 +271,8 @@ static size_t default_vertex_limit(double *mem_bytes)
 
 static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
 
+/* The mesh of the input's guarantee and domain, then Triangle's conventions
+ * (src/mesh_conventions.c: markers, vertex attributes). */
 qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
 {
     qtm_options eff;
@@ -283,6 +285,10 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
     if (automatic)
         eff.max_vertices = default_vertex_limit(&mem);
     qtm_status st = generate_with_limit(ctx, in, &eff, out);
+    if (st == QTM_OK && (st = qtm__mesh_conventions(ctx, *out, in)) != QTM_OK) {
+        qtm_mesh_free(*out);
+        *out = NULL;
+    }
     if (st == QTM_ERR_LIMIT && automatic && ctx && strstr(ctx->msg, "max-vertices")) {
         size_t used = strlen(ctx->msg);
         snprintf(ctx->msg + used, sizeof ctx->msg - used,

@@ -19,7 +19,7 @@ prefix=$tmp/prefix
 "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log"
 pc=$(find "$prefix" -name qtmesh.pc)
 [ -n "$pc" ] || fail "no qtmesh.pc installed"
-for f in bin/qtmesh include/qtmesh.h share/man/man1/qtmesh.1; do
+for f in bin/qtmesh include/qtmesh.h include/qtmesh_io.h share/man/man1/qtmesh.1; do
   [ -f "$prefix/$f" ] || fail "$f not installed"
 done
 libdir=$(dirname "$(dirname "$pc")")
@@ -39,8 +39,9 @@ ntri=$(awk 'NR == 1 { print $1 }' "$tmp/out.ele")
 
 mkdir "$tmp/app"
 cat >"$tmp/app/main.c" <<'EOF'
-/* Meshes the unit square's corners through the public API only. */
+/* Meshes the unit square's corners through the public API only (both headers). */
 #include <qtmesh.h>
+#include <qtmesh_io.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -56,6 +57,8 @@ int main(void)
         qtm_input_add_points(ctx, in, 4, xy) != QTM_OK)
         return 1;
     qtm_options_init(&opt);
+    if (!qtm_path_has_extension("out.MSH", ".msh"))
+        return 1;
     if (qtm_generate(ctx, in, &opt, &m) != QTM_OK) {
         fprintf(stderr, "generate: %s\n", qtm_context_message(ctx));
         return 1;

@@ -239,7 +239,10 @@ static void limit_case(const char *dir)
     qtm_options_init(&opt);
     qtm_mesh *m = NULL;
     opt.max_size = 1e-5;
-    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m && strstr(qtm_context_message(ctx), "too many"),
+    /* refused before building: by the 1e8-box guard, or first by the default vertex
+     * limit (max_vertices 0: from the machine's memory), which names itself */
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m &&
+              (strstr(qtm_context_message(ctx), "too many") || strstr(qtm_context_message(ctx), "default limit")),
           "max size 1e-5: %s", qtm_context_message(ctx));
     opt.max_size = 0.01;
     opt.max_vertices = 1000;

@@ -2,8 +2,7 @@
  *              [--svg HISTOGRAM.svg]
  * qtmesh convert MESH OUTPUT */
 #include "cli.h"
-#include "io/mesh_reader.h"
-#include "io/mesh_writer.h"
+#include "qtmesh_io.h"
 #include <string.h>
 
 enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP, C_SVG };
@@ -72,13 +71,13 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     if (a.npos != 1)
         return cli_usage(&c, "%s", a.npos == 0 ? "missing MESH file" : "more than one MESH file given");
     const char *path = a.pos[0];
-    if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
-          qtm_io_has_ext(path, ".msh")))
+    if (!(qtm_path_has_extension(path, ".ele") || qtm_path_has_extension(path, ".node") ||
+          qtm_path_has_extension(path, ".msh")))
         return cli_fail(&c, EXIT_USAGE, "%s: unknown mesh format (expected .ele, .node or .msh)",
                         path);
     if (input && !cli_is_input_ext(input))
         return cli_fail(&c, EXIT_USAGE, "%s: unknown input format (expected .node or .poly)", input);
-    if (svg && !qtm_io_has_ext(svg, ".svg"))
+    if (svg && !qtm_path_has_extension(svg, ".svg"))
         return cli_fail(&c, EXIT_USAGE, "--svg %s: the picture is an .svg file", svg);
     qtm_context *ctx = qtm_context_new();
     if (!ctx)
@@ -86,7 +85,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     qtm_mesh *m = NULL;
     qtm_input *in = NULL;
     int rc;
-    qtm_status st = qtm_io_read_mesh(ctx, path, &m);
+    qtm_status st = qtm_read_mesh(ctx, path, &m);
     if (st == QTM_OK && input)
         st = cli_read_input(ctx, input, &in);
     if (st) {
@@ -146,9 +145,9 @@ int cli_convert(int argc, char **argv)
     qtm_mesh *m = NULL;
     cli_progress ps;
     cli_progress_install(ctx, &ps, 0);
-    qtm_status st = qtm_io_read_mesh(ctx, a.pos[0], &m);
+    qtm_status st = qtm_read_mesh(ctx, a.pos[0], &m);
     if (st == QTM_OK)
-        st = qtm_io_write_mesh(ctx, m, a.pos[1]);
+        st = qtm_write_mesh(ctx, m, a.pos[1]);
     int rc = cli_exit_code(st);
     if (cli_interrupted())
         rc = cli_fail(&c, 128 + cli_interrupted(), "interrupted (no output written)");

@@ -1,7 +1,6 @@
 /* qtmesh mesh INPUT -o OUTPUT [options] */
 #include "cli.h"
-#include "io/mesh_reader.h"
-#include "io/mesh_writer.h"
+#include "qtmesh_io.h"
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,8 +24,10 @@ static void mesh_help(FILE *f)
           "Meshes the points (.node) or planar straight-line graph (.poly) in INPUT with a\n"
           "quadtree mesh of guaranteed quality and writes it to OUTPUT; the format follows\n"
           "the extension: .node/.ele (Triangle pair; with segments also BASE.edge), .edge\n"
-          "(segment edges with markers), .poly (the output as a PSLG), .msh (Gmsh 4.1),\n"
-          ".vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n"
+          "(segment and boundary edges with markers, and BASE.node), .neigh (neighbours,\n"
+          "with the pair), .poly (the output as a PSLG, with the input's holes and\n"
+          "regions), .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT),\n"
+          ".off, .svg (picture). Markers and attributes follow Triangle's conventions.\n"
           "\n"
           "Options:\n"
           "  -o, --output FILE      where to write the mesh (required)\n"
@@ -72,12 +73,17 @@ static int same_file(const char *path, const char *other)
            a.st_ino == b.st_ino;
 }
 
-/* 1 when writing out would replace the input file (out may be a .node/.ele pair). */
+/* 1 when writing out would replace the input file (out may name a set of Triangle
+ * files: .node/.ele/.edge/.neigh write BASE.node too). */
 static int output_hits_input(const char *out, const char *in)
 {
     if (same_file(out, in))
         return 1;
-    size_t n = strlen(out), k = qtm_io_has_ext(out, ".ele") ? 4 : qtm_io_has_ext(out, ".node") ? 5 : 0;
+    static const char *const set[] = {".ele", ".node", ".edge", ".neigh"};
+    size_t n = strlen(out), k = 0;
+    for (int i = 0; i < 4 && !k; i++)
+        if (qtm_path_has_extension(out, set[i]))
+            k = strlen(set[i]);
     if (!k)
         return 0;
     char *pair = malloc(n + 2);
@@ -177,8 +183,8 @@ int cli_mesh(int argc, char **argv)
         return cli_fail(&c, EXIT_USAGE, "%s: unknown input format (expected .node or .poly)",
                         in_path);
     if (!cli_is_output_ext(out))
-        return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .msh, .vtu, "
-                        ".vtk, .mesh, .off or .svg)", out);
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .edge, .neigh, .poly, "
+                        ".msh, .vtu, .vtk, .mesh, .off or .svg)", out);
 
     if (output_hits_input(out, in_path))
         return cli_fail(&c, EXIT_USAGE, "writing %s would replace the input %s; choose another "
@@ -237,8 +243,8 @@ int cli_mesh(int argc, char **argv)
         }
     }
     double t3 = now();
-    st = qtm_io_has_ext(out, ".svg") ? qtm_io_write_svg_view(ctx, m, out, svg_view)
-                                     : qtm_io_write_mesh(ctx, m, out);
+    st = qtm_path_has_extension(out, ".svg") ? qtm_write_svg(ctx, m, out, (qtm_svg_view)svg_view)
+                                     : qtm_write_mesh(ctx, m, out);
     if (ps.shown)
         fputs("\r\033[K", stderr);
     if (cli_interrupted()) {

@@ -9,11 +9,7 @@ import unittest
 import numpy as np
 
 import qtmesh
-from qtmesh import _native
 
-# Until the mesh accessors land (issue 12 item 3) the tests that read them are skipped.
-HAS_ACCESSORS = _native.has(qtmesh._lib, "qtm_mesh_segment_edges")
-needs_accessors = unittest.skipUnless(HAS_ACCESSORS, "libqtmesh without mesh accessors")
 
 
 def angles_and_aspect(v, t):
@@ -160,7 +156,6 @@ class PointSets(unittest.TestCase):
 
 
 class Polygons(unittest.TestCase):
-    @needs_accessors
     def test_square_with_hole(self):
         p, s = SQUARE_WITH_HOLE
         m = qtmesh.mesh(p, segments=s, holes=[[.5, .5]], segment_markers=np.arange(1, 9))
@@ -186,7 +181,6 @@ class Polygons(unittest.TestCase):
         boundary = int((nb < 0).sum())
         self.assertEqual(boundary, len(m.segments), "every boundary edge is a segment edge here")
 
-    @needs_accessors
     def test_regions_carry_float_attributes(self):
         p = np.array([[0, 0], [2, 0], [2, 1], [0, 1], [1, 0], [1, 1]], float)
         s = [[0, 4], [4, 1], [1, 2], [2, 5], [5, 3], [3, 0], [4, 5]]
@@ -196,7 +190,6 @@ class Polygons(unittest.TestCase):
         want = np.where(c[:, 0] < 1, 1.5, 3e9)
         self.assertTrue(np.array_equal(m.triangle_attributes, want), "attributes exact per side")
 
-    @needs_accessors
     def test_point_attributes_and_markers_carried(self):
         p, s = SQUARE_WITH_HOLE
         attr = np.arange(len(p), dtype=float) * 0.25 + 0.1
