@@ -1,5 +1,6 @@
 /* Writers for three more formats solvers and viewers read: legacy VTK (.vtk, ASCII),
- * MEDIT (.mesh, version 2 = double precision, 1-based, with region references) and OFF
+ * MEDIT (.mesh, version 2 = double precision, 1-based, with region references and the
+ * segment edges as Edges with their markers as references) and OFF
  * (.off, 0-based, z = 0). Same atomic temp-file + rename discipline as the others. */
 #include "mesh_writer.h"
 #include "outbuf.h"
@@ -101,7 +102,9 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
     if (st)
         return st;
     char line[160];
-    snprintf(line, sizeof line, "MeshVersionFormatted 2\nDimension %d\nVertices\n%zu\n", m->dim,
+    /* "Dimension" and its value on two lines: Gmsh 4.8 reads the line after "Dimension"
+     * as the value (a one-line "Dimension 2" makes it skip "Vertices"); meshio reads both */
+    snprintf(line, sizeof line, "MeshVersionFormatted 2\nDimension\n%d\nVertices\n%zu\n", m->dim,
              m->nv);
     qtm_io_out_str(&ob, line);
     for (size_t i = 0; i < m->nv; i++) {
@@ -113,6 +116,20 @@ qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *p
     qtm_io_out_str(&ob, line);
     for (size_t t = 0; t < m->ne; t++)
         put_elem(&ob, m, t, "", 1, 1);
+    if (m->dim == 2 && m->edges && m->nedges) { /* segment edges, ref = marker */
+        snprintf(line, sizeof line, "Edges\n%zu\n", m->nedges);
+        qtm_io_out_str(&ob, line);
+        for (size_t i = 0; i < m->nedges; i++) {
+            char *p = qtm_io_out_reserve(&ob, 72);
+            p = qtm_io_fmt_u64(p, (uint64_t)m->edges[2 * i] + 1);
+            *p++ = ' ';
+            p = qtm_io_fmt_u64(p, (uint64_t)m->edges[2 * i + 1] + 1);
+            *p++ = ' ';
+            p = qtm_io_fmt_i64(p, m->edge_marker ? m->edge_marker[i] : 1);
+            *p++ = '\n';
+            qtm_io_out_advance(&ob, p);
+        }
+    }
     qtm_io_out_str(&ob, "End\n");
     return qtm_io_out_commit(ctx, &ob);
 }

@@ -1,4 +1,6 @@
-/* Gmsh MSH 4.1 ASCII writer. */
+/* Gmsh MSH 4.1 ASCII writer: triangles (or tetrahedra) in one surface (volume) entity
+ * per region, and the segment edges (m->edges) as line elements in one curve entity
+ * per edge marker, each entity its own physical group (docs/output-formats.md). */
 #include "mesh_writer.h"
 #include "outbuf.h"
 #include <stdio.h>
@@ -35,6 +37,63 @@ static void put_d(qtm_outbuf *ob, double v, char end)
     qtm_io_out_advance(ob, p);
 }
 
+/* The segment edges grouped by marker: ncurve distinct markers (sorted) in mark[], the
+ * edges of curve c are order[start[c] .. start[c + 1]). A missing marker array counts
+ * as marker 1 (as in .edge output). Returns 0, or -1 out of memory. */
+typedef struct curves {
+    size_t n;
+    int32_t *mark;
+    uint32_t *order;
+    size_t *start;
+} curves;
+
+static int32_t edge_mark(const qtm_mesh *m, size_t i)
+{
+    return m->edge_marker ? m->edge_marker[i] : 1;
+}
+
+static int group_edges(const qtm_mesh *m, curves *cv)
+{
+    if (!m->nedges || m->dim != 2)
+        return 0;
+    cv->mark = malloc(m->nedges * sizeof *cv->mark);
+    cv->order = malloc(m->nedges * sizeof *cv->order);
+    if (!cv->mark || !cv->order)
+        return -1;
+    for (size_t i = 0; i < m->nedges; i++)
+        cv->mark[i] = edge_mark(m, i);
+    qsort(cv->mark, m->nedges, sizeof *cv->mark, cmp_i32);
+    for (size_t i = 0; i < m->nedges; i++)
+        if (i == 0 || cv->mark[i] != cv->mark[cv->n - 1])
+            cv->mark[cv->n++] = cv->mark[i];
+    cv->start = calloc(cv->n + 1, sizeof *cv->start);
+    if (!cv->start)
+        return -1;
+    for (size_t i = 0; i < m->nedges; i++) { /* counting sort: edges keep their order */
+        int32_t v = edge_mark(m, i);
+        int32_t *c = bsearch(&v, cv->mark, cv->n, sizeof v, cmp_i32);
+        cv->start[(size_t)(c - cv->mark) + 1]++;
+    }
+    for (size_t c = 0; c < cv->n; c++)
+        cv->start[c + 1] += cv->start[c];
+    for (size_t i = 0; i < m->nedges; i++) {
+        int32_t v = edge_mark(m, i);
+        int32_t *c = bsearch(&v, cv->mark, cv->n, sizeof v, cmp_i32);
+        cv->order[cv->start[(size_t)(c - cv->mark)]++] = (uint32_t)i;
+    }
+    for (size_t c = cv->n; c > 0; c--) /* the fill moved each start to the next one */
+        cv->start[c] = cv->start[c - 1];
+    cv->start[0] = 0;
+    return 0;
+}
+
+static void free_curves(curves *cv)
+{
+    free(cv->mark);
+    free(cv->order);
+    free(cv->start);
+}
+
 qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *path)
 {
     if (!((m->dim == 2 && m->npe == 3) || (m->dim == 3 && m->npe == 4)))
@@ -46,6 +105,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
     int32_t *regs = NULL;
     uint32_t *order = NULL;
     size_t *start = NULL;
+    curves cv = {0, NULL, NULL, NULL};
     if (m->elem_attr && m->ne) {
         regs = malloc(m->ne * sizeof *regs);
         order = malloc(m->ne * sizeof *order);
@@ -80,6 +140,15 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
     for (size_t r = 0; regs && r < nreg; r++)
         if (regs[r] <= 0)
             phys_is_attr = 0;
+    if (group_edges(m, &cv))
+        goto nomem;
+    int curve_is_mark = 1;
+    for (size_t c = 0; c < cv.n; c++)
+        if (cv.mark[c] <= 0)
+            curve_is_mark = 0;
+    /* With boundary groups but no regions the triangles still get a physical surface
+     * (tag 1 "domain"): Gmsh saves only elements in physical groups once any exist. */
+    int domain_phys = !regs && cv.n;
 
     qtm_outbuf ob;
     qtm_status st = qtm_io_out_open(ctx, path, &ob);
@@ -87,9 +156,17 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
         goto out;
     qtm_io_out_expect(&ob, (unsigned long long)m->nv * 60 + (unsigned long long)m->ne * 40);
     qtm_io_out_str(&ob, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-    if (regs) {
+    if (regs || cv.n) {
         qtm_io_out_str(&ob, "$PhysicalNames\n");
-        put_u(&ob, nreg, '\n');
+        put_u(&ob, cv.n + nreg, '\n');
+        for (size_t c = 0; c < cv.n; c++) {
+            char line[96];
+            snprintf(line, sizeof line, "1 %lld \"boundary %ld\"\n",
+                     curve_is_mark ? (long long)cv.mark[c] : (long long)c + 1, (long)cv.mark[c]);
+            qtm_io_out_str(&ob, line);
+        }
+        if (domain_phys)
+            qtm_io_out_str(&ob, "2 1 \"domain\"\n");
         for (size_t r = 0; r < nreg; r++) {
             char line[96];
             snprintf(line, sizeof line, "%d %lld \"region %ld\"\n", edim,
@@ -105,11 +182,24 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
             if (i == 0 || v < lo[d]) lo[d] = v;
             if (i == 0 || v > hi[d]) hi[d] = v;
         }
-    qtm_io_out_str(&ob, "$Entities\n");
-    qtm_io_out_str(&ob, edim == 2 ? "0 0 " : "0 0 0 ");
+    qtm_io_out_str(&ob, "$Entities\n0 ");
+    put_u(&ob, cv.n, ' ');
+    if (edim == 3)
+        qtm_io_out_str(&ob, "0 ");
     put_u(&ob, nreg, edim == 2 ? ' ' : '\n');
     if (edim == 2)
         qtm_io_out_str(&ob, "0\n");
+    /* curves: the bounding box of the mesh, no bounding points (topology not known) */
+    for (size_t c = 0; c < cv.n; c++) {
+        put_u(&ob, c + 1, ' ');
+        for (int d = 0; d < 3; d++)
+            put_d(&ob, lo[d], ' ');
+        for (int d = 0; d < 3; d++)
+            put_d(&ob, hi[d], ' ');
+        qtm_io_out_str(&ob, "1 ");
+        put_i(&ob, curve_is_mark ? cv.mark[c] : (int64_t)c + 1, ' ');
+        qtm_io_out_str(&ob, "0\n");
+    }
     for (size_t r = 0; r < nreg; r++) {
         put_u(&ob, r + 1, ' ');
         for (int d = 0; d < 3; d++)
@@ -120,7 +210,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
             qtm_io_out_str(&ob, "1 ");
             put_i(&ob, phys_is_attr ? regs[r] : (int64_t)r + 1, ' ');
         } else {
-            qtm_io_out_str(&ob, "0 ");
+            qtm_io_out_str(&ob, domain_phys ? "1 1 " : "0 ");
         }
         qtm_io_out_str(&ob, "0\n");
     }
@@ -152,11 +242,11 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
         }
     }
     qtm_io_out_str(&ob, "$EndNodes\n$Elements\n");
-    size_t nblocks = m->ne ? nreg : 0;
-    put_u(&ob, nblocks, ' ');
-    put_u(&ob, m->ne, ' ');
-    put_u(&ob, m->ne ? 1 : 0, ' ');
-    put_u(&ob, m->ne, '\n');
+    size_t nblocks = m->ne ? nreg : 0, nel = m->ne + (cv.n ? m->nedges : 0);
+    put_u(&ob, nblocks + cv.n, ' ');
+    put_u(&ob, nel, ' ');
+    put_u(&ob, nel ? 1 : 0, ' ');
+    put_u(&ob, nel, '\n');
     uint64_t tag = 1;
     for (size_t r = 0; r < nblocks; r++) {
         size_t b = regs ? start[r] : 0, e = regs ? start[r + 1] : m->ne;
@@ -177,12 +267,31 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
             qtm_io_out_advance(&ob, p);
         }
     }
+    /* the segment edges after the triangles, so the triangles keep tags 1..ne */
+    for (size_t c = 0; c < cv.n; c++) {
+        qtm_io_out_str(&ob, "1 ");
+        put_u(&ob, c + 1, ' ');
+        qtm_io_out_str(&ob, "1 ");
+        put_u(&ob, cv.start[c + 1] - cv.start[c], '\n');
+        for (size_t j = cv.start[c]; j < cv.start[c + 1]; j++) {
+            const uint32_t *v = m->edges + 2 * (size_t)cv.order[j];
+            char *p = qtm_io_out_reserve(&ob, 72);
+            p = qtm_io_fmt_u64(p, tag++);
+            *p++ = ' ';
+            p = qtm_io_fmt_u64(p, (uint64_t)v[0] + 1);
+            *p++ = ' ';
+            p = qtm_io_fmt_u64(p, (uint64_t)v[1] + 1);
+            *p++ = '\n';
+            qtm_io_out_advance(&ob, p);
+        }
+    }
     qtm_io_out_str(&ob, "$EndElements\n");
     st = qtm_io_out_commit(ctx, &ob);
     goto out;
 nomem:
     st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory writing %s", path);
 out:
+    free_curves(&cv);
     free(regs);
     free(order);
     free(start);
