@@ -16,8 +16,8 @@ static const cli_opt check_opts[] = {{"input", 0, 1, C_INPUT},
 static void check_help(FILE *f)
 {
     fputs("Usage: qtmesh check MESH [--input INPUT] [--json] [--require KIND]\n"
-          "Checks a triangle mesh (.ele/.node pair or .msh): orientation, degenerate and\n"
-          "inverted triangles, edges in more than two triangles, hanging vertices,\n"
+          "Checks a triangle mesh (.ele/.node pair, .msh or .vtu): orientation, degenerate\n"
+          "and inverted triangles, edges in more than two triangles, hanging vertices,\n"
           "overlaps, duplicate and unused vertices, and prints its quality (angles,\n"
           "aspect ratio = longest side / altitude onto it, angle histogram).\n"
           "\n"
@@ -72,8 +72,9 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     }
     const char *path = a.pos[0];
     if (!(qtm_io_has_ext(path, ".ele") || qtm_io_has_ext(path, ".node") ||
-          qtm_io_has_ext(path, ".msh"))) {
-        fprintf(stderr, "qtmesh %s: %s: unknown mesh format (expected .ele, .node or .msh)\n",
+          qtm_io_has_ext(path, ".msh") || qtm_io_has_ext(path, ".vtu"))) {
+        fprintf(stderr, "qtmesh %s: %s: unknown mesh format (expected .ele, .node, .msh or "
+                        ".vtu)\n",
                 cmd, path);
         return EXIT_USAGE;
     }
@@ -124,8 +125,9 @@ int cli_convert(int argc, char **argv)
         return EXIT_USAGE;
     if (a.nopt) {
         fputs("Usage: qtmesh convert MESH OUTPUT\n"
-              "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
-              "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg).\n",
+              "Reads a mesh (.ele/.node pair, .msh or .vtu) and writes it in the format of\n"
+              "OUTPUT's extension (.node/.ele, .edge, .poly, .msh, .vtu, .vtk, .mesh, .off,\n"
+              ".svg).\n",
               stdout);
         return EXIT_OK;
     }

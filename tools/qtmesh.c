@@ -15,8 +15,8 @@ static void main_help(FILE *f)
           "\n"
           "  qtmesh COMMAND --help  options of a command\n"
           "  qtmesh --version       print the version\n"
-          "Formats: .node/.ele (Triangle), .poly (input), .msh (Gmsh 4.1 ASCII); output\n"
-          "only: .vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n",
+          "Formats: .node/.ele (Triangle), .poly (input), .msh (Gmsh 4.1 ASCII), .vtu (VTK\n"
+          "XML); output only: .vtk (legacy VTK), .mesh (MEDIT), .off, .svg (picture).\n",
           f);
 }
 

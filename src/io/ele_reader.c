@@ -37,8 +37,10 @@ qtm_status qtm_io_read_mesh(qtm_context *ctx, const char *path, qtm_mesh **out)
     }
     if (qtm_io_has_ext(path, ".msh"))
         return qtm_io_read_msh(ctx, path, out);
+    if (qtm_io_has_ext(path, ".vtu"))
+        return qtm_io_read_vtu(ctx, path, out);
     return qtm__fail(ctx, QTM_ERR_USAGE,
-                     "%s: unknown mesh format (expected .ele, .node or .msh)", path);
+                     "%s: unknown mesh format (expected .ele, .node, .msh or .vtu)", path);
 }
 
 static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
