@@ -79,6 +79,9 @@ static qtm_status parse_tag(const qtm_vtu_file *f, const char *p, xtag *t)
         if (p == end)
             return qtm_io_vtu_fail(f, t->start, "tag <%.*s has no '>' (truncated file?)",
                                    (int)(t->nlen < 40 ? t->nlen : 40), t->name);
+        if (*p == '<')
+            return qtm_io_vtu_fail(f, t->start, "tag <%.*s has no '>'",
+                                   (int)(t->nlen < 40 ? t->nlen : 40), t->name);
         if (*p == '>' || (*p == '/' && p + 1 < end && p[1] == '>')) {
             t->self_closing = *p == '/';
             t->end = p + (t->self_closing ? 2 : 1);
