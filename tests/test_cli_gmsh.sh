@@ -1,12 +1,19 @@
 #!/bin/bash
-# The real Gmsh reads our .msh (with regions) and what it writes back, in MSH 4.1 and
-# 2.2, reads back through our readers to the same triangles and regions and the same
-# points up to Gmsh's own output precision (it prints 16 significant digits, so its
-# files do not round-trip doubles; ours do). Skips (passes with SKIP) without gmsh.
+# The real Gmsh (Debian's 4.8.4) reads our .msh (with regions) and what it writes back,
+# in MSH 4.1 and 2.2, reads back through our readers to the same triangles and regions
+# and the same points up to Gmsh's own output precision (it prints 16 significant
+# digits, so its files do not round-trip doubles; ours do). A .poly mesh carries its
+# segment edges: `gmsh -check` accepts the .msh and the MEDIT .mesh, and Gmsh keeps
+# one line element per segment edge with the edge's marker as physical tag (.msh) or
+# elementary tag (.mesh), and the names "boundary N" / "region N" / "domain".
+# Fails without gmsh (scripts/setup-debian.sh installs it).
 # Usage: bash test_cli_gmsh.sh QTMESH DATA_DIR
 Q=$1
 D=$2
-if ! command -v gmsh >/dev/null; then echo "SKIP: gmsh is not installed"; exit 0; fi
+if ! command -v gmsh >/dev/null; then
+    echo "FAIL: gmsh is not installed (scripts/setup-debian.sh installs it)"
+    exit 1
+fi
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -16,7 +23,7 @@ printf '5 2 0 0\n1 0.1 -3.3000000000000003\n2 1e-7 2.5\n3 123456.78901234567 0.3
 printf '3 3 1\n1 1 3 2 4\n2 2 3 4 4\n3 3 5 4 9\n' >"$T/r.ele"
 "$Q" convert "$T/r.ele" "$T/r.msh" || say "convert r.msh"
 meshes="r"
-if "$Q" mesh "$D/circle_1000.node" -o "$T/c.msh" --quiet 2>/dev/null; then meshes="r c"; fi
+if "$Q" mesh "$D/circle_1000.node" -o "$T/c.msh" --quiet 2>/dev/null; then meshes="r c"; else say "mesh circle_1000"; fi
 for b in $meshes; do
     "$Q" convert "$T/$b.msh" "$T/$b.ele" || say "convert $b"
     for fmt in msh41 msh22; do
@@ -35,5 +42,70 @@ for b in $meshes; do
         cmp -s "$T/want" "$T/got" || { say "$b: triangles/regions changed through gmsh $fmt"; diff "$T/want" "$T/got" | head -5; }
     done
 done
-[ $fail -eq 0 ] && echo "test_cli_gmsh: gmsh round trips of $meshes (MSH 4.1 and 2.2) identical"
+
+# gmsh -check must read the file and report no error
+gmsh_check() {
+    gmsh "$1" -check >"$T/check.log" 2>&1 || { say "gmsh -check $1 failed"; tail -3 "$T/check.log"; return; }
+    grep -q "Error" "$T/check.log" && { say "gmsh -check $1 reports errors"; grep Error "$T/check.log" | head -3; }
+    grep -q "Done reading" "$T/check.log" || say "gmsh -check did not read $1"
+}
+# "count tag" lines of the elements of type $2 in a MSH 2.2 file, tag column $3
+# (4 = physical, 5 = elementary)
+tags22() {
+    awk -v ty="$2" -v col="$3" '/^\$Elements/ { e = 1; getline; next } /^\$EndElements/ { e = 0 }
+        e && $2 == ty { print $col }' "$1" | sort -n | uniq -c | awk '{ print $1, $2 }'
+}
+# the segment edges as sorted "xa ya xb yb tag" lines (by coordinates: Gmsh may
+# renumber nodes), from .node + .edge or from a MSH 2.2 file (tag column $2)
+edges_of_edge() {
+    awk 'FNR == 1 { f++; next } f == 1 { x[$1] = sprintf("%.12g %.12g", $2, $3); next }
+        { a = x[$2]; b = x[$3]; if (a > b) { t = a; a = b; b = t } print a, b, $4 }' "$1" "$2" | sort
+}
+edges_of_msh22() {
+    awk -v col="$2" '/^\$Nodes/ { n = 1; getline; next } /^\$EndNodes/ { n = 0 }
+        n { x[$1] = sprintf("%.12g %.12g", $2, $3) }
+        /^\$Elements/ { e = 1; getline; next } /^\$EndElements/ { e = 0 }
+        e && $2 == 1 { k = 3 + $3; a = x[$(k + 1)]; b = x[$(k + 2)]; if (a > b) { t = a; a = b; b = t }
+        print a, b, $(3 + col) }' "$1" | sort
+}
+for src in "$D/poly/two_regions.poly" "$D/square_holes.poly"; do
+    b=$(basename "$src" .poly)
+    "$Q" mesh "$src" -o "$T/$b.msh" --quiet && "$Q" mesh "$src" -o "$T/$b.mesh" --quiet &&
+        "$Q" mesh "$src" -o "$T/$b.edge" --quiet && "$Q" mesh "$src" -o "$T/$b.ele" --quiet ||
+        { say "mesh $b"; continue; }
+    nedge=$(head -1 "$T/$b.edge" | awk '{ print $1 }')
+    ntri=$(head -1 "$T/$b.ele" | awk '{ print $1 }')
+    [ "$nedge" -gt 0 ] || say "$b: no segment edges"
+    gmsh_check "$T/$b.msh"
+    gmsh_check "$T/$b.mesh"
+    grep -q "Info    : $ntri triangles" "$T/check.log" || say "$b.mesh: gmsh does not see $ntri triangles"
+    grep -q "Info    : $nedge edges" "$T/check.log" || say "$b.mesh: gmsh does not see $nedge edges"
+    gmsh "$T/$b.msh" -0 -o "$T/$b.22.msh" -format msh22 >/dev/null 2>&1 || say "gmsh re-save $b.msh"
+    gmsh "$T/$b.mesh" -0 -o "$T/$b.m22.msh" -format msh22 -save_all >/dev/null 2>&1 || say "gmsh re-save $b.mesh"
+    # one line element per segment edge, the same node pairs
+    [ "$(tags22 "$T/$b.22.msh" 1 4 | awk '{ s += $1 } END { print s + 0 }')" = "$nedge" ] ||
+        say "$b.msh: gmsh keeps $(tags22 "$T/$b.22.msh" 1 4 | awk '{ s += $1 } END { print s + 0 }') lines, the mesh has $nedge segment edges"
+    [ "$(tags22 "$T/$b.22.msh" 2 4 | awk '{ s += $1 } END { print s + 0 }')" = "$ntri" ] ||
+        say "$b.msh: gmsh does not keep the $ntri triangles"
+    edges_of_edge "$T/$b.node" "$T/$b.edge" | cut -d' ' -f1-4 >"$T/want"
+    edges_of_msh22 "$T/$b.22.msh" 1 | cut -d' ' -f1-4 >"$T/got"
+    cmp -s "$T/want" "$T/got" || say "$b.msh: the line elements are not the segment edges"
+    # MEDIT: gmsh makes the Edges refs the elementary tags: they are the markers
+    edges_of_edge "$T/$b.node" "$T/$b.edge" >"$T/want"
+    edges_of_msh22 "$T/$b.m22.msh" 2 >"$T/got"
+    cmp -s "$T/want" "$T/got" || { say "$b.mesh: edges or their refs differ in gmsh"; diff "$T/want" "$T/got" | head -3; }
+done
+# two_regions: markers 1, 2, 4 are the physical curves, regions 3, 7 the surfaces
+edges_of_edge "$T/two_regions.node" "$T/two_regions.edge" >"$T/want"
+edges_of_msh22 "$T/two_regions.22.msh" 1 >"$T/got"
+cmp -s "$T/want" "$T/got" || { say "two_regions.msh: physical tags of the lines are not the markers"; diff "$T/want" "$T/got" | head -3; }
+[ "$(tags22 "$T/two_regions.22.msh" 2 4 | awk '{ print $2 }' | tr '\n' ' ')" = "3 7 " ] ||
+    say "two_regions.msh: triangles not in physical surfaces 3 and 7"
+for name in '1 1 "boundary 1"' '1 2 "boundary 2"' '1 4 "boundary 4"' '2 3 "region 3"' '2 7 "region 7"'; do
+    grep -qx "$name" "$T/two_regions.22.msh" || say "two_regions: gmsh lost the physical name $name"
+done
+# square_holes: no regions, marker 0 (physical tags renumbered), triangles in "domain"
+grep -qx '1 1 "boundary 0"' "$T/square_holes.22.msh" && grep -qx '2 1 "domain"' "$T/square_holes.22.msh" ||
+    say "square_holes: physical names \"boundary 0\" / \"domain\" missing"
+[ $fail -eq 0 ] && echo "test_cli_gmsh: gmsh round trips of $meshes (MSH 4.1 and 2.2) identical; gmsh -check reads .msh and .mesh with the segment edges, markers and names"
 exit $fail

@@ -1,14 +1,20 @@
 #!/bin/bash
-# The .msh and .vtu writers checked by an independent reader (meshio): same points
-# (bit-exact), same triangles, region data. Skips (passes with SKIP) without meshio.
+# The .msh, .vtu, .vtk, .mesh and .off writers checked by an independent reader
+# (meshio): same points (bit-exact), same triangles, region data; for a .poly mesh the
+# segment edges are line cells (one per edge, the same node pairs) tagged with their
+# markers in .msh (gmsh:physical), .vtu ("marker"; "region" 0 on lines, "marker" 0
+# on triangles) and .mesh (medit:ref). The .vtu files meshio writes (binary
+# uncompressed, ASCII) read back through our reader; its default zlib compression is
+# refused with a clear message. Fails without meshio and numpy for /usr/bin/python3
+# (scripts/setup-debian.sh installs python3-meshio and python3-numpy).
 # Usage: bash test_cli_meshio.sh QTMESH DATA_DIR
 Q=$1
 D=$2
-PY=
-for p in /usr/bin/python3 python3; do
-    if command -v $p >/dev/null && $p -c 'import meshio, numpy' 2>/dev/null; then PY=$p; break; fi
-done
-if [ -z "$PY" ]; then echo "SKIP: python3-meshio is not installed"; exit 0; fi
+PY=/usr/bin/python3
+if ! $PY -c 'import meshio, numpy' 2>/dev/null; then
+    echo "FAIL: $PY cannot import meshio and numpy (scripts/setup-debian.sh installs them)"
+    exit 1
+fi
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 # a small mesh with ugly coordinates and two regions, written by hand
@@ -67,7 +73,7 @@ cmp -s "$T/r22.node" "$T/r41.node" || { echo "FAIL: MSH 2.2 points differ"; fail
 tail -n +2 "$T/r22.ele" | cut -d" " -f2- | sort >"$T/a"
 tail -n +2 "$T/r41.ele" | cut -d" " -f2- | sort >"$T/b"
 cmp -s "$T/a" "$T/b" || { echo "FAIL: MSH 2.2 triangles/regions differ"; diff "$T/a" "$T/b"; fail=1; }
-# a generated mesh, if the mesher is available
+# a generated mesh
 if "$Q" mesh "$D/uniform_1e3.node" -o "$T/u.msh" --quiet 2>/dev/null; then
     "$Q" convert "$T/u.msh" "$T/u.vtu" && "$Q" convert "$T/u.msh" "$T/u.ele" || fail=1
     "$PY" - "$T" <<'P' || fail=1
@@ -78,9 +84,87 @@ lines = open(t + "/u.node").read().split("\n")
 n = int(lines[0].split()[0])
 pts = np.array([[float(v) for v in l.split()[1:3]] for l in lines[1:1 + n]])
 assert np.array_equal(a.points[:, :2], pts) and np.array_equal(b.points[:, :2], pts)
-assert np.array_equal(a.cells[0].data, b.cells[0].data)
-print("generated mesh: %d points, %d triangles identical in .msh, .vtu, .node" % (n, len(a.cells[0].data)))
+tri = lambda m: np.concatenate([c.data for c in m.cells if c.type == "triangle"])
+assert np.array_equal(tri(a), tri(b))
+print("generated mesh: %d points, %d triangles identical in .msh, .vtu, .node" % (n, len(tri(a))))
 P
+else
+    echo "FAIL: mesh uniform_1e3"; fail=1
 fi
+# segment edges as line cells with their markers, in .msh, .vtu and .mesh
+for src in "$D/poly/two_regions.poly" "$D/square_holes.poly"; do
+    b=$(basename "$src" .poly)
+    for ext in msh vtu mesh ele edge; do
+        "$Q" mesh "$src" -o "$T/$b.$ext" --quiet || { echo "FAIL: mesh $b.$ext"; fail=1; }
+    done
+    "$PY" - "$T" "$b" <<'P' || fail=1
+import sys, meshio, numpy as np
+t, b = sys.argv[1], sys.argv[2]
+def table(path, cols):
+    lines = open(path).read().split("\n")
+    n = int(lines[0].split()[0])
+    return np.array([[float(v) for v in l.split()[1:1 + cols]] for l in lines[1:1 + n]])
+pts = table(t + "/" + b + ".node", 2)
+tri = table(t + "/" + b + ".ele", 3).astype(int) - 1
+ed = table(t + "/" + b + ".edge", 3).astype(int)
+edges = ed[:, :2] - 1
+marks = ed[:, 2]
+want = sorted((min(p), max(p), int(k)) for p, k in zip(edges.tolist(), marks))
+assert len(want) > 0
+def lines_of(m, tags):
+    got = []
+    for c, tg in zip(m.cells, tags):
+        if c.type == "line":
+            got += [(min(p), max(p), int(k)) for p, k in zip(c.data.tolist(), tg)]
+    return sorted(got)
+def cells_of(m, kind):
+    return sum(len(c.data) for c in m.cells if c.type == kind)
+# .msh: physical tag = marker when all markers are positive, else 1, 2, ... in order
+m = meshio.read(t + "/" + b + ".msh")
+assert np.array_equal(m.points[:, :2], pts), "msh points"
+assert cells_of(m, "line") == len(edges), ("msh lines", cells_of(m, "line"), len(edges))
+assert cells_of(m, "triangle") == len(tri)
+distinct = sorted(set(marks.tolist()))
+phys = {k: (k if min(distinct) > 0 else i + 1) for i, k in enumerate(distinct)}
+got = lines_of(m, m.cell_data["gmsh:physical"])
+assert got == sorted((a, c, phys[k]) for a, c, k in want), "msh line tags"
+for k in distinct:
+    assert "boundary %d" % k in m.field_data and m.field_data["boundary %d" % k][1] == 1, ("msh name", k)
+# .vtu: "marker" on lines, 0 on triangles; "region" 0 on lines
+m = meshio.read(t + "/" + b + ".vtu")
+assert np.array_equal(m.points[:, :2], pts), "vtu points"
+assert [c.type for c in m.cells] == ["triangle", "line"], [c.type for c in m.cells]
+assert len(m.cells[1].data) == len(edges)
+assert lines_of(m, m.cell_data["marker"]) == want, "vtu markers"
+assert np.all(m.cell_data["marker"][0] == 0)
+if "region" in m.cell_data:
+    assert np.all(m.cell_data["region"][1] == 0)
+    assert len(m.cell_data["region"][0]) == len(tri)
+# .mesh: Edges with ref = marker
+m = meshio.read(t + "/" + b + ".mesh")
+assert np.array_equal(m.points[:, :2], pts), "mesh points"
+assert cells_of(m, "line") == len(edges)
+assert lines_of(m, m.cell_data["medit:ref"]) == want, "medit refs"
+# what meshio writes as .vtu reads back through our reader
+for name, kw in (("bin", dict(binary=True, compression=None)), ("asc", dict(binary=False)),
+                 ("zip", {})):
+    meshio.write(t + "/" + b + "." + name + ".vtu", meshio.read(t + "/" + b + ".vtu"), **kw)
+print("%s: %d segment edges as line cells with markers in .msh .vtu .mesh" % (b, len(edges)))
+P
+    # meshio's binary .vtu: bit-exact; its ASCII one: 12 digits, same triangles and edges
+    "$Q" convert "$T/$b.bin.vtu" "$T/$b.bin.ele" 2>"$T/err" || { echo "FAIL: meshio's binary .vtu"; cat "$T/err"; fail=1; }
+    "$Q" convert "$T/$b.bin.vtu" "$T/$b.bin.edge" || fail=1
+    for e in node ele edge; do
+        cmp -s "$T/$b.$e" "$T/$b.bin.$e" || { echo "FAIL: $b.$e differs after meshio's binary .vtu"; fail=1; }
+    done
+    "$Q" convert "$T/$b.asc.vtu" "$T/$b.asc.ele" 2>"$T/err" || { echo "FAIL: meshio's ASCII .vtu"; cat "$T/err"; fail=1; }
+    "$Q" convert "$T/$b.asc.vtu" "$T/$b.asc.edge" || fail=1
+    for e in ele edge; do
+        cmp -s "$T/$b.$e" "$T/$b.asc.$e" || { echo "FAIL: $b.$e differs after meshio's ASCII .vtu"; fail=1; }
+    done
+    "$Q" check "$T/$b.zip.vtu" >/dev/null 2>"$T/err"
+    [ $? = 1 ] && grep -q "vtkZLibDataCompressor) is not supported" "$T/err" ||
+        { echo "FAIL: meshio's compressed .vtu: no clear refusal"; cat "$T/err"; fail=1; }
+done
 [ $fail -eq 0 ] && echo "test_cli_meshio: all passed"
 exit $fail

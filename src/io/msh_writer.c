@@ -167,7 +167,7 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
         }
         if (domain_phys)
             qtm_io_out_str(&ob, "2 1 \"domain\"\n");
-        for (size_t r = 0; r < nreg; r++) {
+        for (size_t r = 0; regs && r < nreg; r++) {
             char line[96];
             snprintf(line, sizeof line, "%d %lld \"region %ld\"\n", edim,
                      phys_is_attr ? (long long)regs[r] : (long long)r + 1, (long)regs[r]);
