@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs what building and testing qtmesh needs on Debian 12, if it is missing.
-# Needed: a C compiler, cmake, make. Optional (tests skip without them): python3-meshio,
-# python3-numpy (writer checks against a real reader). Benchmarks also use qhull-bin
-# and libcgal-dev (bench/run.sh installs them itself).
+# Needed: a C compiler, cmake, make; for the tests that check the writers against real
+# readers (they fail without them): gmsh, python3-meshio and python3-numpy (for
+# /usr/bin/python3). Benchmarks also use qhull-bin and libcgal-dev (bench/run.sh
+# installs them itself).
 set -euo pipefail
 need=()
-for pkg in gcc make cmake libc6-dev python3 python3-numpy python3-meshio; do
+for pkg in gcc make cmake libc6-dev python3 python3-numpy python3-meshio gmsh; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then
