@@ -17,9 +17,13 @@ qtm_status qtm_io_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *pa
  * attribute when present. */
 qtm_status qtm_io_write_triangle(qtm_context *ctx, const qtm_mesh *m, const char *base);
 /* Gmsh MSH 4.1 ASCII, z = 0; one surface entity, or one per region attribute (with
- * physical tag = the attribute when all are positive, else 1, 2, ... in sorted order). */
+ * physical tag = the attribute when all are positive, else 1, 2, ... in sorted order);
+ * the segment edges as line elements in one curve entity per marker (physical tag
+ * likewise), named "boundary M"; docs/output-formats.md. */
 qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *path);
-/* VTK XML UnstructuredGrid, ASCII; cell data "region" when elem_attr is present. */
+/* VTK XML UnstructuredGrid, ASCII; the segment edges as VTK_LINE cells after the
+ * triangles; cell data "region" when elem_attr is present (0 on lines) and "marker"
+ * when there are segment edges (0 on triangles). */
 qtm_status qtm_io_write_vtu(qtm_context *ctx, const qtm_mesh *m, const char *path);
 /* SVG picture, about 1000 px: triangles filled by smallest angle (red 0 deg -> green
  * 30 deg -> blue 60 deg), thin edges, input vertices as dots. 2D triangles only. */
@@ -28,7 +32,7 @@ qtm_status qtm_io_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *pat
 /* Legacy VTK ASCII unstructured grid (cell data "region" when present). */
 qtm_status qtm_io_write_vtk(qtm_context *ctx, const qtm_mesh *m, const char *path);
 /* MEDIT .mesh (MeshVersionFormatted 2): 1-based, vertex refs = markers, element refs =
- * region attributes (0 when absent). */
+ * region attributes (0 when absent), Edges = the segment edges with ref = marker. */
 qtm_status qtm_io_write_medit(qtm_context *ctx, const qtm_mesh *m, const char *path);
 /* OFF: 0-based faces, z = 0 for 2D meshes. */
 qtm_status qtm_io_write_off(qtm_context *ctx, const qtm_mesh *m, const char *path);
