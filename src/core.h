@@ -57,6 +57,14 @@ struct qtm_input {
  * qtm_input_free. Defined in src/pslg/input_segments.c. */
 void qtm__input_free_pslg(qtm_input *in);
 
+/* The name of a physical group read from a .msh ($PhysicalNames), so that a converted
+ * mesh keeps it (src/io/msh_writer.c). */
+typedef struct qtm_phys_name {
+    int dim;                    /* 1 curves (segment-edge markers), 2 surfaces (regions) */
+    int32_t tag;
+    char *name;
+} qtm_phys_name;
+
 /* A mesh: plain arrays, all owned by the struct (free with qtm_mesh_free).
  * Optional arrays are NULL when absent. */
 struct qtm_mesh {
@@ -71,6 +79,8 @@ struct qtm_mesh {
     size_t nedges;
     uint32_t *edges;            /* nedges*2 boundary/segment edges, or NULL */
     int32_t *edge_marker;       /* nedges markers, or NULL */
+    size_t nnames;
+    qtm_phys_name *names;       /* physical group names of an input .msh, or NULL */
     size_t n_input;             /* vertices 0..n_input-1 are the (merged) input points */
     uint32_t *input_map;        /* n_input_raw entries: input index -> vertex, or NULL */
     size_t n_input_raw;         /* number of points the user gave */

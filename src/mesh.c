@@ -78,6 +78,9 @@ void qtm_mesh_free(qtm_mesh *m)
     free(m->edges);
     free(m->edge_marker);
     free(m->input_map);
+    for (size_t i = 0; i < m->nnames; i++)
+        free(m->names[i].name);
+    free(m->names);
     free(m);
 }
 

@@ -5,7 +5,7 @@
 # digits, so its files do not round-trip doubles; ours do). A .poly mesh carries its
 # segment edges: `gmsh -check` accepts the .msh and the MEDIT .mesh, and Gmsh keeps
 # one line element per segment edge with the edge's marker as physical tag (.msh) or
-# elementary tag (.mesh), and the names "boundary N" / "region N" / "domain".
+# elementary tag (.mesh), and the names "boundary N" / "region N" / "domain", or the input's names.
 # Fails without gmsh (scripts/setup-debian.sh installs it).
 # Usage: bash test_cli_gmsh.sh QTMESH DATA_DIR
 Q=$1
@@ -107,5 +107,42 @@ done
 # square_holes: no regions, marker 0 (physical tags renumbered), triangles in "domain"
 grep -qx '1 1 "boundary 0"' "$T/square_holes.22.msh" && grep -qx '2 1 "domain"' "$T/square_holes.22.msh" ||
     say "square_holes: physical names \"boundary 0\" / \"domain\" missing"
+# names of the input's physical groups survive convert (.msh 2.2 in, 4.1 out), and its
+# lines stay segment edges with their physical tags as markers
+cat >"$T/named.msh" <<'M'
+$MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+3
+1 5 "inlet"
+1 6 "no slip wall"
+2 9 "fluid"
+$EndPhysicalNames
+$Nodes
+4
+1 0 0 0
+2 1 0 0
+3 1 1 0
+4 0 1 0
+$EndNodes
+$Elements
+6
+1 1 2 5 1 1 2
+2 1 2 6 2 2 3
+3 1 2 6 2 3 4
+4 1 2 6 2 4 1
+5 2 2 9 1 1 2 3
+6 2 2 9 1 1 3 4
+$EndElements
+M
+"$Q" convert "$T/named.msh" "$T/named41.msh" || say "convert named.msh"
+gmsh_check "$T/named41.msh"
+gmsh "$T/named41.msh" -0 -o "$T/named22.msh" -format msh22 >/dev/null 2>&1 || say "gmsh re-save named41.msh"
+for name in '1 5 "inlet"' '1 6 "no slip wall"' '2 9 "fluid"'; do
+    grep -qx "$name" "$T/named41.msh" || say "named: we lost the physical name $name"
+    grep -qx "$name" "$T/named22.msh" || say "named: gmsh does not keep the physical name $name"
+done
+[ "$(tags22 "$T/named22.msh" 1 4 | tr '\n' ' ')" = "1 5 3 6 " ] || say "named: lines are not 1 x tag 5, 3 x tag 6"
 [ $fail -eq 0 ] && echo "test_cli_gmsh: gmsh round trips of $meshes (MSH 4.1 and 2.2) identical; gmsh -check reads .msh and .mesh with the segment edges, markers and names"
 exit $fail

@@ -16,9 +16,12 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
 
 /* Gmsh MSH 4.1 ASCII ($Nodes/$Elements with entity blocks) or 2.2 ASCII (tags on the
  * element lines: the first is the physical tag). Triangles (type 2) make a
- * 2D mesh (all z must be 0); if tetrahedra (type 4) are present they are the elements
- * (a 3D mesh) and triangles are skipped; points and lines are skipped; other types are
- * an error. The first physical tag of an element's entity, if any, goes to elem_attr. */
+ * 2D mesh (all z must be 0), with the lines (type 1) as segment edges (marker = the
+ * physical tag, 0 without); if tetrahedra (type 4) are present they are the elements
+ * (a 3D mesh) and triangles and lines are skipped; points are skipped; other types are
+ * an error. The first physical tag of an element's entity, if any, goes to elem_attr
+ * (none when all elements are in one physical group named "domain": what the writer
+ * writes for a mesh without regions). $PhysicalNames go to m->names. */
 qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out);
 
 /* VTK XML UnstructuredGrid (.vtu), one <Piece>: DataArrays in ascii, binary (inline

@@ -1,5 +1,5 @@
 /* Gmsh MSH 4.1 ASCII reader (see mesh_reader.h). Sections other than $MeshFormat,
- * $Entities, $Nodes and $Elements are skipped. */
+ * $PhysicalNames, $Entities, $Nodes and $Elements are skipped. */
 #include "lexer.h"
 #include "mesh_reader.h"
 #include <stdlib.h>
@@ -27,10 +27,12 @@ typedef struct msh {
     unsigned long long z_line; /* first line with z != 0 */
     int have_nodes;
     int v2;                /* MSH 2.x (no entity blocks, tags on element lines) */
-    /* elements by kind: 0 triangles, 1 tetrahedra */
-    uint32_t *el[2];
-    int32_t *el_phys[2];
-    size_t nel[2], cap[2];
+    /* elements by kind: 0 triangles, 1 tetrahedra, 2 lines (segment edges of a 2D mesh) */
+    uint32_t *el[3];
+    int32_t *el_phys[3];
+    size_t nel[3], cap[3];
+    qtm_phys_name *names;  /* $PhysicalNames */
+    size_t nnames;
 } msh;
 
 static int cmp_ent(const void *a, const void *b)
@@ -297,7 +299,7 @@ static qtm_status read_nodes(msh *s)
 
 static int push_elem(msh *s, int kind, const uint32_t *v, int32_t phys)
 {
-    int k = kind == 0 ? 3 : 4;
+    int k = kind == 0 ? 3 : kind == 1 ? 4 : 2;
     if (s->nel[kind] == s->cap[kind]) {
         size_t cap = s->cap[kind] ? 2 * s->cap[kind] : 1024;
         uint32_t *e = realloc(s->el[kind], cap * (size_t)k * sizeof *e);
@@ -346,7 +348,7 @@ static qtm_status read_elements(msh *s)
         int nper, kind;
         switch (type) {
         case 15: nper = 1; kind = -1; break;
-        case 1: nper = 2; kind = -1; break;
+        case 1: nper = 2; kind = 2; break;
         case 2: nper = 3; kind = 0; break;
         case 4: nper = 4; kind = 1; break;
         default:
@@ -383,6 +385,46 @@ static qtm_status read_elements(msh *s)
         return qtm_io_lex_error(lx, "the element blocks hold %lld elements, the header (line "
                                     "%llu) says %lld", total, header_line, ne);
     return expect_end(lx, "$Elements");
+}
+
+/* $PhysicalNames (the same in 4.1 and 2.2): lines `dim tag "name"`. */
+static qtm_status read_names(msh *s)
+{
+    qtm_lexer *lx = s->lx;
+    if (s->names)
+        return qtm_io_lex_error(lx, "second $PhysicalNames section");
+    long long n;
+    qtm_status st;
+    if ((st = need_line(lx, "$PhysicalNames")) ||
+        (st = qtm_io_lex_int(lx, "number of physical names", 0, MAXLL, &n)) ||
+        (st = qtm_io_lex_end(lx)) || (st = plausible(lx, n, 8, "physical names")))
+        return st;
+    s->names = calloc((size_t)n ? (size_t)n : 1, sizeof *s->names);
+    if (!s->names)
+        return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+    for (long long i = 0; i < n; i++) {
+        long long dim, tag;
+        if ((st = need_line(lx, "$PhysicalNames")) ||
+            (st = qtm_io_lex_int(lx, "dimension", 0, 3, &dim)) ||
+            (st = qtm_io_lex_int(lx, "physical tag", INT32_MIN, INT32_MAX, &tag)))
+            return st;
+        char *q = qtm_io_lex_has_token(lx) && *lx->pos == '"' ? strrchr(lx->pos, '"') : NULL;
+        if (!q || q == lx->pos)
+            return qtm_io_lex_error(lx, "expected a name in double quotes");
+        size_t len = (size_t)(q - lx->pos - 1);
+        if (len > 255)
+            return qtm_io_lex_error(lx, "physical name longer than 255 characters");
+        char *name = malloc(len + 1);
+        if (!name)
+            return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory");
+        memcpy(name, lx->pos + 1, len);
+        name[len] = '\0';
+        s->names[s->nnames++] = (qtm_phys_name){(int)dim, (int32_t)tag, name};
+        lx->pos = q + 1;
+        if ((st = qtm_io_lex_end(lx)))
+            return st;
+    }
+    return expect_end(lx, "$PhysicalNames");
 }
 
 /* ---- MSH 2.2 --------------------------------------------------------------------- */
@@ -474,7 +516,7 @@ static qtm_status read_elements22(msh *s)
         int nper, kind;
         switch (type) {
         case 15: nper = 1; kind = -1; break;
-        case 1: nper = 2; kind = -1; break;
+        case 1: nper = 2; kind = 2; break;
         case 2: nper = 3; kind = 0; break;
         case 4: nper = 4; kind = 1; break;
         default:
@@ -516,6 +558,20 @@ static qtm_status skip_section(qtm_lexer *lx, const char *name)
         if (qtm_io_lex_has_token(lx) && strncmp(lx->pos, want, strlen(want)) == 0)
             return QTM_OK;
     }
+}
+
+/* 1 when every element is in one physical group named "domain": what msh_writer.c
+ * writes for a mesh without regions (so Gmsh keeps its elements); it reads back as no
+ * regions. */
+static int is_domain_only(const msh *s, int dim, const int32_t *phys, size_t n)
+{
+    for (size_t i = 1; i < n; i++)
+        if (phys[i] != phys[0])
+            return 0;
+    for (size_t i = 0; i < s->nnames; i++)
+        if (s->names[i].dim == dim && s->names[i].tag == phys[0])
+            return strcmp(s->names[i].name, "domain") == 0;
+    return 0;
 }
 
 qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
@@ -581,6 +637,9 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
             }
             if ((st = expect_end(&lx, "$MeshFormat")))
                 goto done;
+        } else if (strcmp(w, "$PhysicalNames") == 0) {
+            if ((st = read_names(&s)))
+                goto done;
         } else if (strcmp(w, "$Entities") == 0) {
             if ((st = read_entities(&s)))
                 goto done;
@@ -636,10 +695,23 @@ qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out)
     int any_phys = 0;
     for (size_t i = 0; i < m->ne && !any_phys; i++)
         any_phys = s.el_phys[kind][i] != 0;
+    if (any_phys && is_domain_only(&s, dim, s.el_phys[kind], m->ne))
+        any_phys = 0;
     if (any_phys) {
         m->elem_attr = s.el_phys[kind];
         s.el_phys[kind] = NULL;
     }
+    if (kind == 0 && s.nel[2]) { /* lines: segment edges, marker = physical tag (0 none) */
+        m->edges = s.el[2];
+        m->edge_marker = s.el_phys[2];
+        m->nedges = s.nel[2];
+        s.el[2] = NULL;
+        s.el_phys[2] = NULL;
+    }
+    m->names = s.names; /* kept for writing the mesh again */
+    m->nnames = s.nnames;
+    s.names = NULL;
+    s.nnames = 0;
     st = QTM_OK;
 done:
     qtm_io_lex_close(&lx);
@@ -650,7 +722,10 @@ done:
     free(s.dense);
     free(s.sorted_tag);
     free(s.sorted_idx);
-    for (int k = 0; k < 2; k++) {
+    for (size_t i = 0; i < s.nnames; i++)
+        free(s.names[i].name);
+    free(s.names);
+    for (int k = 0; k < 3; k++) {
         free(s.el[k]);
         free(s.el_phys[k]);
     }

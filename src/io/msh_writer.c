@@ -87,6 +87,28 @@ static int group_edges(const qtm_mesh *m, curves *cv)
     return 0;
 }
 
+/* The name the input .msh gave physical group (dim, tag), or NULL. */
+static const char *input_name(const qtm_mesh *m, int dim, int32_t tag)
+{
+    for (size_t i = 0; i < m->nnames; i++)
+        if (m->names[i].dim == dim && m->names[i].tag == tag)
+            return m->names[i].name;
+    return NULL;
+}
+
+/* One $PhysicalNames line: the input's name if any, else "WHAT VALUE". */
+static void put_name(qtm_outbuf *ob, const qtm_mesh *m, int dim, long long tag, int32_t value,
+                     const char *what)
+{
+    char line[320];
+    const char *nm = input_name(m, dim, value);
+    if (nm)
+        snprintf(line, sizeof line, "%d %lld \"%s\"\n", dim, tag, nm);
+    else
+        snprintf(line, sizeof line, "%d %lld \"%s %ld\"\n", dim, tag, what, (long)value);
+    qtm_io_out_str(ob, line);
+}
+
 static void free_curves(curves *cv)
 {
     free(cv->mark);
@@ -159,20 +181,14 @@ qtm_status qtm_io_write_msh(qtm_context *ctx, const qtm_mesh *m, const char *pat
     if (regs || cv.n) {
         qtm_io_out_str(&ob, "$PhysicalNames\n");
         put_u(&ob, cv.n + nreg, '\n');
-        for (size_t c = 0; c < cv.n; c++) {
-            char line[96];
-            snprintf(line, sizeof line, "1 %lld \"boundary %ld\"\n",
-                     curve_is_mark ? (long long)cv.mark[c] : (long long)c + 1, (long)cv.mark[c]);
-            qtm_io_out_str(&ob, line);
-        }
+        for (size_t c = 0; c < cv.n; c++)
+            put_name(&ob, m, 1, curve_is_mark ? (long long)cv.mark[c] : (long long)c + 1,
+                     cv.mark[c], "boundary");
         if (domain_phys)
             qtm_io_out_str(&ob, "2 1 \"domain\"\n");
-        for (size_t r = 0; regs && r < nreg; r++) {
-            char line[96];
-            snprintf(line, sizeof line, "%d %lld \"region %ld\"\n", edim,
-                     phys_is_attr ? (long long)regs[r] : (long long)r + 1, (long)regs[r]);
-            qtm_io_out_str(&ob, line);
-        }
+        for (size_t r = 0; regs && r < nreg; r++)
+            put_name(&ob, m, edim, phys_is_attr ? (long long)regs[r] : (long long)r + 1, regs[r],
+                     "region");
         qtm_io_out_str(&ob, "$EndPhysicalNames\n");
     }
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
