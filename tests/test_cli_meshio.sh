@@ -4,8 +4,8 @@
 # segment edges are line cells (one per edge, the same node pairs) tagged with their
 # markers in .msh (gmsh:physical), .vtu ("marker"; "region" 0 on lines, "marker" 0
 # on triangles) and .mesh (medit:ref). The .vtu files meshio writes (binary
-# uncompressed, ASCII) read back through our reader; its default zlib compression is
-# refused with a clear message. Fails without meshio and numpy for /usr/bin/python3
+# uncompressed and zlib, ASCII) and one written as ParaView does (appended raw, zlib in
+# blocks) read back through our reader (bit-exact but for meshio's 12-digit ASCII). Fails without meshio and numpy for /usr/bin/python3
 # (scripts/setup-debian.sh installs python3-meshio and python3-numpy).
 # Usage: bash test_cli_meshio.sh QTMESH DATA_DIR
 Q=$1
@@ -149,6 +149,33 @@ assert lines_of(m, m.cell_data["medit:ref"]) == want, "medit refs"
 for name, kw in (("bin", dict(binary=True, compression=None)), ("asc", dict(binary=False)),
                  ("zip", {})):
     meshio.write(t + "/" + b + "." + name + ".vtu", meshio.read(t + "/" + b + ".vtu"), **kw)
+# as ParaView writes: appended raw data, zlib in blocks (here 1000 bytes), UInt64 headers
+import zlib
+m = meshio.read(t + "/" + b + ".vtu")
+cells = np.concatenate([np.concatenate([c.data for c in m.cells if c.type == "triangle"]).ravel(),
+                        edges.ravel()]).astype("<i8")
+ntri = len(tri)
+arrays = [("Points", "Float64", 3, m.points.astype("<f8")),
+          ("connectivity", "Int64", 1, cells),
+          ("offsets", "Int64", 1, np.concatenate([3 * np.arange(1, ntri + 1), 3 * ntri + 2 * np.arange(1, len(edges) + 1)]).astype("<i8")),
+          ("types", "UInt8", 1, np.array([5] * ntri + [3] * len(edges), dtype="u1")),
+          ("marker", "Int32", 1, np.concatenate([np.zeros(ntri), marks]).astype("<i4"))]
+if "region" in m.cell_data:
+    arrays.append(("region", "Int32", 1, np.concatenate(m.cell_data["region"]).astype("<i4")))
+blob, tags = b"", []
+for name, ty, nc, a in arrays:
+    raw = a.tobytes()
+    blocks = [raw[i:i + 1000] for i in range(0, len(raw), 1000)]
+    comp = [zlib.compress(x, 6) for x in blocks]
+    head = np.array([len(blocks), 1000, len(blocks[-1]) % 1000] + [len(c) for c in comp], dtype="<u8")
+    tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" offset="%d"/>' % (ty, name, nc, len(blob)))
+    blob += head.tobytes() + b"".join(comp)
+xml = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" '
+       'header_type="UInt64" compressor="vtkZLibDataCompressor">\n<UnstructuredGrid>\n'
+       '<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n%s\n</Points>\n<Cells>\n%s\n</Cells>\n'
+       '<CellData>\n%s\n</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding="raw">\n_'
+       % (len(m.points), ntri + len(edges), tags[0], "\n".join(tags[1:4]), "\n".join(tags[4:])))
+open(t + "/" + b + ".pv.vtu", "wb").write(xml.encode() + blob + b"\n</AppendedData>\n</VTKFile>\n")
 print("%s: %d segment edges as line cells with markers in .msh .vtu .mesh" % (b, len(edges)))
 P
     # meshio's binary .vtu: bit-exact; its ASCII one: 12 digits, same triangles and edges
@@ -162,9 +189,15 @@ P
     for e in ele edge; do
         cmp -s "$T/$b.$e" "$T/$b.asc.$e" || { echo "FAIL: $b.$e differs after meshio's ASCII .vtu"; fail=1; }
     done
-    "$Q" check "$T/$b.zip.vtu" >/dev/null 2>"$T/err"
-    [ $? = 1 ] && grep -q "vtkZLibDataCompressor) is not supported" "$T/err" ||
-        { echo "FAIL: meshio's compressed .vtu: no clear refusal"; cat "$T/err"; fail=1; }
+    # meshio's default (zlib, inline base64) and ParaView's (zlib, appended raw): bit-exact
+    for v in zip pv; do
+        "$Q" convert "$T/$b.$v.vtu" "$T/$b.$v.ele" 2>"$T/err" || { echo "FAIL: $b.$v.vtu (zlib)"; cat "$T/err"; fail=1; }
+        "$Q" convert "$T/$b.$v.vtu" "$T/$b.$v.edge" || fail=1
+        for e in node ele edge; do
+            cmp -s "$T/$b.$e" "$T/$b.$v.$e" || { echo "FAIL: $b.$e differs after $b.$v.vtu"; fail=1; }
+        done
+    done
+    "$Q" check "$T/$b.pv.vtu" | grep -q "result: valid" || { echo "FAIL: check $b.pv.vtu"; fail=1; }
 done
 [ $fail -eq 0 ] && echo "test_cli_meshio: all passed"
 exit $fail

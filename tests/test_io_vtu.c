@@ -293,16 +293,23 @@ static void test_binary(qtm_context *ctx)
     }
     CHECK(bad == 0, "%d truncations gave a bad outcome", bad);
     CHECK(ok < 40, "%d truncations read as a mesh", ok);
-    /* a compressor is refused for binary data, with a clear message */
-    n = binary_vtu(buf, 0, 0, 0, 0);
-    char *t = strstr(buf, "header_type");
-    memmove(t + 39, t, n - (size_t)(t - buf) + 1);
-    memcpy(t, "compressor=\"vtkZLibDataCompressor\"     ", 39);
-    m = read_text(ctx, path, buf, n + 39, &st);
-    CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "vtkZLibDataCompressor") &&
-          strstr(qtm_context_message(ctx), "not supported"), "compressed: %s",
-          qtm_context_message(ctx));
-    qtm_mesh_free(m);
+    /* a compressor other than zlib is refused for binary data, with a clear message;
+     * uncompressed data under the zlib compressor fails as a bad compression header */
+    const char *comp[2] = {"compressor=\"vtkLZMADataCompressor\"     ",
+                           "compressor=\"vtkZLibDataCompressor\"     "};
+    for (int c = 0; c < 2; c++) {
+        n = binary_vtu(buf, 0, 0, 0, 0);
+        char *t = strstr(buf, "header_type");
+        memmove(t + 39, t, n - (size_t)(t - buf) + 1);
+        memcpy(t, comp[c], 39);
+        m = read_text(ctx, path, buf, n + 39, &st);
+        const char *msg = qtm_context_message(ctx);
+        unsigned long long line;
+        CHECK(st == QTM_ERR_INPUT && msg_has_line(msg, path, &line) &&
+              strstr(msg, c ? "compress" : "vtkLZMADataCompressor) is not supported"),
+              "compressor %d: %s", c, msg);
+        qtm_mesh_free(m);
+    }
 }
 
 /* An ASCII file with one part replaced. */

@@ -25,8 +25,9 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
 qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out);
 
 /* VTK XML UnstructuredGrid (.vtu), one <Piece>: DataArrays in ascii, binary (inline
- * base64) or appended (raw or base64) format, uncompressed (a compressor is an error for
- * binary arrays), either byte order, UInt32 or UInt64 headers. Triangles (VTK type 5)
+ * base64) or appended (raw or base64) format, uncompressed or zlib-compressed (other
+ * compressors are an error for binary arrays), either byte order, UInt32 or UInt64
+ * headers. Triangles (VTK type 5)
  * make a 2D mesh (all z must be 0), with the lines (type 3) as segment edges; if
  * tetrahedra (10) are present they are the elements (a 3D mesh) and the rest is
  * skipped; vertices (1) are skipped; other types are an error. Cell data "region" goes

@@ -1,7 +1,5 @@
-/* DataArray contents of VTK XML files (see vtu_data.h). Binary data is a header (the
- * byte count, UInt32 or UInt64) followed by the values; base64 may encode header and
- * values as one stream or as two streams joined (VTK does both), so the decoder
- * restarts a group at every '=' padding. */
+/* DataArray contents of VTK XML files (see vtu_data.h): ASCII numbers, and the values
+ * of binary blocks (vtu_binary.c) in their type and byte order. */
 #include "lexer.h"
 #include "vtu_data.h"
 #include <stdarg.h>
@@ -50,80 +48,10 @@ qtm_status qtm_io_vtu_fail(const qtm_vtu_file *f, const char *p, const char *fmt
 
 static int is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-static int b64_value(char c)
-{
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
-    return -1;
-}
-
-/* Decodes base64 from [p, end) into out until at least stop bytes are made or the input
- * ends (out has room for stop + 2). Returns the bytes made, or SIZE_MAX with *bad at a
- * character that is not base64. */
-static size_t b64_decode(const char *p, const char *end, unsigned char *out, size_t stop,
-                         const char **bad)
-{
-    size_t n = 0;
-    unsigned long acc = 0;
-    int k = 0;
-    for (; p < end && (n < stop || k > 0); p++) {
-        if (is_space(*p))
-            continue;
-        if (*p == '=') { /* a group ends early: 2 symbols give 1 byte, 3 give 2 */
-            if (k < 2) {
-                *bad = p;
-                return SIZE_MAX;
-            }
-            out[n++] = (unsigned char)(acc >> (k == 2 ? 4 : 10));
-            if (k == 3)
-                out[n++] = (unsigned char)(acc >> 2);
-            while (p + 1 < end && p[1] == '=')
-                p++;
-            k = 0;
-            acc = 0;
-            continue;
-        }
-        int v = b64_value(*p);
-        if (v < 0) {
-            *bad = p;
-            return SIZE_MAX;
-        }
-        acc = (acc << 6) | (unsigned long)v;
-        if (++k == 4) {
-            out[n++] = (unsigned char)(acc >> 16);
-            out[n++] = (unsigned char)(acc >> 8);
-            out[n++] = (unsigned char)acc;
-            k = 0;
-            acc = 0;
-        }
-    }
-    if (k == 1) {
-        *bad = p;
-        return SIZE_MAX;
-    }
-    if (k >= 2) { /* unpadded tail */
-        out[n++] = (unsigned char)(acc >> (k == 2 ? 4 : 10));
-        if (k == 3)
-            out[n++] = (unsigned char)(acc >> 2);
-    }
-    return n;
-}
-
-static uint64_t load(const unsigned char *b, unsigned size, int big)
-{
-    uint64_t u = 0;
-    for (unsigned i = 0; i < size; i++)
-        u |= (uint64_t)b[big ? i : size - 1 - i] << (8 * (size - 1 - i));
-    return u;
-}
-
 /* One binary value at b as a double (integers converted). */
 static double bin_double(const vtype *t, const unsigned char *b, int big)
 {
-    uint64_t u = load(b, t->size, big);
+    uint64_t u = qtm_io_vtu_load(b, t->size, big);
     if (t->is_float) {
         if (t->size == 4) {
             uint32_t w = (uint32_t)u;
@@ -143,7 +71,7 @@ static double bin_double(const vtype *t, const unsigned char *b, int big)
 /* One binary integer at b (*ok = 0 when a UInt64 does not fit an int64_t). */
 static int64_t bin_int(const vtype *t, const unsigned char *b, int big, int *ok)
 {
-    uint64_t u = load(b, t->size, big);
+    uint64_t u = qtm_io_vtu_load(b, t->size, big);
     if (t->is_signed && t->size < 8 && (u >> (8 * t->size - 1)))
         return (int64_t)(u | ~(((uint64_t)1 << (8 * t->size)) - 1));
     if (!t->is_signed && u > (uint64_t)INT64_MAX) {
@@ -200,67 +128,6 @@ static qtm_status ascii_values(const qtm_vtu_file *f, const qtm_vtu_array *a, co
     return QTM_OK;
 }
 
-/* The binary block of a: its bytes in *data (malloc'd, or pointing into the file for
- * raw appended data: then *owned = NULL), *nbytes of them as its header says. */
-static qtm_status binary_block(const qtm_vtu_file *f, const qtm_vtu_array *a, const char *what,
-                               const unsigned char **data, size_t *nbytes, unsigned char **owned)
-{
-    const unsigned hb = f->header64 ? 8 : 4;
-    const char *p, *end, *bad = NULL;
-    *owned = NULL;
-    if (a->format == QTM_VTU_APPENDED) {
-        if (!f->appended)
-            return qtm_io_vtu_fail(f, a->tag, "%s: format=\"appended\" but the file has no "
-                                              "<AppendedData>", what);
-        if (a->offset > (unsigned long long)(f->appended_end - f->appended))
-            return qtm_io_vtu_fail(f, a->tag, "%s: offset %llu is past the end of the "
-                                              "appended data", what, a->offset);
-        p = f->appended + a->offset;
-        end = f->appended_end;
-        if (f->appended_raw) {
-            size_t left = (size_t)(end - p);
-            uint64_t n = left >= hb ? load((const unsigned char *)p, hb, f->big_endian) : 0;
-            if (left < hb || n > left - hb)
-                return qtm_io_vtu_fail(f, a->tag, "%s: the appended data ends inside the array "
-                                                  "(truncated file?)", what);
-            *data = (const unsigned char *)p + hb;
-            *nbytes = (size_t)n;
-            return QTM_OK;
-        }
-    } else {
-        p = a->text;
-        end = a->text_end;
-    }
-    unsigned char head[16];
-    size_t got = b64_decode(p, end, head, hb, &bad);
-    if (got == SIZE_MAX)
-        return qtm_io_vtu_fail(f, bad, "%s: '%c' is not base64", what, *bad);
-    if (got < hb)
-        return qtm_io_vtu_fail(f, a->tag, "%s: binary data too short for its header", what);
-    uint64_t n = load(head, hb, f->big_endian);
-    if (n > (uint64_t)(end - p)) /* base64 makes 3 bytes of 4 characters */
-        return qtm_io_vtu_fail(f, a->tag, "%s: header claims %llu bytes, more than the data "
-                                          "holds (truncated file?)", what, (unsigned long long)n);
-    unsigned char *buf = malloc((size_t)n + hb + 2);
-    if (!buf)
-        return qtm__fail(f->ctx, QTM_ERR_NOMEM, "out of memory reading %s", f->path);
-    got = b64_decode(p, end, buf, (size_t)n + hb, &bad);
-    if (got == SIZE_MAX) {
-        free(buf);
-        return qtm_io_vtu_fail(f, bad, "%s: '%c' is not base64", what, *bad);
-    }
-    if (got < (size_t)n + hb) {
-        free(buf);
-        return qtm_io_vtu_fail(f, a->tag, "%s: header claims %llu bytes, the data holds %zu "
-                                          "(truncated file?)", what, (unsigned long long)n,
-                               got - hb);
-    }
-    *owned = buf;
-    *data = buf + hb;
-    *nbytes = (size_t)n;
-    return QTM_OK;
-}
-
 qtm_status qtm_io_vtu_values(const qtm_vtu_file *f, const qtm_vtu_array *a, const char *what,
                              size_t count, double *d, int64_t *iv)
 {
@@ -269,13 +136,10 @@ qtm_status qtm_io_vtu_values(const qtm_vtu_file *f, const qtm_vtu_array *a, cons
         return qtm_io_vtu_fail(f, a->tag, "%s: type %s, expected an integer type", what, t->name);
     if (a->format == QTM_VTU_ASCII)
         return ascii_values(f, a, what, count, d, iv);
-    if (f->compressor[0])
-        return qtm_io_vtu_fail(f, a->tag, "%s: compressed data (%s) is not supported: write the "
-                                          "file uncompressed or as ASCII", what, f->compressor);
     const unsigned char *data = NULL;
     unsigned char *owned = NULL;
     size_t nbytes = 0;
-    qtm_status st = binary_block(f, a, what, &data, &nbytes, &owned);
+    qtm_status st = qtm_io_vtu_binary(f, a, what, &data, &nbytes, &owned);
     if (st)
         return st;
     if (nbytes / t->size != count || nbytes % t->size) {

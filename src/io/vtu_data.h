@@ -1,6 +1,6 @@
 /* The numbers of a VTK XML DataArray: format="ascii", "binary" (inline base64) or
- * "appended" (raw or base64 <AppendedData>), uncompressed, either byte order, header
- * UInt32 or UInt64. The file is held in memory; errors are "FILE:LINE: what".
+ * "appended" (raw or base64 <AppendedData>), uncompressed or zlib-compressed, either
+ * byte order, header UInt32 or UInt64. The file is held in memory; errors are "FILE:LINE: what".
  * Private to src/io (used by vtu_reader.c). */
 #ifndef QTM_IO_VTU_DATA_H
 #define QTM_IO_VTU_DATA_H
@@ -44,6 +44,12 @@ qtm_status qtm_io_vtu_fail(const qtm_vtu_file *f, const char *p, const char *fmt
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+/* The unsigned integer of size bytes at b in the given byte order. */
+uint64_t qtm_io_vtu_load(const unsigned char *b, unsigned size, int big);
+/* The bytes of a binary (base64 or appended) array, decompressed: *nbytes of them at
+ * *data, which is either in the file or *owned (free it). vtu_binary.c. */
+qtm_status qtm_io_vtu_binary(const qtm_vtu_file *f, const qtm_vtu_array *a, const char *what,
+                             const unsigned char **data, size_t *nbytes, unsigned char **owned);
 /* Reads exactly count values of array a (what names it in messages) into d (as doubles)
  * or iv (as integers: the array must have an integer type); one of them is NULL. */
 qtm_status qtm_io_vtu_values(const qtm_vtu_file *f, const qtm_vtu_array *a, const char *what,

@@ -1,7 +1,8 @@
 /* VTK XML UnstructuredGrid reader (.vtu; see mesh_reader.h). A small scanner for the
  * tags a .vtu has (no general XML): one <Piece>, its <Points>, the connectivity,
  * offsets and types of <Cells>, and the cell data "region" and "marker" (or meshio's
- * "gmsh:physical" when those are absent). The numbers are read by vtu_data.c. */
+ * "gmsh:physical" when those are absent). The numbers are read by vtu_data.c and
+ * vtu_binary.c. */
 #include "mesh_reader.h"
 #include "vtu_data.h"
 #include <errno.h>
