@@ -1,7 +1,8 @@
 /* The .vtu reader: our writer's output reads back bit-exact (points, triangles,
  * regions, segment edges and markers); the binary variants VTK and meshio write
  * (inline base64 with the header in one or two streams, appended raw and base64, big
- * endian, UInt64 headers, Float32 points) read the same mesh; malformed files fail
+ * endian, UInt64 headers, Float32 points, uncompressed and zlib in blocks) read the same
+ * mesh; malformed files fail
  * with "FILE:LINE: what" at the right line; mutated and truncated files read or fail
  * cleanly (run under ASan/UBSan for memory errors). */
 #include "check/mesh_check.h"
@@ -104,7 +105,7 @@ static void store(unsigned char *o, uint64_t v, int size, int big)
 
 typedef struct blob {
     unsigned char b[4096];
-    size_t n;
+    size_t n, hlen; /* bytes; of them the header */
 } blob;
 
 /* One binary array: header (4 or 8 bytes) then the values. */
@@ -143,24 +144,63 @@ static void blob_array(blob *a, int kind, int big, int h64, int f32)
         for (int i = 0; i < 6; i++, p += 2) store(p, (uint64_t)(int64_t)mk[i], 2, big);
     }
     store(a->b, (uint64_t)(p - a->b) - a->n, (int)a->n, big);
+    a->hlen = a->n;
+    a->n = (size_t)(p - a->b);
+}
+
+/* The blob zlib-compressed as VTK does, in blocks of 16 bytes (the last one shorter),
+ * each a zlib stream of one stored block: [nblocks, 16, last size, compressed sizes]
+ * then the streams. */
+static void blob_zip(blob *a, int big, int h64)
+{
+    const size_t hb = h64 ? 8 : 4, raw = a->n - hb, bs = 16, nb = (raw + bs - 1) / bs;
+    unsigned char data[4096];
+    memcpy(data, a->b + hb, raw);
+    store(a->b, nb, (int)hb, big);
+    store(a->b + hb, bs, (int)hb, big);
+    store(a->b + 2 * hb, raw % bs, (int)hb, big);
+    unsigned char *p = a->b + (3 + nb) * hb;
+    for (size_t i = 0; i < nb; i++) {
+        size_t len = i + 1 < nb || raw % bs == 0 ? bs : raw % bs;
+        const unsigned char *d = data + i * bs;
+        store(a->b + (3 + i) * hb, len + 11, (int)hb, big);
+        *p++ = 0x78; /* deflate, 32K window; 0x7801 is a multiple of 31 */
+        *p++ = 0x01;
+        *p++ = 0x01; /* the final block, stored */
+        store(p, len, 2, 0);
+        store(p + 2, ~len & 0xffff, 2, 0);
+        memcpy(p + 4, d, len);
+        p += 4 + len;
+        uint32_t s1 = 1, s2 = 0;
+        for (size_t k = 0; k < len; k++) {
+            s1 = (s1 + d[k]) % 65521;
+            s2 = (s2 + s1) % 65521;
+        }
+        store(p, (uint64_t)s2 << 16 | s1, 4, 1);
+        p += 4;
+    }
+    a->hlen = (3 + nb) * hb;
     a->n = (size_t)(p - a->b);
 }
 
 /* A binary .vtu of the test mesh. layout: 0 inline base64 in one stream, 1 inline with
- * the header as its own stream, 2 appended raw, 3 appended base64. */
-static size_t binary_vtu(char *out, int layout, int big, int h64, int f32)
+ * the header as its own stream, 2 appended raw, 3 appended base64; zip: compressed. */
+static size_t binary_vtu(char *out, int layout, int big, int h64, int f32, int zip)
 {
     static const char *const names[5] = {"Points", "connectivity", "offsets", "types", "marker"};
     static const char *const tys[5] = {"Float64", "Int32", "Int64", "UInt8", "Int16"};
     char *o = out;
     o += sprintf(o, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                    "byte_order=\"%s\" header_type=\"%s\">\n<UnstructuredGrid>\n"
+                    "byte_order=\"%s\" header_type=\"%s\"%s>\n<UnstructuredGrid>\n"
                     "<Piece NumberOfPoints=\"5\" NumberOfCells=\"6\">\n",
-                 big ? "BigEndian" : "LittleEndian", h64 ? "UInt64" : "UInt32");
+                 big ? "BigEndian" : "LittleEndian", h64 ? "UInt64" : "UInt32",
+                 zip ? " compressor=\"vtkZLibDataCompressor\"" : "");
     blob a[5];
     size_t off[5], pos = 0;
     for (int k = 0; k < 5; k++) {
         blob_array(&a[k], k, big, h64, f32);
+        if (zip)
+            blob_zip(&a[k], big, h64);
         off[k] = pos;
         pos += layout == 2 ? a[k].n : 4 * ((a[k].n + 2) / 3);
     }
@@ -180,9 +220,8 @@ static size_t binary_vtu(char *out, int layout, int big, int h64, int f32)
         if (layout == 0) {
             o = b64(o, a[k].b, a[k].n);
         } else {
-            size_t hb = h64 ? 8 : 4;
-            o = b64(o, a[k].b, hb);
-            o = b64(o, a[k].b + hb, a[k].n - hb);
+            o = b64(o, a[k].b, a[k].hlen);
+            o = b64(o, a[k].b + a[k].hlen, a[k].n - a[k].hlen);
         }
         o += sprintf(o, "\n</DataArray>\n");
     }
@@ -258,47 +297,51 @@ static void test_binary(qtm_context *ctx)
     static char buf[65536];
     char path[256];
     snprintf(path, sizeof path, "%s/b.vtu", dir);
-    for (int layout = 0; layout < 4; layout++)
+    for (int layout = 0; layout < 8; layout++) /* 4..7: the same, compressed */
         for (int big = 0; big < 2; big++)
             for (int h64 = 0; h64 < 2; h64++) {
-                size_t n = binary_vtu(buf, layout, big, h64, 0);
+                size_t n = binary_vtu(buf, layout % 4, big, h64, 0, layout >= 4);
                 qtm_status st;
                 qtm_mesh *m = read_text(ctx, path, buf, n, &st);
                 char what[64];
-                snprintf(what, sizeof what, "layout %d big %d h64 %d", layout, big, h64);
+                snprintf(what, sizeof what, "layout %d big %d h64 %d zip %d", layout % 4, big, h64,
+                         layout >= 4);
                 CHECK(st == QTM_OK, "%s: %s", what, qtm_context_message(ctx));
                 expect_test_mesh(what, m, 0);
                 CHECK(!m || !m->elem_attr, "%s: regions from nowhere", what);
                 qtm_mesh_free(m);
             }
     /* Float32 points: the values as floats */
-    size_t n = binary_vtu(buf, 1, 0, 0, 1);
+    size_t n = binary_vtu(buf, 1, 0, 0, 1, 0);
     qtm_status st;
     qtm_mesh *m = read_text(ctx, path, buf, n, &st);
     CHECK(st == QTM_OK && m && m->coords[0] == (double)0.1f &&
           m->coords[4] == (double)123456.78901234567f && m->coords[9] == 1.0,
           "Float32 points: %s", qtm_context_message(ctx));
     qtm_mesh_free(m);
-    /* every truncation of the raw appended file fails cleanly (or reads, past the data) */
-    n = binary_vtu(buf, 2, 0, 0, 0);
-    int bad = 0, ok = 0;
-    for (size_t k = 0; k < n; k++) {
-        m = read_text(ctx, path, buf, k, &st);
-        unsigned long long line;
-        if (st == QTM_OK)
-            ok++;
-        else if (st != QTM_ERR_INPUT || !msg_has_line(qtm_context_message(ctx), path, &line))
-            bad++;
-        qtm_mesh_free(m);
+    /* every truncation of the raw appended files (plain, compressed) fails cleanly (or
+     * reads, when only the closing tags are cut) */
+    for (int zip = 0; zip < 2; zip++) {
+        n = binary_vtu(buf, 2, 0, 0, 0, zip);
+        int bad = 0, ok = 0;
+        for (size_t k = 0; k < n; k++) {
+            m = read_text(ctx, path, buf, k, &st);
+            unsigned long long line;
+            if (st == QTM_OK)
+                ok++;
+            else if (st != QTM_ERR_INPUT || !msg_has_line(qtm_context_message(ctx), path, &line))
+                bad++;
+            qtm_mesh_free(m);
+        }
+        CHECK(bad == 0, "zip %d: %d truncations gave a bad outcome", zip, bad);
+        CHECK(ok < 40, "zip %d: %d truncations read as a mesh", zip, ok);
     }
-    CHECK(bad == 0, "%d truncations gave a bad outcome", bad);
-    CHECK(ok < 40, "%d truncations read as a mesh", ok);
     /* a compressor other than zlib is refused for binary data, with a clear message;
      * uncompressed data under the zlib compressor fails as a bad compression header */
     const char *comp[2] = {"compressor=\"vtkLZMADataCompressor\"     ",
                            "compressor=\"vtkZLibDataCompressor\"     "};
     for (int c = 0; c < 2; c++) {
-        n = binary_vtu(buf, 0, 0, 0, 0);
+        n = binary_vtu(buf, 0, 0, 0, 0, 0);
         char *t = strstr(buf, "header_type");
         memmove(t + 39, t, n - (size_t)(t - buf) + 1);
         memcpy(t, comp[c], 39);
@@ -404,21 +447,22 @@ static uint64_t rnd(void)
     return rs;
 }
 
-/* Random byte edits of an ASCII and a base64 file: each reads (and checks without
+/* Random byte edits of an ASCII, a base64 and a compressed raw appended file: each reads (and checks without
  * crashing) or fails with a FILE:LINE message. */
 static void test_mutations(qtm_context *ctx)
 {
     char path[256];
     snprintf(path, sizeof path, "%s/m.vtu", dir);
-    static char base[2][65536], buf[70000];
-    size_t bn[2];
+    static char base[3][65536], buf[70000];
+    size_t bn[3];
     strcpy(base[0], ascii_vtu);
     bn[0] = strlen(ascii_vtu);
-    bn[1] = binary_vtu(base[1], 0, 0, 0, 0);
+    bn[1] = binary_vtu(base[1], 0, 0, 0, 0, 0);
+    bn[2] = binary_vtu(base[2], 2, 1, 1, 0, 1);
     static const char alphabet[] = "0123456789 -<>/\"=_ABz\n";
     int bad = 0, ok = 0;
-    for (int it = 0; it < 3000; it++) {
-        int w = it % 2;
+    for (int it = 0; it < 4500; it++) {
+        int w = it % 3;
         size_t n = bn[w];
         memcpy(buf, base[w], n);
         for (int e = 1 + (int)(rnd() % 3); e > 0; e--) {
@@ -471,7 +515,7 @@ int main(void)
     if (failures)
         fprintf(stderr, "test_io_vtu: %d failures\n", failures);
     else
-        printf("test_io_vtu: round trip bit-exact, 16 binary layouts, errors at their lines, "
+        printf("test_io_vtu: round trip bit-exact, 32 binary layouts, errors at their lines, "
                "truncations and mutations clean\n");
     return failures != 0;
 }
