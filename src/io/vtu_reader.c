@@ -359,8 +359,10 @@ static qtm_status build(const qtm_vtu_file *f, const vtu *r, qtm_mesh **out)
     const char *piece = r->piece_tag;
     if (!piece)
         return qtm_io_vtu_fail(f, f->buf + f->size, "no <Piece> in the file");
-    /* each point and cell takes at least a byte, even in binary */
-    if (r->np > f->size || r->nc > f->size)
+    /* each point and cell takes at least a byte, even in binary; zlib can pack about
+     * 1000 bytes in one */
+    unsigned long long most = f->compressor[0] ? 1100ULL * f->size + 65536 : f->size;
+    if (r->np > most || r->nc > most)
         return qtm_io_vtu_fail(f, piece, "header claims %llu points and %llu cells but the file "
                                "has only %zu bytes (truncated file or bad count)", r->np, r->nc,
                                f->size);
