@@ -20,7 +20,7 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
  * physical tag, 0 without); if tetrahedra (type 4) are present they are the elements
  * (a 3D mesh) and triangles and lines are skipped; points are skipped; other types are
  * an error. The first physical tag of an element's entity, if any, goes to elem_attr
- * (none when all elements are in one physical group named "domain": what the writer
+ * (none when all elements are in physical group 1 named "domain": what the writer
  * writes for a mesh without regions). $PhysicalNames go to m->names. */
 qtm_status qtm_io_read_msh(qtm_context *ctx, const char *path, qtm_mesh **out);
 

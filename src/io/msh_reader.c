@@ -560,13 +560,13 @@ static qtm_status skip_section(qtm_lexer *lx, const char *name)
     }
 }
 
-/* 1 when every element is in one physical group named "domain": what msh_writer.c
+/* 1 when every element is in physical group 1 named "domain": what msh_writer.c
  * writes for a mesh without regions (so Gmsh keeps its elements); it reads back as no
  * regions. */
 static int is_domain_only(const msh *s, int dim, const int32_t *phys, size_t n)
 {
-    for (size_t i = 1; i < n; i++)
-        if (phys[i] != phys[0])
+    for (size_t i = 0; i < n; i++)
+        if (phys[i] != 1)
             return 0;
     for (size_t i = 0; i < s->nnames; i++)
         if (s->names[i].dim == dim && s->names[i].tag == phys[0])
