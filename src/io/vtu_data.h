@@ -34,6 +34,11 @@ typedef struct qtm_vtu_array {
     const char *text, *text_end; /* inline content (ascii, binary) */
 } qtm_vtu_array;
 
+/* The .vtu reader on a file already in memory (buf[size] must be '\0'); path names it
+ * in messages. vtu_reader.c (qtm_io_read_vtu reads the file and calls it). */
+qtm_status qtm_io_vtu_parse(qtm_context *ctx, const char *path, const char *buf, size_t size,
+                            qtm_mesh **out);
+
 /* Index of a VTK type name (Int8 ... Float64) of length len, or -1. */
 int qtm_io_vtu_type(const char *name, size_t len);
 /* The line (1-based) of position p in the file. */

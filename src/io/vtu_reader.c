@@ -543,23 +543,33 @@ static qtm_status slurp(qtm_context *ctx, const char *path, char **buf, size_t *
     return QTM_OK;
 }
 
-qtm_status qtm_io_read_vtu(qtm_context *ctx, const char *path, qtm_mesh **out)
+qtm_status qtm_io_vtu_parse(qtm_context *ctx, const char *path, const char *buf, size_t size,
+                            qtm_mesh **out)
 {
     *out = NULL;
     qtm_vtu_file f;
     memset(&f, 0, sizeof f);
-    char *buf;
-    qtm_status st = slurp(ctx, path, &buf, &f.size);
-    if (st)
-        return st;
     f.ctx = ctx;
     f.path = path;
     f.buf = buf;
+    f.size = size;
     vtu r;
     memset(&r, 0, sizeof r);
-    st = scan(&f, &r);
+    qtm_status st = scan(&f, &r);
     if (st == QTM_OK)
         st = build(&f, &r, out);
+    return st;
+}
+
+qtm_status qtm_io_read_vtu(qtm_context *ctx, const char *path, qtm_mesh **out)
+{
+    *out = NULL;
+    char *buf;
+    size_t size;
+    qtm_status st = slurp(ctx, path, &buf, &size);
+    if (st)
+        return st;
+    st = qtm_io_vtu_parse(ctx, path, buf, size, out);
     free(buf);
     return st;
 }
