@@ -403,9 +403,14 @@ static void test_errors(qtm_context *ctx)
          "expected an integer type", 14},
         {"format=\"ascii\">\n0 0 0", "format=\"zip\">\n0 0 0", "format 'zip' is not supported", 6},
         {"<VTKFile", "<VTK", "not a VTK XML file", 2},
-        {"</Points>", "</Points>\n<Piece NumberOfPoints=\"1\" NumberOfCells=\"1\">", "more than one <Piece>", 13},
-        {"2 3 0\n</DataArray>\n</CellData>", "2 3 0\n</DataArray>\n<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n1 1 1\n</DataArray>\n</CellData>", "second DataArray 'region'", 30},
-        {"<DataArray type=\"Int64\" Name=\"offsets\"", "<DataArray type=\"Int64\" Name=\"offsets", "malformed attribute", 19},
+        {"</Points>", "</Points>\n<Piece NumberOfPoints=\"1\" NumberOfCells=\"1\">",
+         "more than one <Piece>", 13},
+        {"2 3 0\n</DataArray>\n</CellData>",
+         "2 3 0\n</DataArray>\n<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n"
+         "1 1 1\n</DataArray>\n</CellData>",
+         "second DataArray 'region'", 30},
+        {"<DataArray type=\"Int64\" Name=\"offsets\"", "<DataArray type=\"Int64\" Name=\"offsets",
+         "malformed attribute", 19},
         {"0 1\n</DataArray>", "0 1\n</DataArray", "has no '>'", 18},
     };
     char buf[4096];
@@ -447,8 +452,8 @@ static uint64_t rnd(void)
     return rs;
 }
 
-/* Random byte edits of an ASCII, a base64 and a compressed raw appended file: each reads (and checks without
- * crashing) or fails with a FILE:LINE message. */
+/* Random byte edits of an ASCII, a base64 and a compressed raw appended file: each reads
+ * (and checks without crashing) or fails with a FILE:LINE message. */
 static void test_mutations(qtm_context *ctx)
 {
     char path[256];

@@ -162,7 +162,8 @@ static qtm_status on_vtkfile(qtm_vtu_file *f, vtu *r, const xtag *t)
     const char *ty = attr(t, "type", &n);
     if (!ty || !attr_is(t, "type", "UnstructuredGrid"))
         return qtm_io_vtu_fail(f, t->start, "VTK file of type '%.*s': only UnstructuredGrid "
-                               "(.vtu) is supported", ty ? (int)(n < 40 ? n : 40) : 0, ty ? ty : "");
+                               "(.vtu) is supported", ty ? (int)(n < 40 ? n : 40) : 0,
+                               ty ? ty : "");
     if (attr(t, "byte_order", &n) && !attr_is(t, "byte_order", "LittleEndian")) {
         if (!attr_is(t, "byte_order", "BigEndian"))
             return qtm_io_vtu_fail(f, t->start, "byte_order must be LittleEndian or BigEndian");
@@ -190,7 +191,8 @@ static qtm_status on_dataarray(const qtm_vtu_file *f, vtu *r, const xtag *t)
         return qtm_io_vtu_fail(f, t->start, "<DataArray> has no type");
     a.type = qtm_io_vtu_type(ty, n);
     if (a.type < 0)
-        return qtm_io_vtu_fail(f, ty, "DataArray type '%.*s' is not supported", (int)(n < 40 ? n : 40), ty);
+        return qtm_io_vtu_fail(f, ty, "DataArray type '%.*s' is not supported",
+                               (int)(n < 40 ? n : 40), ty);
     unsigned long long nc;
     qtm_status st = attr_count(f, t, "NumberOfComponents", 0, 1, &nc);
     if (st)
