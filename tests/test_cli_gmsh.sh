@@ -5,7 +5,8 @@
 # digits, so its files do not round-trip doubles; ours do). A .poly mesh carries its
 # segment edges: `gmsh -check` accepts the .msh and the MEDIT .mesh, and Gmsh keeps
 # one line element per segment edge with the edge's marker as physical tag (.msh) or
-# elementary tag (.mesh), and the names "boundary N" / "region N" / "domain", or the input's names.
+# elementary tag (.mesh), and the names "boundary N" / "region N" / "domain", or the
+# input's names; a mesh Gmsh makes from a .geo keeps its physical curves and names.
 # Fails without gmsh (scripts/setup-debian.sh installs it).
 # Usage: bash test_cli_gmsh.sh QTMESH DATA_DIR
 Q=$1
@@ -144,5 +145,39 @@ for name in '1 5 "inlet"' '1 6 "no slip wall"' '2 9 "fluid"'; do
     grep -qx "$name" "$T/named22.msh" || say "named: gmsh does not keep the physical name $name"
 done
 [ "$(tags22 "$T/named22.msh" 1 4 | tr '\n' ' ')" = "1 5 3 6 " ] || say "named: lines are not 1 x tag 5, 3 x tag 6"
+# a mesh Gmsh makes itself (physical curves "inlet" 11, "walls" 12, surface "fluid" 21)
+# keeps its boundary lines, tags and names through convert to .msh and .vtu
+cat >"$T/sq.geo" <<'G'
+Point(1) = {0, 0, 0, 0.2};
+Point(2) = {1, 0, 0, 0.2};
+Point(3) = {1, 1, 0, 0.2};
+Point(4) = {0, 1, 0, 0.2};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+Physical Curve("inlet", 11) = {4};
+Physical Curve("walls", 12) = {1, 2, 3};
+Physical Surface("fluid", 21) = {1};
+G
+if gmsh "$T/sq.geo" -2 -format msh22 -o "$T/g.msh" >/dev/null 2>&1; then
+    want=$(tags22 "$T/g.msh" 1 4 | tr '\n' ' ')
+    [ "$(echo "$want" | wc -w)" = 4 ] || say "gmsh's own mesh has no lines 11 and 12: $want"
+    "$Q" convert "$T/g.msh" "$T/g41.msh" && "$Q" convert "$T/g.msh" "$T/g.vtu" || say "convert gmsh's mesh"
+    "$Q" check "$T/g41.msh" | grep -q "result: valid" || say "check g41.msh"
+    for name in '1 11 "inlet"' '1 12 "walls"' '2 21 "fluid"'; do
+        grep -qx "$name" "$T/g41.msh" || say "gmsh's mesh: the name $name is lost in .msh"
+    done
+    gmsh_check "$T/g41.msh"
+    gmsh "$T/g41.msh" -0 -o "$T/g22.msh" -format msh22 >/dev/null 2>&1 || say "gmsh re-save g41.msh"
+    [ "$(tags22 "$T/g22.msh" 1 4 | tr '\n' ' ')" = "$want" ] || say "gmsh's mesh: lines/tags changed through our .msh"
+    "$Q" convert "$T/g.vtu" "$T/gv.edge" || say "convert g.vtu"
+    [ "$(tail -n +2 "$T/gv.edge" | awk '{ print $4 }' | sort -n | uniq -c | awk '{ print $1, $2 }' | tr '\n' ' ')" = "$want" ] ||
+        say "gmsh's mesh: lines/markers changed through .vtu"
+else
+    say "gmsh -2 could not mesh sq.geo"
+fi
 [ $fail -eq 0 ] && echo "test_cli_gmsh: gmsh round trips of $meshes (MSH 4.1 and 2.2) identical; gmsh -check reads .msh and .mesh with the segment edges, markers and names"
 exit $fail
