@@ -81,6 +81,9 @@ void qtm_mesh_free(qtm_mesh *m)
     free(m->holes);
     free(m->regions);
     free(m->input_map);
+    for (size_t i = 0; i < m->nnames; i++)
+        free(m->names[i].name);
+    free(m->names);
     free(m);
 }
 

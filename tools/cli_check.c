@@ -17,8 +17,8 @@ static const cli_opt check_opts[] = {{"input", 0, 1, C_INPUT},
 static void check_help(FILE *f)
 {
     fputs("Usage: qtmesh check MESH [--input INPUT] [--json] [--require KIND] [--svg FILE]\n"
-          "Checks a triangle mesh (.ele/.node pair or .msh): orientation, degenerate and\n"
-          "inverted triangles, edges in more than two triangles, hanging vertices,\n"
+          "Checks a triangle mesh (.ele/.node pair, .msh or .vtu): orientation, degenerate\n"
+          "and inverted triangles, edges in more than two triangles, hanging vertices,\n"
           "overlaps, duplicate and unused vertices, and prints its quality (angles,\n"
           "aspect ratio = longest side / altitude onto it, angle histogram).\n"
           "\n"
@@ -72,8 +72,8 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         return cli_usage(&c, "%s", a.npos == 0 ? "missing MESH file" : "more than one MESH file given");
     const char *path = a.pos[0];
     if (!(qtm_path_has_extension(path, ".ele") || qtm_path_has_extension(path, ".node") ||
-          qtm_path_has_extension(path, ".msh")))
-        return cli_fail(&c, EXIT_USAGE, "%s: unknown mesh format (expected .ele, .node or .msh)",
+          qtm_path_has_extension(path, ".msh") || qtm_path_has_extension(path, ".vtu")))
+        return cli_fail(&c, EXIT_USAGE, "%s: unknown mesh format (expected .ele, .node, .msh or .vtu)",
                         path);
     if (input && !cli_is_input_ext(input))
         return cli_fail(&c, EXIT_USAGE, "%s: unknown input format (expected .node or .poly)", input);
@@ -126,8 +126,9 @@ int cli_convert(int argc, char **argv)
         return EXIT_USAGE;
     if (a.nopt) {
         fputs("Usage: qtmesh convert MESH OUTPUT\n"
-              "Reads a mesh (.ele/.node pair or .msh) and writes it in the format of OUTPUT's\n"
-              "extension (.node/.ele, .msh, .vtu, .vtk, .mesh, .off, .svg: the whole mesh).\n"
+              "Reads a mesh (.ele/.node pair, .msh or .vtu) and writes it in the format of\n"
+              "OUTPUT's extension (.node/.ele, .edge, .neigh, .poly, .msh, .vtu, .vtk, .mesh,\n"
+              ".off, .svg: the whole mesh).\n"
               "\n"
               "Options:\n"
               "  -h, --help  this help\n",
