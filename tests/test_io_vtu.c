@@ -44,7 +44,7 @@ static const double XY[10] = {0.1, -3.3000000000000003, 1e-7, 2.5, 123456.789012
 static const uint32_t TRI[9] = {0, 2, 1, 1, 2, 3, 2, 4, 3};
 static const uint32_t EDG[6] = {0, 2, 2, 4, 1, 0};
 static const int32_t MARK[3] = {1, 7, -2};
-static const int32_t REG[3] = {4, 4, 9};
+static const double REG[3] = {4, 4, 9};
 
 static qtm_mesh *test_mesh(void)
 {
