@@ -53,11 +53,10 @@ target_include_directories(qtmesh_shared PUBLIC
 target_link_libraries(qtmesh_shared PRIVATE m)
 add_library(qtmesh::qtmesh ALIAS qtmesh_shared)
 
-# The command-line tool links the static library (it also uses internal modules:
-# readers, writers, checker, which are not part of the public API).
+# The command-line tool links the static library and uses only the public API (the
+# headers in include/): no private include directory, so an internal header fails.
 file(GLOB QTM_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.c)
 add_executable(qtmesh ${QTM_TOOL_SOURCES})
-target_include_directories(qtmesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(qtmesh PRIVATE qtmesh_static)
 
 option(QTM_INSTALL "Add the install rules (library, header, qtmesh.pc, CMake package, man page)"

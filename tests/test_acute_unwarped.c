@@ -1,6 +1,6 @@
 /* Unwarped acute triangulation (Theorem 4 without input points): for seeded random
  * strongly balanced trees, qtm_acute_mesh_tree gives a valid, conforming mesh
- * (qtm_check_mesh) that covers the root box exactly (compensated area sum), with every
+ * (qtm_check_mesh_points) that covers the root box exactly (compensated area sum), with every
  * angle in [36.87 - 1e-9, 80 + 1e-9] degrees and aspect ratio <= 5/3 (+1e-12).
  * argv[1] (test data dir) is unused. */
 #include "check/mesh_check.h"
@@ -35,7 +35,7 @@ static void check_tree(const qtm_tree *t, const double origin[2], double side, c
         return;
     }
     qtm_check_report rep;
-    CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK, "%s: check", name);
+    CHECK(qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_OK, "%s: check", name);
     CHECK(rep.valid, "%s: invalid (inverted %zu, zero %zu, nonmanifold %zu, folded %zu, hanging %zu, overlap %d, dup %zu)",
           name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_folded_edges, rep.num_hanging,
           rep.overlap, rep.num_duplicate_vertices);

@@ -32,7 +32,7 @@ static qtm_mesh *make(size_t nv, const double *xy, size_t ne, const uint32_t *tr
 static qtm_check_report run(qtm_context *ctx, qtm_mesh *m, const double *in, size_t nin)
 {
     qtm_check_report r;
-    qtm_status st = qtm_check_mesh(ctx, m, in, nin, &r);
+    qtm_status st = qtm_check_mesh_points(ctx, m, in, nin, &r);
     EXPECT(st == QTM_OK);
     qtm_mesh_free(m);
     return r;
@@ -177,14 +177,14 @@ static void test_grid(qtm_context *ctx)
     size_t n = 300;
     qtm_mesh *m = grid(n, 1e9); /* large offset: exact predicates must still hold */
     qtm_check_report r;
-    EXPECT(qtm_check_mesh(ctx, m, m->coords, m->nv, &r) == QTM_OK);
+    EXPECT(qtm_check_mesh_points(ctx, m, m->coords, m->nv, &r) == QTM_OK);
     EXPECT(r.valid && r.num_boundary_edges == 4 * n && r.num_hanging == 0);
     EXPECT(r.num_edges == 3 * n * n + 2 * n);
     EXPECT(fabs(r.quality.area - (double)(n * n)) < 1e-6);
     /* move one interior vertex onto a neighbour's edge line: the mesh folds/inverts */
     size_t v = 150 * (n + 1) + 150;
     m->coords[2 * v] += 1.5;
-    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+    EXPECT(qtm_check_mesh_points(ctx, m, NULL, 0, &r) == QTM_OK);
     EXPECT(!r.valid && r.num_inverted > 0);
     qtm_mesh_free(m);
     /* extreme scales: exact power-of-two scaling must change nothing but the area */
@@ -194,7 +194,7 @@ static void test_grid(qtm_context *ctx)
         m = grid(60, 0.0);
         for (size_t i = 0; i < 2 * m->nv; i++)
             m->coords[i] = ldexp(m->coords[i] + 0.25, ex);
-        EXPECT(qtm_check_mesh(ctx, m, m->coords, m->nv, &r) == QTM_OK);
+        EXPECT(qtm_check_mesh_points(ctx, m, m->coords, m->nv, &r) == QTM_OK);
         EXPECT(r.valid && r.num_hanging == 0 && r.num_missing_input == 0);
         EXPECT(fabs(r.quality.max_aspect - 2.0) < 1e-12 && fabs(r.quality.min_angle_deg - 45.0) < 1e-9);
         EXPECT(r.quality.num_right == 2 * 60 * 60);
@@ -206,7 +206,7 @@ static void test_grid(qtm_context *ctx)
     m->elems[3 * 1000 + 1] = m->elems[3 * (m->ne - 1) + 1];
     m->elems[3 * 1000 + 2] = m->elems[3 * (m->ne - 1) + 2];
     m->ne--;
-    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+    EXPECT(qtm_check_mesh_points(ctx, m, NULL, 0, &r) == QTM_OK);
     EXPECT(r.valid && r.num_boundary_edges == 4 * n + 3);
     qtm_mesh_free(m);
 }
@@ -274,7 +274,7 @@ static void test_random_tjunctions(qtm_context *ctx)
             brute += (size_t)hangs;
         }
         qtm_check_report r;
-        EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &r) == QTM_OK);
+        EXPECT(qtm_check_mesh_points(ctx, m, NULL, 0, &r) == QTM_OK);
         EXPECT(r.num_hanging == expect && brute == expect);
         EXPECT(r.valid == (expect == 0));
         EXPECT(!r.overlap && r.num_inverted == 0 && r.num_nonmanifold_edges == 0 &&

@@ -158,7 +158,7 @@ static void direct(void)
            s.ne_before, s.ne_after, s.removed, s.flips, s.moved, s.attempts, s.rounds);
     TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "second coarsen");
     qtm_check_report rep;
-    TMA_CHECK(qtm_check_mesh(ctx, m, p, n, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+    TMA_CHECK(qtm_check_mesh_points(ctx, m, p, n, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
                   rep.num_unused_vertices == 0,
               "second pass: invalid mesh");
     printf("  second pass: %zu more removed\n", s.removed);
@@ -199,7 +199,7 @@ static void pinch(void)
     qtm_coarsen_stats s;
     TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "pinch: coarsen");
     qtm_check_report rep;
-    TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.num_unused_vertices == 0,
+    TMA_CHECK(qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.num_unused_vertices == 0,
               "pinch: invalid mesh");
     int found = 0;
     for (size_t v = 0; v < m->nv; v++)
@@ -245,7 +245,7 @@ static void grid_no_input(void)
     TMA_CHECK(m && qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "grid: coarsen");
     if (m) {
         qtm_check_report rep;
-        TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+        TMA_CHECK(qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
                       rep.num_unused_vertices == 0 && rep.quality.area == (double)(K * K),
                   "grid: invalid mesh (area %.17g)", rep.quality.area);
         printf("  grid %dx%d, no input: %zu -> %zu triangles, max aspect %.4f\n", K, K, s.ne_before, s.ne_after,
@@ -276,7 +276,7 @@ static void grid_no_input(void)
             }
             TMA_CHECK(qtm_coarsen(ctx, m, &cp, &s) == QTM_OK, "grid with a segment: coarsen");
             qtm_check_report rep;
-            TMA_CHECK(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
+            TMA_CHECK(qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid && rep.meets_aspect4 &&
                           rep.quality.area == (double)(K * K),
                       "grid with a segment: invalid mesh");
             TMA_CHECK(m->ne < nt / 2, "grid with a segment: only %zu -> %zu", (size_t)nt, m->ne);
@@ -417,7 +417,7 @@ static void default_economy(const char *name, size_t n, const double *pts, doubl
               info.min_angle_deg);
     qtm_context *ctx = qtm_context_new();
     qtm_check_report rep;
-    TMA_CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0,
+    TMA_CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0,
               "%s: default mesh invalid", name);
     double worst_aspect = 0, worst_angle = 180;
     for (size_t t = 0; t < m->ne; t++) {

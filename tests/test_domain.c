@@ -1,7 +1,7 @@
 /* Point sets meshed in their bounding box or convex hull (qtm_options.domain). For each
  * point set and domain the mesh is measured against a domain computed here, not by the
  * code under test (gift wrapping with exact orientation tests; the box from min/max):
- *  - qtm_check_mesh: valid, conforming, every input point a vertex (bit-exact);
+ *  - qtm_check_mesh_points: valid, conforming, every input point a vertex (bit-exact);
  *  - the distinct input points are vertices 0..n_input-1 in order of first occurrence,
  *    bit-exact; added box corners come right after them;
  *  - meshed area == domain area to 1e-12 relative (compensated sums);
@@ -166,7 +166,7 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
     }
     CHECK(bad_order == 0 && next == nd, "%s %s: %zu input points not the first vertices in order", name, dn, bad_order);
     qtm_check_report rep;
-    CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK, "%s: check", name);
+    CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK, "%s: check", name);
     CHECK(rep.valid && rep.num_missing_input == 0 && rep.num_unused_vertices == 0,
           "%s %s: invalid (inverted %zu, zero %zu, nonmanifold %zu, folded %zu, hanging %zu, overlap %d, missing %zu, "
           "dup %zu, unused %zu)",

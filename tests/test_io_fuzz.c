@@ -148,7 +148,7 @@ int main(void)
             ok_reads++;
             if (m && m->dim == 2) {
                 qtm_check_report rep;
-                if (qtm_check_mesh(ctx, m, NULL, 0, &rep) != QTM_OK) {
+                if (qtm_check_mesh_points(ctx, m, NULL, 0, &rep) != QTM_OK) {
                     fprintf(stderr, "iteration %d: check failed: %s\n", it, qtm_context_message(ctx));
                     failures++;
                 }

@@ -204,7 +204,7 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     EXPECT(qtm_io_read_mesh(ctx, path, &r) == QTM_OK); /* either name of the pair */
     EXPECT(r && same_mesh(m, r, 1));
     qtm_check_report rep;
-    EXPECT(r && qtm_check_mesh(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
+    EXPECT(r && qtm_check_mesh_points(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
     qtm_mesh_free(r);
     /* the .node file reads as a point set, bit-exact */
     qtm_input *in = NULL;
@@ -220,7 +220,7 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     if (r) {
         EXPECT(r->nv == m->nv && r->ne == m->ne && r->elem_attr);
         EXPECT(memcmp(r->coords, m->coords, m->nv * 16) == 0);
-        EXPECT(qtm_check_mesh(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
+        EXPECT(qtm_check_mesh_points(ctx, r, m->coords, m->nv, &rep) == QTM_OK && rep.valid);
     }
     qtm_mesh_free(r);
     /* .msh with positive regions: exact round trip; elements grouped by region */
@@ -359,7 +359,7 @@ static void test_msh_tets(qtm_context *ctx, const char *tmp)
     EXPECT(m->elems[0] == 0 && m->elems[3] == 3 && m->coords[11] == 1.0);
     EXPECT(m->elem_attr && m->elem_attr[0] == 42);
     qtm_check_report rep;
-    EXPECT(qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_ERR_USAGE && !rep.valid);
+    EXPECT(qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_ERR_USAGE && !rep.valid);
     snprintf(path, sizeof path, "%s/tet2.msh", tmp);
     EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_OK);
     qtm_mesh *r = NULL;
@@ -385,7 +385,7 @@ static void test_msh_tets(qtm_context *ctx, const char *tmp)
                s41->elems[2] == 0 && memcmp(s41->elems, s22->elems, 12) == 0);
         EXPECT(memcmp(s41->coords, s22->coords, 6 * sizeof(double)) == 0);
         EXPECT(!s41->elem_attr && s22->elem_attr && s22->elem_attr[0] == 6);
-        EXPECT(qtm_check_mesh(ctx, s22, NULL, 0, &rep) == QTM_OK && rep.valid);
+        EXPECT(qtm_check_mesh_points(ctx, s22, NULL, 0, &rep) == QTM_OK && rep.valid);
     } else {
         fprintf(stderr, "%s\n", qtm_context_message(ctx));
     }

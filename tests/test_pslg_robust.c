@@ -84,7 +84,7 @@ static void hull_case(void)
     CHECK(st == QTM_OK, "hull: generate: %s", qtm_context_message(ctx));
     if (st == QTM_OK) {
         qtm_check_report rep;
-        CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0 &&
+        CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK && rep.valid && rep.num_missing_input == 0 &&
                   rep.num_unused_vertices == 0,
               "hull: invalid mesh");
         double area = 0, mn = 180, asp = 0;

@@ -1,6 +1,6 @@
 /* Theorem 4 on the hard inputs (reduced sizes: the construction costs about 2e3
  * 900 triangles per point on uniform points, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
- * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh), input points
+ * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh_points), input points
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
  * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
  * runs whether or not qtm_generate dispatches the acute mode.  The size of the point
@@ -44,7 +44,7 @@ static size_t run_k(const char *name, size_t n, double *p, int force_k)
     size_t nt = 0;
     if (st == QTM_OK) {
         qtm_check_report rep;
-        TMA_CHECK(qtm_check_mesh(ctx, m, p, n, &rep) == QTM_OK, "%s: check failed", name);
+        TMA_CHECK(qtm_check_mesh_points(ctx, m, p, n, &rep) == QTM_OK, "%s: check failed", name);
         TMA_CHECK(rep.valid, "%s: invalid (inverted %zu, zero %zu, nonmanifold %zu, hanging %zu, overlap %d, missing %zu)",
                   name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_hanging, rep.overlap,
                   rep.num_missing_input);
@@ -161,7 +161,7 @@ static void options_test(void)
         double longest = longest_edge(m);
         TMA_CHECK(longest <= 0.3, "max_size 0.3: edge %.17g", longest);
         qtm_check_report rep;
-        TMA_CHECK(qtm_check_mesh(ctx, m, p, 10, &rep) == QTM_OK && rep.valid && rep.meets_acute, "max_size: mesh");
+        TMA_CHECK(qtm_check_mesh_points(ctx, m, p, 10, &rep) == QTM_OK && rep.valid && rep.meets_acute, "max_size: mesh");
         printf("max_size 0.3: %zu triangles, longest edge %.4f\n", qtm_mesh_num_elements(m), longest);
     }
     qtm_mesh_free(m);
@@ -174,7 +174,7 @@ static void options_test(void)
     TMA_CHECK(st == QTM_OK, "max_size 0.2, two points: %s", qtm_context_message(ctx));
     if (st == QTM_OK) {
         qtm_check_report rep;
-        TMA_CHECK(qtm_check_mesh(ctx, m, two, 2, &rep) == QTM_OK && rep.valid && rep.meets_acute,
+        TMA_CHECK(qtm_check_mesh_points(ctx, m, two, 2, &rep) == QTM_OK && rep.valid && rep.meets_acute,
                   "max_size 0.2: mesh");
         double longest = longest_edge(m);
         TMA_CHECK(longest <= 0.2, "max_size 0.2: edge %.17g", longest);

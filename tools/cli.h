@@ -1,10 +1,10 @@
 /* Shared pieces of the qtmesh command-line tool: option parsing, exit codes, report
- * printing. The tool may use internal modules (readers, writers, checker). */
+ * printing. The tool uses only the public API (the three headers below). */
 #ifndef QTM_CLI_H
 #define QTM_CLI_H
 
-#include "check/mesh_check.h"
 #include "qtmesh.h"
+#include "qtmesh_check.h"
 #include <stddef.h>
 #include <stdio.h>
 
@@ -80,12 +80,9 @@ int cli_is_input_ext(const char *path);
 /* Writes s as a JSON string literal (quoted, escaped). */
 void cli_json_string(FILE *f, const char *s);
 
-/* Checks m against the input (points; segments and holes when the input has them). */
-qtm_status cli_check_against(qtm_context *ctx, const qtm_mesh *m, const qtm_input *in,
-                             qtm_check_report *rep);
-
-/* Prints the check report as text or JSON (stdout). */
-void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
+/* Prints the check report as text or JSON (stdout); require: QTM_REQUIRE_NONE or what
+ * --require asked for. */
+void cli_print_report(FILE *f, const qtm_check_report *r, qtm_requirement require, int json,
                       const char *mesh_name, const qtm_mesh_info *info);
 /* "hull domain, reduced, aspect <= 5, angles >= 18.43" for a generated mesh. */
 void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info);
@@ -93,9 +90,6 @@ void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info);
 int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q);
 /* The construction as a JSON object (no trailing newline). */
 void cli_info_json(FILE *f, const qtm_mesh_info *info);
-/* The verdict: valid and (if require) meets it. require: NULL, "aspect4", "nonobtuse",
- * "acute". */
-int cli_report_ok(const qtm_check_report *r, const char *require);
 
 /* Progress display (when display) and SIGINT/SIGTERM handling: after a signal the
  * progress callback cancels the running library call, which then removes its

@@ -3,7 +3,6 @@
  * qtmesh convert MESH OUTPUT */
 #include "cli.h"
 #include "qtmesh_io.h"
-#include <string.h>
 
 enum { C_INPUT = 1, C_JSON, C_REQ, C_HELP, C_SVG };
 
@@ -46,7 +45,8 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     cli_args a;
     if (cli_parse(&c, argc, argv, check_opts, &a))
         return EXIT_USAGE;
-    const char *input = NULL, *require = NULL, *svg = NULL;
+    const char *input = NULL, *svg = NULL;
+    qtm_requirement require = QTM_REQUIRE_NONE;
     int json = 0;
     for (int i = 0; i < a.nopt; i++) {
         switch (a.ids[i]) {
@@ -60,11 +60,10 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         case C_JSON: json = 1; break;
         case C_SVG: svg = a.vals[i]; break;
         case C_REQ:
-            require = a.vals[i];
-            if (strcmp(require, "aspect4") && strcmp(require, "nonobtuse") &&
-                strcmp(require, "acute") && strcmp(require, "polygon"))
+            /* no context yet: the CLI's own message names the option */
+            if (qtm_requirement_from_name(NULL, a.vals[i], &require) != QTM_OK)
                 return cli_fail(&c, EXIT_USAGE, "--require must be aspect4, polygon, nonobtuse or "
-                                "acute, got '%s'", require);
+                                "acute, got '%s'", a.vals[i]);
             break;
         }
     }
@@ -94,7 +93,8 @@ static int check_or_stats(int argc, char **argv, int stats_only)
         goto done;
     }
     qtm_check_report rep;
-    st = cli_check_against(ctx, m, in, &rep);
+    qtm_check_report_init(&rep);
+    st = qtm_check_mesh(ctx, m, in, &rep);
     if (st) {
         rc = cli_fail(&c, st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD,
                       "%s: %s", path, qtm_context_message(ctx));
@@ -104,7 +104,7 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     if (svg && (rc = cli_write_histogram(&c, svg, m, &rep, path)) != EXIT_OK)
         goto done;
     cli_print_report(stdout, &rep, require, json, path, NULL);
-    rc = stats_only || cli_report_ok(&rep, require) ? EXIT_OK : EXIT_BAD;
+    rc = stats_only || qtm_check_meets(&rep, require) ? EXIT_OK : EXIT_BAD;
 done:
     qtm_mesh_free(m);
     qtm_input_free(in);

@@ -229,12 +229,13 @@ int cli_mesh(int argc, char **argv)
     qtm_mesh_get_info(m, &info);
     if (stats) {
         qtm_check_report rep;
-        st = cli_check_against(ctx, m, in, &rep);
+        qtm_check_report_init(&rep);
+        st = qtm_check_mesh(ctx, m, in, &rep);
         if (st) {
             rc = cli_fail(&c, cli_exit_code(st), "checking the mesh: %s", qtm_context_message(ctx));
             goto done;
         }
-        cli_print_report(stdout, &rep, NULL, json, out, &info);
+        cli_print_report(stdout, &rep, QTM_REQUIRE_NONE, json, out, &info);
         if (!rep.valid || !cli_info_holds(&info, &rep.quality)) {
             fprintf(stderr, "qtmesh mesh: internal error: the generated mesh fails the check "
                             "(not written); please report this with the input\n");

@@ -3,23 +3,6 @@
 #include <math.h>
 #include <string.h>
 
-int cli_report_ok(const qtm_check_report *r, const char *require)
-{
-    if (!r->valid)
-        return 0;
-    if (!require)
-        return 1;
-    if (strcmp(require, "aspect4") == 0)
-        return r->meets_aspect4;
-    if (strcmp(require, "nonobtuse") == 0)
-        return r->meets_nonobtuse;
-    if (strcmp(require, "acute") == 0)
-        return r->meets_acute;
-    if (strcmp(require, "polygon") == 0)
-        return r->meets_polygon;
-    return 0;
-}
-
 void cli_json_string(FILE *f, const char *s)
 {
     fputc('"', f);
@@ -97,9 +80,10 @@ void cli_info_json(FILE *f, const qtm_mesh_info *info)
     fprintf(f, "}");
 }
 
-void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, int json,
+void cli_print_report(FILE *f, const qtm_check_report *r, qtm_requirement req, int json,
                       const char *mesh_name, const qtm_mesh_info *info)
 {
+    const char *require = qtm_requirement_name(req); /* NULL: none */
     const qtm_quality *q = &r->quality;
     row rows[] = {
         {"bad_elements", r->num_bad_elements, 1},
@@ -121,7 +105,7 @@ void cli_print_report(FILE *f, const qtm_check_report *r, const char *require, i
         {"segments_outside", r->num_segments_outside, 0},
     };
     const size_t nrows = sizeof rows / sizeof rows[0];
-    int ok = cli_report_ok(r, require);
+    int ok = qtm_check_meets(r, req);
     if (json) {
         fprintf(f, "{\n  \"mesh\": ");
         cli_json_string(f, mesh_name ? mesh_name : "");

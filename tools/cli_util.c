@@ -300,14 +300,3 @@ void cli_progress_install(qtm_context *ctx, cli_progress *ps, int display)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
 }
-
-qtm_status cli_check_against(qtm_context *ctx, const qtm_mesh *m, const qtm_input *in,
-                             qtm_check_report *rep)
-{
-    if (!in)
-        return qtm_check_mesh(ctx, m, NULL, 0, rep);
-    qtm_check_pslg pg = {qtm_input_segments(in), qtm_input_num_segments(in), qtm_input_holes(in),
-                         qtm_input_num_holes(in)};
-    return qtm_check_mesh_pslg(ctx, m, qtm_input_points(in), qtm_input_num_points(in),
-                               pg.nseg || pg.nholes ? &pg : NULL, rep);
-}

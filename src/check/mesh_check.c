@@ -1,4 +1,4 @@
-/* qtm_check_mesh: validity checks of a 2D triangle mesh (see mesh_check.h).
+/* qtm_check_mesh_points: validity checks of a 2D triangle mesh (see mesh_check.h).
  *
  * Topology: half-edges are grouped by origin vertex in a CSR array (counting sort,
  * O(n)) and each vertex's list is sorted by destination, so the multiplicity of every
@@ -243,6 +243,7 @@ static size_t hash_xy(double x, double y, size_t mask)
 static void init_report(qtm_check_report *rep, const qtm_mesh *m)
 {
     memset(rep, 0, sizeof *rep);
+    rep->size = sizeof *rep;
     rep->num_vertices = m ? m->nv : 0;
     rep->num_elements = m ? m->ne : 0;
     rep->first_bad_element = rep->first_inverted = rep->first_zero_area = -1;
@@ -374,8 +375,8 @@ static int hole_item(void *user, uint32_t t)
     return q->covered;
 }
 
-qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
-                          size_t n_input, qtm_check_report *rep)
+qtm_status qtm_check_mesh_points(qtm_context *ctx, const qtm_mesh *m, const double *input_pts,
+                                 size_t n_input, qtm_check_report *rep)
 {
     return qtm_check_mesh_pslg(ctx, m, input_pts, n_input, NULL, rep);
 }

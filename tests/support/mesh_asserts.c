@@ -25,7 +25,7 @@ tma_result tma_mesh_and_check(const char *name, size_t n, const double *pts, con
         return r;
     }
     qtm_check_report rep;
-    TMA_CHECK(qtm_check_mesh(ctx, m, pts, n, &rep) == QTM_OK, "%s: check failed", name);
+    TMA_CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK, "%s: check failed", name);
     TMA_CHECK(rep.valid, "%s: invalid mesh (inverted %zu, zero %zu, nonmanifold %zu, hanging %zu, overlap %d, missing %zu)",
               name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_hanging, rep.overlap,
               rep.num_missing_input);

@@ -142,7 +142,7 @@ int tpc_check_pslg_mesh(const char *name, qtm_context *ctx, const qtm_input *in,
         CHECK(m->coords[2 * v] == ip[2 * v] && m->coords[2 * v + 1] == ip[2 * v + 1], "%s: vertex %zu is not input %zu",
               name, v, v);
     qtm_check_report rep;
-    CHECK(qtm_check_mesh(ctx, m, ip, m->n_input, &rep) == QTM_OK, "%s: check", name);
+    CHECK(qtm_check_mesh_points(ctx, m, ip, m->n_input, &rep) == QTM_OK, "%s: check", name);
     CHECK(rep.valid, "%s: invalid mesh (inverted %zu, zero %zu, nonmanifold %zu, folded %zu, hanging %zu, overlap %d, "
                      "missing %zu, dup %zu)",
           name, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges, rep.num_folded_edges, rep.num_hanging,

@@ -15,7 +15,7 @@ typedef struct tpc_stats {
 } tpc_stats;
 
 /* Checks mesh m of input in and returns the number of failed checks (each printed):
- *  - qtm_check_mesh: valid, conforming, every input vertex a vertex (bit-exact, the
+ *  - qtm_check_mesh_points: valid, conforming, every input vertex a vertex (bit-exact, the
  *    first m->n_input vertices);
  *  - every input segment is a chain of mesh edges whose vertices lie on it (to 1e-12
  *    of its length), each in the edge list with the segment's marker;
