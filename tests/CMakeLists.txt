@@ -2,6 +2,8 @@
 # gets the qtmesh binary and the test data folder as arguments.
 find_package(Threads REQUIRED)
 file(GLOB QTM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+# public-API tests, built below without the private headers
+list(FILTER QTM_TEST_SOURCES EXCLUDE REGEX "/test_check_api[.]c$")
 if(QTM_SANITIZE)
   # replaces malloc itself, which ASan owns
   list(FILTER QTM_TEST_SOURCES EXCLUDE REGEX "test_alloc_fail[.]c$")
@@ -15,6 +17,13 @@ foreach(src ${QTM_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
+# The public checker as a user sees it: only include/ on the include path, linked to the
+# shared library, so a private header or a function without QTM_API fails the build.
+add_executable(test_check_api ${CMAKE_CURRENT_SOURCE_DIR}/test_check_api.c)
+target_link_libraries(test_check_api PRIVATE qtmesh_shared m)
+add_test(NAME test_check_api COMMAND test_check_api)
+set_tests_properties(test_check_api PROPERTIES TIMEOUT 900)
+
 file(GLOB QTM_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
 list(FILTER QTM_TEST_SCRIPTS EXCLUDE REGEX "/test_install\\.sh$")
 foreach(script ${QTM_TEST_SCRIPTS})
