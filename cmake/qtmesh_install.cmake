@@ -1,4 +1,4 @@
-# Install rules: the CLI, both libraries, the header, qtmesh.pc, the CMake package
+# Install rules: the CLI, both libraries, the three headers, qtmesh.pc, the CMake package
 # (find_package(qtmesh) -> qtmesh::qtmesh, qtmesh::qtmesh_static), the man page.
 include(CMakePackageConfigHelpers)
 set(QTM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/qtmesh)
@@ -9,7 +9,7 @@ install(TARGETS qtmesh_static qtmesh_shared EXPORT qtmeshTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/include/qtmesh.h ${PROJECT_SOURCE_DIR}/include/qtmesh_io.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+              ${PROJECT_SOURCE_DIR}/include/qtmesh_check.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 configure_file(${PROJECT_SOURCE_DIR}/man/qtmesh.1.in ${PROJECT_BINARY_DIR}/qtmesh.1 @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/qtmesh.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})

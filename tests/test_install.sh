@@ -4,7 +4,8 @@
 # (shared, and --static from a prefix holding only the archive) and with
 # find_package(qtmesh), builds a parent project that uses add_subdirectory(qtmesh), and
 # renders the man page. Every program must print the CLI's triangle count for the same
-# points and a qtm_version() equal to QTM_VERSION_STRING.
+# points, a qtm_version() equal to QTM_VERSION_STRING, and the public checker's verdict
+# on its mesh (valid, every input point a vertex), as `qtmesh check` gives it.
 # Usage: test_install.sh CMAKE BUILD_DIR SOURCE_DIR CC   (QTM_TEST_FLAGS: extra C flags,
 # e.g. the sanitizers a sanitized library needs in its users too)
 set -euo pipefail
@@ -19,7 +20,7 @@ prefix=$tmp/prefix
 "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log"
 pc=$(find "$prefix" -name qtmesh.pc)
 [ -n "$pc" ] || fail "no qtmesh.pc installed"
-for f in bin/qtmesh include/qtmesh.h include/qtmesh_io.h share/man/man1/qtmesh.1; do
+for f in bin/qtmesh include/qtmesh.h include/qtmesh_io.h include/qtmesh_check.h share/man/man1/qtmesh.1; do
   [ -f "$prefix/$f" ] || fail "$f not installed"
 done
 libdir=$(dirname "$(dirname "$pc")")
@@ -36,11 +37,15 @@ printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n' >"$tmp/square.node"
 "$prefix/bin/qtmesh" mesh "$tmp/square.node" -o "$tmp/out.ele" --quiet
 ntri=$(awk 'NR == 1 { print $1 }' "$tmp/out.ele")
 [ "$ntri" -gt 0 ] || fail "the CLI made $ntri triangles of the square"
+"$prefix/bin/qtmesh" check "$tmp/out.ele" --input "$tmp/square.node" --require polygon >/dev/null ||
+  fail "qtmesh check: the CLI's mesh of the square is not valid"
 
 mkdir "$tmp/app"
 cat >"$tmp/app/main.c" <<'EOF'
-/* Meshes the unit square's corners through the public API only (both headers). */
+/* Meshes the unit square's corners and checks the mesh through the public API only
+ * (the three headers). */
 #include <qtmesh.h>
+#include <qtmesh_check.h>
 #include <qtmesh_io.h>
 #include <stdio.h>
 #include <string.h>
@@ -67,19 +72,30 @@ int main(void)
              QTM_VERSION_PATCH);
     printf("triangles %zu\n", qtm_mesh_num_elements(m));
     printf("version %s header %s numeric %s\n", qtm_version(), QTM_VERSION_STRING, numeric);
+    qtm_check_report rep;
+    qtm_check_report_init(&rep);
+    if (qtm_check_mesh(ctx, m, in, &rep) != QTM_OK) {
+        fprintf(stderr, "check: %s\n", qtm_context_message(ctx));
+        return 1;
+    }
+    printf("check valid %d input %zu missing %zu polygon %d\n", rep.valid, rep.num_input,
+           rep.num_missing_input, qtm_check_meets(&rep, QTM_REQUIRE_POLYGON));
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
     return 0;
 }
 EOF
-# run NAME PROGRAM: the program must agree with the CLI on the count and the version.
+# run NAME PROGRAM: the program must agree with the CLI on the count, the version and
+# the check.
 run() {
   local out
   out=$("$2") || fail "$1: the program failed"
   [ "$(sed -n 1p <<<"$out")" = "triangles $ntri" ] || fail "$1: printed '$out', want $ntri triangles"
   [ "$(sed -n 2p <<<"$out")" = "version $version header $version numeric $version" ] ||
     fail "$1: printed '$(sed -n 2p <<<"$out")', want version $version everywhere"
+  [ "$(sed -n 3p <<<"$out")" = "check valid 1 input 4 missing 0 polygon 1" ] ||
+    fail "$1: the checker printed '$(sed -n 3p <<<"$out")', want a valid mesh with its 4 input points"
   echo "ok: $1"
 }
 # needs NAME PROGRAM LIB: whether the program loads LIB (a shared library) at run time.
