@@ -29,7 +29,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     qtm_status st = qtm_io_vtu_parse(ctx, "f.vtu", buf, size, &m);
     if (st == QTM_OK) {
         qtm_check_report rep;
-        if (!m || (m->dim == 2 && qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_ERR_NOMEM))
+        if (!m || (m->dim == 2 && qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_ERR_NOMEM))
             abort();
     } else {
         const char *msg = qtm_context_message(ctx);

@@ -383,7 +383,7 @@ static void test_errors(qtm_context *ctx)
     CHECK(st == QTM_OK && m && m->ne == 2 && m->nedges == 1 && m->edge_marker[0] == 1 &&
           m->elem_attr && m->elem_attr[1] == 3, "the ASCII file: %s", qtm_context_message(ctx));
     qtm_check_report rep;
-    CHECK(m && qtm_check_mesh(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid, "checks valid");
+    CHECK(m && qtm_check_mesh_points(ctx, m, NULL, 0, &rep) == QTM_OK && rep.valid, "checks valid");
     qtm_mesh_free(m);
     static const struct {
         const char *from, *to, *msg;
@@ -487,7 +487,7 @@ static void test_mutations(qtm_context *ctx)
         if (st == QTM_OK) {
             ok++;
             qtm_check_report rep;
-            if (m->dim == 2 && qtm_check_mesh(ctx, m, NULL, 0, &rep) != QTM_OK)
+            if (m->dim == 2 && qtm_check_mesh_points(ctx, m, NULL, 0, &rep) != QTM_OK)
                 bad++;
         } else if ((st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT) ||
                    !msg_has_line(qtm_context_message(ctx), path, &line)) {
