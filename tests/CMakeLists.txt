@@ -32,6 +32,23 @@ target_link_libraries(fuzz_generate_replay PRIVATE qtmesh_static m)
 add_test(NAME fuzz_generate_replay COMMAND fuzz_generate_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus_generate)
 set_tests_properties(fuzz_generate_replay PROPERTIES TIMEOUT 900)
 
+# The other fuzz targets (fuzz/fuzz_*.c: the readers and generation with segments),
+# each built as a plain program over fuzz/fuzz_replay.c and run over its committed
+# corpus fuzz/corpus_<name>/ (seeds, truncations, mutations and every input that once
+# crashed). fuzz/run_ci.sh runs the same targets under libFuzzer when clang is here.
+foreach(name generate_pslg read_node read_poly read_ele read_msh read_vtu)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${name}.c)
+    add_executable(fuzz_${name}_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${name}.c
+                   ${PROJECT_SOURCE_DIR}/fuzz/fuzz_replay.c ${PROJECT_SOURCE_DIR}/fuzz/fuzz_util.c
+                   ${PROJECT_SOURCE_DIR}/fuzz/fuzz_read_common.c)
+    target_compile_definitions(fuzz_${name}_replay PRIVATE QTM_FUZZ_MAIN)
+    target_include_directories(fuzz_${name}_replay PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/fuzz)
+    target_link_libraries(fuzz_${name}_replay PRIVATE qtmesh_static m)
+    add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus_${name})
+    set_tests_properties(fuzz_${name}_replay PROPERTIES TIMEOUT 900)
+  endif()
+endforeach()
+
 # Installs this build into a temporary prefix and builds small programs against it
 # (pkg-config shared and static, find_package), and a parent project that uses
 # add_subdirectory; renders the man page. It builds with the same tools as this build.

@@ -95,6 +95,9 @@ static qtm_status expect_end(qtm_lexer *lx, const char *name)
 static qtm_status read_entities(msh *s)
 {
     qtm_lexer *lx = s->lx;
+    /* a second section would replace (and leak) the first's tables */
+    if (s->ents[0] || s->ents[1] || s->ents[2] || s->ents[3])
+        return qtm_io_lex_error(lx, "second $Entities section");
     qtm_status st = need_line(lx, "$Entities");
     if (st)
         return st;
