@@ -26,6 +26,12 @@ if(QTM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# ThreadSanitizer (.ci/tsan.sh builds tests/test_threads.c with it); not with QTM_SANITIZE
+option(QTM_TSAN "Build with ThreadSanitizer" OFF)
+if(QTM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 include(GNUInstallDirs)
 

@@ -26,6 +26,14 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
+/* A generated mesh that fails the checker or its bounds: the marker line lets
+ * fuzz/run_ci.sh tell these from memory errors. */
+static void mesh_wrong(const char *what)
+{
+    fprintf(stderr, "qtm-fuzz: mesh check failed: %s\n", what);
+    abort();
+}
+
 static const double *star_c; /* centroid for cmp_angle (single-threaded fuzzing) */
 static int cmp_angle(const void *a, const void *b)
 {
@@ -130,11 +138,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 fprintf(stderr, "valid %d, missing input %zu, missing segments %zu\n", rep.valid,
                         rep.num_missing_input, rep.num_missing_segments);
 #endif
-                abort();
+                mesh_wrong("valid, input points and segments");
             }
             if (!polygonal && (rep.quality.max_aspect > bound * (1 + 1e-9) ||
                                (mode && rep.quality.max_angle_deg > 90 + 1e-9)))
-                abort();
+                mesh_wrong("the root-box bound");
             if (rep.quality.max_aspect > info.max_aspect * (1 + 1e-9) ||
                 rep.quality.min_angle_deg < info.min_angle_deg - 1e-9 ||
                 rep.quality.max_angle_deg > info.max_angle_deg + 1e-9) {
@@ -143,7 +151,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                         rep.quality.max_aspect, info.max_aspect, rep.quality.min_angle_deg,
                         rep.quality.max_angle_deg, info.min_angle_deg, info.max_angle_deg);
 #endif
-                abort();
+                mesh_wrong("the claimed bounds");
             }
             if (opt.max_size > 0) {
                 const double *c = qtm_mesh_vertices(m);
@@ -152,7 +160,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                         const double *a = c + 2 * (size_t)m->elems[3 * t + e],
                                      *b = c + 2 * (size_t)m->elems[3 * t + (e + 1) % 3];
                         if (hypot(b[0] - a[0], b[1] - a[1]) > opt.max_size * (1 + 1e-9))
-                            abort();
+                            mesh_wrong("the max size");
                     }
             }
             /* every finite input point is a vertex, bit-exact */
@@ -161,7 +169,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (size_t i = 0; i < nin; i++) {
                 uint32_t k = map ? map[i] : (uint32_t)i;
                 if (memcmp(&v[2 * k], &p[2 * i], 2 * sizeof(double)) != 0)
-                    abort();
+                    mesh_wrong("input points bit-exact");
             }
         } else if (qtm_context_message(ctx)[0] == '\0' || m != NULL) {
             abort(); /* a failure must say why and return no mesh */

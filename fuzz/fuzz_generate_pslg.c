@@ -57,6 +57,13 @@ static void broken(const char *what, const qtm_context *ctx)
     abort();
 }
 
+/* A mesh that fails the checker or its bounds (the marker line: fuzz/run_ci.sh). */
+static void mesh_wrong(const char *what, const qtm_context *ctx)
+{
+    fprintf(stderr, "qtm-fuzz: mesh check failed: %s (%s)\n", what, qtm_context_message(ctx));
+    abort();
+}
+
 static void check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *p, size_t n, const uint32_t *seg,
                        size_t nseg, const double *holes, size_t nholes, double max_size)
 {
@@ -73,7 +80,7 @@ static void check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *p, siz
                 rep.num_bad_elements, rep.num_inverted, rep.num_zero_area, rep.num_nonmanifold_edges,
                 rep.num_hanging, rep.overlap, rep.num_missing_input, rep.num_missing_segments,
                 rep.num_covered_holes, rep.area_mismatch);
-        broken("the mesh fails the check", ctx);
+        mesh_wrong("the mesh fails the check", ctx);
     }
     qtm_mesh_info info; /* the bounds the construction claims */
     qtm_mesh_get_info(m, &info);
@@ -82,7 +89,7 @@ static void check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *p, siz
         q->max_angle_deg > info.max_angle_deg + 1e-9) {
         fprintf(stderr, "aspect %.17g (<= %g), angles %.17g .. %.17g (claimed %g .. %g)\n", q->max_aspect,
                 info.max_aspect, q->min_angle_deg, q->max_angle_deg, info.min_angle_deg, info.max_angle_deg);
-        broken("the mesh misses its claimed bounds", ctx);
+        mesh_wrong("the mesh misses its claimed bounds", ctx);
     }
     if (max_size > 0) {
         const double *v = qtm_mesh_vertices(m);
@@ -91,7 +98,7 @@ static void check_mesh(qtm_context *ctx, const qtm_mesh *m, const double *p, siz
             for (int k = 0; k < 3; k++) {
                 const double *a = v + 2 * (size_t)e[3 * t + k], *b = v + 2 * (size_t)e[3 * t + (k + 1) % 3];
                 if (hypot(b[0] - a[0], b[1] - a[1]) > max_size * (1 + 1e-9))
-                    broken("an edge is longer than the max size", ctx);
+                    mesh_wrong("an edge is longer than the max size", ctx);
             }
     }
 }
