@@ -33,8 +33,13 @@ for bin in build-fuzz/fuzz_*; do
   work="$probe/$name"
   mkdir -p "$work"
   cp "fuzz/corpus_$name"/* "$work"/
+  dict=()
+  case $name in
+    read_msh) dict=(-dict=fuzz/msh.dict) ;;
+    read_node | read_poly | read_ele) dict=(-dict=fuzz/triangle.dict) ;;
+  esac
   start=$(date +%s)
-  "$bin" -max_total_time="$secs" -timeout=60 -rss_limit_mb=4096 -max_len=4096 -print_final_stats=1 \
+  "$bin" -max_total_time="$secs" -timeout=60 -rss_limit_mb=4096 -max_len=4096 -print_final_stats=1 "${dict[@]}" \
     -artifact_prefix=build-fuzz/crashes/"$name"- "$work" >"$probe/$name.log" 2>&1
   rc=$?
   n=$((n + 1))
