@@ -15,8 +15,20 @@ cc=${CLANG:-clang}
 probe=$(mktemp -d)
 trap 'rm -rf "$probe"' EXIT
 printf '#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }\n' >"$probe/p.c"
-if ! command -v "$cc" >/dev/null 2>&1 ||
-   ! "$cc" -fsanitize=fuzzer,address,undefined "$probe/p.c" -o "$probe/p" >/dev/null 2>&1; then
+have_fuzzer() {
+  command -v "$cc" >/dev/null 2>&1 &&
+    "$cc" -fsanitize=fuzzer,address,undefined "$probe/p.c" -o "$probe/p" >/dev/null 2>&1
+}
+# in CI on Debian as root, install clang and its runtimes (libFuzzer is in
+# libclang-rt-14-dev) rather than skip; a failed install only means a skip
+if ! have_fuzzer && [ "${CI:-}" = true ] && [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null &&
+   [ -z "${CLANG:-}" ]; then
+  echo "fuzz: installing clang and libclang-rt-14-dev" >&2
+  apt-get update -q >/dev/null 2>&1 || true
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev \
+    >/dev/null 2>&1 || true
+fi
+if ! have_fuzzer; then
   echo "fuzz: skipped (no clang with libFuzzer: apt-get install clang)"
   exit 0
 fi
