@@ -64,6 +64,12 @@ printf '5 2 0 0\n1 -0.0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.0 0\n' >"$T/zero.node"
 grep -q "result: valid" "$T/out" || bad "zeros: not valid: $(tail -4 "$T/out")"
 grep -q "duplicate" "$T/err" || bad "zeros: no duplicate warning"
 
+# 4b. a segment split at input vertices with only some pieces bounding the domain (found
+# by fuzz/fuzz_generate_pslg.c): the mesher's own check must accept the mesh
+printf '7 2 0 0\n0 0 0\n1 100 0\n2 100 100\n3 0 100\n4 5 0\n5 30 30\n6 70 70\n4 0\n0 1 6\n1 0 1\n2 0 2\n3 2 3\n0\n' >"$T/part.poly"
+"$Q" mesh "$T/part.poly" -o "$T/p.ele" --stats >"$T/out" 2>"$T/err" || bad "partly outside: exit $?: $(cat "$T/err")"
+grep -q "result: valid" "$T/out" || bad "partly outside: not valid: $(tail -4 "$T/out")"
+
 # 5. negative control: drop the last triangle of the annulus mesh -> area mismatch
 n=$(head -1 "$T/a.ele" | cut -d' ' -f1)
 { echo "$((n - 1)) 3 0"; sed -n "2,${n}p" "$T/a.ele"; } >"$T/cut.ele"

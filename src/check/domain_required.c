@@ -52,14 +52,19 @@ int qtm_check_required_init(const double *pts, size_t n, const qtm_check_pslg *p
         rc = -1;
         goto done;
     }
-    /* vertex required: canonical index first, then copied to its duplicates */
+    /* A segment is required as one chain when every piece of it (split at the input
+     * vertices on it) has the domain on a side; one only partly in the domain is not
+     * checked as a chain (the area check still covers it). Vertices of the pieces in
+     * the domain are required: canonical index first, then copied to duplicates. */
     unsigned char *canon_req = r->pt;
+    memset(r->seg, 1, pslg->nseg);
     for (size_t p = 0; p < g->nseg; p++) {
         int inside = g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p))] ||
                      g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p + 1))];
-        if (!inside)
+        if (!inside) {
+            r->seg[sp.view.seg_orig ? sp.view.seg_orig[p] : p] = 0;
             continue;
-        r->seg[sp.view.seg_orig ? sp.view.seg_orig[p] : p] = 1;
+        }
         canon_req[g->seg[2 * p]] = canon_req[g->seg[2 * p + 1]] = 1;
     }
     /* isolated vertices: required when strictly inside the domain */

@@ -14,7 +14,7 @@
 
 typedef struct qtm_check_required {
     int known;             /* 1: the segments bound a domain and the fields below are set */
-    unsigned char *seg;    /* nseg: 1 required */
+    unsigned char *seg;    /* nseg: 1 required (every piece of it bounds the domain) */
     unsigned char *pt;     /* n_input: 1 required */
     double domain_area;    /* area of the domain (polygons minus holes) */
 } qtm_check_required;
