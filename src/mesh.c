@@ -1,5 +1,6 @@
 /* The qtm_mesh object: allocation, growth and read access. */
 #include "core.h"
+#include "util/huge_pages.h"
 #include <stdlib.h>
 
 /* Next capacity for an array of `cap` items of `item` bytes that must hold `need`:
@@ -40,6 +41,7 @@ int qtm__mesh_reserve_vertices(qtm_mesh *m, size_t nv)
         return -1;
     m->coords = c;
     m->nv_cap = cap;
+    qtm__huge_hint(c, cap * (size_t)m->dim * sizeof *c);
     return 0;
 }
 
@@ -53,6 +55,7 @@ int qtm__mesh_reserve_elements(qtm_mesh *m, size_t ne)
         return -1;
     m->elems = e;
     m->ne_cap = cap;
+    qtm__huge_hint(e, cap * (size_t)m->npe * sizeof *e);
     return 0;
 }
 

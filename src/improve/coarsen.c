@@ -12,6 +12,7 @@
 #include "../geom/tri_quality.h"
 #include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX, qtm_poly_unwind */
 #include "../tree/key_sort.h"
+#include "../util/huge_pages.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -924,6 +925,7 @@ static int build_adjacency(cz *c)
         free(inc);
         return -1;
     }
+    qtm__huge_hint(inc, 3 * nt * sizeof *inc);
     for (size_t k = 0; k < 3 * nt; k++)
         start[T[k] + 1]++;
     size_t maxdeg = 0;
@@ -1166,6 +1168,9 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);
         goto done;
     }
+    qtm__huge_hint(c.nb, 3 * c.nt * sizeof *c.nb);
+    qtm__huge_hint(c.ce, c.ce ? 3 * c.nt * sizeof *c.ce : 0);
+    qtm__huge_hint(c.vt, c.nv * sizeof *c.vt);
     int rc = build_adjacency(&c);
     if (rc == -1) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu triangles", c.nt);

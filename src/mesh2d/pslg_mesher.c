@@ -28,6 +28,7 @@
 #include "../tree/key_sort.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
+#include "../util/huge_pages.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -177,6 +178,12 @@ static qtm_status nomem(pm *s)
 
 /* ---- point hash ------------------------------------------------------------ */
 
+#if defined(__GNUC__) || defined(__clang__)
+#define PM_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define PM_PREFETCH(p) ((void)(p))
+#endif
+
 static uint64_t hbits(double x, double y)
 {
     uint64_t a, b;
@@ -191,12 +198,17 @@ static uint64_t hbits(double x, double y)
     return h ^ (h >> 31);
 }
 
-static int phash_grow(phash *h, const double *xy)
+/* Doubles the table (at least 1024 slots, and at least min_cap rounded up to a power
+ * of two). */
+static int phash_grow(phash *h, const double *xy, size_t min_cap)
 {
     size_t nc = h->cap ? 2 * h->cap : 1024;
+    while (nc < min_cap)
+        nc *= 2;
     uint32_t *val = malloc(nc * sizeof *val);
     if (!val)
         return -1;
+    qtm__huge_hint(val, nc * sizeof *val);
     for (size_t i = 0; i < nc; i++)
         val[i] = UINT32_MAX;
     for (size_t i = 0; i < h->cap; i++) {
@@ -220,7 +232,7 @@ static int phash_grow(phash *h, const double *xy)
  * UINT32_MAX - 1 out of memory. */
 static uint32_t phash_get(phash *h, const double *xy, double x, double y, uint32_t ins)
 {
-    if ((h->n + 1) * 2 > h->cap && phash_grow(h, xy))
+    if ((h->n + 1) * 2 > h->cap && phash_grow(h, xy, 0))
         return UINT32_MAX - 1;
     size_t j = hbits(x, y) & (h->cap - 1);
     while (h->val[j] != UINT32_MAX) {
@@ -999,7 +1011,10 @@ static qtm_status build_leaves(pm *s)
 {
     s->lcap = qtm_tree_num_leaves(&s->tree);
     s->lv = malloc((s->lcap ? s->lcap : 1) * sizeof *s->lv);
-    if (!s->lv || qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
+    if (!s->lv)
+        return nomem(s);
+    qtm__huge_hint(s->lv, s->lcap * sizeof *s->lv);
+    if (qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
         return nomem(s);
     inclist il = {0};
     for (uint32_t e = 0; e < s->g->nseg; e++)
@@ -1140,6 +1155,7 @@ static uint32_t new_vstate(pm *s, double x, double y)
             return UINT32_MAX;
         s->vs = p;
         s->vcap = c;
+        qtm__huge_hint(p, c * sizeof *p);
     }
     vstate *v = &s->vs[s->nvs];
     v->ox = v->x = x;
@@ -1932,6 +1948,14 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
     double attr = s->g->face_attr[face], marea = s->g->face_max_area[face];
     uint32_t id[QTM_POLY_MAX + 1];
     for (int k = 0; k < n; k++) {
+        /* prefetch the hash slots of the points still to look up: each is a random
+         * line of a table of tens of MB, and the lookups below then overlap (no
+         * semantic effect; the table may grow before the lookup, then it just misses) */
+        const pvert *q = &pv[idx[k]];
+        if (s->mv.cap && (q->grid < 0 || s->vs[q->grid].mid == UINT32_MAX))
+            PM_PREFETCH(s->mv.val + (hbits(q->x, q->y) & (s->mv.cap - 1)));
+    }
+    for (int k = 0; k < n; k++) {
         /* a grid vertex keeps its mesh vertex: one hash lookup per point, not per leaf
          * using it (the position is final while the mesh is made) */
         const pvert *q = &pv[idx[k]];
@@ -2352,6 +2376,10 @@ static qtm_status begin_mesh(pm *s)
     s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
     if (!s->m)
         return nomem(s);
+    /* about one mesh vertex per input point and per grid vertex: sized once instead of
+     * ~20 doublings and rehashes (slot order does not affect which index is found) */
+    if (phash_grow(&s->mv, NULL, 2 * (s->nu + s->nvs + 1)))
+        return nomem(s);
     for (size_t u = 0; u < s->nu; u++) {
         uint32_t id = mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]);
         if (id == UINT32_MAX)
@@ -2417,6 +2445,7 @@ static qtm_status run(pm *s)
     s->lfail = calloc(s->nl ? s->nl : 1, 1);
     if (!s->lslot || !s->lvn || !s->lfail)
         return nomem(s);
+    qtm__huge_hint(s->lslot, 8 * s->nl * sizeof *s->lslot);
     for (size_t i = 0; i < 8 * s->nl; i++)
         s->lslot[i] = UINT32_MAX;
     double *prev = NULL; /* x, y, tag of each vstate after the previous warp */

@@ -1,6 +1,7 @@
 /* Split sets per level; closure under "parent split" and 2:1 face balance. */
 #include "tree.h"
 #include "key_sort.h"
+#include "../util/huge_pages.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,6 +57,7 @@ static int reserve(qtm_tree *t, int L, size_t need)
         return -1;
     t->split[L] = p;
     t->cap[L] = c;
+    qtm__huge_hint(p, c * sizeof *p);
     return 0;
 }
 
