@@ -14,6 +14,7 @@ struct qtm_context {
     char warn[QTM_MSG_LEN];     /* warnings of the last generate */
     qtm_progress_fn progress;
     void *progress_user;
+    unsigned ticks;             /* qtm__tick's count (a context serves one call at a time) */
 };
 
 /* Records the message (printf-style) in ctx and returns st. ctx may be NULL. */
@@ -30,6 +31,23 @@ void qtm__warn(qtm_context *ctx, const char *fmt, ...)
     ;
 /* Calls the progress callback if any; returns non-zero if the user cancelled. */
 int qtm__progress(qtm_context *ctx, const char *stage, double fraction);
+/* A cancellation point for long loops: every 4096th call asks the progress callback
+ * (stage, fraction), so a signal stops a run within milliseconds while an inner loop
+ * pays only a counter increment; returns non-zero when the callback asked to stop.
+ * Changes nothing else, so meshes do not depend on where the ticks are. qtm__tick_w
+ * counts an iteration worth `weight` plain ones (say a nearest-feature query). */
+static inline int qtm__tick_w(qtm_context *ctx, const char *stage, double fraction, unsigned weight)
+{
+    if (!ctx || !ctx->progress)
+        return 0;
+    unsigned old = ctx->ticks;
+    ctx->ticks += weight;
+    return ((old ^ ctx->ticks) & ~4095u) ? qtm__progress(ctx, stage, fraction) : 0;
+}
+static inline int qtm__tick(qtm_context *ctx, const char *stage, double fraction)
+{
+    return qtm__tick_w(ctx, stage, fraction, 1);
+}
 
 struct qtm_input {
     int dim;

@@ -1191,7 +1191,6 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         push(&c, v);
     for (int r = 0; r < p->max_rounds; r++) {
         size_t removed0 = stats->removed;
-        size_t ops = 0;
         while (c.qlen > 0) {
             uint32_t u = c.queue[c.qhead];
             if (c.qlen > PF_AHEAD) {
@@ -1214,7 +1213,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
              * cheap bulk of the work, and collapsing earlier gave larger meshes */
             if (!try_remove(&c, u) && p->collapse && r >= 1)
                 try_collapse(&c, u);
-            if ((++ops & 0xfffff) == 0 && qtm__progress(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
+            if (qtm__tick(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
                 st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
                 break;
             }

@@ -385,7 +385,6 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
 
 static qtm_status emit_all(abuild *b)
 {
-    size_t done = 0;
     b->unit = ldexp(b->side, -b->V);
     for (size_t i = 0; i < b->nleaf; i++) {
         if (b->leaf[i].dead)
@@ -396,8 +395,7 @@ static qtm_status emit_all(abuild *b)
             st = emit_leaf(b, &b->leaf[i], lab);
         if (st != QTM_OK)
             return st;
-        if ((++done & 0xffff) == 0 &&
-            qtm__progress(b->ctx, "triangulate", 0.5 + 0.5 * (double)i / (double)b->nleaf))
+        if (qtm__tick(b->ctx, "triangulate", 0.5 + 0.5 * (double)i / (double)b->nleaf))
             return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
     }
     return QTM_OK;
@@ -641,8 +639,8 @@ static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
         as->st = nomem(b);
         return 1;
     }
-    if ((++as->done & 0xffff) == 0 &&
-        qtm__progress(b->ctx, "triangulate", 0.5 + 0.5 * (double)as->done / (double)as->nleaves)) {
+    as->done++;
+    if (qtm__tick(b->ctx, "triangulate", 0.5 + 0.5 * (double)as->done / (double)as->nleaves)) {
         as->st = qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
         return 1;
     }

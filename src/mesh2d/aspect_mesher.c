@@ -417,8 +417,8 @@ static int tri_leaf(void *user, qtm_walk *w, int L, qtm_key b)
     tw->st = triangulate_leaf(s, L, b, s->mask[tw->done]);
     if (tw->st != QTM_OK)
         return 1;
-    if ((++tw->done & 0xfffff) == 0 &&
-        qtm__progress(s->ctx, "triangulate", 0.5 + 0.5 * (double)tw->done / (double)s->nleaves)) {
+    tw->done++;
+    if (qtm__tick(s->ctx, "triangulate", 0.5 + 0.5 * (double)tw->done / (double)s->nleaves)) {
         tw->st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
         return 1;
     }

@@ -436,12 +436,26 @@ static qtm_status too_fine(pm *s, double x, double y)
                      x, y);
 }
 
+/* A cancellation point in the long loops (qtm__tick: every 4096th call asks). */
+static qtm_status cancelled(pm *s, const char *stage, double fraction)
+{
+    return qtm__tick(s->ctx, stage, fraction) ? qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled") : QTM_OK;
+}
+
+/* The same before a nearest-foreign-feature query (a tree search: worth 64 ticks). */
+static qtm_status cancelled_query(pm *s)
+{
+    return qtm__tick_w(s->ctx, "refine", 0.1, 64) ? qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled") : QTM_OK;
+}
+
 /* C3: split every box met by segment e whose piece of e is within 2 sqrt(2) l of a
  * foreign feature; the condition is monotone (a child's piece is part of its parent's
  * and its side is half), so descending through violating boxes finds them all. */
 static qtm_status c3_descend(pm *s, uint32_t e, int L, qtm_key k)
 {
     double x0, y0, h, p[2], q[2];
+    if (cancelled_query(s))
+        return QTM_ERR_LIMIT;
     box_of(s, L, k, &x0, &y0, &h);
     double tol = 1e-9 * h;
     if (!piece(s, e, x0 - tol, y0 - tol, h + 2 * tol, p, q))
@@ -480,6 +494,8 @@ static qtm_status pair_descend(pm *s, uint32_t cv, int Lv, int L, qtm_key k, int
 {
     if (L >= Lv)
         return QTM_OK;
+    if (cancelled(s, "refine", 0.1))
+        return QTM_ERR_LIMIT;
     double x0, y0, h, p[2], q[2];
     box_of(s, L, k, &x0, &y0, &h);
     double tol = 1e-9 * h;
@@ -830,6 +846,8 @@ static qtm_status refine(pm *s)
     if (!s->level || !s->pos || qtm_tree_init(&s->tree, 2, s->finest))
         return nomem(s);
     for (size_t u = 0; u < nu; u++) {
+        if (cancelled_query(s))
+            return QTM_ERR_LIMIT;
         double nn2 = qtm_pslg_foreign_dist2_vertex(g, s->u_canon[u]);
         s->level[u] = required_level(s, nn2);
         double l = bside(s, s->level[u]);
@@ -906,6 +924,8 @@ static qtm_status refine(pm *s)
         if (!first)
             c1_mark(s, &memo, smk, order, dirty, marked);
         for (size_t k = 0; k < nu; k++) {
+            if ((st = cancelled(s, "refine", 0.1)) != QTM_OK)
+                break;
             size_t u = order[k];
             /* after the last check every point's block had no split box at its level
              * (else its level rose, or the run stopped): only a split added since can
@@ -1457,11 +1477,11 @@ static qtm_status warp(pm *s)
         if (f->c0 == f->c1)
             continue;
         uint32_t vid[8];
-        int n = leaf_grid(s, f, vid);
+        int n = cancelled(s, "warp", 0.5) ? -3 : leaf_grid(s, f, vid);
         if (n < 0) {
             free(es);
             free(tr);
-            return n == -1 ? nomem(s) : QTM_ERR_INTERNAL;
+            return n == -1 ? nomem(s) : n == -3 ? QTM_ERR_LIMIT : QTM_ERR_INTERNAL;
         }
         double side = bside(s, f->L);
         unsigned char mid[8]; /* vid[k] is the midpoint of a split side (leaf_grid's order) */
@@ -1519,6 +1539,8 @@ static qtm_status warp(pm *s)
         for (size_t i = 0; i < nes; i++) {
             uint32_t first;
             double t, q[2];
+            if ((st = cancelled(s, "warp", 0.5)) != QTM_OK)
+                break;
             int r = crossing(s, es[i].a, es[i].b, es[i].s, &first, &t, q);
             if (r < 0) {
                 st = qtm__fail(s->ctx, QTM_ERR_INTERNAL,
@@ -2455,6 +2477,8 @@ static qtm_status run(pm *s)
         if (st == QTM_OK && qtm__progress(s->ctx, "triangulate", 0.6))
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
         for (size_t i = 0; i < s->nl && st == QTM_OK; i++) {
+            if ((st = cancelled(s, "triangulate", 0.6 + 0.3 * (double)i / (double)s->nl)) != QTM_OK)
+                break;
             int redo = pass == 0 || s->lfail[i] || !s->lvn[i];
             for (int k = 0; k < 8 && !redo; k++)
                 redo = s->lslot[8 * i + k] != UINT32_MAX && s->vdirty[s->lslot[8 * i + k]];

@@ -262,6 +262,8 @@ typedef struct violation {
     /* collect mode (qtm_pslg_vertices_on_segments): every (segment, vertex) pair of
      * rank 3 is listed here instead of being a violation */
     int collect, nomem;
+    int cancelled;     /* the progress callback asked to stop (checked per segment) */
+    qtm_context *ctx;
     uint32_t *pairs;
     size_t npairs, cap;
 } violation;
@@ -299,6 +301,10 @@ static void check_leaf(const qtm_pslg *g, const qtm_pslg_node *nd, violation *v)
         if (it[i] >= g->nseg)
             continue;
         uint32_t s = it[i], s0 = g->seg[2 * s], s1 = g->seg[2 * s + 1];
+        /* a leaf of 1000 segments at one vertex is ~10^6 exact tests: a cancellation
+         * point per segment, weighted by its tests */
+        if (v->cancelled || (v->cancelled = qtm__tick_w(v->ctx, "check", 0.0, nd->count / 8 + 1)) != 0)
+            return;
         for (uint32_t j = 0; j < nd->count; j++) {
             uint32_t t = it[j];
             if (t < g->nseg) {
@@ -699,6 +705,8 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g,
     for (size_t i = 0; i < g->nnodes; i++)
         if (g->nodes[i].child < 0)
             check_leaf(g, &g->nodes[i], v);
+    if (v->cancelled)
+        return qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
     if (v->nomem)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory validating segments");
     char buf[160];
@@ -1015,6 +1023,7 @@ qtm_status qtm_pslg_build(qtm_context *ctx, const qtm_input *in, unsigned flags,
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     else {
         violation v = {0};
+        v.ctx = ctx;
         v.collect = (flags & QTM_PSLG_COLLECT_ON_SEGMENT) != 0;
         if (!(st = validate_and_index(ctx, in, g)) && !(st = build_tree(ctx, in, g, &v)) &&
             !v.collect && !(st = build_faces(ctx, g)) && !(st = classify(ctx, in, flags, g)))
