@@ -77,6 +77,12 @@ qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out);
 int cli_is_output_ext(const char *path);
 int cli_is_input_ext(const char *path);
 
+/* 1 when writing out would replace a file that reading in reads: out may name a set
+ * of Triangle files (.node/.ele/.edge/.neigh write BASE.node, .ele, ...), in may be
+ * a .node/.ele mesh (both read) or a .poly whose vertices are in BASE.node. Compares
+ * the files themselves (device and inode), so links and other spellings count. */
+int cli_output_hits_input(const char *out, const char *in);
+
 /* Writes s as a JSON string literal (quoted, escaped). */
 void cli_json_string(FILE *f, const char *s);
 

@@ -139,6 +139,9 @@ int cli_convert(int argc, char **argv)
     if (!cli_is_output_ext(a.pos[1]))
         return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .msh, "
                         ".vtu, .vtk, .mesh, .off or .svg)", a.pos[1]);
+    if (cli_output_hits_input(a.pos[1], a.pos[0]))
+        return cli_fail(&c, EXIT_USAGE, "writing %s would replace the input %s; choose another output name",
+                        a.pos[1], a.pos[0]);
     qtm_context *ctx = qtm_context_new();
     if (!ctx)
         return cli_fail(&c, EXIT_LIMIT, "out of memory");

@@ -65,39 +65,6 @@ static void mesh_help(FILE *f)
           f);
 }
 
-/* 1 when path names the same existing file as other. */
-static int same_file(const char *path, const char *other)
-{
-    struct stat a, b;
-    return stat(path, &a) == 0 && stat(other, &b) == 0 && a.st_dev == b.st_dev &&
-           a.st_ino == b.st_ino;
-}
-
-/* 1 when writing out would replace the input file (out may name a set of Triangle
- * files: .node/.ele/.edge/.neigh write BASE.node too). */
-static int output_hits_input(const char *out, const char *in)
-{
-    if (same_file(out, in))
-        return 1;
-    static const char *const set[] = {".ele", ".node", ".edge", ".neigh"};
-    size_t n = strlen(out), k = 0;
-    for (int i = 0; i < 4 && !k; i++)
-        if (qtm_path_has_extension(out, set[i]))
-            k = strlen(set[i]);
-    if (!k)
-        return 0;
-    char *pair = malloc(n + 2);
-    if (!pair)
-        return 0;
-    memcpy(pair, out, n - k);
-    memcpy(pair + n - k, ".node", 6);
-    int hit = same_file(pair, in);
-    memcpy(pair + n - k, ".ele", 5);
-    hit = hit || same_file(pair, in);
-    free(pair);
-    return hit;
-}
-
 static double now(void)
 {
     struct timespec ts;
@@ -186,7 +153,7 @@ int cli_mesh(int argc, char **argv)
         return cli_fail(&c, EXIT_USAGE, "%s: unknown output format (use .node, .ele, .edge, .neigh, .poly, "
                         ".msh, .vtu, .vtk, .mesh, .off or .svg)", out);
 
-    if (output_hits_input(out, in_path))
+    if (cli_output_hits_input(out, in_path))
         return cli_fail(&c, EXIT_USAGE, "writing %s would replace the input %s; choose another "
                         "output name", out, in_path);
     qtm_context *ctx = qtm_context_new();

@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 int cli_exit_code(qtm_status st)
 {
@@ -254,6 +255,79 @@ int cli_is_output_ext(const char *path)
            qtm_path_has_extension(path, ".mesh") || qtm_path_has_extension(path, ".off") ||
            qtm_path_has_extension(path, ".edge") || qtm_path_has_extension(path, ".poly") ||
            qtm_path_has_extension(path, ".neigh");
+}
+
+/* 1 when path names the same existing file as other. */
+static int same_file(const char *path, const char *other)
+{
+    struct stat a, b;
+    return stat(path, &a) == 0 && stat(other, &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+static const char *const tri_set[] = {".node", ".ele", ".edge", ".neigh"};
+
+/* The Triangle-set extension path ends with (index into tri_set), or -1. */
+static int tri_ext(const char *path)
+{
+    for (int i = 0; i < 4; i++)
+        if (qtm_path_has_extension(path, tri_set[i]))
+            return i;
+    return -1;
+}
+
+/* 1 when the .poly at path gives no vertices of its own (its first number is 0), so
+ * its reader reads them from BASE.node. */
+static int poly_reads_node(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[256];
+    int zero = 0;
+    while (fgets(line, sizeof line, f)) {
+        const char *p = line + strspn(line, " \t\r");
+        if (*p == '#' || *p == '\n' || *p == '\0')
+            continue;
+        char *end;
+        zero = strtol(p, &end, 10) == 0 && end != p;
+        break;
+    }
+    fclose(f);
+    return zero;
+}
+
+int cli_output_hits_input(const char *out, const char *in)
+{
+    size_t no = strlen(out), ni = strlen(in);
+    int ko = tri_ext(out), ki = tri_ext(in);
+    int poly = qtm_path_has_extension(in, ".poly") && poly_reads_node(in);
+    char *o = malloc(no + 8), *i = malloc(ni + 8);
+    if (!o || !i) {
+        free(o);
+        free(i);
+        return same_file(out, in);
+    }
+    size_t bo = ko >= 0 ? no - strlen(tri_set[ko]) : no, bi = ki >= 0 ? ni - strlen(tri_set[ki]) : ni - (poly ? 5 : 0);
+    memcpy(o, out, no + 1);
+    memcpy(i, in, ni + 1);
+    int hit = 0;
+    for (int a = 0; a < (ko >= 0 ? 4 : 1) && !hit; a++) {
+        if (ko >= 0)
+            memcpy(o + bo, tri_set[a], strlen(tri_set[a]) + 1);
+        hit = same_file(o, in);
+        if (ki >= 0) /* a Triangle mesh reads BASE.node and BASE.ele */
+            for (int b = 0; b < 2 && !hit; b++) {
+                memcpy(i + bi, tri_set[b], strlen(tri_set[b]) + 1);
+                hit = same_file(o, i);
+            }
+        if (poly) {
+            memcpy(i + bi, ".node", 6);
+            hit = hit || same_file(o, i);
+        }
+    }
+    free(o);
+    free(i);
+    return hit;
 }
 
 qtm_status cli_read_input(qtm_context *ctx, const char *path, qtm_input **out)

@@ -1,5 +1,6 @@
 /* qtmesh: command-line front end of libqtmesh. Subcommands live in cli_*.c. */
 #include "cli.h"
+#include <signal.h>
 #include <string.h>
 
 static void main_help(FILE *f)
@@ -22,6 +23,11 @@ static void main_help(FILE *f)
 
 int main(int argc, char **argv)
 {
+    /* A file-size limit (ulimit -f) or a closed pipe must not kill the tool between a
+     * temporary's creation and its removal: ignored, they make write() fail (EFBIG,
+     * EPIPE), reported as an error with no temporary left. */
+    signal(SIGXFSZ, SIG_IGN);
+    signal(SIGPIPE, SIG_IGN);
     if (argc < 2) {
         main_help(stderr);
         return EXIT_USAGE;

@@ -7,34 +7,103 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+
+/* Where writing path ends up: a symlink is followed to its target (up to 40 links,
+ * relative ones against the link's directory), so the file the link names is
+ * replaced and the link stays a link. Returns a malloc'd path, or NULL out of
+ * memory or on a loop (errno ELOOP). */
+static char *resolve_target(const char *path)
+{
+    char *cur = strdup(path);
+    for (int hop = 0; cur && hop < 40; hop++) {
+        struct stat st;
+        if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode))
+            return cur;
+        size_t cap = st.st_size > 0 ? (size_t)st.st_size + 1 : 4096;
+        char *to = malloc(cap);
+        ssize_t k = to ? readlink(cur, to, cap) : -1;
+        if (k < 0 || (size_t)k >= cap) { /* changed under us: stop following */
+            free(to);
+            return cur;
+        }
+        to[k] = '\0';
+        const char *slash = strrchr(cur, '/');
+        if (to[0] == '/' || !slash) {
+            free(cur);
+            cur = to;
+            continue;
+        }
+        size_t dn = (size_t)(slash - cur) + 1;
+        char *next = malloc(dn + (size_t)k + 1);
+        if (next) {
+            memcpy(next, cur, dn);
+            memcpy(next + dn, to, (size_t)k + 1);
+        }
+        free(to);
+        free(cur);
+        cur = next;
+    }
+    if (cur)
+        errno = ELOOP;
+    free(cur);
+    return NULL;
+}
+
+static void release(qtm_outbuf *ob)
+{
+    free(ob->path);
+    free(ob->tmp);
+    free(ob->buf);
+    memset(ob, 0, sizeof *ob);
+    ob->fd = -1;
+}
+
+static qtm_status open_fail(qtm_context *ctx, qtm_outbuf *ob, const char *path, int e)
+{
+    release(ob);
+    if (e == ENOMEM)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory opening %s", path);
+    return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot create output file: %s", path, strerror(e));
+}
 
 qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
 {
     memset(ob, 0, sizeof *ob);
     ob->fd = -1;
-    size_t n = strlen(path);
-    ob->path = malloc(n + 1);
-    ob->tmp = malloc(n + 64);
-    ob->buf = malloc(QTM_OUTBUF_SIZE);
-    if (!ob->path || !ob->tmp || !ob->buf) {
-        free(ob->path);
-        free(ob->tmp);
-        free(ob->buf);
-        memset(ob, 0, sizeof *ob);
-        ob->fd = -1;
-        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory opening %s", path);
-    }
-    memcpy(ob->path, path, n + 1);
     ob->ctx = ctx;
+    ob->buf = malloc(QTM_OUTBUF_SIZE);
+    errno = ENOMEM;
+    if (!ob->buf || !(ob->path = resolve_target(path)))
+        return open_fail(ctx, ob, path, errno);
+    struct stat st;
+    if (stat(ob->path, &st) == 0 && S_ISDIR(st.st_mode)) /* refused before any file is touched */
+        return open_fail(ctx, ob, path, EISDIR);
+    if (stat(ob->path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* a device or pipe (a link to /dev/null, a FIFO): written in place, since
+         * renaming over it would replace the device; such a write cannot be atomic */
+        ob->fd = open(ob->path, O_WRONLY | O_CLOEXEC);
+        return ob->fd >= 0 ? QTM_OK : open_fail(ctx, ob, path, errno);
+    }
+    /* The temporary is a short name in the target's directory (so the rename stays
+     * on one file system): the target's name cut to 200 bytes, then .tmpPID.SALT,
+     * which fits NAME_MAX (255) whatever the target's length. */
+    const char *slash = strrchr(ob->path, '/');
+    size_t dn = slash ? (size_t)(slash - ob->path) + 1 : 0, bn = strlen(ob->path + dn);
+    if (bn > 200)
+        bn = 200;
+    if (!(ob->tmp = malloc(dn + bn + 64)))
+        return open_fail(ctx, ob, path, ENOMEM);
     int e = 0;
     for (int attempt = 0; attempt < 100; attempt++) {
         struct timespec ts;
         clock_gettime(CLOCK_REALTIME, &ts);
         unsigned long salt = (unsigned long)ts.tv_nsec ^ ((unsigned long)(uintptr_t)ob >> 4) ^
                              ((unsigned long)attempt * 2654435761u);
-        snprintf(ob->tmp, n + 64, "%s.tmp%ld.%lx", path, (long)getpid(), salt & 0xffffffUL);
+        snprintf(ob->tmp, dn + bn + 64, "%.*s.tmp%ld.%lx", (int)(dn + bn), ob->path, (long)getpid(),
+                 salt & 0xffffffUL);
         ob->fd = open(ob->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (ob->fd >= 0)
             return QTM_OK;
@@ -42,12 +111,7 @@ qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
         if (e != EEXIST)
             break;
     }
-    free(ob->path);
-    free(ob->tmp);
-    free(ob->buf);
-    memset(ob, 0, sizeof *ob);
-    ob->fd = -1;
-    return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot create output file: %s", path, strerror(e));
+    return open_fail(ctx, ob, path, e);
 }
 
 void qtm_io_out_expect(qtm_outbuf *ob, unsigned long long bytes) { ob->expected = bytes; }
@@ -94,25 +158,18 @@ void qtm_io_out_mem(qtm_outbuf *ob, const char *s, size_t n)
 
 void qtm_io_out_str(qtm_outbuf *ob, const char *s) { qtm_io_out_mem(ob, s, strlen(s)); }
 
-static void release(qtm_outbuf *ob)
-{
-    free(ob->path);
-    free(ob->tmp);
-    free(ob->buf);
-    ob->path = ob->tmp = ob->buf = NULL;
-    ob->fd = -1;
-}
-
 void qtm_io_out_abort(qtm_outbuf *ob)
 {
-    if (ob->fd < 0)
+    if (!ob->buf)
         return;
-    close(ob->fd);
-    unlink(ob->tmp);
+    if (ob->fd >= 0)
+        close(ob->fd);
+    if (ob->tmp)
+        unlink(ob->tmp);
     release(ob);
 }
 
-qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob)
+qtm_status qtm_io_out_finish(qtm_context *ctx, qtm_outbuf *ob)
 {
     qtm_io_out_flush(ob);
     int e = ob->failed ? ob->err : 0;
@@ -120,21 +177,35 @@ qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob)
         e = errno;
     ob->fd = -1;
     if (ob->cancelled) {
-        unlink(ob->tmp);
         qtm_status cst = qtm__fail(ctx, QTM_ERR_LIMIT, "%s: writing cancelled", ob->path);
-        release(ob);
+        qtm_io_out_abort(ob);
         return cst;
     }
-    if (!e && rename(ob->tmp, ob->path) != 0)
-        e = errno;
-    qtm_status st = QTM_OK;
-    if (e) {
-        unlink(ob->tmp);
-        st = qtm__fail(ctx, e == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_INPUT,
-                       "%s: cannot write output file: %s", ob->path, strerror(e));
-    }
-    release(ob);
+    if (!e)
+        return QTM_OK;
+    qtm_status st = qtm__fail(ctx, e == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_INPUT, "%s: cannot write output file: %s",
+                              ob->path, strerror(e));
+    qtm_io_out_abort(ob);
     return st;
+}
+
+qtm_status qtm_io_out_publish(qtm_context *ctx, qtm_outbuf *ob)
+{
+    qtm_status st = QTM_OK;
+    if (ob->tmp && rename(ob->tmp, ob->path) != 0)
+        st = qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot write output file: %s", ob->path, strerror(errno));
+    else if (ob->tmp) {
+        free(ob->tmp); /* renamed: nothing to remove any more */
+        ob->tmp = NULL;
+    }
+    qtm_io_out_abort(ob);
+    return st;
+}
+
+qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob)
+{
+    qtm_status st = qtm_io_out_finish(ctx, ob);
+    return st != QTM_OK ? st : qtm_io_out_publish(ctx, ob);
 }
 
 /* ---- number formatting ------------------------------------------------------------ */

@@ -1,6 +1,9 @@
-/* Buffered output file for the writers: writes to a temporary file in the same
+/* Buffered output file for the writers: writes to a temporary file in the target's
  * directory and renames it over the target only on success, so a failed write never
- * leaves a partial output file. Numbers are formatted by hand (no printf per number).
+ * leaves a partial output file. A symlinked target is written through: the file it
+ * names is replaced, the link kept. A target that is a device or pipe (/dev/null)
+ * is written in place; a directory is refused at open. Numbers are formatted by
+ * hand (no printf per number).
  * Private to src/io (prefix qtm_io_). */
 #ifndef QTM_IO_OUTBUF_H
 #define QTM_IO_OUTBUF_H
@@ -17,8 +20,8 @@ typedef struct qtm_outbuf {
     int err;
     size_t len;         /* bytes in buf */
     unsigned long long written;
-    char *path;         /* final path */
-    char *tmp;          /* temporary path */
+    char *path;         /* final path (a symlink's target) */
+    char *tmp;          /* temporary path; NULL when written in place */
     char *buf;
     qtm_context *ctx;   /* for progress reports and cancellation */
     unsigned long long expected; /* estimated total bytes (0: unknown) */
@@ -35,6 +38,11 @@ void qtm_io_out_expect(qtm_outbuf *ob, unsigned long long bytes);
 /* Flushes, closes and renames over the target. On failure the temporary file is
  * removed and the target is untouched. Either way ob is closed afterwards. */
 qtm_status qtm_io_out_commit(qtm_context *ctx, qtm_outbuf *ob);
+/* commit in two steps, for sets of files that all replace their targets or none:
+ * finish flushes and closes (on failure ob is aborted: temporary removed); publish
+ * renames the temporary over the target and closes ob. */
+qtm_status qtm_io_out_finish(qtm_context *ctx, qtm_outbuf *ob);
+qtm_status qtm_io_out_publish(qtm_context *ctx, qtm_outbuf *ob);
 /* Closes and removes the temporary file (no-op on a closed ob). */
 void qtm_io_out_abort(qtm_outbuf *ob);
 

@@ -1,6 +1,6 @@
 /* Triangle's files (.node, .ele, .edge, .neigh) written as one set, and the writer
  * dispatch. A set is all or nothing: every file goes to a temporary first and the
- * committed ones are removed again when a later one fails. */
+ * temporaries are renamed only once all are written. */
 #include "mesh_reader.h"
 #include "mesh_writer.h"
 #include "outbuf.h"
@@ -172,7 +172,7 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
     size_t n = strlen(base);
     qtm_outbuf ob[4];
     char *path[4] = {NULL, NULL, NULL, NULL};
-    int open[4] = {0, 0, 0, 0}, done[4] = {0, 0, 0, 0};
+    int open[4] = {0, 0, 0, 0};
     qtm_status st = QTM_OK;
     for (int i = 0; i < 4 && st == QTM_OK; i++) {
         if (!want[i])
@@ -194,29 +194,29 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
                 qtm_io_out_expect(&ob[1], (unsigned long long)m->ne * 35);
             st = fn[i](ctx, &ob[i], m);
         }
-    /* the smaller files first, the .node last: a failure removes what was committed */
-    for (int i = 3; i >= 0; i--) {
+    /* All or nothing, and an existing file of the set is never lost: every file is
+     * finished (flushed and closed: write errors show here) before any is renamed;
+     * a target that cannot be replaced (a directory) was refused at open. */
+    for (int i = 0; i < 4; i++) {
         if (!open[i])
             continue;
-        open[i] = 0;
-        if (st != QTM_OK || ob[i].failed) {
-            if (st == QTM_OK) { /* reports the write error, removes the temp */
-                st = qtm_io_out_commit(ctx, &ob[i]);
-                if (st == QTM_OK)
-                    st = qtm__fail(ctx, QTM_ERR_INTERNAL, "write failed");
-            } else {
-                qtm_io_out_abort(&ob[i]);
-            }
-            continue;
-        }
-        st = qtm_io_out_commit(ctx, &ob[i]);
-        done[i] = st == QTM_OK;
+        if (st == QTM_OK)
+            st = qtm_io_out_finish(ctx, &ob[i]); /* aborts ob[i] on failure */
+        else
+            qtm_io_out_abort(&ob[i]);
+        if (st != QTM_OK)
+            open[i] = 0;
     }
     for (int i = 0; i < 4; i++) {
-        if (st != QTM_OK && done[i])
-            unlink(path[i]);
-        free(path[i]);
+        if (!open[i])
+            continue;
+        if (st == QTM_OK)
+            st = qtm_io_out_publish(ctx, &ob[i]);
+        else
+            qtm_io_out_abort(&ob[i]);
     }
+    for (int i = 0; i < 4; i++)
+        free(path[i]);
     return st;
 }
 
