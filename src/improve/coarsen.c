@@ -911,7 +911,7 @@ static size_t smooth_sweep(cz *c)
  * of the domain, where two parts touch), since walking its star from vt[v] would not
  * see them all; removals elsewhere keep the domain, so checking once is enough.
  * Returns -1 out of memory, -2 for a mesh that is not an oriented manifold (a repeated
- * corner, an edge used twice the same way or by three triangles). */
+ * corner, an edge used twice the same way or by three triangles), -3 cancelled. */
 static int build_adjacency(cz *c)
 {
     size_t nv = c->nv, nt = c->nt;
@@ -945,6 +945,10 @@ static int build_adjacency(cz *c)
     }
     int rc = 0;
     for (size_t v = 0; v < nv && !rc; v++) {
+        if (qtm__tick(c->ctx, "coarsen", 0.0)) { /* a pass over millions of vertices */
+            rc = -3;
+            break;
+        }
         size_t k0 = start[v], deg = start[v + 1] - k0, open = 0;
         c->vt[v] = deg ? inc[k0] / 3 : NONE;
         for (size_t j = 0; j < deg; j++) {
@@ -1173,6 +1177,10 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     }
     if (rc == -2)
         goto done; /* not a manifold mesh: leave it alone */
+    if (rc == -3) {
+        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        goto done;
+    }
     CZ_TICK("adjacency");
     if (c.ce && build_constraints(&c, m)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu segment edges", m->nedges);
