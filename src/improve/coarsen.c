@@ -912,7 +912,7 @@ static size_t smooth_sweep(cz *c)
  * of the domain, where two parts touch), since walking its star from vt[v] would not
  * see them all; removals elsewhere keep the domain, so checking once is enough.
  * Returns -1 out of memory, -2 for a mesh that is not an oriented manifold (a repeated
- * corner, an edge used twice the same way or by three triangles). */
+ * corner, an edge used twice the same way or by three triangles), -3 cancelled. */
 static int build_adjacency(cz *c)
 {
     size_t nv = c->nv, nt = c->nt;
@@ -947,6 +947,10 @@ static int build_adjacency(cz *c)
     }
     int rc = 0;
     for (size_t v = 0; v < nv && !rc; v++) {
+        if (qtm__tick(c->ctx, "coarsen", 0.0)) { /* a pass over millions of vertices */
+            rc = -3;
+            break;
+        }
         size_t k0 = start[v], deg = start[v + 1] - k0, open = 0;
         c->vt[v] = deg ? inc[k0] / 3 : NONE;
         for (size_t j = 0; j < deg; j++) {
@@ -1178,6 +1182,10 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     }
     if (rc == -2)
         goto done; /* not a manifold mesh: leave it alone */
+    if (rc == -3) {
+        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        goto done;
+    }
     CZ_TICK("adjacency");
     if (c.ce && build_constraints(&c, m)) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "coarsen: out of memory for %zu segment edges", m->nedges);
@@ -1196,7 +1204,6 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         push(&c, v);
     for (int r = 0; r < p->max_rounds; r++) {
         size_t removed0 = stats->removed;
-        size_t ops = 0;
         while (c.qlen > 0) {
             uint32_t u = c.queue[c.qhead];
             if (c.qlen > PF_AHEAD) {
@@ -1219,7 +1226,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
              * cheap bulk of the work, and collapsing earlier gave larger meshes */
             if (!try_remove(&c, u) && p->collapse && r >= 1)
                 try_collapse(&c, u);
-            if ((++ops & 0xfffff) == 0 && qtm__progress(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
+            if (qtm__tick(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
                 st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
                 break;
             }
