@@ -59,9 +59,7 @@ int qtm_check_required_init(const double *pts, size_t n, const qtm_check_pslg *p
     unsigned char *canon_req = r->pt;
     memset(r->seg, 1, pslg->nseg);
     for (size_t p = 0; p < g->nseg; p++) {
-        int inside = g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p))] ||
-                     g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p + 1))];
-        if (!inside) {
+        if (!qtm_pslg_segment_bounds_domain(g, (uint32_t)p)) {
             r->seg[sp.view.seg_orig ? sp.view.seg_orig[p] : p] = 0;
             continue;
         }

@@ -2663,8 +2663,7 @@ static void warn_outside_segments(qtm_context *ctx, const qtm_input *in, const q
 {
     size_t n = 0, first = 0;
     for (size_t p = 0; p < g->nseg; p++)
-        if (!g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p))] &&
-            !g->face_in_domain[qtm_pslg_he_face(g, (uint32_t)(2 * p + 1))] && n++ == 0)
+        if (!qtm_pslg_segment_bounds_domain(g, (uint32_t)p) && n++ == 0)
             first = in->seg_orig ? in->seg_orig[p] : p;
     if (n)
         qtm__warn(ctx, "%zu segment%s (the first: segment %zu) %s the domain on neither side (a hole's region "

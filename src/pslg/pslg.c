@@ -492,6 +492,11 @@ void qtm_pslg_locate(const qtm_pslg *g, const double p[2], qtm_pslg_loc *loc)
     loc->face = h == NONE ? 0 : qtm_pslg_he_face(g, h);
 }
 
+int qtm_pslg_segment_bounds_domain(const qtm_pslg *g, uint32_t s)
+{
+    return g->face_in_domain[qtm_pslg_he_face(g, 2 * s)] || g->face_in_domain[qtm_pslg_he_face(g, 2 * s + 1)];
+}
+
 int32_t qtm_pslg_isolated_vertex_face(const qtm_pslg *g, uint32_t v)
 {
     uint32_t h = shoot(g, P(g, v), +1);

@@ -110,6 +110,10 @@ int32_t qtm_pslg_face_near(const qtm_pslg *g, const double p[2], const uint32_t 
 /* The face on the left of half-edge h. */
 int32_t qtm_pslg_he_face(const qtm_pslg *g, uint32_t h);
 
+/* 1 when segment s has the domain on at least one side (a hole point's region may
+ * reach a segment from both sides: then it is in no triangle). */
+int qtm_pslg_segment_bounds_domain(const qtm_pslg *g, uint32_t s);
+
 /* ---- nearest foreign neighbours (paper Sec. 5, crowding rules C1 and C3) ------
  * Foreign to a vertex v: every other vertex and every point of a segment not
  * incident to v. Foreign to the interior points of segment s: every vertex other
