@@ -38,9 +38,7 @@ class QtmeshError(Exception):
 
 def version():
     """The library's version string."""
-    if _native.has(_lib, "qtm_version"):
-        return _lib.qtm_version().decode()
-    return "0.1.0"
+    return _lib.qtm_version().decode()
 
 
 def _points_array(a, name, width):
@@ -100,25 +98,16 @@ class Mesh:
             "input_angle_deg": info.input_angle_deg,
         }
         self.warnings = warnings
-        self.segments = np.zeros((0, 2), dtype=np.int64)
-        self.segment_markers = np.zeros(0, dtype=np.int32)
-        self.vertex_markers = None
-        self.vertex_attributes = np.zeros((nv, 0))
-        self.triangle_attributes = None
         self.neighbors = None
-        if _native.has(lib, "qtm_mesh_num_segment_edges"):
-            k = lib.qtm_mesh_num_segment_edges(ptr)
-            self.segments = _copy(lib.qtm_mesh_segment_edges(ptr), 2 * k, np.int64).reshape(k, 2)
-            self.segment_markers = _copy(lib.qtm_mesh_segment_edge_markers(ptr), k, np.int32)
-        if _native.has(lib, "qtm_mesh_vertex_markers"):
-            vm = lib.qtm_mesh_vertex_markers(ptr)
-            self.vertex_markers = _copy(vm, nv, np.int32) if vm else None
-        if _native.has(lib, "qtm_mesh_num_vertex_attributes"):
-            a = lib.qtm_mesh_num_vertex_attributes(ptr)
-            self.vertex_attributes = _copy(lib.qtm_mesh_vertex_attributes(ptr), nv * a, np.float64).reshape(nv, a)
-        if _native.has(lib, "qtm_mesh_element_attributes"):
-            ea = lib.qtm_mesh_element_attributes(ptr)
-            self.triangle_attributes = _copy(ea, ne, np.float64) if ea else None
+        k = lib.qtm_mesh_num_segment_edges(ptr)
+        self.segments = _copy(lib.qtm_mesh_segment_edges(ptr), 2 * k, np.int64).reshape(k, 2)
+        self.segment_markers = _copy(lib.qtm_mesh_segment_edge_markers(ptr), k, np.int32)
+        vm = lib.qtm_mesh_vertex_markers(ptr)
+        self.vertex_markers = _copy(vm, nv, np.int32) if vm else None
+        a = lib.qtm_mesh_num_vertex_attributes(ptr)
+        self.vertex_attributes = _copy(lib.qtm_mesh_vertex_attributes(ptr), nv * a, np.float64).reshape(nv, a)
+        ea = lib.qtm_mesh_element_attributes(ptr)
+        self.triangle_attributes = _copy(ea, ne, np.float64) if ea else None
         self._quality = None
         self._ptr = ptr  # freed in close(); quality and neighbors read it
 
@@ -150,8 +139,6 @@ class Mesh:
     def neighbor_table(self):
         """(ne, 3) int64: the triangle across the edge opposite each vertex, or -1."""
         if self.neighbors is None:
-            if not _native.has(_lib, "qtm_mesh_neighbors"):
-                raise QtmeshError(2, "this libqtmesh has no neighbour table (qtm_mesh_neighbors)")
             out = np.empty(3 * len(self.triangles), dtype=np.int64)
             ctx = _Context()
             try:
@@ -246,15 +233,11 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
                 pa = pa.reshape(-1, 1)
             if pa.shape[0] != len(pts):
                 raise ValueError("point_attributes must have one row per point")
-            if not _native.has(_lib, "qtm_input_set_point_attributes"):
-                raise QtmeshError(2, "this libqtmesh cannot carry point attributes")
             ctx.check(_lib.qtm_input_set_point_attributes(ctx.ptr, inp, pa.shape[1], _as(pa, ctypes.c_double)))
         if point_markers is not None:
             pm = np.ascontiguousarray(point_markers, dtype=np.int32)
             if pm.shape != (len(pts),):
                 raise ValueError("point_markers must have one value per point")
-            if not _native.has(_lib, "qtm_input_set_point_markers"):
-                raise QtmeshError(2, "this libqtmesh cannot carry point markers")
             ctx.check(_lib.qtm_input_set_point_markers(ctx.ptr, inp, _as(pm, ctypes.c_int32)))
         if segments is not None:
             seg = np.asarray(segments)

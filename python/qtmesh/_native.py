@@ -65,9 +65,9 @@ class Quality(ctypes.Structure):
     ]
 
 
-# name: (restype, argtypes); functions marked optional may be missing from an older
-# library, and the binding then reports the feature as unavailable.
+# name: (restype, argtypes) of every function the binding calls.
 _SIGNATURES = {
+    "qtm_version": (ctypes.c_char_p, []),
     "qtm_context_new": (c_void_p, []),
     "qtm_context_free": (None, [c_void_p]),
     "qtm_context_message": (ctypes.c_char_p, [c_void_p]),
@@ -92,9 +92,6 @@ _SIGNATURES = {
     "qtm_mesh_num_duplicates_merged": (c_size_t, [c_void_p]),
     "qtm_mesh_get_info": (None, [c_void_p, ctypes.POINTER(MeshInfo)]),
     "qtm_mesh_quality": (status_t, [c_void_p, c_void_p, ctypes.POINTER(Quality)]),
-}
-_OPTIONAL = {
-    "qtm_version": (ctypes.c_char_p, []),
     "qtm_input_set_point_attributes": (status_t, [c_void_p, c_void_p, c_size_t, c_double_p]),
     "qtm_input_set_point_markers": (status_t, [c_void_p, c_void_p, c_i32_p]),
     "qtm_mesh_element_attributes": (c_double_p, [c_void_p]),
@@ -125,12 +122,4 @@ def load():
     for name, (restype, argtypes) in _SIGNATURES.items():
         fn = getattr(lib, name)
         fn.restype, fn.argtypes = restype, argtypes
-    for name, (restype, argtypes) in _OPTIONAL.items():
-        fn = getattr(lib, name, None)
-        if fn is not None:
-            fn.restype, fn.argtypes = restype, argtypes
     return lib
-
-
-def has(lib, name):
-    return getattr(lib, name, None) is not None
