@@ -23,7 +23,7 @@ extern "C" {
  * (cmake/qtmesh_version.cmake), and the string is built from them. qtm_version()
  * returns the string the library was built with. */
 #define QTM_VERSION_MAJOR 0
-#define QTM_VERSION_MINOR 1
+#define QTM_VERSION_MINOR 2
 #define QTM_VERSION_PATCH 0
 #define QTM_VERSION_STR_(x) #x
 #define QTM_VERSION_XSTR_(x) QTM_VERSION_STR_(x)
@@ -44,12 +44,23 @@ QTM_API const char *qtm_version(void);
 
 typedef enum qtm_status {
     QTM_OK = 0,
-    QTM_ERR_INPUT = 1,     /* bad input: NaN, empty, collinear-only, too close, ... */
-    QTM_ERR_USAGE = 2,     /* bad argument or option value */
-    QTM_ERR_NOMEM = 3,     /* out of memory */
-    QTM_ERR_LIMIT = 4,     /* a user limit (max_vertices, ...) or internal limit hit */
-    QTM_ERR_INTERNAL = 5   /* a self-check failed: a bug, please report */
+    QTM_ERR_INPUT = 1,       /* bad input: NaN, empty, collinear-only, too close, ... */
+    QTM_ERR_USAGE = 2,       /* bad argument or option value */
+    QTM_ERR_NOMEM = 3,       /* out of memory */
+    QTM_ERR_LIMIT = 4,       /* a limit hit: max_vertices (or the machine's default),
+                                a size the tree's depth or 32-bit indices cannot hold */
+    QTM_ERR_INTERNAL = 5,    /* a self-check failed: a bug, please report */
+    QTM_ERR_CANCELLED = 6,   /* the progress callback asked to stop */
+    QTM_ERR_UNSUPPORTED = 7, /* valid input or options this version cannot mesh yet
+                                (the message says what is missing) */
+    QTM_ERR_IO = 8           /* a file could not be opened, read, written or renamed
+                                (the message names it and the system's reason) */
 } qtm_status;
+
+/* A short lower-case name of a status ("ok", "input", "usage", "nomem", "limit",
+ * "internal", "cancelled", "unsupported", "io"; "unknown" for other values), for
+ * logs and machine-readable reports. */
+QTM_API const char *qtm_status_name(qtm_status st);
 
 /* What the mesh must guarantee (paper theorem in brackets). */
 typedef enum qtm_guarantee {
@@ -91,7 +102,7 @@ QTM_API const char *qtm_context_message(const qtm_context *ctx);
 /* Warnings of the last successful generate (e.g. merged duplicates); "" if none. */
 QTM_API const char *qtm_context_warnings(const qtm_context *ctx);
 /* Optional progress callback, called from generate with a fraction in [0,1].
- * Returning non-zero cancels generate (status QTM_ERR_LIMIT). */
+ * Returning non-zero cancels generate (status QTM_ERR_CANCELLED). */
 typedef int (*qtm_progress_fn)(void *user, const char *stage, double fraction);
 QTM_API void qtm_context_set_progress(qtm_context *ctx, qtm_progress_fn fn, void *user);
 
@@ -153,6 +164,11 @@ QTM_API qtm_status qtm_input_set_point_markers(qtm_context *ctx, qtm_input *in,
 
 /* ---- options ---------------------------------------------------------------- */
 typedef struct qtm_options {
+    size_t struct_size;       /* sizeof(qtm_options) as the caller was compiled: set by
+                                 qtm_options_init. A library newer than the caller
+                                 uses its defaults for the fields appended after that
+                                 size, so binaries built against an older header keep
+                                 working; 0 (never initialised) is QTM_ERR_USAGE */
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
     size_t max_vertices;      /* 0 (default): what this machine's memory holds,
                                  physical memory / 256 bytes (~100 M vertices at
@@ -170,11 +186,14 @@ typedef struct qtm_options {
                                  acute guarantee has no reduction yet: its meshes are
                                  raw either way (qtm_mesh_info.reduced says so) */
     int domain;               /* a qtm_domain, default QTM_DOMAIN_AUTO; box and hull
-                                 need a point set (no segments) and the aspect
-                                 guarantee, else QTM_ERR_USAGE */
+                                 need a point set (no segments), else QTM_ERR_USAGE,
+                                 and the aspect guarantee, else QTM_ERR_UNSUPPORTED */
 } qtm_options;
-/* Fills in the documented defaults. */
-QTM_API void qtm_options_init(qtm_options *opt);
+/* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
+ * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call
+ * it through the macro, which passes the size this header has. */
+QTM_API void qtm_options_init_size(qtm_options *opt, size_t size);
+#define qtm_options_init(opt) qtm_options_init_size((opt), sizeof(qtm_options))
 
 /* ---- generation ------------------------------------------------------------- */
 /* Meshes the input. On success *out owns a new mesh; on failure *out is NULL and the

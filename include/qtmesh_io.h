@@ -12,8 +12,9 @@ extern "C" {
 
 /* Reads an input by extension: a Triangle .node (points, with their attributes and
  * markers) or .poly (points, segments, holes, regions). On failure *out is NULL and
- * the message says FILE:LINE: what is wrong. QTM_ERR_INPUT for a bad or unreadable
- * file, QTM_ERR_USAGE for an unknown extension or a NULL argument, QTM_ERR_NOMEM. */
+ * the message says FILE:LINE: what is wrong. QTM_ERR_INPUT for a bad file,
+ * QTM_ERR_IO for one that cannot be opened (missing, a directory, no permission) or
+ * read, QTM_ERR_USAGE for an unknown extension or a NULL argument, QTM_ERR_NOMEM. */
 QTM_API qtm_status qtm_read_input(qtm_context *ctx, const char *path, qtm_input **out);
 
 /* Reads a mesh by extension: BASE.ele or BASE.node (reads the Triangle pair; vertex
@@ -25,8 +26,9 @@ QTM_API qtm_status qtm_read_mesh(qtm_context *ctx, const char *path, qtm_mesh **
  * and BASE.edge when the mesh has segment edges), .edge (BASE.edge and the BASE.node
  * it names), .neigh (BASE.node, BASE.ele and BASE.neigh), .poly, .msh (Gmsh 4.1),
  * .vtu, .vtk, .mesh (MEDIT), .off, .svg (a picture). Files are written to a temporary
- * name and renamed on success: a failure leaves no partial file. QTM_ERR_INPUT when
- * a file cannot be written, QTM_ERR_USAGE for an unknown extension or a mesh the
+ * name and renamed on success: a failure leaves no partial file. QTM_ERR_IO when
+ * a file cannot be created, written or renamed (the message gives the system's
+ * reason), QTM_ERR_CANCELLED when the progress callback stopped the writing, QTM_ERR_USAGE for an unknown extension or a mesh the
  * format cannot hold, QTM_ERR_NOMEM. */
 QTM_API qtm_status qtm_write_mesh(qtm_context *ctx, const qtm_mesh *m, const char *path);
 

@@ -15,12 +15,23 @@ struct qtm_context {
     qtm_progress_fn progress;
     void *progress_user;
     unsigned ticks;             /* qtm__tick's count (a context serves one call at a time) */
+    int vertex_limit_hit;       /* the last generate failed on max_vertices (set by
+                                   qtm__fail_vertex_limit), so it can say where a
+                                   default limit came from */
 };
 
 /* Records the message (printf-style) in ctx and returns st. ctx may be NULL. */
 qtm_status qtm__fail(qtm_context *ctx, qtm_status st, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* QTM_ERR_LIMIT for a mesh larger than max_vertices: records the message (which
+ * should give the limit) and marks the context, so qtm_generate can explain a limit
+ * it chose itself. */
+qtm_status qtm__fail_vertex_limit(qtm_context *ctx, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
 #endif
     ;
 /* Appends a warning line to ctx->warn (truncated silently when full). */

@@ -14,15 +14,69 @@
 #include <string.h>
 #include <unistd.h>
 
-void qtm_options_init(qtm_options *opt)
+void qtm_options_init_size(qtm_options *opt, size_t size)
 {
-    memset(opt, 0, sizeof *opt);
-    opt->guarantee = QTM_GUARANTEE_ASPECT;
-    opt->max_vertices = 0;
-    opt->strict = 0;
-    opt->max_size = 0.0;
-    opt->coarsen = 1;
-    opt->domain = QTM_DOMAIN_AUTO;
+    if (!opt || size < sizeof opt->struct_size)
+        return;
+    qtm_options d;
+    memset(&d, 0, sizeof d);
+    d.struct_size = size < sizeof d ? size : sizeof d;
+    d.guarantee = QTM_GUARANTEE_ASPECT;
+    d.max_vertices = 0;
+    d.strict = 0;
+    d.max_size = 0.0;
+    d.coarsen = 1;
+    d.domain = QTM_DOMAIN_AUTO;
+    /* a caller compiled against a newer header has fields this library does not
+     * know: its bytes past ours are zeroed, and struct_size keeps the caller's size
+     * so generate can refuse them */
+    memcpy(opt, &d, d.struct_size);
+    if (size > sizeof d)
+        memset((char *)opt + sizeof d, 0, size - sizeof d);
+    opt->struct_size = size;
+}
+
+const char *qtm_status_name(qtm_status st)
+{
+    switch (st) {
+    case QTM_OK: return "ok";
+    case QTM_ERR_INPUT: return "input";
+    case QTM_ERR_USAGE: return "usage";
+    case QTM_ERR_NOMEM: return "nomem";
+    case QTM_ERR_LIMIT: return "limit";
+    case QTM_ERR_INTERNAL: return "internal";
+    case QTM_ERR_CANCELLED: return "cancelled";
+    case QTM_ERR_UNSUPPORTED: return "unsupported";
+    case QTM_ERR_IO: return "io";
+    }
+    return "unknown";
+}
+
+/* The caller's options as this library's struct: the fields within the caller's
+ * struct_size are copied, the rest keep their defaults (a binary built against an
+ * older header). A caller with fields this library does not know is refused, unless
+ * they are all zero (what qtm_options_init_size gives them). */
+static qtm_status import_options(qtm_context *ctx, const qtm_options *user, qtm_options *eff)
+{
+    qtm_options_init(eff);
+    if (!user)
+        return QTM_OK;
+    size_t n = user->struct_size;
+    if (n < sizeof user->struct_size)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "options were not initialised (struct_size is %zu): call "
+                         "qtm_options_init first", n);
+    if (n > sizeof *eff) {
+        const unsigned char *extra = (const unsigned char *)user + sizeof *eff;
+        for (size_t i = 0; i < n - sizeof *eff; i++)
+            if (extra[i])
+                return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                                 "options of %zu bytes set fields this library (qtmesh %s, %zu bytes) does not "
+                                 "know", n, QTM_VERSION_STRING, sizeof *eff);
+        n = sizeof *eff;
+    }
+    memcpy(eff, user, n);
+    eff->struct_size = sizeof *eff;
+    return QTM_OK;
 }
 
 typedef struct order_ctx {
@@ -164,9 +218,9 @@ static qtm_status mesh_domain(qtm_context *ctx, const qtm_input *in, const qtm_o
     const char *name = opt->domain == QTM_DOMAIN_BOX ? "box" : "hull";
     int domain = opt->domain == QTM_DOMAIN_BOX ? QTM_DOMAIN_BOX : QTM_DOMAIN_HULL;
     if (opt->guarantee != QTM_GUARANTEE_ASPECT)
-        return qtm__fail(ctx, QTM_ERR_USAGE,
-                         "--domain %s: only the aspect-ratio guarantee is implemented for polygonal domains "
-                         "(Theorems 6-8); use --domain root for the nonobtuse and acute guarantees",
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "domain %s: only the aspect-ratio guarantee is implemented for polygonal domains "
+                         "(Theorems 6-8); the nonobtuse and acute guarantees mesh the root box",
                          name);
     double *uniq = NULL;
     uint32_t *map = NULL;
@@ -276,10 +330,11 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
 qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options *opt_in, qtm_mesh **out)
 {
     qtm_options eff;
-    if (opt_in)
-        eff = *opt_in;
-    else
-        qtm_options_init(&eff);
+    if (out)
+        *out = NULL;
+    qtm_status ist = import_options(ctx, opt_in, &eff);
+    if (ist != QTM_OK)
+        return ist;
     double mem = 0;
     int automatic = eff.max_vertices == 0;
     if (automatic)
@@ -289,11 +344,11 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         qtm_mesh_free(*out);
         *out = NULL;
     }
-    if (st == QTM_ERR_LIMIT && automatic && ctx && strstr(ctx->msg, "max-vertices")) {
+    if (st == QTM_ERR_LIMIT && automatic && ctx && ctx->vertex_limit_hit) {
         size_t used = strlen(ctx->msg);
         snprintf(ctx->msg + used, sizeof ctx->msg - used,
                  " (the default limit for this machine's %.1f GiB of memory at ~%.0f bytes per vertex; "
-                 "max_vertices, --max-vertices on the command line, sets another)",
+                 "qtm_options.max_vertices sets another)",
                  mem / 0x1p30, QTM_BYTES_PER_VERTEX);
     }
     return st;
@@ -304,6 +359,7 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
     if (ctx) {
         ctx->msg[0] = '\0';
         ctx->warn[0] = '\0';
+        ctx->vertex_limit_hit = 0;
     }
     if (!out)
         return qtm__fail(ctx, QTM_ERR_USAGE, "generate: out is NULL");
@@ -311,7 +367,7 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
     if (!in)
         return qtm__fail(ctx, QTM_ERR_USAGE, "generate: input is NULL");
     if (in->dim != 2)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "only 2D input is supported");
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "only 2D input is supported (Theorems 9-10 are not implemented)");
     /* options out of range are the caller's mistake, never silently clamped */
     if (!(opt->max_size >= 0) || isinf(opt->max_size))
         return qtm__fail(ctx, QTM_ERR_USAGE, "max_size must be 0 (off) or a finite positive length, not %g",
@@ -336,7 +392,7 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_AUTO)
             return qtm__fail(ctx, QTM_ERR_USAGE, "domain box/hull applies to point sets; a .poly defines its own domain");
         if (opt->guarantee != QTM_GUARANTEE_ASPECT)
-            return qtm__fail(ctx, QTM_ERR_USAGE,
+            return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
                              "the input has segments: only the aspect-ratio guarantee is implemented for "
                              "polygonal domains (Theorems 6-8)");
         if (in->nseg == 0)
@@ -378,13 +434,15 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
          * point mesher may still mesh the root box; a warning and the mesh's info say
          * which domain it is. A user's explicit --domain hull, out of memory and a
          * cancel are final. */
-        if (opt->domain != QTM_DOMAIN_AUTO || (st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT && st != QTM_ERR_INTERNAL) ||
-            (ctx && strcmp(ctx->msg, "cancelled") == 0))
+        if (opt->domain != QTM_DOMAIN_AUTO ||
+            (st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT && st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED))
             return st;
         char why[QTM_MSG_LEN];
         snprintf(why, sizeof why, "%s", ctx ? ctx->msg : "");
-        if (ctx)
+        if (ctx) {
             ctx->msg[0] = '\0';
+            ctx->vertex_limit_hit = 0;
+        }
         qtm_status st2 = generate_root(ctx, in, opt, out);
         if (st2 != QTM_OK)
             return st2;

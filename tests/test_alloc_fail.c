@@ -17,6 +17,7 @@
 #include "io/mesh_writer.h"
 #include "io/poly_reader.h"
 #include <dirent.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,9 +31,15 @@ extern void __libc_free(void *);
 static int armed;
 static long long n_alloc, fail_at, live;
 
+/* a failed allocation sets errno as the C library's does, so a failed fopen says
+ * "out of memory" rather than a stale reason */
 static int should_fail(void)
 {
-    return armed && ++n_alloc == fail_at;
+    if (armed && ++n_alloc == fail_at) {
+        errno = ENOMEM;
+        return 1;
+    }
+    return 0;
 }
 
 void *malloc(size_t n)

@@ -89,7 +89,7 @@ static void test_null(qtm_context *ctx)
     qtm_mesh *m = NULL;
     EXPECT(qtm_read_mesh(ctx, NULL, &m) == QTM_ERR_USAGE && m == NULL);
     EXPECT(qtm_read_mesh(ctx, "x.ele", NULL) == QTM_ERR_USAGE);
-    EXPECT(qtm_read_mesh(ctx, "/nonexistent/x.ele", &m) == QTM_ERR_INPUT && m == NULL);
+    EXPECT(qtm_read_mesh(ctx, "/nonexistent/x.ele", &m) == QTM_ERR_IO && m == NULL);
     EXPECT(qtm_write_mesh(ctx, NULL, "x.ele") == QTM_ERR_USAGE);
     EXPECT(qtm_path_has_extension(NULL, ".ele") == 0 && qtm_path_has_extension("A.ELE", ".ele") == 1);
 }

@@ -77,8 +77,8 @@ expect_fail() { # expect_fail STATUS TEXT ARGS...: exit STATUS, TEXT on stderr, 
 }
 expect_fail 2 "--domain must be hull, box, root or auto" "$IN" --domain disk
 expect_fail 2 "" "$IN" --domain
-expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain hull --guarantee nonobtuse
-expect_fail 2 "only the aspect-ratio guarantee" "$IN" --domain box --guarantee acute
+expect_fail 4 "only the aspect-ratio guarantee" "$IN" --domain hull --guarantee nonobtuse
+expect_fail 4 "only the aspect-ratio guarantee" "$IN" --domain box --guarantee acute
 { echo "4 2 0 0"; echo "1 0 0"; echo "2 1 0"; echo "3 1 1"; echo "4 0 1"
   echo "4 0"; echo "1 1 2"; echo "2 2 3"; echo "3 3 4"; echo "4 4 1"; echo "0"; } >"$T/sq.poly"
 expect_fail 2 "a .poly defines its own domain" "$T/sq.poly" --domain hull

@@ -387,7 +387,7 @@ static void cancel(void)
     qtm_context_set_progress(ctx, cancel_in_coarsen, &calls);
     TMA_CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, p) == QTM_OK, "cancel");
     qtm_status st = qtm_generate(ctx, in, &opt, &m);
-    TMA_CHECK(st == QTM_ERR_LIMIT && m == NULL && calls == 1, "cancel: status %d, %d calls", (int)st, calls);
+    TMA_CHECK(st == QTM_ERR_CANCELLED && m == NULL && calls == 1, "cancel: status %d, %d calls", (int)st, calls);
     qtm_input_free(in);
     qtm_context_free(ctx);
     free(p);

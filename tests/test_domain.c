@@ -357,10 +357,10 @@ static void degenerate_cases(void)
     o = hull;
     o.guarantee = QTM_GUARANTEE_NONOBTUSE;
     const double sq[] = {0, 0, 1, 0, 1, 1, 0, 1, 0.3, 0.6};
-    refuse("nonobtuse hull", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "only the aspect-ratio guarantee");
+    refuse("nonobtuse hull", 5, sq, NULL, 0, &o, QTM_ERR_UNSUPPORTED, "only the aspect-ratio guarantee");
     o = box;
     o.guarantee = QTM_GUARANTEE_ACUTE;
-    refuse("acute box", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "only the aspect-ratio guarantee");
+    refuse("acute box", 5, sq, NULL, 0, &o, QTM_ERR_UNSUPPORTED, "only the aspect-ratio guarantee");
     o = hull;
     o.domain = 7;
     refuse("domain 7", 5, sq, NULL, 0, &o, QTM_ERR_USAGE, "is not root");

@@ -92,7 +92,7 @@ int main(void)
     double *u = tps_make_uniform(2000, 9);
     qtm_options lim = opt;
     lim.max_vertices = 1000;
-    TMA_CHECK(gen(2000, u, &lim, &m, msg, sizeof msg) == QTM_ERR_LIMIT && strstr(msg, "max-vertices") && m == NULL,
+    TMA_CHECK(gen(2000, u, &lim, &m, msg, sizeof msg) == QTM_ERR_LIMIT && strstr(msg, "vertex limit 1000") && m == NULL,
               "limit: %s", msg);
 
     /* max_size: no edge longer than H, measured; quality still holds */

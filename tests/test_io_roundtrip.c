@@ -274,12 +274,12 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     /* failures leave nothing: missing directory; target is a directory */
     int before = count_entries(tmp);
     snprintf(path, sizeof path, "%s/nodir/g.msh", tmp);
-    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_IO);
     EXPECT(strstr(qtm_context_message(ctx), "nodir/g.msh") != NULL);
     snprintf(path, sizeof path, "%s/adir.msh", tmp);
     mkdir(path, 0755);
     before = count_entries(tmp);
-    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_IO);
     EXPECT(count_entries(tmp) == before); /* temporary file removed */
     rmdir(path);
     snprintf(path, sizeof path, "%s/adir", tmp);
@@ -288,7 +288,7 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     mkdir(path, 0755); /* the .ele half cannot be written: neither half may appear */
     before = count_entries(tmp);
     snprintf(path, sizeof path, "%s/adir.node", tmp);
-    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_INPUT);
+    EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_IO);
     EXPECT(count_entries(tmp) == before && stat(path, &sb) != 0);
     /* a progress callback that cancels: every writer fails cleanly, nothing is left */
     int calls = 0;
@@ -297,7 +297,7 @@ static void test_meshes(qtm_context *ctx, const char *tmp)
     const char *exts[] = {"c.msh", "c.ele", "c.vtu", "c.svg", "c.vtk", "c.mesh", "c.off"};
     for (int i = 0; i < 7; i++) {
         snprintf(path, sizeof path, "%s/%s", tmp, exts[i]);
-        EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_LIMIT);
+        EXPECT(qtm_io_write_mesh(ctx, m, path) == QTM_ERR_CANCELLED);
         EXPECT(strstr(qtm_context_message(ctx), "cancelled") != NULL);
     }
     EXPECT(calls >= 7 && count_entries(tmp) == before);

@@ -434,11 +434,11 @@ static void test_errors(qtm_context *ctx)
     }
     /* a missing file, a directory */
     snprintf(buf, sizeof buf, "%s/none.vtu", dir);
-    CHECK(qtm_io_read_mesh(ctx, buf, &m) == QTM_ERR_INPUT && !m &&
+    CHECK(qtm_io_read_mesh(ctx, buf, &m) == QTM_ERR_IO && !m &&
           strstr(qtm_context_message(ctx), "cannot open"), "missing file");
     snprintf(buf, sizeof buf, "%s/d.vtu", dir);
     mkdir(buf, 0755);
-    CHECK(qtm_io_read_mesh(ctx, buf, &m) == QTM_ERR_INPUT && !m &&
+    CHECK(qtm_io_read_mesh(ctx, buf, &m) == QTM_ERR_IO && !m &&
           strstr(qtm_context_message(ctx), "is a directory"), "directory");
     rmdir(buf);
 }

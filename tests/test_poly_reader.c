@@ -142,7 +142,7 @@ static void test_bad(qtm_context *ctx, const char *data)
     CHECK(n >= 20, "only %d bad files", n);
     qtm_input *in = NULL;
     snprintf(path, sizeof path, "%s/poly/no_such_file.poly", data);
-    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_ERR_INPUT && !in, "missing file");
+    CHECK(qtm_io_read_poly(ctx, path, &in) == QTM_ERR_IO && !in, "missing file");
     CHECK(strstr(qtm_context_message(ctx), "no_such_file") != NULL, "names the file");
     printf("bad files: %d rejected with FILE:LINE\n", n);
 }

@@ -253,7 +253,7 @@ static void shared_interface_case(void)
           "shared interface: input");
     qtm_mesh *m = NULL;
     qtm_status st = qtm_generate(ctx, in, NULL, &m);
-    CHECK(st == QTM_ERR_INPUT && !m && strstr(qtm_context_message(ctx), "leg of two acute wedges"),
+    CHECK(st == QTM_ERR_UNSUPPORTED && !m && strstr(qtm_context_message(ctx), "leg of two acute wedges"),
           "shared interface leg: %d %s", (int)st, qtm_context_message(ctx));
     printf("shared interface leg (two 5-degree wedges): refused: %.80s...\n",
            strstr(qtm_context_message(ctx), "with the acute") ? strstr(qtm_context_message(ctx), "with the acute")

@@ -117,7 +117,7 @@ static void random_cases(int count)
             ok++;
             run_input(name, ctx, in, QTM_OK, NULL, 0);
         } else {
-            CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
+            CHECK(st == QTM_ERR_UNSUPPORTED && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
                   (int)st, qtm_context_message(ctx));
             printf("%-24s refused: %.120s\n", name, qtm_context_message(ctx));
             qtm_input_free(in);
@@ -158,7 +158,7 @@ static void options_case(const char *dir)
     CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_LIMIT && !m, "max_vertices: %s", qtm_context_message(ctx));
     qtm_options_init(&opt);
     opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
-    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_USAGE && !m, "nonobtuse: %s", qtm_context_message(ctx));
+    CHECK(qtm_generate(ctx, in, &opt, &m) == QTM_ERR_UNSUPPORTED && !m, "nonobtuse: %s", qtm_context_message(ctx));
     qtm_input_free(in);
     qtm_context_free(ctx);
 }

@@ -8,10 +8,13 @@
 #include <stddef.h>
 #include <stdio.h>
 
-enum { EXIT_OK = 0, EXIT_BAD = 1, EXIT_USAGE = 2, EXIT_LIMIT = 3 };
+enum { EXIT_OK = 0, EXIT_BAD = 1, EXIT_USAGE = 2, EXIT_LIMIT = 3, EXIT_UNSUPPORTED = 4 };
 
 /* Exit code for a library status: input 1, usage 2, memory/limit/internal 3. */
 int cli_exit_code(qtm_status st);
+/* The context's message with the library's option names replaced by this tool's
+ * flags (max_size -> --max-size, ...); written to buf (n bytes), returned. */
+const char *cli_library_message(const qtm_context *ctx, char *buf, size_t n);
 
 /* One long option. has_arg: 0 flag, 1 needs a value. */
 typedef struct cli_opt {

@@ -60,8 +60,9 @@ static void mesh_help(FILE *f)
           "                         triangles around them are cut off at the edge)\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
-          "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
-          "128+N killed by signal N (SIGINT/SIGTERM: no output file is left behind).\n",
+          "Exit status: 0 ok, 1 bad input or a file error, 2 usage error, 3 out of memory or\n"
+          "a limit hit, 4 valid input this version cannot mesh yet, 128+N killed by signal N\n"
+          "(SIGINT/SIGTERM: no output file is left behind).\n",
           f);
 }
 
@@ -180,7 +181,8 @@ int cli_mesh(int argc, char **argv)
         goto done;
     }
     if (st) {
-        rc = cli_fail(&c, cli_exit_code(st), "%s: %s", in_path, qtm_context_message(ctx));
+        char msg[2048];
+        rc = cli_fail(&c, cli_exit_code(st), "%s: %s", in_path, cli_library_message(ctx, msg, sizeof msg));
         goto done;
     }
     const char *warn = qtm_context_warnings(ctx);

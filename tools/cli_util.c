@@ -14,9 +14,45 @@ int cli_exit_code(qtm_status st)
     switch (st) {
     case QTM_OK: return EXIT_OK;
     case QTM_ERR_INPUT: return EXIT_BAD;
+    case QTM_ERR_IO: return EXIT_BAD; /* a file: same exit as a bad one, as documented */
     case QTM_ERR_USAGE: return EXIT_USAGE;
-    default: return EXIT_LIMIT; /* NOMEM, LIMIT, INTERNAL */
+    case QTM_ERR_UNSUPPORTED: return EXIT_UNSUPPORTED;
+    default: return EXIT_LIMIT; /* NOMEM, LIMIT, INTERNAL, CANCELLED (signals: 128+N) */
     }
+}
+
+/* The library names its options as qtm_options fields ("the vertex limit", max_size,
+ * domain box); the user of this tool set them with flags, so the message says those. */
+static const struct {
+    const char *lib, *cli;
+} FLAG_WORDS[] = {
+    {"qtm_options.max_vertices", "--max-vertices"},
+    {"the vertex limit of ", "--max-vertices "},
+    {"the vertex limit ", "--max-vertices "},
+    {"max_size ", "--max-size "},
+    {"domain box:", "--domain box:"},
+    {"domain hull:", "--domain hull:"},
+};
+
+const char *cli_library_message(const qtm_context *ctx, char *buf, size_t n)
+{
+    const char *msg = qtm_context_message(ctx);
+    size_t o = 0;
+    while (*msg && o + 1 < n) {
+        size_t k = 0, nk = sizeof FLAG_WORDS / sizeof FLAG_WORDS[0];
+        while (k < nk && strncmp(msg, FLAG_WORDS[k].lib, strlen(FLAG_WORDS[k].lib)) != 0)
+            k++;
+        if (k < nk) {
+            o += (size_t)snprintf(buf + o, n - o, "%s", FLAG_WORDS[k].cli);
+            msg += strlen(FLAG_WORDS[k].lib);
+            if (o >= n)
+                o = n - 1;
+        } else {
+            buf[o++] = *msg++;
+        }
+    }
+    buf[o] = '\0';
+    return buf;
 }
 
 static void vfail(const cli_cmd *c, int code, int hint, const char *fmt, va_list ap)

@@ -21,14 +21,16 @@ GUARANTEES = {"aspect": 0, "nonobtuse": 1, "acute": 2}
 DOMAINS = {"root": 0, "box": 1, "hull": 2, "auto": 3}
 _DOMAIN_NAMES = {0: "root", 1: "box", 2: "hull", 3: "auto", 4: "polygon"}
 _GUARANTEE_NAMES = {v: k for k, v in GUARANTEES.items()}
-_STATUS_NAMES = {1: "input", 2: "usage", 3: "nomem", 4: "limit", 5: "internal"}
+_STATUS_NAMES = {1: "input", 2: "usage", 3: "nomem", 4: "limit", 5: "internal", 6: "cancelled",
+                 7: "unsupported", 8: "io"}
 
 _lib = _native.load()
 
 
 class QtmeshError(Exception):
     """The library refused or failed: .status is the qtm_status code, .kind its name
-    ("input", "usage", "nomem", "limit", "internal"), str(e) the library's message."""
+    ("input", "usage", "nomem", "limit", "internal", "cancelled", "unsupported", "io"),
+    str(e) the library's message."""
 
     def __init__(self, status, message):
         self.status = status
@@ -267,7 +269,7 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
                                                  _as(attr, ctypes.c_double),
                                                  _as(area, ctypes.c_double) if area is not None else None))
         opt = _native.Options()
-        _lib.qtm_options_init(ctypes.byref(opt))
+        _lib.qtm_options_init_size(ctypes.byref(opt), ctypes.sizeof(opt))
         opt.guarantee = GUARANTEES[guarantee]
         opt.domain = DOMAINS[domain]
         opt.coarsen = 0 if raw else 1

@@ -21,15 +21,13 @@ class Options(ctypes.Structure):
     """qtm_options, field for field (include/qtmesh.h)."""
 
     _fields_ = [
+        ("struct_size", c_size_t),
         ("guarantee", ctypes.c_int),
         ("max_vertices", c_size_t),
         ("strict", ctypes.c_int),
         ("max_size", ctypes.c_double),
         ("coarsen", ctypes.c_int),
         ("domain", ctypes.c_int),
-        # Room for fields a newer library appends: qtm_options_init fills in its own
-        # size, so a binding that knows fewer fields still passes a large enough block.
-        ("_reserved", ctypes.c_char * 256),
     ]
 
 
@@ -78,7 +76,9 @@ _SIGNATURES = {
     "qtm_input_add_segments": (status_t, [c_void_p, c_void_p, c_size_t, c_u32_p, c_i32_p]),
     "qtm_input_add_holes": (status_t, [c_void_p, c_void_p, c_size_t, c_double_p]),
     "qtm_input_add_regions": (status_t, [c_void_p, c_void_p, c_size_t, c_double_p, c_double_p, c_double_p]),
-    "qtm_options_init": (None, [ctypes.POINTER(Options)]),
+    # qtm_options_init is a macro over this: the size tells a newer library which
+    # fields this binding knows (the others keep the library's defaults)
+    "qtm_options_init_size": (None, [ctypes.POINTER(Options), c_size_t]),
     "qtm_generate": (status_t, [c_void_p, c_void_p, ctypes.POINTER(Options), ctypes.POINTER(c_void_p)]),
     "qtm_mesh_free": (None, [c_void_p]),
     "qtm_mesh_dim": (ctypes.c_int, [c_void_p]),

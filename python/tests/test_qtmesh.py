@@ -238,6 +238,10 @@ class Errors(unittest.TestCase):
         with self.assertRaises(qtmesh.QtmeshError) as cm:
             qtmesh.mesh(np.random.default_rng(1).random((200, 2)), max_vertices=50)
         self.assertEqual(cm.exception.kind, "limit")
+        with self.assertRaises(qtmesh.QtmeshError) as cm:  # no nonobtuse PSLG mesher yet
+            qtmesh.mesh([[0, 0], [1, 0], [1, 1], [0, 1]], segments=[[0, 1], [1, 2], [2, 3], [3, 0]],
+                        guarantee="nonobtuse")
+        self.assertEqual(cm.exception.kind, "unsupported")
 
     def test_bad_arrays_are_value_errors(self):
         with self.assertRaises(ValueError):

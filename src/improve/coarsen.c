@@ -1183,7 +1183,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
     if (rc == -2)
         goto done; /* not a manifold mesh: leave it alone */
     if (rc == -3) {
-        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
         goto done;
     }
     CZ_TICK("adjacency");
@@ -1227,7 +1227,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
             if (!try_remove(&c, u) && p->collapse && r >= 1)
                 try_collapse(&c, u);
             if (qtm__tick(ctx, "coarsen", (r + 0.5) / p->max_rounds)) {
-                st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+                st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
                 break;
             }
         }
@@ -1236,7 +1236,7 @@ qtm_status qtm_coarsen(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *
         if (st != QTM_OK)
             break;
         if (qtm__progress(ctx, "coarsen", (r + 1.0) / p->max_rounds)) {
-            st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+            st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
             break;
         }
         if (r + 1 == p->max_rounds || (r > 0 && stats->removed == removed0))

@@ -16,13 +16,13 @@ qtm_status qtm_io_lex_open(qtm_context *ctx, const char *path, int hash_comments
     lx->hash_comments = hash_comments;
     lx->f = fopen(path, "rb");
     if (!lx->f)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+        return qtm__fail(ctx, errno == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
     struct stat sb;
     if (fstat(fileno(lx->f), &sb) == 0) {
         if (S_ISDIR(sb.st_mode)) {
             fclose(lx->f);
             lx->f = NULL;
-            return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot open: is a directory", path);
+            return qtm__fail(ctx, QTM_ERR_IO, "%s: cannot open: is a directory", path);
         }
         if (S_ISREG(sb.st_mode))
             lx->file_size = (unsigned long long)sb.st_size;

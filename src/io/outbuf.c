@@ -66,7 +66,7 @@ static qtm_status open_fail(qtm_context *ctx, qtm_outbuf *ob, const char *path, 
     release(ob);
     if (e == ENOMEM)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory opening %s", path);
-    return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot create output file: %s", path, strerror(e));
+    return qtm__fail(ctx, QTM_ERR_IO, "%s: cannot create output file: %s", path, strerror(e));
 }
 
 qtm_status qtm_io_out_open(qtm_context *ctx, const char *path, qtm_outbuf *ob)
@@ -177,13 +177,13 @@ qtm_status qtm_io_out_finish(qtm_context *ctx, qtm_outbuf *ob)
         e = errno;
     ob->fd = -1;
     if (ob->cancelled) {
-        qtm_status cst = qtm__fail(ctx, QTM_ERR_LIMIT, "%s: writing cancelled", ob->path);
+        qtm_status cst = qtm__fail(ctx, QTM_ERR_CANCELLED, "%s: writing cancelled", ob->path);
         qtm_io_out_abort(ob);
         return cst;
     }
     if (!e)
         return QTM_OK;
-    qtm_status st = qtm__fail(ctx, e == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_INPUT, "%s: cannot write output file: %s",
+    qtm_status st = qtm__fail(ctx, e == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_IO, "%s: cannot write output file: %s",
                               ob->path, strerror(e));
     qtm_io_out_abort(ob);
     return st;
@@ -193,7 +193,7 @@ qtm_status qtm_io_out_publish(qtm_context *ctx, qtm_outbuf *ob)
 {
     qtm_status st = QTM_OK;
     if (ob->tmp && rename(ob->tmp, ob->path) != 0)
-        st = qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot write output file: %s", ob->path, strerror(errno));
+        st = qtm__fail(ctx, QTM_ERR_IO, "%s: cannot write output file: %s", ob->path, strerror(errno));
     else if (ob->tmp) {
         free(ob->tmp); /* renamed: nothing to remove any more */
         ob->tmp = NULL;

@@ -528,11 +528,11 @@ static qtm_status slurp(qtm_context *ctx, const char *path, char **buf, size_t *
     *size = 0;
     FILE *fp = fopen(path, "rb");
     if (!fp)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+        return qtm__fail(ctx, errno == ENOMEM ? QTM_ERR_NOMEM : QTM_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
     struct stat sb;
     if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) {
         fclose(fp);
-        return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot open: is a directory", path);
+        return qtm__fail(ctx, QTM_ERR_IO, "%s: cannot open: is a directory", path);
     }
     size_t cap = 1 << 16, n = 0;
     char *b = malloc(cap + 1);
@@ -554,7 +554,7 @@ static qtm_status slurp(qtm_context *ctx, const char *path, char **buf, size_t *
     fclose(fp);
     if (err) {
         free(b);
-        return qtm__fail(ctx, QTM_ERR_INPUT, "%s: cannot read: %s", path, strerror(err));
+        return qtm__fail(ctx, QTM_ERR_IO, "%s: cannot read: %s", path, strerror(err));
     }
     b[n] = '\0';
     *buf = b;

@@ -278,7 +278,7 @@ static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_
         }
     }
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
-        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
+        return qtm__fail_vertex_limit(b->ctx, "the mesh needs more than the vertex limit of %zu",
                          b->max_vertices);
     return emit_checked(b, id, t.tri, t.nt, e);
 }
@@ -378,7 +378,7 @@ static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
         slot->v = id[i];
     }
     if (b->max_vertices && b->m->nv - b->n > b->max_vertices)
-        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "the mesh needs more than --max-vertices %zu vertices",
+        return qtm__fail_vertex_limit(b->ctx, "the mesh needs more than the vertex limit of %zu",
                          b->max_vertices);
     return emit_checked(b, id, t->tri, t->nt, l->e);
 }
@@ -396,7 +396,7 @@ static qtm_status emit_all(abuild *b)
         if (st != QTM_OK)
             return st;
         if (qtm__tick(b->ctx, "triangulate", 0.5 + 0.5 * (double)i / (double)b->nleaf))
-            return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+            return qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
     }
     return QTM_OK;
 }
@@ -641,7 +641,7 @@ static int stream_leaf(void *user, qtm_walk *w, int L, qtm_key k)
     }
     as->done++;
     if (qtm__tick(b->ctx, "triangulate", 0.5 + 0.5 * (double)as->done / (double)as->nleaves)) {
-        as->st = qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+        as->st = qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
         return 1;
     }
     return 0;
@@ -1245,7 +1245,7 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
             free(nn2);
             free(scaled);
             return qtm__fail(b->ctx, QTM_ERR_LIMIT,
-                             "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits",
+                             "max_size %g needs boxes of level %d (%.3g wide): too many for the limits",
                              opt->max_size, L, qtm_root_box_side(r, L));
         }
         max_size_level = L;
@@ -1319,11 +1319,11 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         }
     }
     if (qtm__progress(b->ctx, "refine", 0.2))
-        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+        return qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
     if (qtm_tree_close(&am->tree, 2))
         return nomem(b);
     if (qtm__progress(b->ctx, "triangulate", 0.4))
-        return qtm__fail(b->ctx, QTM_ERR_LIMIT, "cancelled");
+        return qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
     /* vertices 0..n-1: the input points, bit-exact */
     if (qtm__mesh_reserve_vertices(b->m, n))
         return nomem(b);

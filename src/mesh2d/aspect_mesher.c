@@ -133,7 +133,7 @@ static qtm_status refine(mesher *s)
         if (2.2 * qtm_root_box_side(&s->root, L) > s->opt->max_size || (L >= 1 && 2 * (L - 1) > 40) ||
             (s->opt->max_vertices && ((size_t)1 << (2 * L)) > s->opt->max_vertices))
             st = qtm__fail(s->ctx, QTM_ERR_LIMIT,
-                           "--max-size %g needs boxes of level %d (%.3g wide): too many for the limits", s->opt->max_size,
+                           "max_size %g needs boxes of level %d (%.3g wide): too many for the limits", s->opt->max_size,
                            L, qtm_root_box_side(&s->root, L));
         s->uniform_level = L;
     }
@@ -160,7 +160,7 @@ static qtm_status refine(mesher *s)
         }
     }
     if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.2))
-        st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        st = qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     if (st == QTM_OK) {
         if (qtm_tree_init(&s->tree, 2, finest))
             st = qtm__pm_nomem(s);
@@ -419,7 +419,7 @@ static int tri_leaf(void *user, qtm_walk *w, int L, qtm_key b)
         return 1;
     tw->done++;
     if (qtm__tick(s->ctx, "triangulate", 0.5 + 0.5 * (double)tw->done / (double)s->nleaves)) {
-        tw->st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        tw->st = qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
         return 1;
     }
     return 0;
@@ -464,7 +464,7 @@ static qtm_status triangulate(mesher *s)
     size_t tmax = cnt.tris + 6 * 4 * s->n;
     size_t vmax = s->n + s->V.n + cnt.centres + 4 * s->n; /* (nonobtuse: 3 per point) */
     if (s->opt->max_vertices && vmax - 4 * s->n > s->opt->max_vertices)
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs %zu vertices, more than --max-vertices %zu",
+        return qtm__fail_vertex_limit(s->ctx, "the mesh needs %zu vertices, more than the vertex limit %zu",
                          vmax - 4 * s->n, s->opt->max_vertices);
     if (vmax >= UINT32_MAX - 1)
         return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh would have more than 2^32 vertices");
@@ -480,7 +480,7 @@ static qtm_status triangulate(mesher *s)
     }
     s->m->nv = s->n + s->V.n;
     if (qtm__progress(s->ctx, "triangulate", 0.5))
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     s->vcur = s->wcur = s->ccur = 0;
     tri_walk tw = {s, QTM_OK, 0};
     qtm_tree_walk_leaves(&s->tree, tri_leaf, &tw);
@@ -512,7 +512,7 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     if (st == QTM_OK)
         st = refine(&s);
     if (st == QTM_OK && qtm__progress(ctx, "triangulate", 0.4))
-        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     if (st == QTM_OK) {
         s.m = qtm__mesh_new(2, 3, 0, 0);
         if (!s.m)

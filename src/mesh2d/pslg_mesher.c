@@ -451,13 +451,13 @@ static qtm_status too_fine(pm *s, double x, double y)
 /* A cancellation point in the long loops (qtm__tick: every 4096th call asks). */
 static qtm_status cancelled(pm *s, const char *stage, double fraction)
 {
-    return qtm__tick(s->ctx, stage, fraction) ? qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled") : QTM_OK;
+    return qtm__tick(s->ctx, stage, fraction) ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : QTM_OK;
 }
 
 /* The same before a nearest-foreign-feature query (a tree search: worth 64 ticks). */
 static qtm_status cancelled_query(pm *s)
 {
-    return qtm__tick_w(s->ctx, "refine", 0.1, 64) ? qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled") : QTM_OK;
+    return qtm__tick_w(s->ctx, "refine", 0.1, 64) ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : QTM_OK;
 }
 
 /* C3: split every box met by segment e whose piece of e is within 2 sqrt(2) l of a
@@ -485,12 +485,12 @@ static qtm_status c3_descend(pm *s, uint32_t e, int L, qtm_key k)
          * complete (every split adds at least one mesh vertex). */
         if ((++s->c3_splits & 0xffff) == 0) {
             if (s->opt && s->opt->max_vertices && s->c3_splits > s->opt->max_vertices)
-                return qtm__fail(s->ctx, QTM_ERR_LIMIT,
+                return qtm__fail_vertex_limit(s->ctx,
                                  "the segments need more than %zu boxes near (%.17g, %.17g), more than "
-                                 "--max-vertices %zu",
+                                 "the vertex limit %zu",
                                  s->c3_splits, x0, y0, s->opt->max_vertices);
             if (qtm__progress(s->ctx, "refine", 0.1))
-                return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+                return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
         }
     }
     for (unsigned c = 0; c < 4; c++) {
@@ -695,8 +695,8 @@ static qtm_status size_refine(pm *s)
     }
     double need = (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
     if (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices)
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT,
-                         "the size field needs at least %.3g boxes of side <= %.3g, more than --max-vertices %zu", need,
+        return qtm__fail_vertex_limit(s->ctx,
+                         "the size field needs at least %.3g boxes of side <= %.3g, more than the vertex limit %zu", need,
                          lmin, s->opt->max_vertices);
     if (need > 1e8)
         return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the size field needs at least %.3g boxes of side <= %.3g: too many",
@@ -979,7 +979,7 @@ static qtm_status refine(pm *s)
         if (!changed)
             break;
         if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.1))
-            st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+            st = qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     }
     c1_memo_free(&memo);
     free(smk);
@@ -2447,13 +2447,13 @@ static qtm_status run(pm *s)
     if (st != QTM_OK)
         return st;
     if (qtm__progress(s->ctx, "warp", 0.4))
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+        return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
     /* early guard (leaves outside the domain make no vertices, hence the factor) */
     if (s->opt && s->opt->max_vertices && s->nl / 8 > s->opt->max_vertices)
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs more than %zu vertices, more than --max-vertices %zu",
+        return qtm__fail_vertex_limit(s->ctx, "the mesh needs more than %zu vertices, more than the vertex limit %zu",
                          s->nl / 8, s->opt->max_vertices);
     /* Repair passes: a triangle that misses the bound forbids the snapped vertex that
      * moved farthest (the crossing then moves the other endpoint of its edge), and the
@@ -2504,7 +2504,7 @@ static qtm_status run(pm *s)
         if (st == QTM_OK)
             st = pass == 0 ? begin_mesh(s) : QTM_OK;
         if (st == QTM_OK && qtm__progress(s->ctx, "triangulate", 0.6))
-            st = qtm__fail(s->ctx, QTM_ERR_LIMIT, "cancelled");
+            st = qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
         for (size_t i = 0; i < s->nl && st == QTM_OK; i++) {
             if ((st = cancelled(s, "triangulate", 0.6 + 0.3 * (double)i / (double)s->nl)) != QTM_OK)
                 break;
@@ -2544,7 +2544,7 @@ static qtm_status run(pm *s)
     if (st != QTM_OK)
         return st;
     if (s->opt && s->opt->max_vertices && s->m->nv > s->opt->max_vertices)
-        return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs %zu vertices, more than --max-vertices %zu", s->m->nv,
+        return qtm__fail_vertex_limit(s->ctx, "the mesh needs %zu vertices, more than the vertex limit %zu", s->m->nv,
                          s->opt->max_vertices);
     qtm_mesh *m = s->m;
     m->n_input = s->nu;
@@ -2711,7 +2711,7 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
             warn_outside_segments(ctx, in, g);
     }
     qtm_pslg_free(g);
-    if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT)
+    if (i == 0 || st == QTM_OK || st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT || st == QTM_ERR_CANCELLED)
         return st;
     if (ctx)
         memcpy(ctx->msg, msg, sizeof msg); /* report the first miss */
@@ -2732,11 +2732,13 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
         return st;
     /* a limit hit by the corner cut is reported as that limit alone (its message names
      * the vertex count); the plain attempt's "not supported" would mislead */
-    if (ctx && st != QTM_ERR_NOMEM && st != QTM_ERR_LIMIT) {
+    int final = st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT || st == QTM_ERR_CANCELLED;
+    if (ctx && !final) {
         char m2[QTM_MSG_LEN];
         memcpy(m2, ctx->msg, sizeof m2);
-        qtm__fail(ctx, QTM_ERR_INPUT, "%s; with the acute-corner cut: %s", msg, m2);
+        qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "%s; with the acute-corner cut: %s", msg, m2);
     }
-    /* running out of memory or into a limit stays what it is (exit 3), not bad input */
-    return st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? st : QTM_ERR_INPUT;
+    /* running out of memory, into a limit or a cancel stays what it is; anything else
+     * is an input this version cannot mesh yet (the plain attempt said why) */
+    return final ? st : QTM_ERR_UNSUPPORTED;
 }

@@ -65,11 +65,11 @@ static qtm_status box(qtm_context *ctx, size_t n, const double *pts, qtm_input *
         y1 = pts[2 * i + 1] > y1 ? pts[2 * i + 1] : y1;
     }
     if (n == 1)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "--domain box: the input has a single distinct point; the box has no area");
+        return qtm__fail(ctx, QTM_ERR_INPUT, "domain box: the input has a single distinct point; the box has no area");
     if (x0 == x1)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "--domain box: all points have x = %.17g; the box has no area", x0);
+        return qtm__fail(ctx, QTM_ERR_INPUT, "domain box: all points have x = %.17g; the box has no area", x0);
     if (y0 == y1)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "--domain box: all points have y = %.17g; the box has no area", y0);
+        return qtm__fail(ctx, QTM_ERR_INPUT, "domain box: all points have y = %.17g; the box has no area", y0);
     const double corner[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
     int have[4] = {0, 0, 0, 0};
     for (size_t i = 0; i < n; i++)
@@ -255,7 +255,7 @@ static qtm_status snap_near_hull(qtm_context *ctx, size_t n, const double *pts, 
 static qtm_status hull(qtm_context *ctx, size_t n, const double *pts, qtm_input **out, size_t *nadded)
 {
     if (n == 1)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "--domain hull: the input has a single distinct point; the hull has no "
+        return qtm__fail(ctx, QTM_ERR_INPUT, "domain hull: the input has a single distinct point; the hull has no "
                                              "area");
     item *it = malloc(n * sizeof *it);
     uint32_t *h = malloc(2 * n * sizeof *h);
@@ -274,7 +274,7 @@ static qtm_status hull(qtm_context *ctx, size_t n, const double *pts, qtm_input 
     if (flat) {
         free(it);
         free(h);
-        return qtm__fail(ctx, QTM_ERR_INPUT, "--domain hull: the points are collinear; the hull has no area");
+        return qtm__fail(ctx, QTM_ERR_INPUT, "domain hull: the points are collinear; the hull has no area");
     }
     size_t k = 0;
     for (int pass = 0; pass < 2; pass++) {

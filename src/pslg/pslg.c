@@ -711,7 +711,7 @@ static qtm_status build_tree(qtm_context *ctx, const qtm_input *in, qtm_pslg *g,
         if (g->nodes[i].child < 0)
             check_leaf(g, &g->nodes[i], v);
     if (v->cancelled)
-        return qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        return qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     if (v->nomem)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory validating segments");
     char buf[160];

@@ -43,6 +43,18 @@ qtm_status qtm__fail(qtm_context *ctx, qtm_status st, const char *fmt, ...)
     return st;
 }
 
+qtm_status qtm__fail_vertex_limit(qtm_context *ctx, const char *fmt, ...)
+{
+    if (ctx) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(ctx->msg, sizeof ctx->msg, fmt, ap);
+        va_end(ap);
+        ctx->vertex_limit_hit = 1;
+    }
+    return QTM_ERR_LIMIT;
+}
+
 void qtm__warn(qtm_context *ctx, const char *fmt, ...)
 {
     if (!ctx)
