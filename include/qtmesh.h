@@ -139,6 +139,17 @@ QTM_API qtm_status qtm_input_add_holes(qtm_context *ctx, qtm_input *in, size_t n
 QTM_API qtm_status qtm_input_add_regions(qtm_context *ctx, qtm_input *in, size_t n,
                                          const double *xy, const double *attr,
                                          const double *max_area);
+/* Crossing segments made valid input, as Triangle -p does by default: each point
+ * where two segments cross (interior to both) becomes a new vertex, rounded to the
+ * nearest doubles (so it is NOT exactly on either segment), and both segments are
+ * split there; the pieces keep the segment's marker, and messages still name the
+ * user's segment. Repeats while the rounded pieces cross others (a bounded number of
+ * rounds, then QTM_ERR_INPUT). *out is a new input (free with qtm_input_free): the
+ * input's points, then the inserted ones; its segments, holes, regions, markers and
+ * attributes; a copy when nothing crossed. *ninserted (may be NULL) counts the new
+ * points; a context warning says so. Overlapping segments stay QTM_ERR_INPUT. */
+QTM_API qtm_status qtm_input_split_crossings(qtm_context *ctx, const qtm_input *in, qtm_input **out,
+                                             size_t *ninserted);
 QTM_API size_t qtm_input_num_segments(const qtm_input *in);
 QTM_API const uint32_t *qtm_input_segments(const qtm_input *in);   /* 2*nseg, borrowed */
 QTM_API const int32_t *qtm_input_segment_markers(const qtm_input *in); /* nseg */

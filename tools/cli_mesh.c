@@ -9,14 +9,14 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
-    {"svg-view", 0, 1, O_SVGVIEW},  {NULL, 0, 0, 0}};
+    {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
 {
@@ -42,6 +42,10 @@ static void mesh_help(FILE *f)
           "  --strict               duplicate input points are an error (default: merged)\n"
           "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
           "  --max-size H           no element edge longer than H\n"
+          "  --split-crossings      segments that cross get a vertex at the crossing (rounded\n"
+          "                         to doubles, so not exact; a warning says how many) and\n"
+          "                         are split there, as Triangle does; without it crossing\n"
+          "                         segments are an error naming both\n"
           "  --domain KIND          what a point set (.node) is meshed in: hull (default for\n"
           "                         --guarantee aspect: the convex hull, as Triangle does;\n"
           "                         collinear points, or an input the hull mesher refuses:\n"
@@ -80,7 +84,7 @@ int cli_mesh(int argc, char **argv)
     if (cli_parse(&c, argc, argv, mesh_opts, &a))
         return EXIT_USAGE;
     const char *out = NULL;
-    int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0, svg_view = QTM_SVG_VIEW_MESH;
+    int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0, split_crossings = 0, svg_view = QTM_SVG_VIEW_MESH;
     qtm_options opt;
     qtm_options_init(&opt);
     for (int i = 0; i < a.nopt; i++) {
@@ -94,6 +98,7 @@ int cli_mesh(int argc, char **argv)
         case O_COARSEN: coarsen_flag = 1; break;
         case O_RAW: raw_flag = 1; break;
         case O_STRICT: opt.strict = 1; break;
+        case O_SPLITX: split_crossings = 1; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
                 opt.guarantee = QTM_GUARANTEE_ASPECT;
@@ -168,6 +173,20 @@ int cli_mesh(int argc, char **argv)
     if (st) {
         rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
         goto done;
+    }
+    if (split_crossings && qtm_input_num_segments(in) > 0) {
+        /* the mesh, its check (--stats) and a .poly output all use the split input */
+        qtm_input *split = NULL;
+        st = qtm_input_split_crossings(ctx, in, &split, NULL);
+        if (st) {
+            rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
+            goto done;
+        }
+        const char *w = qtm_context_warnings(ctx);
+        if (!quiet && w[0])
+            fprintf(stderr, "qtmesh mesh: warning: %s: %.*s\n", in_path, (int)strcspn(w, "\n"), w);
+        qtm_input_free(in);
+        in = split;
     }
     cli_progress ps;
     cli_progress_install(ctx, &ps, !quiet && isatty(2));

@@ -11,6 +11,7 @@ void qtm__input_free_pslg(qtm_input *in)
     free(in->seg);
     free(in->seg_marker);
     free(in->seg_line);
+    free(in->seg_orig);
     free(in->holes);
     free(in->hole_line);
     free(in->regions);
@@ -21,6 +22,7 @@ void qtm__input_free_pslg(qtm_input *in)
     in->seg = NULL;
     in->seg_marker = NULL;
     in->seg_line = NULL;
+    in->seg_orig = NULL;
     in->holes = NULL;
     in->hole_line = NULL;
     in->regions = NULL;
@@ -75,7 +77,8 @@ qtm_status qtm_pslg_input_add_segments(qtm_context *ctx, qtm_input *in, size_t n
         /* grow all three arrays; a failure leaves the old contents valid */
         if (grow((void **)&in->seg, cap, 2, sizeof(uint32_t)) ||
             grow((void **)&in->seg_marker, cap, 1, sizeof(int32_t)) ||
-            grow((void **)&in->seg_line, cap, 1, sizeof(uint32_t)))
+            grow((void **)&in->seg_line, cap, 1, sizeof(uint32_t)) ||
+            (in->seg_orig && grow((void **)&in->seg_orig, cap, 1, sizeof(uint32_t))))
             return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory storing %zu segments", need);
         in->seg_cap = cap;
     }
@@ -83,6 +86,8 @@ qtm_status qtm_pslg_input_add_segments(qtm_context *ctx, qtm_input *in, size_t n
     for (size_t i = 0; i < n; i++) {
         in->seg_marker[in->nseg + i] = markers ? markers[i] : 0;
         in->seg_line[in->nseg + i] = lines ? lines[i] : 0;
+        if (in->seg_orig) /* an input made by qtm_input_split_crossings: new ones are their own */
+            in->seg_orig[in->nseg + i] = (uint32_t)(in->nseg + i);
     }
     in->nseg = need;
     return QTM_OK;

@@ -262,27 +262,36 @@ typedef struct violation {
     /* collect mode (qtm_pslg_vertices_on_segments): every (segment, vertex) pair of
      * rank 3 is listed here instead of being a violation */
     int collect, nomem;
+    int collect_cross;  /* QTM_PSLG_COLLECT_CROSSINGS: proper crossings go to xpairs */
+    uint32_t *xpairs;
+    size_t nx, xcap;
     int cancelled;     /* the progress callback asked to stop (checked per segment) */
     qtm_context *ctx;
     uint32_t *pairs;
     size_t npairs, cap;
 } violation;
 
-static void collect_pair(violation *v, uint32_t s, uint32_t w)
+/* Appends (a, b) to a growing pair list; sets *nomem on failure. */
+static void push_pair(uint32_t **pairs, size_t *n, size_t *cap, int *nomem, uint32_t a, uint32_t b)
 {
-    if (v->npairs == v->cap) {
-        size_t cap = v->cap ? 2 * v->cap : 64;
-        uint32_t *p = realloc(v->pairs, 2 * cap * sizeof *p);
+    if (*n == *cap) {
+        size_t c = *cap ? 2 * *cap : 64;
+        uint32_t *p = realloc(*pairs, 2 * c * sizeof *p);
         if (!p) {
-            v->nomem = 1;
+            *nomem = 1;
             return;
         }
-        v->pairs = p;
-        v->cap = cap;
+        *pairs = p;
+        *cap = c;
     }
-    v->pairs[2 * v->npairs] = s;
-    v->pairs[2 * v->npairs + 1] = w;
-    v->npairs++;
+    (*pairs)[2 * *n] = a;
+    (*pairs)[2 * *n + 1] = b;
+    (*n)++;
+}
+
+static void collect_pair(violation *v, uint32_t s, uint32_t w)
+{
+    push_pair(&v->pairs, &v->npairs, &v->cap, &v->nomem, s, w);
 }
 
 static void note(violation *v, int rank, uint32_t a, uint32_t b)
@@ -314,6 +323,8 @@ static void check_leaf(const qtm_pslg *g, const qtm_pslg_node *nd, violation *v)
                 qtm_segx r = qtm_pred_segments(P(g, s0), P(g, s1), P(g, t0), P(g, t1));
                 if (r == QTM_SEGX_OVERLAP)
                     note(v, 2, s, t);
+                else if (r == QTM_SEGX_PROPER && v->collect_cross)
+                    push_pair(&v->xpairs, &v->nx, &v->xcap, &v->nomem, s, t);
                 else if (r == QTM_SEGX_PROPER)
                     note(v, 1, s, t);
                 /* a touch away from a shared endpoint puts an endpoint on the other
@@ -546,6 +557,7 @@ void qtm_pslg_free(qtm_pslg *g)
     free(g->nodes);
     free(g->items);
     free(g->on_segment);
+    free(g->crossings);
     free(g);
 }
 
@@ -1030,11 +1042,14 @@ qtm_status qtm_pslg_build(qtm_context *ctx, const qtm_input *in, unsigned flags,
         violation v = {0};
         v.ctx = ctx;
         v.collect = (flags & QTM_PSLG_COLLECT_ON_SEGMENT) != 0;
+        v.collect_cross = (flags & QTM_PSLG_COLLECT_CROSSINGS) != 0;
         if (!(st = validate_and_index(ctx, in, g)) && !(st = build_tree(ctx, in, g, &v)) &&
-            !v.collect && !(st = build_faces(ctx, g)) && !(st = classify(ctx, in, flags, g)))
+            !v.collect && !v.collect_cross && !(st = build_faces(ctx, g)) && !(st = classify(ctx, in, flags, g)))
             measure(g);
         g->on_segment = v.pairs;
         g->n_on_segment = v.npairs;
+        g->crossings = v.xpairs;
+        g->n_crossings = v.nx;
     }
     if (st) {
         qtm_pslg_free(g);

@@ -24,6 +24,9 @@
 #define QTM_PSLG_COLLECT_ON_SEGMENT 2u /* validate only: list the input vertices lying on
                             * segment interiors in on_segment instead of failing (the
                             * other checks still fail); no faces are built */
+#define QTM_PSLG_COLLECT_CROSSINGS 4u /* validate only: list the pairs of segments that
+                            * cross properly in crossings instead of failing (overlaps
+                            * and the other checks still fail); no faces are built */
 
 typedef struct qtm_pslg_node qtm_pslg_node; /* bucketing quadtree node (private) */
 
@@ -69,6 +72,10 @@ typedef struct qtm_pslg {
      * the segment's interior; unordered, possibly repeated */
     uint32_t *on_segment;
     size_t n_on_segment;
+    /* QTM_PSLG_COLLECT_CROSSINGS: (segment, segment) pairs that cross at a point
+     * interior to both; unordered, possibly repeated */
+    uint32_t *crossings;
+    size_t n_crossings;
 } qtm_pslg;
 
 /* Validates and classifies the input's PSLG. On failure *out is NULL and the message
