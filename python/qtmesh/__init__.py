@@ -206,7 +206,7 @@ class _Context:
 
 def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", domain="auto",
          size=None, raw=False, max_vertices=0, strict=False, segment_markers=None,
-         point_attributes=None, point_markers=None):
+         point_attributes=None, point_markers=None, split_crossings=False):
     """Meshes a point set or a planar straight-line graph.
 
     points: (n, 2) coordinates. segments: (m, 2) 0-based point indices (Triangle -p);
@@ -216,6 +216,8 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
     "root" for point sets. size: no edge longer than this. raw: the paper's
     construction without the size reduction. max_vertices: refuse larger meshes.
     point_attributes (n, a) / point_markers (n,): Triangle .node columns.
+    split_crossings: segments that cross get a vertex at the (rounded) crossing and are
+    split there, as Triangle does; otherwise crossing segments raise QtmeshError.
     Returns a Mesh; raises QtmeshError (library message) or ValueError (bad arrays).
     """
     if guarantee not in GUARANTEES:
@@ -226,6 +228,7 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
     ctx = _Context()
     inp = ctypes.c_void_p()
     out = ctypes.c_void_p()
+    split_warnings = ""
     try:
         ctx.check(_lib.qtm_input_new(ctx.ptr, 2, ctypes.byref(inp)))
         ctx.check(_lib.qtm_input_add_points(ctx.ptr, inp, len(pts), _as(pts, ctypes.c_double)))
@@ -268,6 +271,13 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
             ctx.check(_lib.qtm_input_add_regions(ctx.ptr, inp, len(r), _as(xy, ctypes.c_double),
                                                  _as(attr, ctypes.c_double),
                                                  _as(area, ctypes.c_double) if area is not None else None))
+        if split_crossings and segments is not None:
+            split = ctypes.c_void_p()
+            ctx.check(_lib.qtm_input_split_crossings(ctx.ptr, inp, ctypes.byref(split), None))
+            _lib.qtm_input_free(inp)
+            inp = split
+            # generate starts a new warning list: keep the split's
+            split_warnings = (_lib.qtm_context_warnings(ctx.ptr) or b"").decode(errors="replace")
         opt = _native.Options()
         _lib.qtm_options_init_size(ctypes.byref(opt), ctypes.sizeof(opt))
         opt.guarantee = GUARANTEES[guarantee]
@@ -278,7 +288,7 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
         if size is not None:
             opt.max_size = float(size)
         ctx.check(_lib.qtm_generate(ctx.ptr, inp, ctypes.byref(opt), ctypes.byref(out)))
-        warnings = (_lib.qtm_context_warnings(ctx.ptr) or b"").decode(errors="replace")
+        warnings = split_warnings + (_lib.qtm_context_warnings(ctx.ptr) or b"").decode(errors="replace")
         result = Mesh(out.value, warnings, len(pts))
         out = None
         return result

@@ -72,6 +72,8 @@ _SIGNATURES = {
     "qtm_context_warnings": (ctypes.c_char_p, [c_void_p]),
     "qtm_input_new": (status_t, [c_void_p, ctypes.c_int, ctypes.POINTER(c_void_p)]),
     "qtm_input_free": (None, [c_void_p]),
+    "qtm_input_split_crossings": (status_t, [c_void_p, c_void_p, ctypes.POINTER(c_void_p),
+                                             ctypes.POINTER(c_size_t)]),
     "qtm_input_add_points": (status_t, [c_void_p, c_void_p, c_size_t, c_double_p]),
     "qtm_input_add_segments": (status_t, [c_void_p, c_void_p, c_size_t, c_u32_p, c_i32_p]),
     "qtm_input_add_holes": (status_t, [c_void_p, c_void_p, c_size_t, c_double_p]),

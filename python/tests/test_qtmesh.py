@@ -243,6 +243,18 @@ class Errors(unittest.TestCase):
                         guarantee="nonobtuse")
         self.assertEqual(cm.exception.kind, "unsupported")
 
+    def test_split_crossings(self):
+        sq = [[0, 0], [1, 0], [1, 1], [0, 1], [0.1, 0.2], [0.9, 0.7], [0.2, 0.8], [0.7, 0.15]]
+        seg = [[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [6, 7]]
+        with self.assertRaises(qtmesh.QtmeshError) as cm:
+            qtmesh.mesh(sq, segments=seg)
+        self.assertIn("cross", str(cm.exception))
+        m = qtmesh.mesh(sq, segments=seg, split_crossings=True)
+        self.assertIn("crossing point", m.warnings)
+        self.assertEqual(len(m.input_map), 8)
+        np.testing.assert_array_equal(m.vertices[m.input_map], np.array(sq, dtype=float))
+        self.assertAlmostEqual(float(m.quality()["area"]), 1.0, places=12)
+
     def test_bad_arrays_are_value_errors(self):
         with self.assertRaises(ValueError):
             qtmesh.mesh(np.zeros((4, 3)))
