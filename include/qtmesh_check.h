@@ -95,6 +95,23 @@ typedef struct qtm_check_report {
     long long first_missing_input;                    /* an input point */
     long long first_missing_segment;                  /* an input segment */
     long long first_covered_hole;                     /* an input hole point */
+    /* ---- since 0.2: tetrahedral meshes (dim 3, 4 nodes per element). For them
+     * num_bad_elements, num_nonfinite, num_duplicate_vertices, num_inverted (negative
+     * volume), num_zero_area (zero volume), num_hanging (vertices in a boundary face or
+     * edge), num_unused_vertices and num_missing_input mean the same as above; the
+     * 2D-only fields stay 0 and quality is not filled in. */
+    size_t num_faces;               /* distinct triangular faces */
+    size_t num_boundary_faces;      /* faces of exactly one tetrahedron */
+    size_t num_nonmanifold_faces;   /* faces of three or more tetrahedra */
+    size_t num_folded_faces;        /* faces whose two tetrahedra are on the same side */
+    int volume_mismatch;            /* the volumes do not add up (1e-9 relative) to the
+                                       volume the boundary faces enclose */
+    double volume_sum;              /* sum of the tetrahedra's volumes */
+    double volume_boundary;         /* volume enclosed by the boundary faces */
+    double min_dihedral_deg, max_dihedral_deg;
+    double max_aspect3;             /* longest edge / smallest height, over all */
+    double max_radius_edge;         /* circumradius / shortest edge, over all */
+    long long first_nonmanifold_face[3], first_folded_face[3]; /* faces (vertices) */
     /* new fields go here, at the end */
 } qtm_check_report;
 
@@ -108,7 +125,8 @@ static inline void qtm_check_report_init(qtm_check_report *rep)
     rep->size = sizeof *rep;
 }
 
-/* Checks m (2D triangles) and fills *rep. input may be NULL (the mesh alone); else its
+/* Checks m (2D triangles, or 3D tetrahedra: tetrahedral meshes take no input yet)
+ * and fills *rep. input may be NULL (the mesh alone); else its
  * points must all be vertices of m, and its segments and holes are checked as above.
  * Returns QTM_OK when the report was computed, whether or not the mesh is valid (see
  * rep->valid); then and for the errors on m the report is fully written, with the

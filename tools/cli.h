@@ -91,6 +91,8 @@ void cli_json_string(FILE *f, const char *s);
 
 /* Prints the check report as text or JSON (stdout); require: QTM_REQUIRE_NONE or what
  * --require asked for. */
+/* The report of a tetrahedral mesh (faces, volumes, dihedral angles). */
+void cli_print_tet_report(FILE *f, const qtm_check_report *r, int json, const char *mesh_name);
 void cli_print_report(FILE *f, const qtm_check_report *r, qtm_requirement require, int json,
                       const char *mesh_name, const qtm_mesh_info *info);
 /* "hull domain, reduced, aspect <= 5, angles >= 18.43" for a generated mesh. */

@@ -96,8 +96,16 @@ static int check_or_stats(int argc, char **argv, int stats_only)
     qtm_check_report_init(&rep);
     st = qtm_check_mesh(ctx, m, in, &rep);
     if (st) {
-        rc = cli_fail(&c, st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? EXIT_LIMIT : EXIT_BAD,
-                      "%s: %s", path, qtm_context_message(ctx));
+        rc = cli_fail(&c, cli_exit_code(st), "%s: %s", path, qtm_context_message(ctx));
+        goto done;
+    }
+    if (qtm_mesh_dim(m) == 3) {
+        if (require != QTM_REQUIRE_NONE || svg) {
+            rc = cli_fail(&c, EXIT_UNSUPPORTED, "%s: --require and --svg are for triangle meshes", path);
+            goto done;
+        }
+        cli_print_tet_report(stdout, &rep, json, path);
+        rc = stats_only || rep.valid ? EXIT_OK : EXIT_BAD;
         goto done;
     }
     /* the picture first: when it cannot be written, the error is the only output */

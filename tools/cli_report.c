@@ -80,6 +80,72 @@ void cli_info_json(FILE *f, const qtm_mesh_info *info)
     fprintf(f, "}");
 }
 
+void cli_print_tet_report(FILE *f, const qtm_check_report *r, int json, const char *mesh_name)
+{
+    row rows[] = {
+        {"bad_elements", r->num_bad_elements, 1},
+        {"nonfinite_vertices", r->num_nonfinite, 1},
+        {"duplicate_vertices", r->num_duplicate_vertices, 1},
+        {"inverted", r->num_inverted, 1},
+        {"zero_volume", r->num_zero_area, 1},
+        {"nonmanifold_faces", r->num_nonmanifold_faces, 1},
+        {"folded_faces", r->num_folded_faces, 1},
+        {"hanging_vertices", r->num_hanging, 1},
+        {"volume_mismatch", (size_t)r->volume_mismatch, 1},
+        {"unused_vertices", r->num_unused_vertices, 0},
+    };
+    const size_t nrows = sizeof rows / sizeof rows[0];
+    if (json) {
+        fprintf(f, "{\n  \"mesh\": ");
+        cli_json_string(f, mesh_name ? mesh_name : "");
+        fprintf(f, ",\n  \"valid\": %s,\n  \"ok\": %s,\n", r->valid ? "true" : "false", r->valid ? "true" : "false");
+        fprintf(f, "  \"vertices\": %zu,\n  \"tetrahedra\": %zu,\n  \"faces\": %zu,\n  \"boundary_faces\": %zu,\n",
+                r->num_vertices, r->num_elements, r->num_faces, r->num_boundary_faces);
+        fprintf(f, "  \"min_dihedral_deg\": ");
+        jnum(f, r->min_dihedral_deg);
+        fprintf(f, ",\n  \"max_dihedral_deg\": ");
+        jnum(f, r->max_dihedral_deg);
+        fprintf(f, ",\n  \"max_aspect\": ");
+        jnum(f, r->max_aspect3);
+        fprintf(f, ",\n  \"max_radius_edge\": ");
+        jnum(f, r->max_radius_edge);
+        fprintf(f, ",\n  \"volume\": ");
+        jnum(f, r->volume_sum);
+        fprintf(f, ",\n  \"boundary_volume\": ");
+        jnum(f, r->volume_boundary);
+        fprintf(f, ",\n  \"checks\": {\n");
+        for (size_t i = 0; i < nrows; i++)
+            fprintf(f, "    \"%s\": %zu%s\n", rows[i].name, rows[i].count, i + 1 < nrows ? "," : "");
+        fprintf(f, "  }\n}\n");
+        return;
+    }
+    fprintf(f, "mesh %s: %zu vertices, %zu tetrahedra, %zu faces (%zu on the boundary)\n",
+            mesh_name ? mesh_name : "", r->num_vertices, r->num_elements, r->num_faces, r->num_boundary_faces);
+    fprintf(f, "dihedral angles: min %.6f, max %.6f degrees\n", r->min_dihedral_deg, r->max_dihedral_deg);
+    fprintf(f, "aspect ratio (longest edge / smallest height): max %.6g; radius-edge ratio: max %.6g\n",
+            r->max_aspect3, r->max_radius_edge);
+    fprintf(f, "volume: %.17g (enclosed by the boundary: %.17g)\n", r->volume_sum, r->volume_boundary);
+    fprintf(f, "checks:\n");
+    for (size_t i = 0; i < nrows; i++)
+        fprintf(f, "  %-22s %12zu  %s\n", rows[i].name, rows[i].count,
+                rows[i].count == 0 ? "ok" : rows[i].fails ? "FAIL" : "note");
+    if (r->first_inverted >= 0)
+        fprintf(f, "  first inverted tetrahedron: %lld (0-based)\n", r->first_inverted);
+    if (r->first_zero_area >= 0)
+        fprintf(f, "  first zero-volume tetrahedron: %lld (0-based)\n", r->first_zero_area);
+    if (r->first_bad_element >= 0)
+        fprintf(f, "  first bad element: %lld (0-based)\n", r->first_bad_element);
+    if (r->first_nonmanifold_face[0] >= 0)
+        fprintf(f, "  first face in 3+ tetrahedra: %lld-%lld-%lld (0-based vertices)\n", r->first_nonmanifold_face[0],
+                r->first_nonmanifold_face[1], r->first_nonmanifold_face[2]);
+    if (r->first_folded_face[0] >= 0)
+        fprintf(f, "  first folded face: %lld-%lld-%lld (0-based vertices)\n", r->first_folded_face[0],
+                r->first_folded_face[1], r->first_folded_face[2]);
+    if (r->first_hanging >= 0)
+        fprintf(f, "  first hanging vertex: %lld (0-based)\n", r->first_hanging);
+    fprintf(f, "result: %s\n", r->valid ? "valid" : "INVALID");
+}
+
 void cli_print_report(FILE *f, const qtm_check_report *r, qtm_requirement req, int json,
                       const char *mesh_name, const qtm_mesh_info *info)
 {

@@ -1,21 +1,22 @@
 /* The public checker (include/qtmesh_check.h): argument checks, the report's size
  * contract, and requirements by name, over qtm_check_mesh_pslg (mesh_check.c). */
 #include "mesh_check.h"
+#include "tet_check.h"
+#include <stddef.h>
 #include <string.h>
 
-qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const qtm_input *input,
-                          qtm_check_report *rep)
+/* The report of 0.1 ended before the tetrahedral fields: programs built against it
+ * pass that size and get exactly that many bytes. */
+#define REPORT_SIZE_0_1 offsetof(qtm_check_report, num_faces)
+
+static qtm_status check_full(qtm_context *ctx, const qtm_mesh *m, const qtm_input *input, qtm_check_report *rep)
 {
-    if (!rep)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: rep is NULL");
-    /* Only sizes of released layouts are accepted (one so far): a garbage size means an
-     * uninitialised report, and writing sizeof bytes into it could overrun. */
-    if (rep->size != sizeof *rep)
-        return qtm__fail(ctx, QTM_ERR_USAGE,
-                         "check_mesh: rep->size is %zu, this library's report has %zu bytes "
-                         "(call qtm_check_report_init first)", rep->size, sizeof *rep);
-    if (!m)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: no mesh given");
+    if (m->dim == 3 && m->npe == 4) {
+        if (input)
+            return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                             "check_mesh: an input for a tetrahedral mesh is not supported yet");
+        return qtm_check_tets(ctx, m, NULL, 0, rep);
+    }
     if (input && input->dim != 2)
         return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: the input has dimension %d, not 2",
                          input->dim);
@@ -25,6 +26,30 @@ qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const qtm_input *
     qtm_check_pslg pg = {input->seg, input->nseg, input->holes, input->nhole};
     return qtm_check_mesh_pslg(ctx, m, input->pts, input->n, pg.nseg || pg.nholes ? &pg : NULL,
                                rep);
+}
+
+qtm_status qtm_check_mesh(qtm_context *ctx, const qtm_mesh *m, const qtm_input *input,
+                          qtm_check_report *rep)
+{
+    if (!rep)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: rep is NULL");
+    /* Only sizes of released layouts are accepted: a garbage size means an
+     * uninitialised report, and writing sizeof bytes into it could overrun. */
+    size_t size = rep->size;
+    if (size != sizeof *rep && size != REPORT_SIZE_0_1)
+        return qtm__fail(ctx, QTM_ERR_USAGE,
+                         "check_mesh: rep->size is %zu, this library's report has %zu bytes "
+                         "(call qtm_check_report_init first)", rep->size, sizeof *rep);
+    if (!m)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: no mesh given");
+    qtm_check_report full;
+    memset(&full, 0, sizeof full);
+    qtm_status st = check_full(ctx, m, input, &full);
+    if (st == QTM_OK || full.size == sizeof full) {
+        full.size = size;
+        memcpy(rep, &full, size);
+    }
+    return st;
 }
 
 /* Indexed by qtm_requirement; [QTM_REQUIRE_NONE] has no name. */

@@ -252,6 +252,8 @@ static void init_report(qtm_check_report *rep, const qtm_mesh *m)
     rep->first_hanging = rep->first_hanging_edge[0] = rep->first_hanging_edge[1] = -1;
     rep->first_missing_input = rep->first_duplicate_vertex = -1;
     rep->first_missing_segment = rep->first_covered_hole = -1;
+    for (int i = 0; i < 3; i++)
+        rep->first_nonmanifold_face[i] = rep->first_folded_face[i] = -1;
 }
 
 /* ---- segments and holes ------------------------------------------------------------ */

@@ -76,6 +76,71 @@ int qtm_check_orient2d(const double a[2], const double b[2], const double c[2])
     return orient_exact(a, b, c);
 }
 
+/* -sign of the 4x4 determinant | a 1 ; b 1 ; c 1 ; d 1 | (which is -det[b-a; c-a; d-a])
+ * from its 24 monomials x_p y_q z_r, each product of three coordinates split exactly
+ * into four doubles: exact while no product under- or overflows (coordinates 0 or in
+ * [1e-90, 1e90]). */
+static int in_safe_range3(double x)
+{
+    double ax = fabs(x);
+    return ax == 0.0 || (ax >= 1e-90 && ax <= 1e90);
+}
+
+static int orient3d_exact(const double *P[4])
+{
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++)
+            if (!in_safe_range3(P[i][k]))
+                return qtm_pred_orient3d(P[0], P[1], P[2], P[3]);
+    double e[100];
+    int n = 0;
+    for (int p = 0; p < 4; p++)
+        for (int q = 0; q < 4; q++)
+            for (int r = 0; r < 4; r++) {
+                if (p == q || p == r || q == r)
+                    continue;
+                int s = 6 - p - q - r;
+                int perm[4] = {p, q, r, s}, inv = 0;
+                for (int i = 0; i < 4; i++)
+                    for (int j = i + 1; j < 4; j++)
+                        inv += perm[i] > perm[j];
+                double sg = (inv & 1) ? -1.0 : 1.0;
+                double h1, l1, a, b, c, d;
+                two_prod(sg * P[p][0], P[q][1], &h1, &l1);
+                two_prod(h1, P[r][2], &a, &b);
+                two_prod(l1, P[r][2], &c, &d);
+                n = grow(e, n, a);
+                n = grow(e, n, b);
+                n = grow(e, n, c);
+                n = grow(e, n, d);
+            }
+    if (n == 0)
+        return 0;
+    return e[n - 1] > 0 ? -1 : 1; /* det4 > 0 means det[b-a; c-a; d-a] < 0 */
+}
+
+int qtm_check_orient3d(const double a[3], const double b[3], const double c[3], const double d[3])
+{
+    double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+    double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+    double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
+    double m1 = vy * wz - vz * wy, m2 = vz * wx - vx * wz, m3 = vx * wy - vy * wx;
+    double det = ux * m1 + uy * m2 + uz * m3;
+    double perm = fabs(ux) * (fabs(vy * wz) + fabs(vz * wy)) + fabs(uy) * (fabs(vz * wx) + fabs(vx * wz)) +
+                  fabs(uz) * (fabs(vx * wy) + fabs(vy * wx));
+    /* the differences are rounded too: a bound of 16 units of roundoff on the
+     * permanent covers them and the 8 further roundings (a loose, safe filter) */
+    double bound = 16.0 * DBL_EPSILON * perm;
+    if (isfinite(perm) && perm > 1e-250 && perm < 1e250) {
+        if (det > bound)
+            return 1;
+        if (-det > bound)
+            return -1;
+    }
+    const double *P[4] = {a, b, c, d};
+    return orient3d_exact(P);
+}
+
 int qtm_check_on_open_segment(const double a[2], const double b[2], const double c[2])
 {
     if (qtm_check_orient2d(a, b, c) != 0)

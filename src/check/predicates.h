@@ -11,6 +11,12 @@
  * decides almost every call; an exact expansion sum decides the rest. */
 int qtm_check_orient2d(const double a[2], const double b[2], const double c[2]);
 
+/* Sign of the determinant | b-a ; c-a ; d-a |: +1 when the tetrahedron abcd is
+ * positively oriented (VTK's and TetGen's convention), -1 mirrored, 0 coplanar. Exact:
+ * a filter, then the 24 monomials summed as an expansion (coordinates in [1e-90,
+ * 1e90]; outside, the library's big-integer qtm_pred_orient3d decides). */
+int qtm_check_orient3d(const double a[3], const double b[3], const double c[3], const double d[3]);
+
 /* 1 when c lies strictly inside the open segment (a,b) (exactly), else 0. */
 int qtm_check_on_open_segment(const double a[2], const double b[2], const double c[2]);
 

@@ -275,6 +275,63 @@ int qtm_pred_incircle(const double a[2], const double b[2], const double c[2],
     return incircle_exact(a, b, c, d);
 }
 
+/* ---- orient3d ------------------------------------------------------------------ */
+
+/* Shewchuk's determinant | a-d ; b-d ; c-d |, whose sign is the opposite of ours. */
+static int orient3d_exact(const double a[3], const double b[3], const double c[3], const double d[3])
+{
+    double v[12] = {a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2]};
+    big in[12], df[3][3], t1, t2, minor, term, acc, acc2;
+    big_from_doubles(12, v, in);
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            big_addsub(&df[i][k], &in[3 * i + k], &in[9 + k], 1);
+    acc.n = 0;
+    acc.neg = 0;
+    for (int i = 0; i < 3; i++) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        /* z_i * (x_j y_k - x_k y_j) */
+        big_mul(&t1, &df[j][0], &df[k][1]);
+        big_mul(&t2, &df[k][0], &df[j][1]);
+        big_addsub(&minor, &t1, &t2, 1);
+        big_mul(&term, &df[i][2], &minor);
+        big_addsub(&acc2, &acc, &term, 0);
+        acc = acc2;
+    }
+    return -big_sign(&acc);
+}
+
+static int in_filter_range3(double x)
+{
+    double m = fabs(x);
+    return m == 0.0 || (m >= 0x1p-160 && m <= 0x1p160);
+}
+
+int qtm_pred_orient3d(const double a[3], const double b[3], const double c[3], const double d[3])
+{
+    double adx = a[0] - d[0], ady = a[1] - d[1], adz = a[2] - d[2];
+    double bdx = b[0] - d[0], bdy = b[1] - d[1], bdz = b[2] - d[2];
+    double cdx = c[0] - d[0], cdy = c[1] - d[1], cdz = c[2] - d[2];
+    /* every difference 0 or in [2^-160, 2^160]: products of three stay normal and
+     * finite, so Shewchuk's relative bound o3derrboundA holds as is */
+    if (in_filter_range3(adx) && in_filter_range3(ady) && in_filter_range3(adz) && in_filter_range3(bdx) &&
+        in_filter_range3(bdy) && in_filter_range3(bdz) && in_filter_range3(cdx) && in_filter_range3(cdy) &&
+        in_filter_range3(cdz)) {
+        double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+        double cdxady = cdx * ady, adxcdy = adx * cdy;
+        double adxbdy = adx * bdy, bdxady = bdx * ady;
+        double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+        double permanent = (fabs(bdxcdy) + fabs(cdxbdy)) * fabs(adz) + (fabs(cdxady) + fabs(adxcdy)) * fabs(bdz) +
+                           (fabs(adxbdy) + fabs(bdxady)) * fabs(cdz);
+        double errbound = (7.0 + 56.0 * EPS) * EPS * permanent;
+        if (det > errbound)
+            return -1;
+        if (-det > errbound)
+            return 1;
+    }
+    return orient3d_exact(a, b, c, d);
+}
+
 /* ---- segments ------------------------------------------------------------------ */
 
 static int same_point(const double a[2], const double b[2])

@@ -17,6 +17,12 @@ int qtm_pred_orient2d(const double a[2], const double b[2], const double c[2]);
 
 /* +1 when d lies strictly inside the circle through a, b, c (given counterclockwise),
  * -1 outside, 0 on it. For clockwise a, b, c the sign is reversed. */
+/* Sign of the determinant | b-a ; c-a ; d-a |: +1 when (b-a, c-a, d-a) is a
+ * right-handed frame, i.e. the tetrahedron abcd is positively oriented (VTK's and
+ * TetGen's convention: d on the side of plane abc that (b-a) x (c-a) points to), -1
+ * for the mirror image, 0 exactly coplanar. Exact for every finite double. */
+int qtm_pred_orient3d(const double a[3], const double b[3], const double c[3], const double d[3]);
+
 int qtm_pred_incircle(const double a[2], const double b[2], const double c[2],
                       const double d[2]);
 

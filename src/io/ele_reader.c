@@ -53,16 +53,22 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
         return qtm_io_lex_error(lx, "file is empty (expected the header line "
                                     "'<#triangles> <nodes per triangle> <#attributes>')");
     }
-    long long ne, npe = 3, nattr = 0;
+    /* a 3D .node makes this a TetGen .ele of tetrahedra (4 corners, or 10: the
+     * corners are used) */
+    const int corners = m->npe;
+    long long ne, npe = corners, nattr = 0;
     qtm_status st = qtm_io_lex_int(lx, "number of triangles", 0, 9223372036854775807LL, &ne);
     if (st)
         return st;
     if (qtm_io_lex_has_token(lx) &&
         (st = qtm_io_lex_int(lx, "nodes per triangle", -1000000, 1000000, &npe)))
         return st;
-    if (npe != 3 && npe != 6)
+    if (corners == 3 && npe != 3 && npe != 6)
         return qtm_io_lex_error(lx, "%lld nodes per triangle: only 3 (or 6, corners used) "
                                     "are supported", npe);
+    if (corners == 4 && npe != 4 && npe != 10)
+        return qtm_io_lex_error(lx, "%lld nodes per tetrahedron (the .node is 3D): only 4 (or 10, "
+                                    "corners used) are supported", npe);
     if (qtm_io_lex_has_token(lx) &&
         (st = qtm_io_lex_int(lx, "number of attributes", 0, 1000, &nattr)))
         return st;
@@ -123,8 +129,8 @@ static qtm_status read_ele(qtm_lexer *lx, const qtm_io_nodes *nd, qtm_mesh *m)
                                           "(range [%lld, %lld])", v, lo, hi);
                 goto done;
             }
-            if (c < 3)
-                m->elems[3 * k + (size_t)c] = (uint32_t)(v - nd->base);
+            if (c < corners)
+                m->elems[(size_t)corners * k + (size_t)c] = (uint32_t)(v - nd->base);
         }
         for (long long a = 0; a < nattr; a++) {
             double v;
@@ -169,7 +175,7 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
     qtm_status st = qtm_io_lex_open(ctx, path, 1, &lx);
     if (st)
         goto done;
-    st = qtm_io_read_node_section(&lx, 0, &nd);
+    st = qtm_io_read_node_section_dim(&lx, 0, 3, &nd);
     if (st == QTM_OK) {
         int r = qtm_io_lex_next_data_line(&lx);
         if (r < 0)
@@ -181,7 +187,7 @@ qtm_status qtm_io_read_triangle_mesh(qtm_context *ctx, const char *base, qtm_mes
     qtm_io_lex_close(&lx);
     if (st)
         goto done;
-    m = qtm__mesh_new(2, 3, 0, 0);
+    m = qtm__mesh_new(nd.dim, nd.dim == 3 ? 4 : 3, 0, 0);
     if (!m) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
         goto done;

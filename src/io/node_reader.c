@@ -17,6 +17,11 @@ void qtm_io_nodes_free(qtm_io_nodes *nd)
 
 qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out)
 {
+    return qtm_io_read_node_section_dim(lx, allow_empty, 2, out);
+}
+
+qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_dim, qtm_io_nodes *out)
+{
     memset(out, 0, sizeof *out);
     int r = qtm_io_lex_next_data_line(lx);
     if (r < 0)
@@ -32,8 +37,10 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
         return st;
     if (qtm_io_lex_has_token(lx) && (st = qtm_io_lex_int(lx, "dimension", -1000000, 1000000, &dim)))
         return st;
-    if (dim != 2)
-        return qtm_io_lex_error(lx, "dimension is %lld, only 2 is supported", dim);
+    if (dim != 2 && !(dim == 3 && max_dim >= 3))
+        return qtm_io_lex_error(lx, "dimension is %lld, only 2%s is supported", dim,
+                                max_dim >= 3 ? " or 3" : "");
+    out->dim = (int)dim;
     if (qtm_io_lex_has_token(lx) &&
         (st = qtm_io_lex_int(lx, "number of attributes", 0, 1000, &nattr)))
         return st;
@@ -55,7 +62,7 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
     out->n = (size_t)n;
     out->nattr = (int)nattr;
     out->has_marker = nmark != 0;
-    out->xy = malloc(((size_t)n ? (size_t)n : 1) * 2 * sizeof *out->xy);
+    out->xy = malloc(((size_t)n ? (size_t)n : 1) * (size_t)dim * sizeof *out->xy);
     unsigned char *seen = calloc((size_t)n ? (size_t)n : 1, 1);
     if (nmark)
         out->marker = malloc(((size_t)n ? (size_t)n : 1) * sizeof *out->marker);
@@ -100,8 +107,9 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
             goto fail;
         }
         seen[k] = 1;
-        if ((st = qtm_io_lex_double(lx, "x coordinate", &out->xy[2 * k])) ||
-            (st = qtm_io_lex_double(lx, "y coordinate", &out->xy[2 * k + 1])))
+        if ((st = qtm_io_lex_double(lx, "x coordinate", &out->xy[(size_t)dim * k])) ||
+            (st = qtm_io_lex_double(lx, "y coordinate", &out->xy[(size_t)dim * k + 1])) ||
+            (dim == 3 && (st = qtm_io_lex_double(lx, "z coordinate", &out->xy[3 * k + 2]))))
             goto fail;
         for (long long a = 0; a < nattr; a++)
             if ((st = qtm_io_lex_double(lx, "attribute", &out->attr[k * (size_t)nattr + (size_t)a])))

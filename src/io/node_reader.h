@@ -17,7 +17,8 @@ typedef struct qtm_io_nodes {
     int base;           /* 0 or 1: number of the first point */
     int nattr;          /* attributes per point */
     int has_marker;     /* markers were present */
-    double *xy;         /* n*2, in index order */
+    int dim;            /* 2, or 3 (TetGen) when the caller allows it */
+    double *xy;         /* n*dim, in index order */
     double *attr;       /* n*nattr attributes (exact) or NULL */
     int32_t *marker;    /* n markers or NULL */
 } qtm_io_nodes;
@@ -26,6 +27,9 @@ typedef struct qtm_io_nodes {
  * accepted (as .poly files do when points are in a separate .node). On failure the
  * arrays are freed. Free with qtm_io_nodes_free. */
 qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out);
+/* The same, accepting dimension 2 or, when max_dim >= 3, 3 (a TetGen .node of a
+ * tetrahedral mesh). */
+qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_dim, qtm_io_nodes *out);
 void qtm_io_nodes_free(qtm_io_nodes *nd);
 
 /* Reads a .node file into a new input (the points in index order, with their
