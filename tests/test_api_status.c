@@ -8,6 +8,7 @@
  *  - the library's messages name qtm_options fields, never the CLI's flags. */
 #include "qtmesh.h"
 #include "qtmesh_io.h"
+#include "qtmesh_check.h"
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -150,9 +151,34 @@ static void versioned_options(void)
     qtm_context_free(ctx);
 }
 
+/* A program built against 0.1's qtmesh_check.h passes the smaller report: accepted,
+ * and nothing written past it. */
+static void old_report(void)
+{
+    qtm_context *ctx = qtm_context_new();
+    qtm_input *pts = square(ctx, 0);
+    qtm_mesh *m = NULL;
+    CHECK(qtm_generate(ctx, pts, NULL, &m) == QTM_OK, "mesh");
+    unsigned char buf[sizeof(qtm_check_report) + 16];
+    memset(buf, 0xEE, sizeof buf);
+    qtm_check_report *r = (qtm_check_report *)buf;
+    size_t old = offsetof(qtm_check_report, num_faces);
+    memset(buf, 0, old);
+    r->size = old;
+    CHECK(qtm_check_mesh(ctx, m, pts, r) == QTM_OK && r->valid, "0.1-sized report: %s", qtm_context_message(ctx));
+    for (size_t i = old; i < sizeof buf; i++)
+        CHECK(buf[i] == 0xEE, "byte %zu past the 0.1 report was written", i);
+    r->size = old + 8;
+    CHECK(qtm_check_mesh(ctx, m, pts, r) == QTM_ERR_USAGE, "an unknown report size is refused");
+    qtm_mesh_free(m);
+    qtm_input_free(pts);
+    qtm_context_free(ctx);
+}
+
 int main(void)
 {
     names();
+    old_report();
     distinct_statuses();
     versioned_options();
     if (failures) {
