@@ -60,7 +60,7 @@ void qtmf_remove(const char *name)
 void qtmf_expect_clean_failure(const qtm_context *ctx, qtm_status st, int out_was_null)
 {
     const char *msg = qtm_context_message(ctx);
-    if ((st != QTM_ERR_INPUT && st != QTM_ERR_IO && st != QTM_ERR_LIMIT && st != QTM_ERR_NOMEM) || !msg[0] || !out_was_null) {
+    if ((st != QTM_ERR_INPUT && st != QTM_ERR_IO && st != QTM_ERR_UNSUPPORTED && st != QTM_ERR_LIMIT && st != QTM_ERR_NOMEM) || !msg[0] || !out_was_null) {
         fprintf(stderr, "reader failure not clean: status %d, message '%s', output %s\n", (int)st, msg,
                 out_was_null ? "NULL" : "set");
         abort();

@@ -41,6 +41,7 @@ qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_
         return qtm_io_lex_error(lx, "dimension is %lld, only 2%s is supported", dim,
                                 max_dim >= 3 ? " or 3" : "");
     out->dim = (int)dim;
+    out->header_line = lx->line_no;
     if (qtm_io_lex_has_token(lx) &&
         (st = qtm_io_lex_int(lx, "number of attributes", 0, 1000, &nattr)))
         return st;
@@ -139,7 +140,15 @@ qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out)
     if (st)
         return st;
     qtm_io_nodes nd;
-    st = qtm_io_read_node_section(&lx, 0, &nd);
+    st = qtm_io_read_node_section_dim(&lx, 0, 3, &nd);
+    if (st == QTM_OK && nd.dim == 3) {
+        /* a valid TetGen point set that this version cannot mesh: say so (exit 4) */
+        unsigned long long line = nd.header_line;
+        qtm_io_nodes_free(&nd);
+        qtm_io_lex_close(&lx);
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "%s:%llu: 3D points: meshing in 3 dimensions (Theorems 9-10) "
+                         "is not implemented yet", path, line);
+    }
     if (st == QTM_OK) {
         int r = qtm_io_lex_next_data_line(&lx);
         if (r < 0)

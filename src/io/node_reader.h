@@ -18,6 +18,7 @@ typedef struct qtm_io_nodes {
     int nattr;          /* attributes per point */
     int has_marker;     /* markers were present */
     int dim;            /* 2, or 3 (TetGen) when the caller allows it */
+    unsigned long long header_line; /* the line of the header (for messages) */
     double *xy;         /* n*dim, in index order */
     double *attr;       /* n*nattr attributes (exact) or NULL */
     int32_t *marker;    /* n markers or NULL */
