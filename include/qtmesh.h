@@ -48,7 +48,8 @@ typedef enum qtm_status {
     QTM_ERR_USAGE = 2,     /* bad argument or option value */
     QTM_ERR_NOMEM = 3,     /* out of memory */
     QTM_ERR_LIMIT = 4,     /* a user limit (max_vertices, ...) or internal limit hit */
-    QTM_ERR_INTERNAL = 5   /* a self-check failed: a bug, please report */
+    QTM_ERR_INTERNAL = 5,  /* a self-check failed: a bug, please report */
+    QTM_ERR_UNSUPPORTED = 6 /* valid input the construction cannot mesh yet (README, Limits) */
 } qtm_status;
 
 /* What the mesh must guarantee (paper theorem in brackets). */

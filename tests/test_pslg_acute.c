@@ -239,8 +239,9 @@ static void interface_case(double beta)
 }
 
 /* An interface leg shared by two acute wedges (both sides acute: a thin triangle
- * split along its axis): the ladder needs the other side's leg vertices, which a
- * second cut there does not give; refused with a message. */
+ * split along its axis): both wedges are cut as one fan with one point per radius on
+ * the shared leg (qtm_acute_fan, docs/theorem6-8.md section 6c); the mesh must pass
+ * every check (it was refused before the fan). */
 static void shared_interface_case(void)
 {
     qtm_context *ctx = qtm_context_new();
@@ -253,11 +254,14 @@ static void shared_interface_case(void)
           "shared interface: input");
     qtm_mesh *m = NULL;
     qtm_status st = qtm_generate(ctx, in, NULL, &m);
-    CHECK(st == QTM_ERR_INPUT && !m && strstr(qtm_context_message(ctx), "leg of two acute wedges"),
-          "shared interface leg: %d %s", (int)st, qtm_context_message(ctx));
-    printf("shared interface leg (two 5-degree wedges): refused: %.80s...\n",
-           strstr(qtm_context_message(ctx), "with the acute") ? strstr(qtm_context_message(ctx), "with the acute")
-                                                                : qtm_context_message(ctx));
+    CHECK(st == QTM_OK && m, "shared interface leg: %d %s", (int)st, qtm_context_message(ctx));
+    if (st == QTM_OK) {
+        tpc_stats S;
+        CHECK(tpc_check_pslg_mesh("shared interface leg", ctx, in, m, 0, 0, &S) == 0, "shared interface: checks");
+        printf("shared interface leg (two 5-degree wedges): %zu vertices, %zu triangles, min angle %.4f, max aspect "
+               "%.4f\n",
+               S.nv, S.nt, S.min_angle, S.max_aspect);
+    }
     qtm_mesh_free(m);
     qtm_input_free(in);
     qtm_context_free(ctx);
@@ -269,6 +273,7 @@ int main(int argc, char **argv)
     interface_case(2);
     interface_case(10);
     interface_case(20);
+    interface_case(11.5); /* the ladder missed here; now one fan with the 78.5-degree side */
     shared_interface_case();
     qtm_context *ctx = qtm_context_new();
     if (argc > 1)

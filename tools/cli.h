@@ -8,7 +8,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-enum { EXIT_OK = 0, EXIT_BAD = 1, EXIT_USAGE = 2, EXIT_LIMIT = 3 };
+enum { EXIT_OK = 0, EXIT_BAD = 1, EXIT_USAGE = 2, EXIT_LIMIT = 3, EXIT_UNSUPPORTED = 4 };
 
 /* Exit code for a library status: input 1, usage 2, memory/limit/internal 3. */
 int cli_exit_code(qtm_status st);

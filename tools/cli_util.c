@@ -15,6 +15,7 @@ int cli_exit_code(qtm_status st)
     case QTM_OK: return EXIT_OK;
     case QTM_ERR_INPUT: return EXIT_BAD;
     case QTM_ERR_USAGE: return EXIT_USAGE;
+    case QTM_ERR_UNSUPPORTED: return EXIT_UNSUPPORTED; /* valid input, not meshed yet */
     default: return EXIT_LIMIT; /* NOMEM, LIMIT, INTERNAL */
     }
 }

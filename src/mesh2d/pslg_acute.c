@@ -26,6 +26,7 @@
 #define ACUTE_CUT 90.0
 #define ACUTE_IFACE 18.4349488229220 /* arctan(1/3) in degrees */
 #define LADDER_GRID 400
+#define FAN_MAX 90.0 /* wedges of a fan: base angles > 45 degrees */
 
 typedef struct wedge {
     uint32_t v;        /* canonical vertex */
@@ -35,6 +36,8 @@ typedef struct wedge {
     int32_t face;
     double ang;        /* degrees */
     int iface;         /* 0, or 1 / 2 when leg sa / sb is an interface (domain beyond) */
+    int32_t group;     /* -1, or the fan of wedges it is cut with (shared interface legs) */
+    int cyclic;        /* the fan goes all the way round its vertex */
 } wedge;
 
 static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
@@ -193,6 +196,58 @@ done:
     return st;
 }
 
+/* Appends the base chain of a cut from mesh vertex ea to eb (the mesh edges with the
+ * base's sentinel marker, sent[0 .. 2 nsent - 1]) to *basep / *bidp (*nbp entries,
+ * room for *capp). QTM_ERR_INTERNAL when they are not a chain. */
+static qtm_status base_chain(qtm_context *ctx, const qtm_mesh *m, const uint32_t *sent, size_t nsent, uint32_t ea,
+                             uint32_t eb, uint32_t v, double **basep, uint32_t **bidp, size_t *nbp, size_t *capp)
+{
+    const double *A = m->coords + 2 * (size_t)ea, *B = m->coords + 2 * (size_t)eb;
+    double dx = B[0] - A[0], dy = B[1] - A[1];
+    uint32_t cur = ea;
+    for (size_t steps = 0;; steps++) {
+        if (*nbp == *capp) {
+            size_t cap = 2 * *capp;
+            double *b2 = realloc(*basep, 2 * cap * sizeof *b2);
+            if (b2)
+                *basep = b2;
+            uint32_t *i2 = realloc(*bidp, cap * sizeof *i2);
+            if (i2)
+                *bidp = i2;
+            if (!b2 || !i2)
+                return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+            *capp = cap;
+        }
+        (*basep)[2 * *nbp] = m->coords[2 * (size_t)cur];
+        (*basep)[2 * *nbp + 1] = m->coords[2 * (size_t)cur + 1];
+        (*bidp)[(*nbp)++] = cur;
+        if (cur == eb)
+            return QTM_OK;
+        uint32_t next = UINT32_MAX;
+        double tn = INFINITY;
+        double tc = (m->coords[2 * (size_t)cur] - A[0]) * dx + (m->coords[2 * (size_t)cur + 1] - A[1]) * dy;
+        for (size_t i = 0; i < nsent && steps <= nsent; i++) {
+            uint32_t x = sent[2 * i], y = sent[2 * i + 1], o;
+            if (x == cur)
+                o = y;
+            else if (y == cur)
+                o = x;
+            else
+                continue;
+            double t = (m->coords[2 * (size_t)o] - A[0]) * dx + (m->coords[2 * (size_t)o + 1] - A[1]) * dy;
+            if (t > tc && t < tn) {
+                tn = t;
+                next = o;
+            }
+        }
+        if (next == UINT32_MAX)
+            return qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: the base of the corner cut at vertex %u is not "
+                                                    "a chain of mesh edges",
+                             v + 1);
+        cur = next;
+    }
+}
+
 static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, const qtm_pslg *g,
                               qtm_mesh **out)
 {
@@ -212,6 +267,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
     qtm_mesh *m = NULL;
     qtm_acute_out ao;
     memset(&ao, 0, sizeof ao);
+    uint32_t *sent = NULL; /* the bases' mesh edges */
     qtm_status st = QTM_OK;
     size_t nw = 0;
     if (!W || !Lg || !cut || !pts || !segs || !mk || !holes) {
@@ -220,47 +276,114 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
     }
     for (size_t i = 0; i < 2 * nseg; i++)
         cut[i] = -1;
-    /* the acute wedges */
-    for (uint32_t v = 0; v < nv; v++) {
+    /* the acute wedges. At a vertex, a run is a maximal sequence of consecutive
+     * domain wedges whose common legs are interfaces (the domain on both sides). A run
+     * of one wedge < ACUTE_CUT is cut and meshed by Fig. 9. A longer run with a wedge
+     * < ACUTE_IFACE is cut whole when all its wedges are < FAN_MAX (one fan, shared
+     * leg points: qtm_acute_fan); otherwise its wedges < ACUTE_IFACE with one
+     * interface leg are cut alone and keep the other side's vertices on that leg (the
+     * ladder, section 6a); the rest is refused (QTM_ERR_UNSUPPORTED). */
+    int32_t ngroups = 0;
+    for (uint32_t v = 0; v < nv && st == QTM_OK; v++) {
         if (g->canon[v] != v)
             continue;
-        uint32_t o0 = g->out_start[v], o1 = g->out_start[v + 1];
-        if (o1 - o0 < 2)
+        uint32_t o0 = g->out_start[v], o1 = g->out_start[v + 1], deg = o1 - o0;
+        if (deg < 2)
             continue;
-        for (uint32_t i = o0; i < o1; i++) {
-            uint32_t h1 = g->out[i], h2 = g->out[i + 1 < o1 ? i + 1 : o0];
+        wedge cand[64];
+        int dom[64];
+        uint32_t dn = deg > 64 ? 64 : deg;
+        for (uint32_t i = 0; i < deg; i++) {
+            uint32_t h1 = g->out[o0 + i], h2 = g->out[o0 + (i + 1) % deg];
             int32_t f = qtm_pslg_he_face(g, h1);
-            if (f < 0 || !g->face_in_domain[f])
-                continue;
+            int in_dom = f >= 0 && g->face_in_domain[f];
             const double *P = g->pts + 2 * (size_t)v, *A = g->pts + 2 * (size_t)other_end(g, h1),
                          *B = g->pts + 2 * (size_t)other_end(g, h2);
             double a1 = atan2(A[1] - P[1], A[0] - P[0]), a2 = atan2(B[1] - P[1], B[0] - P[0]);
             double ang = (a2 - a1) * 180 / pi;
             while (ang <= 0)
                 ang += 360;
-            if (!(ang < ACUTE_CUT))
+            if (deg > 64) { /* no runs: the wedges < ACUTE_CUT with two boundary legs only */
+                int32_t fa = qtm_pslg_he_face(g, h1 ^ 1), fb = qtm_pslg_he_face(g, h2);
+                int ia = fa >= 0 && g->face_in_domain[fa], ib = fb >= 0 && g->face_in_domain[fb];
+                if (!in_dom || !(ang < ACUTE_CUT))
+                    continue;
+                if ((ia || ib) && ang < ACUTE_IFACE) {
+                    st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                                   "not supported yet: a %.6g-degree wedge with an interface leg at vertex %u, "
+                                   "which has more than 64 segments",
+                                   ang, v + 1);
+                    break;
+                }
+                if (ia || ib)
+                    continue;
+                W[nw] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, 0, -1, 0};
+                nw++;
                 continue;
-            /* only wedges bounded by the domain's boundary: on an interface leg the
-             * other side would be subdivided differently (not conforming) */
-            int32_t fa = qtm_pslg_he_face(g, h1 ^ 1), fb = qtm_pslg_he_face(g, h2);
-            int ia = fa >= 0 && g->face_in_domain[fa], ib = fb >= 0 && g->face_in_domain[fb];
-            /* an interface leg: only below the angle bound arctan(1/3) (the wider wedge
-             * on the other side keeps the plain mesh and its leg vertices) */
-            if ((ia && ib) || ((ia || ib) && !(ang < ACUTE_IFACE)))
+            }
+            dom[i] = in_dom;
+            cand[i] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, 0, -1, 0};
+        }
+        if (deg > 64 || st != QTM_OK)
+            continue;
+        /* runs: start at a domain wedge whose predecessor is not one (or anywhere when
+         * every wedge is in the domain: a cyclic run) */
+        int all = 1;
+        for (uint32_t i = 0; i < dn; i++)
+            all &= dom[i];
+        for (uint32_t s0 = 0; s0 < dn && st == QTM_OK; s0++) {
+            if (!dom[s0] || (!all && dom[(s0 + dn - 1) % dn]) || (all && s0 > 0))
                 continue;
-            W[nw].iface = ia ? 1 : ib ? 2 : 0;
-            W[nw].v = v;
-            W[nw].sa = h1 >> 1;
-            W[nw].sb = h2 >> 1;
-            W[nw].face = f;
-            W[nw].ang = ang;
-            nw++;
+            uint32_t rl = 0;
+            while (rl < dn && dom[(s0 + rl) % dn])
+                rl++;
+            int cyc = all;
+            double amx = 0, amn = 360;
+            for (uint32_t k = 0; k < rl; k++) {
+                amx = fmax(amx, cand[(s0 + k) % dn].ang);
+                amn = fmin(amn, cand[(s0 + k) % dn].ang);
+            }
+            if (rl == 1 && !cyc) {
+                if (amn < ACUTE_CUT)
+                    W[nw++] = cand[s0];
+                continue;
+            }
+            if (!(amn < ACUTE_IFACE))
+                continue; /* the plain mesher's bound holds there */
+            if (amx < FAN_MAX) {
+                for (uint32_t k = 0; k < rl; k++) {
+                    W[nw] = cand[(s0 + k) % dn];
+                    W[nw].group = ngroups;
+                    W[nw].cyclic = cyc;
+                    nw++;
+                }
+                ngroups++;
+                continue;
+            }
+            for (uint32_t k = 0; k < rl; k++) {
+                wedge c = cand[(s0 + k) % dn];
+                if (!(c.ang < ACUTE_IFACE))
+                    continue;
+                int ia = cyc || k > 0, ib = cyc || k + 1 < rl;
+                if (ia && ib) {
+                    st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                                   "not supported yet: the %.6g-degree wedge at vertex %u (%.17g, %.17g) has "
+                                   "interface segments as both legs and a neighbouring wedge of %.6g degrees "
+                                   "(the fan construction takes wedges below %g degrees only)",
+                                   c.ang, v + 1, g->pts[2 * (size_t)v], g->pts[2 * (size_t)v + 1], amx, FAN_MAX);
+                    break;
+                }
+                c.iface = ia ? 1 : 2;
+                W[nw++] = c;
+            }
         }
     }
+    if (st != QTM_OK)
+        goto done;
     if (nw == 0) {
-        st = qtm__fail(ctx, QTM_ERR_INPUT,
-                       "no corner to cut: the acute angles are not between two boundary segments (a leg on an "
-                       "interface is not supported yet)");
+        st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                       "not supported yet: no corner to cut (the acute angles that miss the bound are at "
+                       "interface segments the cuts do not cover)");
         goto done;
     }
     /* leg length per vertex */
@@ -306,8 +429,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         for (size_t u = 0; u < w && W[w].iface; u++) {
             uint32_t lw = W[w].iface == 1 ? W[w].pa : W[w].pb;
             if (W[u].iface && W[u].v == W[w].v && (W[u].pa == lw || W[u].pb == lw)) {
-                st = qtm__fail(ctx, QTM_ERR_INPUT, "an interface segment that is a leg of two acute wedges (at "
-                                                   "vertex %u) is not supported yet",
+                st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "not supported yet: an interface segment that is a leg of "
+                                                         "two acute wedges (at vertex %u) in a fan with a wedge of "
+                                                         "90 degrees or more",
                                W[w].v + 1);
                 goto done;
             }
@@ -368,81 +492,77 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         if (st != QTM_OK)
             goto done;
     }
+    /* the cut input's warnings would name its own segments (the legs inside the cuts
+     * bound no domain): keep the caller's, then say what holds for the input */
+    char warn0[QTM_MSG_LEN];
+    if (ctx)
+        memcpy(warn0, ctx->warn, sizeof warn0);
     st = qtm__mesh_pslg_plain(ctx, in2, opt, &m);
-    if (st == QTM_ERR_UNSUPPORTED_ACUTE)
-        st = QTM_ERR_INPUT;
+    if (ctx)
+        memcpy(ctx->warn, warn0, sizeof warn0);
+    if (st == QTM_OK) {
+        size_t nout = 0;
+        for (uint32_t p = 0; p < nseg; p++)
+            nout += !qtm_pslg_segment_bounds_domain(g, p);
+        if (g->n_isolated_outside)
+            qtm__warn(ctx, "%zu isolated vertices outside the domain are not in any triangle", g->n_isolated_outside);
+        if (m->n_dup)
+            qtm__warn(ctx, "merged %zu duplicate point%s", m->n_dup, m->n_dup == 1 ? "" : "s");
+        if (nout)
+            qtm__warn(ctx, "%zu segment%s %s the domain on neither side: in no triangle", nout, nout == 1 ? "" : "s",
+                      nout == 1 ? "has" : "have");
+    }
+    if (st == QTM_ERR_UNSUPPORTED_ACUTE || st == QTM_ERR_INPUT)
+        st = QTM_ERR_UNSUPPORTED; /* the input is valid: its cut could not be meshed */
     if (st != QTM_OK)
         goto done;
-    /* glue the corner triangulations */
-    for (size_t w = 0; w < nw && st == QTM_OK; w++) {
-        uint32_t apex = m->input_map[W[w].v], ea = m->input_map[W[w].pa], eb = m->input_map[W[w].pb];
-        /* the base chain: mesh edges with the base's sentinel marker, from ea to eb */
-        /* copies: m->coords moves when vertices are added below */
-        const double A[2] = {m->coords[2 * (size_t)ea], m->coords[2 * (size_t)ea + 1]};
-        const double B[2] = {m->coords[2 * (size_t)eb], m->coords[2 * (size_t)eb + 1]};
-        double dx = B[0] - A[0], dy = B[1] - A[1];
-        size_t cap = 16, nb = 0;
+    /* the bases' edges (sentinel marker), listed once: the chains are walked in them */
+    size_t nsent = 0;
+    sent = malloc(2 * (m->nedges + 1) * sizeof *sent);
+    if (!sent) {
+        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+        goto done;
+    }
+    for (size_t i = 0; i < m->nedges; i++)
+        if (m->edge_marker[i] == INT32_MIN) {
+            sent[2 * nsent] = m->edges[2 * i];
+            sent[2 * nsent + 1] = m->edges[2 * i + 1];
+            nsent++;
+        }
+    size_t ne_plain = m->ne;
+    /* glue the corner triangulations: one wedge, or a whole fan (group) at once */
+    for (size_t w = 0, wn; w < nw && st == QTM_OK; w = wn) {
+        wn = w + 1;
+        while (W[w].group >= 0 && wn < nw && W[wn].group == W[w].group)
+            wn++;
+        uint32_t apex = m->input_map[W[w].v];
+        const double *A = pts + 2 * (size_t)W[w].pa, *B = pts + 2 * (size_t)W[wn - 1].pb;
+        size_t cap = 16, nb = 0, nbs[64];
         double *base = malloc(2 * cap * sizeof *base);
         uint32_t *bid = malloc(cap * sizeof *bid);
-        if (!base || !bid) {
+        if (!base || !bid || wn - w > 64) {
             free(base);
             free(bid);
-            st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
+            st = qtm__fail(ctx, wn - w > 64 ? QTM_ERR_UNSUPPORTED : QTM_ERR_NOMEM,
+                           wn - w > 64 ? "not supported yet: more than 64 acute wedges in one fan"
+                                       : "out of memory gluing acute corners");
             break;
         }
-        uint32_t cur = ea;
-        double tcur = -1;
-        for (;;) {
-            if (nb == cap) {
-                cap *= 2;
-                double *b2 = realloc(base, 2 * cap * sizeof *b2);
-                uint32_t *i2 = realloc(bid, cap * sizeof *i2);
-                if (b2)
-                    base = b2;
-                if (i2)
-                    bid = i2;
-                if (!b2 || !i2) {
-                    st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
-                    break;
-                }
-            }
-            base[2 * nb] = m->coords[2 * (size_t)cur];
-            base[2 * nb + 1] = m->coords[2 * (size_t)cur + 1];
-            bid[nb++] = cur;
-            if (cur == eb)
-                break;
-            uint32_t next = UINT32_MAX;
-            double tn = INFINITY;
-            double tc = (m->coords[2 * (size_t)cur] - A[0]) * dx + (m->coords[2 * (size_t)cur + 1] - A[1]) * dy;
-            (void)tcur;
-            for (size_t i = 0; i < m->nedges; i++) {
-                if (m->edge_marker[i] != INT32_MIN)
-                    continue;
-                uint32_t x = m->edges[2 * i], y = m->edges[2 * i + 1], o;
-                if (x == cur)
-                    o = y;
-                else if (y == cur)
-                    o = x;
-                else
-                    continue;
-                double t = (m->coords[2 * (size_t)o] - A[0]) * dx + (m->coords[2 * (size_t)o + 1] - A[1]) * dy;
-                if (t > tc && t < tn) {
-                    tn = t;
-                    next = o;
-                }
-            }
-            if (next == UINT32_MAX) {
-                st = qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: the base of the corner cut at vertex %u is "
-                                                      "not a chain of mesh edges",
-                               W[w].v + 1);
-                break;
-            }
-            cur = next;
+        for (size_t u = w; u < wn && st == QTM_OK; u++) {
+            size_t nb0 = nb;
+            st = base_chain(ctx, m, sent, nsent, m->input_map[W[u].pa], m->input_map[W[u].pb], W[u].v, &base, &bid,
+                            &nb, &cap);
+            nbs[u - w] = nb - nb0;
         }
-        if (st == QTM_OK && !W[w].iface)
+        if (st == QTM_OK && W[w].group >= 0) {
+            double worst;
+            st = qtm_acute_fan(ctx, m->coords + 2 * (size_t)apex, wn - w, W[w].cyclic, nbs, base, amax, angmin, &ao,
+                               &worst);
+        } else if (st == QTM_OK && !W[w].iface) {
             st = qtm_acute_corner(ctx, m->coords + 2 * (size_t)apex, nb, base, 0, &ao);
-        else if (st == QTM_OK)
+        } else if (st == QTM_OK) {
             st = iface_corner(ctx, m, apex, W[w].iface, amax, angmin, &base, &bid, &nb, &ao);
+        }
         if (st == QTM_OK) {
             /* the corner's new points, then its triangles (checked) */
             size_t nv0 = m->nv, nnew = ao.npts - 1 - nb;
@@ -454,7 +574,8 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                 double attr = 0, marea = 0;
                 const double *P = m->coords + 2 * (size_t)apex;
                 double cen[2] = {(P[0] + A[0] + B[0]) / 3, (P[1] + A[1] + B[1]) / 3};
-                qtm_pslg_region(g, cen, &attr, &marea);
+                if (W[w].group < 0)
+                    qtm_pslg_region(g, cen, &attr, &marea);
                 if (m->elem_attr) {
                     double *ea2 = realloc(m->elem_attr, (m->ne + ao.ntri) * sizeof *ea2);
                     if (!ea2)
@@ -473,13 +594,19 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                     double asp = qtm_tri_aspect(a, b, c), ang[3];
                     qtm_tri_angles(a, b, c, ang);
                     double mn = fmin(ang[0], fmin(ang[1], ang[2]));
+                    if (W[w].group >= 0) { /* a fan spans wedges of several faces */
+                        double ct[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+                        qtm_pslg_region(g, ct, &attr, &marea);
+                    }
                     if (!(qtm_tri_area2(a, b, c) > 0) || !(asp <= amax * (1 + 1e-9)) || !(mn >= angmin - 1e-9)) {
-                        st = qtm__fail(ctx, QTM_ERR_INPUT,
-                                       "the %s triangulation of the corner at vertex %u (angle %.6g) has a "
-                                       "triangle with aspect ratio %.4g and smallest angle %.4g degrees (bound: "
-                                       "aspect <= %.4g, angles >= %.4g)",
-                                       W[w].iface ? "ladder (interface leg)" : "Fig. 9", W[w].v + 1, beta, asp, mn,
-                                       amax, angmin);
+                        st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                                       "not supported yet: the %s triangulation of the corner at vertex %u (%.17g, "
+                                       "%.17g; wedge of %.6g degrees) has a triangle with aspect ratio %.4g and "
+                                       "smallest angle %.4g degrees (bound: aspect <= %.4g, angles >= %.4g)",
+                                       W[w].group >= 0 ? "fan (interface legs)"
+                                                       : W[w].iface ? "ladder (interface leg)" : "Fig. 9",
+                                       W[w].v + 1, g->pts[2 * (size_t)W[w].v], g->pts[2 * (size_t)W[w].v + 1],
+                                       W[w].ang, asp, mn, amax, angmin);
                         break;
                     }
                     double H = opt && opt->max_size > 0 ? opt->max_size : 0;
@@ -516,6 +643,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             }
         m->nedges = k;
     }
+    free(sent);
+    sent = NULL;
+    size_t nedge_plain = m->nedges;
     /* triangle edges on a leg (apex to leg point, within rounding of the line) */
     for (size_t w = 0; w < nw && st == QTM_OK; w++) {
         uint32_t apex = m->input_map[W[w].v];
@@ -525,7 +655,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             const double *P = m->coords + 2 * (size_t)apex, *Q = m->coords + 2 * (size_t)legs[L];
             const double tol = leg_tol(P, Q);
             /* the vertices on this leg: scan the corner's triangles (the last ones) */
-            for (size_t t = 0; t < m->ne; t++) {
+            for (size_t t = ne_plain; t < m->ne; t++) {
                 for (int e = 0; e < 3; e++) {
                     uint32_t x = m->elems[3 * t + e], y = m->elems[3 * t + (e + 1) % 3];
                     int onl = 1;
@@ -543,9 +673,12 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                         x = y;
                         y = tmp;
                     }
-                    int seen = 0; /* each edge once (few: a scan is enough) */
-                    for (size_t i = 0; i < m->nedges && !seen; i++)
-                        seen = m->edges[2 * i] == x && m->edges[2 * i + 1] == y;
+                    /* each edge once: the plain mesh has edges on an interface leg
+                     * only at a ladder; the corners' own are few */
+                    int seen = 0;
+                    for (size_t i = W[w].iface ? 0 : nedge_plain; i < m->nedges && !seen; i++)
+                        seen = (m->edges[2 * i] == x && m->edges[2 * i + 1] == y) ||
+                               (m->edges[2 * i] == y && m->edges[2 * i + 1] == x);
                     if (seen)
                         continue;
                     uint32_t *ne2 = realloc(m->edges, 2 * (m->nedges + 1) * sizeof *ne2);
@@ -579,6 +712,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
     *out = m;
     m = NULL;
 done:
+    free(sent);
     qtm_acute_out_free(&ao);
     qtm_mesh_free(m);
     qtm_input_free(in2);

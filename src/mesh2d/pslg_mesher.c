@@ -2735,8 +2735,10 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
     if (ctx && st != QTM_ERR_NOMEM && st != QTM_ERR_LIMIT) {
         char m2[QTM_MSG_LEN];
         memcpy(m2, ctx->msg, sizeof m2);
-        qtm__fail(ctx, QTM_ERR_INPUT, "%s; with the acute-corner cut: %s", msg, m2);
+        qtm__fail(ctx, st == QTM_ERR_INTERNAL ? st : QTM_ERR_UNSUPPORTED, "%s; with the acute-corner cut: %s", msg,
+                  m2);
     }
-    /* running out of memory or into a limit stays what it is (exit 3), not bad input */
-    return st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT ? st : QTM_ERR_INPUT;
+    /* running out of memory or into a limit stays what it is (exit 3), a bug is a bug;
+     * otherwise the input is valid and this construction cannot mesh it yet */
+    return st == QTM_ERR_NOMEM || st == QTM_ERR_LIMIT || st == QTM_ERR_INTERNAL ? st : QTM_ERR_UNSUPPORTED;
 }

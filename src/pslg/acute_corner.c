@@ -455,6 +455,159 @@ nomem:
     return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory triangulating an acute corner");
 }
 
+/* ---- a fan of cut wedges sharing legs ------------------------------------------ */
+
+/* One attempt of qtm_acute_fan (see acute_corner.h): chords at the radii
+ * r_0 = Lg, r_{i+1} = r_i - h_i, h_0 = f1 * l0, h_{i+1} = g * h_i, shared by all the
+ * wedges (so a leg between two wedges gets one point per radius); a strip is laid
+ * while the radius left after it is at least stop * h_i; then a fan from the apex.
+ * Returns the worst quality, or -INFINITY out of memory. */
+static double fan_try(qtm_acute_out *out, size_t nw, int cyclic, const size_t *nb, size_t nbase, double Lg,
+                      double l0, double f1, double g, double stop, const qual *Q)
+{
+    size_t nlegs = cyclic ? nw : nw + 1, off = 1, cap = 0;
+    out->npts = 1 + nbase;
+    out->ntri = 0;
+    for (size_t j = 0; j < nw; j++)
+        cap = nb[j] > cap ? nb[j] : cap;
+    uint32_t *cur = malloc(nw * (2 * cap + 2) * sizeof *cur), *top = malloc((2 * cap + 2) * sizeof *top);
+    size_t *mc = malloc(nw * sizeof *mc);
+    uint32_t *leg = malloc(2 * nlegs * sizeof *leg); /* leg end ids at the current and next radius */
+    double *dir = malloc(2 * nlegs * sizeof *dir);
+    double v = -INFINITY;
+    if (!cur || !top || !mc || !leg || !dir)
+        goto done;
+    for (size_t j = 0; j < nw; j++) {
+        mc[j] = nb[j];
+        for (size_t i = 0; i < nb[j]; i++)
+            cur[j * (2 * cap + 2) + i] = (uint32_t)(off + i);
+        leg[j] = (uint32_t)off; /* leg j's point is the first of base j */
+        off += nb[j];
+    }
+    if (!cyclic)
+        leg[nw] = (uint32_t)(off - 1);
+    for (size_t L = 0; L < nlegs; L++) { /* unit directions: apex to leg point */
+        const double *P = out->xy + 2 * leg[L];
+        double d = dist(P, out->xy);
+        dir[2 * L] = (P[0] - out->xy[0]) / d;
+        dir[2 * L + 1] = (P[1] - out->xy[1]) / d;
+    }
+    double r = Lg, h = f1 * l0;
+    for (;;) {
+        int single = 1;
+        for (size_t j = 0; j < nw; j++)
+            single &= mc[j] == 2;
+        if (single || r - h < stop * h)
+            break;
+        double r2 = r - h;
+        for (size_t L = 0; L < nlegs; L++) {
+            uint32_t id;
+            if (add_point(out, out->xy[0] + r2 * dir[2 * L], out->xy[1] + r2 * dir[2 * L + 1], &id))
+                goto done;
+            leg[nlegs + L] = id;
+        }
+        int final_fan = r2 - g * h < stop * g * h;
+        for (size_t j = 0; j < nw; j++) {
+            uint32_t *cj = cur + j * (2 * cap + 2);
+            uint32_t u0 = leg[nlegs + j], u1 = leg[nlegs + (j + 1) % nlegs];
+            strip S;
+            S.B = cj;
+            S.p = mc[j];
+            S.e0[0] = out->xy[2 * u0];
+            S.e0[1] = out->xy[2 * u0 + 1];
+            S.E = dist(out->xy + 2 * u0, out->xy + 2 * u1);
+            S.t[0] = (out->xy[2 * u1] - S.e0[0]) / S.E;
+            S.t[1] = (out->xy[2 * u1 + 1] - S.e0[1]) / S.E;
+            S.final_fan = final_fan;
+            S.Q = Q;
+            size_t nt;
+            double strict;
+            if (lay_strip(out, &S, u0, u1, h, top, &nt, -1, &strict))
+                goto done;
+            if (nt > 2 * cap + 2) /* cannot happen: a chord has at most 2p + 2 points */
+                goto done;
+            memcpy(cj, top, nt * sizeof *top);
+            mc[j] = nt;
+        }
+        memcpy(leg, leg + nlegs, nlegs * sizeof *leg);
+        r = r2;
+        h *= g;
+    }
+    for (size_t j = 0; j < nw; j++) {
+        const uint32_t *cj = cur + j * (2 * cap + 2);
+        for (size_t i = 0; i + 1 < mc[j]; i++)
+            if (add_tri(out, cj[i], cj[i + 1], 0))
+                goto done;
+    }
+    v = tris_quality(out, Q, 0);
+done:
+    free(cur);
+    free(top);
+    free(mc);
+    free(leg);
+    free(dir);
+    return v;
+}
+
+qtm_status qtm_acute_fan(qtm_context *ctx, const double apex[2], size_t nw, int cyclic, const size_t *nb,
+                         const double *base, double amax, double amin, qtm_acute_out *out, double *worst)
+{
+    qtm_acute_out_free(out);
+    *worst = -1;
+    size_t nbase = 0;
+    for (size_t j = 0; j < nw; j++) {
+        if (nb[j] < 2)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "acute fan: a base needs 2 vertices");
+        nbase += nb[j];
+    }
+    uint32_t id;
+    if (nw == 0 || add_point(out, apex[0], apex[1], &id))
+        goto nomem;
+    for (size_t i = 0; i < nbase; i++)
+        if (add_point(out, base[2 * i], base[2 * i + 1], &id))
+            goto nomem;
+    /* Lg: the mean distance of the leg points; l0: the finest mean base spacing */
+    double Lg = 0, l0 = INFINITY;
+    size_t off = 1;
+    for (size_t j = 0; j < nw; j++) {
+        const double *b0 = out->xy + 2 * off, *b1 = out->xy + 2 * (off + nb[j] - 1);
+        Lg += dist(b0, apex) + dist(b1, apex);
+        l0 = fmin(l0, dist(b0, b1) / (double)(nb[j] - 1));
+        off += nb[j];
+    }
+    Lg /= (double)(2 * nw);
+    qual Q = {amin, amax};
+    /* the strip heights searched (Fig. 9 is f1 = 1, g = 2): the first that meets the
+     * bound, else the best */
+    static const double F1[] = {1, 0.75, 1.5, 0.5, 2}, G[] = {2, 1.5, 3}, STOP[] = {1.5, 0.75, 3};
+    double best = -INFINITY;
+    int bi = -1;
+    for (int k = 0; k < 45 && best < 1.0; k++) {
+        double v = fan_try(out, nw, cyclic, nb, nbase, Lg, l0, F1[k / 9], G[(k / 3) % 3], STOP[k % 3], &Q);
+        if (v == -INFINITY)
+            goto nomem;
+        if (v > best) {
+            best = v;
+            bi = k;
+        }
+    }
+    if (fan_try(out, nw, cyclic, nb, nbase, Lg, l0, F1[bi / 9], G[(bi / 3) % 3], STOP[bi % 3], &Q) == -INFINITY)
+        goto nomem;
+    for (size_t t = 0; t < out->ntri; t++) { /* counterclockwise */
+        uint32_t *tv = out->tri + 3 * t;
+        if (qtm_tri_area2(out->xy + 2 * tv[0], out->xy + 2 * tv[1], out->xy + 2 * tv[2]) < 0) {
+            uint32_t x = tv[1];
+            tv[1] = tv[2];
+            tv[2] = x;
+        }
+    }
+    *worst = best;
+    return QTM_OK;
+nomem:
+    qtm_acute_out_free(out);
+    return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory triangulating a fan of acute corners");
+}
+
 /* ---- finding and sizing the cuts ----------------------------------------------- */
 
 qtm_status qtm_pslg_acute_wedges(qtm_context *ctx, const qtm_pslg *g, double max_deg,

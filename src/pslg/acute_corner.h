@@ -61,6 +61,20 @@ qtm_status qtm_acute_ladder(qtm_context *ctx, const double apex[2], size_t na, c
                             const double *C, double amax, double amin, uint32_t **tri, size_t *ntri,
                             double *worst);
 
+/* Several cut wedges at one apex, consecutive counterclockwise, sharing their legs
+ * (interface segments: a leg point is one vertex of both wedges): wedge j's base
+ * b_j has nb[j] points from leg j's point to leg j+1's point (leg nw = leg 0 when
+ * cyclic, i.e. the wedges go all the way round), the apex on its left; base holds
+ * them concatenated. All legs have about the same length. Chords at common radii
+ * (parallel to each base) split every wedge into strips triangulated as in
+ * qtm_acute_corner, then a fan from the apex; the strip heights are searched for the
+ * bound aspect <= amax, angles >= amin (docs/theorem6-8.md section 6c). out: 0 the
+ * apex, 1.. the base points as given (a shared leg point twice), then new points;
+ * triangles counterclockwise; *worst the worst min(amax / aspect, angle / amin)
+ * (>= 1: the bound holds). QTM_ERR_USAGE for a base of < 2 points, QTM_ERR_NOMEM. */
+qtm_status qtm_acute_fan(qtm_context *ctx, const double apex[2], size_t nw, int cyclic, const size_t *nb,
+                         const double *base, double amax, double amin, qtm_acute_out *out, double *worst);
+
 /* ---- finding and sizing the cuts (paper Sec. 5.2, before Theorem 8) -------------- */
 
 /* A wedge between consecutive segments at a vertex that opens into the domain. */
