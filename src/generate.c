@@ -4,6 +4,7 @@
 #include "mesh2d/acute_mesher.h"
 #include "mesh2d/aspect_mesher.h"
 #include "mesh2d/pslg_mesher.h"
+#include "pslg/segment_precision.h"
 #include "pslg/split_segments.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
@@ -345,6 +346,8 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         /* segments through input vertices are split there (Triangle does the same) */
         qtm_split_input sp;
         qtm_status st = qtm_pslg_split_at_vertices(ctx, in, &sp);
+        if (st == QTM_OK) /* new vertices on slanted segments must be recognisable on them */
+            st = qtm_pslg_check_precision(ctx, &sp.view);
         if (st == QTM_OK)
             st = mesh_polygonal(ctx, &sp.view, opt, out);
         qtm_pslg_split_free(&sp);
@@ -378,7 +381,7 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
          * point mesher may still mesh the root box; a warning and the mesh's info say
          * which domain it is. A user's explicit --domain hull, out of memory and a
          * cancel are final. */
-        if (opt->domain != QTM_DOMAIN_AUTO || (st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT && st != QTM_ERR_INTERNAL) ||
+        if (opt->domain != QTM_DOMAIN_AUTO || (st != QTM_ERR_INPUT && st != QTM_ERR_LIMIT && st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED) ||
             (ctx && strcmp(ctx->msg, "cancelled") == 0))
             return st;
         char why[QTM_MSG_LEN];

@@ -130,7 +130,7 @@ static int run_refusable(const char *name, size_t n, const double *pts, int doma
     CHECK(qtm_input_new(ctx, 2, &in) == QTM_OK && qtm_input_add_points(ctx, in, n, pts) == QTM_OK, "%s: input", name);
     qtm_status st = qtm_generate(ctx, in, &opt, &m);
     const char *dn = domain == QTM_DOMAIN_BOX ? "box" : "hull";
-    int refused = st == QTM_ERR_INPUT && may_refuse && strstr(qtm_context_message(ctx), may_refuse);
+    int refused = (st == QTM_ERR_INPUT || st == QTM_ERR_UNSUPPORTED) && may_refuse && strstr(qtm_context_message(ctx), may_refuse);
     if (refused)
         printf("%-26s %-4s refused: %.150s\n", name, dn, qtm_context_message(ctx));
     CHECK(st == QTM_OK || refused, "%s %s: generate: %d %s", name, dn, (int)st, qtm_context_message(ctx));

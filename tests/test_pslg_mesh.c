@@ -117,7 +117,7 @@ static void random_cases(int count)
             ok++;
             run_input(name, ctx, in, QTM_OK, NULL, 0);
         } else {
-            CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
+            CHECK(st == QTM_ERR_UNSUPPORTED && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
                   (int)st, qtm_context_message(ctx));
             printf("%-24s refused: %.120s\n", name, qtm_context_message(ctx));
             qtm_input_free(in);

@@ -37,7 +37,7 @@ static int mesh_and_check(const char *name, qtm_context *ctx, qtm_input *in, int
         CHECK(0, "%s: generate: %s", name, qtm_context_message(ctx));
     } else {
         /* a refusal is allowed only as the documented "not supported yet" */
-        CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
+        CHECK(st == QTM_ERR_UNSUPPORTED && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
               (int)st, qtm_context_message(ctx));
         printf("%-32s refused: %.140s\n", name, qtm_context_message(ctx));
     }

@@ -217,7 +217,7 @@ static void random_cases(int count)
             printf("%-28s H %-6.3g %7zu triangles  longest edge %.3f H  min angle %.2f  max aspect %.3f (beta %.2f)\n",
                    name, H, ts.nt, ts.max_edge / H, ts.min_angle, ts.max_aspect, ts.beta);
         } else {
-            CHECK(st == QTM_ERR_INPUT && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
+            CHECK(st == QTM_ERR_UNSUPPORTED && strstr(qtm_context_message(ctx), "not supported yet"), "%s: %d %s", name,
                   (int)st, qtm_context_message(ctx));
         }
         qtm_mesh_free(m);

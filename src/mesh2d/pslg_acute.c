@@ -738,3 +738,19 @@ qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm
     qtm_pslg_free(g);
     return st;
 }
+
+int qtm__pslg_cut_first(const qtm_input *in)
+{
+    /* below asin(1/5) the bound's aspect 1/sin beta has no slack: the triangle at such
+     * an apex must be exactly isosceles, which the plain construction never makes */
+    const double lim = asin(0.2) * 180 / 3.14159265358979323846;
+    qtm_pslg *g = NULL;
+    int first = 0;
+    if (qtm_pslg_build(NULL, in, 0, &g) == QTM_OK && (g->nfaces > 1 || in->nhole || in->nregion)) {
+        qtm_pslg_free(g);
+        g = NULL;
+        first = qtm_pslg_build(NULL, in, QTM_PSLG_DOMAIN, &g) == QTM_OK && g->min_angle_domain < lim;
+    }
+    qtm_pslg_free(g);
+    return first;
+}

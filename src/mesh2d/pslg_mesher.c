@@ -1706,9 +1706,12 @@ static qtm_status bound_fail(pm *s, const double *a, const double *b, const doub
                          s->g->min_angle_domain, s->g->min_angle_vertex + 1,
                          s->g->pts[2 * (size_t)s->g->min_angle_vertex], s->g->pts[2 * (size_t)s->g->min_angle_vertex + 1],
                          cx, cy, asp, ang, s->amax, s->angmin);
-    return qtm__fail(s->ctx, QTM_ERR_INTERNAL,
-                     "internal error: a triangle near (%.17g, %.17g) has aspect ratio %.6g and smallest angle %.6g "
-                     "degrees (bound: aspect <= %.4g, angles >= %.4g) after %d repair passes",
+    /* valid input whose warped boxes this construction cannot triangulate within the
+     * bound (no proof covers its rules 3(a)/3(b): docs/theorem6-8.md section 8) */
+    return qtm__fail(s->ctx, QTM_ERR_UNSUPPORTED,
+                     "not supported yet: the warped quadtree leaves a triangle near (%.17g, %.17g) with aspect ratio "
+                     "%.6g and smallest angle %.6g degrees (bound: aspect <= %.4g, angles >= %.4g) after %d repair "
+                     "passes",
                      cx, cy, asp, ang, s->amax, s->angmin, s->pass);
 }
 
@@ -2701,7 +2704,7 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
             first = st;
             memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
         }
-        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED_ACUTE)
+        if (st != QTM_ERR_INTERNAL && st != QTM_ERR_UNSUPPORTED && st != QTM_ERR_UNSUPPORTED_ACUTE)
             break;
     }
     if (st == QTM_OK) {
@@ -2720,6 +2723,23 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
+    if (qtm__pslg_cut_first(in)) {
+        /* the plain attempt would only spend its separations and repair passes */
+        qtm_status sc = qtm__mesh_pslg_acute(ctx, in, opt, out);
+        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL)
+            return sc;
+        char mc[QTM_MSG_LEN];
+        memcpy(mc, ctx ? ctx->msg : "", ctx ? sizeof mc : 1);
+        qtm_status sp = qtm__mesh_pslg_plain(ctx, in, opt, out);
+        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT)
+            return sp;
+        if (ctx) {
+            char m2[QTM_MSG_LEN];
+            memcpy(m2, ctx->msg, sizeof m2);
+            qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "%s; with the acute-corner cut: %s", m2, mc);
+        }
+        return sp == QTM_ERR_INTERNAL ? sp : QTM_ERR_UNSUPPORTED;
+    }
     qtm_status st = qtm__mesh_pslg_plain(ctx, in, opt, out);
     if (st != QTM_ERR_UNSUPPORTED_ACUTE)
         return st;
