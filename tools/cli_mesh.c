@@ -61,7 +61,8 @@ static void mesh_help(FILE *f)
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
           "Exit status: 0 ok, 1 bad input, 2 usage error, 3 out of memory or a limit hit,\n"
-          "128+N killed by signal N (SIGINT/SIGTERM: no output file is left behind).\n",
+          "4 valid input not supported yet (README, Limits), 128+N killed by signal N\n"
+          "(SIGINT/SIGTERM: no output file is left behind).\n",
           f);
 }
 

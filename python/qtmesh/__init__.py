@@ -21,7 +21,7 @@ GUARANTEES = {"aspect": 0, "nonobtuse": 1, "acute": 2}
 DOMAINS = {"root": 0, "box": 1, "hull": 2, "auto": 3}
 _DOMAIN_NAMES = {0: "root", 1: "box", 2: "hull", 3: "auto", 4: "polygon"}
 _GUARANTEE_NAMES = {v: k for k, v in GUARANTEES.items()}
-_STATUS_NAMES = {1: "input", 2: "usage", 3: "nomem", 4: "limit", 5: "internal"}
+_STATUS_NAMES = {1: "input", 2: "usage", 3: "nomem", 4: "limit", 5: "internal", 6: "unsupported"}
 
 _lib = _native.load()
 

@@ -22,6 +22,8 @@ typedef struct chk {
     uint32_t *dst;        /* destination of he[k] */
     uint32_t *chain;      /* boundary-chain half-edges (repeated by multiplicity) */
     size_t nchain, chain_cap;
+    uint32_t *seen, stamp; /* segment_chain_dfs: vertices reached for the current segment */
+    uint32_t *stack;       /* its vertex stack (nv) */
 } chk;
 
 static uint32_t he_org(const chk *c, uint32_t h) { return c->m->elems[h]; }
@@ -291,11 +293,61 @@ static int unused_vertex_at(const chk *c, const unsigned char *used, xy_bits **u
     return bsearch(&key, *unused, *nu, sizeof key, cmp_xy_bits) != NULL;
 }
 
+/* When the walk below stops: whether any path of mesh edges leads from u to w through
+ * vertices within tol of the segment's line, with the parameter t strictly increasing
+ * (depth first, each vertex once). Edges shorter than tol (a feature 1e-9 of the
+ * diameter wide, near the apex of a thin wedge) advance t by less than the walk's
+ * step, and near such an apex a vertex of the other leg is within tol too, so the
+ * greedy walk can stop where a chain exists. Out of memory: 0 (counted as missing). */
+static int segment_chain_dfs(chk *c, uint32_t u, uint32_t w, double tol)
+{
+    size_t nv = c->m->nv;
+    if (!c->seen) {
+        c->seen = calloc(nv ? nv : 1, sizeof *c->seen);
+        c->stack = malloc((nv ? nv : 1) * sizeof *c->stack);
+        if (!c->seen || !c->stack)
+            return 0;
+    }
+    if (++c->stamp == 0) { /* wrapped: clear */
+        memset(c->seen, 0, nv * sizeof *c->seen);
+        c->stamp = 1;
+    }
+    const double *pu = P(c, u), *pw = P(c, w);
+    double dx = pw[0] - pu[0], dy = pw[1] - pu[1], l2 = dx * dx + dy * dy, len = sqrt(l2);
+    size_t top = 0;
+    c->stack[top++] = u;
+    c->seen[u] = c->stamp;
+    while (top > 0) {
+        uint32_t x = c->stack[--top];
+        const double *px = P(c, x);
+        double tx = x == u ? 0.0 : ((px[0] - pu[0]) * dx + (px[1] - pu[1]) * dy) / l2;
+        for (size_t k = c->off[x]; k < c->off[x + 1]; k++) {
+            uint32_t h = c->he[k], t3 = 3 * (h / 3);
+            uint32_t cand[2] = {c->dst[k], c->m->elems[t3 + (h % 3 + 2) % 3]};
+            for (int j = 0; j < 2; j++) {
+                uint32_t y = cand[j];
+                if (y == w)
+                    return 1;
+                if (c->seen[y] == c->stamp)
+                    continue;
+                const double *py = P(c, y);
+                double wx = py[0] - pu[0], wy = py[1] - pu[1];
+                double t = (wx * dx + wy * dy) / l2, dist = fabs(dx * wy - dy * wx) / len;
+                if (dist <= tol && t > tx && t < 1.0) {
+                    c->seen[y] = c->stamp;
+                    c->stack[top++] = y;
+                }
+            }
+        }
+    }
+    return 0;
+}
+
 /* Walks mesh edges from vertex u to vertex w along the segment uw: each step goes to
  * the neighbour with the smallest parameter t > t(current) among those within tol of
  * the segment's line (Steiner points that split a segment are rounded, so they are
  * rarely exactly collinear). 1 when the walk arrives at w. */
-static int segment_is_chain(const chk *c, uint32_t u, uint32_t w, double tol)
+static int segment_is_chain(chk *c, uint32_t u, uint32_t w, double tol)
 {
     const double *pu = P(c, u), *pw = P(c, w);
     double dx = pw[0] - pu[0], dy = pw[1] - pu[1], l2 = dx * dx + dy * dy;
@@ -331,7 +383,7 @@ static int segment_is_chain(const chk *c, uint32_t u, uint32_t w, double tol)
             }
         }
         if (best == UINT32_MAX)
-            return 0;
+            return segment_chain_dfs(c, u, w, tol);
         x = best;
         tx = bt;
     }
@@ -766,5 +818,7 @@ done:
     free(c.he);
     free(c.dst);
     free(c.chain);
+    free(c.seen);
+    free(c.stack);
     return st;
 }

@@ -350,7 +350,13 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             }
             if (!(amn < ACUTE_IFACE))
                 continue; /* the plain mesher's bound holds there */
-            if (amx < FAN_MAX) {
+            /* the ladder takes acute wedges with one interface leg; a run where one has
+             * two is cut whole while every wedge's base angles (180 - angle) / 2 stay
+             * above the bound's angle (the fan's triangles lie in the cuts) */
+            int ladder_ok = 1;
+            for (uint32_t k = 0; k < rl; k++)
+                ladder_ok &= !(cand[(s0 + k) % dn].ang < ACUTE_IFACE) || (!cyc && (k == 0 || k + 1 == rl));
+            if (amx < FAN_MAX || (!ladder_ok && amx < 180 - 2 * angmin - 1)) {
                 for (uint32_t k = 0; k < rl; k++) {
                     W[nw] = cand[(s0 + k) % dn];
                     W[nw].group = ngroups;
@@ -369,8 +375,9 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                     st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
                                    "not supported yet: the %.6g-degree wedge at vertex %u (%.17g, %.17g) has "
                                    "interface segments as both legs and a neighbouring wedge of %.6g degrees "
-                                   "(the fan construction takes wedges below %g degrees only)",
-                                   c.ang, v + 1, g->pts[2 * (size_t)v], g->pts[2 * (size_t)v + 1], amx, FAN_MAX);
+                                   "(the fan construction takes wedges below %.6g degrees only)",
+                                   c.ang, v + 1, g->pts[2 * (size_t)v], g->pts[2 * (size_t)v + 1], amx,
+                                   180 - 2 * angmin - 1);
                     break;
                 }
                 c.iface = ia ? 1 : 2;

@@ -465,22 +465,24 @@ nomem:
 static double fan_try(qtm_acute_out *out, size_t nw, int cyclic, const size_t *nb, size_t nbase, double Lg,
                       double l0, double f1, double g, double stop, const qual *Q)
 {
-    size_t nlegs = cyclic ? nw : nw + 1, off = 1, cap = 0;
+    size_t nlegs = cyclic ? nw : nw + 1, off = 1;
     out->npts = 1 + nbase;
     out->ntri = 0;
-    for (size_t j = 0; j < nw; j++)
-        cap = nb[j] > cap ? nb[j] : cap;
-    uint32_t *cur = malloc(nw * (2 * cap + 2) * sizeof *cur), *top = malloc((2 * cap + 2) * sizeof *top);
-    size_t *mc = malloc(nw * sizeof *mc);
+    /* wedge j's current chord: cur[j][0 .. mc[j]-1]; a strip's new chord has at most
+     * one point per candidate, 2 mc + 7 (lay_strip) */
+    uint32_t **cur = calloc(nw, sizeof *cur), *top = NULL;
+    size_t *mc = malloc(nw * sizeof *mc), tcap = 0;
     uint32_t *leg = malloc(2 * nlegs * sizeof *leg); /* leg end ids at the current and next radius */
     double *dir = malloc(2 * nlegs * sizeof *dir);
     double v = -INFINITY;
-    if (!cur || !top || !mc || !leg || !dir)
+    if (!cur || !mc || !leg || !dir)
         goto done;
     for (size_t j = 0; j < nw; j++) {
         mc[j] = nb[j];
+        if (!(cur[j] = malloc(nb[j] * sizeof *cur[j])))
+            goto done;
         for (size_t i = 0; i < nb[j]; i++)
-            cur[j * (2 * cap + 2) + i] = (uint32_t)(off + i);
+            cur[j][i] = (uint32_t)(off + i);
         leg[j] = (uint32_t)off; /* leg j's point is the first of base j */
         off += nb[j];
     }
@@ -508,10 +510,16 @@ static double fan_try(qtm_acute_out *out, size_t nw, int cyclic, const size_t *n
         }
         int final_fan = r2 - g * h < stop * g * h;
         for (size_t j = 0; j < nw; j++) {
-            uint32_t *cj = cur + j * (2 * cap + 2);
+            if (2 * mc[j] + 8 > tcap) {
+                uint32_t *t2 = realloc(top, (2 * mc[j] + 8) * sizeof *t2);
+                if (!t2)
+                    goto done;
+                top = t2;
+                tcap = 2 * mc[j] + 8;
+            }
             uint32_t u0 = leg[nlegs + j], u1 = leg[nlegs + (j + 1) % nlegs];
             strip S;
-            S.B = cj;
+            S.B = cur[j];
             S.p = mc[j];
             S.e0[0] = out->xy[2 * u0];
             S.e0[1] = out->xy[2 * u0 + 1];
@@ -524,23 +532,25 @@ static double fan_try(qtm_acute_out *out, size_t nw, int cyclic, const size_t *n
             double strict;
             if (lay_strip(out, &S, u0, u1, h, top, &nt, -1, &strict))
                 goto done;
-            if (nt > 2 * cap + 2) /* cannot happen: a chord has at most 2p + 2 points */
+            uint32_t *c2 = realloc(cur[j], nt * sizeof *c2);
+            if (!c2)
                 goto done;
-            memcpy(cj, top, nt * sizeof *top);
+            cur[j] = c2;
+            memcpy(cur[j], top, nt * sizeof *top);
             mc[j] = nt;
         }
         memcpy(leg, leg + nlegs, nlegs * sizeof *leg);
         r = r2;
         h *= g;
     }
-    for (size_t j = 0; j < nw; j++) {
-        const uint32_t *cj = cur + j * (2 * cap + 2);
+    for (size_t j = 0; j < nw; j++)
         for (size_t i = 0; i + 1 < mc[j]; i++)
-            if (add_tri(out, cj[i], cj[i + 1], 0))
+            if (add_tri(out, cur[j][i], cur[j][i + 1], 0))
                 goto done;
-    }
     v = tris_quality(out, Q, 0);
 done:
+    for (size_t j = 0; cur && j < nw; j++)
+        free(cur[j]);
     free(cur);
     free(top);
     free(mc);

@@ -29,7 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 MANIFEST = []
 
 
-def write(name, pts, segs, holes=(), regions=(), comment="", limit=2000000, beta=None):
+def write(name, pts, segs, holes=(), regions=(), comment="", limit=2000000, beta=None, expect=""):
     path = os.path.join(HERE, name + ".poly")
     with open(path, "w") as f:
         f.write("# %s\n# written by make_families.py\n" % comment)
@@ -46,7 +46,7 @@ def write(name, pts, segs, holes=(), regions=(), comment="", limit=2000000, beta
             f.write("%d\n" % len(regions))
             for i, (x, y, a) in enumerate(regions):
                 f.write("%d %.17g %.17g %g 0\n" % (i + 1, x, y, a))
-    MANIFEST.append((name, beta, limit))
+    MANIFEST.append((name, beta, limit, expect))
 
 
 def ang(p, a, b):
@@ -107,6 +107,24 @@ def ifaces():
         write("iface2_%g" % B, pts, segs,
               regions=[(0.9, 0.5 * t1, 1), (0.95, 0.5 * (t1 + t2), 2), (0.1, 0.5, 3)],
               comment="a %g-degree wedge whose two legs are interfaces" % B, beta=beta)
+
+
+def side_fans():
+    # segments from a point on the bottom side of a square: wedges (90 - B, B, 90) with
+    # two interface legs around the B wedge, and (B, 180 - B) with one
+    for B in (2, 5, 11.5):
+        S = (0.5, 0.0)
+        u, w = polar(0.5, 90.0 - B, S), polar(0.5, 90.0, S)
+        pts = [(0.0, 0.0), S, (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), u, w]
+        segs = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (1, 5), (1, 6)]
+        write("side_fan_%g" % B, pts, segs, comment="wedges 90-B, B, 90 at a point of a side (B = %g)" % B,
+              beta=ang(S, u, w))
+        u = polar(0.5, B, S)
+        pts = [(0.0, 0.0), S, (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), u]
+        segs = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (1, 5)]
+        # 11.5: the ladder of the interface leg misses the bound (docs section 6a): refused
+        write("side_iface_%g" % B, pts, segs, comment="a dangling segment at %g degrees to a side" % B,
+              beta=ang(S, (1.0, 0.0), u), expect=" refuse 4" if B == 11.5 else "")
 
 
 def notches():
@@ -203,7 +221,18 @@ def spiral(N):
         p, a, b = pts[4 + k], pts[3 + k], pts[5 + k]
         d = ang(p, a, b)
         beta = min(beta, d, 360 - d)
-    write("spiral_%d" % N, pts, segs, comment="an open %d-segment spiral polyline in a box" % N, beta=beta)
+    # still refused (exit 4): a warped box next to a polyline vertex misses the bound
+    write("spiral_%d" % N, pts, segs, comment="an open %d-segment spiral polyline in a box" % N, beta=beta,
+          expect=" refuse 4")
+
+
+def offset_wedge():
+    # fuzz/known/offset_wedge.poly: a 4.76-degree wedge 1.2e-4 long at (1e6, 1e6); a
+    # point rounded onto its slanted leg is up to 1.6e-10 off it, more than 1e-9 of its
+    # diameter: refused as too coarse (exit 1), never meshed wrongly
+    pts = [(1000000.0, 1000000.0), (1000000.00012, 1000000.0), (1000000.00012, 1000000.00001)]
+    write("offset_wedge", pts, [(0, 1), (1, 2), (2, 0)], comment="a 4.76-degree wedge at 1e6 offset",
+          beta=ang(pts[0], pts[1], pts[2]), expect=" refuse 1")
 
 
 def main():
@@ -213,14 +242,16 @@ def main():
     wedges()
     fans()
     ifaces()
+    side_fans()
     notches()
     touching()
     lake()
     spiral(800)
+    offset_wedge()
     with open(os.path.join(HERE, "families.txt"), "w") as f:
         f.write("# file beta max_vertices (make_families.py)\n")
-        for name, beta, limit in MANIFEST:
-            f.write("%s %.17g %d\n" % (name, beta if beta is not None else 90.0, limit))
+        for name, beta, limit, expect in MANIFEST:
+            f.write("%s %.17g %d%s\n" % (name, beta if beta is not None else 90.0, limit, expect))
 
 
 main()
