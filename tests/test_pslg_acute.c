@@ -9,9 +9,9 @@
  * Quality, asserted for every case: Theorem 8's bound, every angle >= min(18.4,
  * beta) and aspect ratio <= max(5, 1/sin beta) (1e-9 slack for rounding).
  *
- * Also whole meshes of a wedge whose leg is an interface (2, 5, 10, 20 degrees; the
- * ladder of src/pslg/acute_ladder.c), checked by tpc_check_pslg_mesh, and the
- * refusal of an interface leg shared by two acute wedges. */
+ * Also whole meshes of a wedge whose leg is an interface (2, 5, 10, 11.5, 20 degrees:
+ * with the 90 - beta wedge on the other side, one fan, qtm_acute_fan) and of an
+ * interface leg shared by two acute wedges, checked by tpc_check_pslg_mesh. */
 #include "core.h"
 #include "geom/predicates.h"
 #include "geom/tri_quality.h"

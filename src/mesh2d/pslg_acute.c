@@ -1,20 +1,24 @@
 /* Theorem 8 (paper Sec. 5.2, Fig. 9): acute input angles. Used when the plain
- * mesher misses the bound on an input with an angle < 90 degrees.
+ * mesher misses the bound on an input with an angle < 90 degrees, or first when the
+ * input has an angle below asin(1/5), where it cannot meet it (qtm__pslg_cut_first).
  *
- * For every vertex v with a domain wedge of angle < ACUTE_CUT degrees, the isosceles
- * triangle I with apex v and legs of length Lg(v) along the wedge's two segments is cut
- * off: the legs get new vertices at distance Lg(v) (one Lg per vertex, so a leg shared
- * by two wedges gets one point), the base becomes a new segment and I a hole. The rest
- * of the domain has angles 90 + beta/2 at the new vertices and is meshed by the plain
- * mesher; then each I is triangulated from its apex and the mesh vertices on its base
- * with qtm_acute_corner and glued along the base. Lg(v) = 0.4 times the smallest of
- * v's nearest foreign distance and its legs' lengths, so I holds nothing else and two
- * cuts on one segment do not meet; with a size field also Lg <= max_size and I's area
- * <= its face's max_area (I's triangles lie in I, whose longest side is a leg). The
- * base spacing comes from the quadtree (not the paper's equal spacing); every triangle
- * of I is checked against Theorem 8's bound and the size field. Only wedges whose two
- * legs are domain boundary are cut (an interface leg would be subdivided differently
- * on its two sides: docs/theorem6-8.md section 6a). */
+ * For every vertex v with a domain wedge of angle < ACUTE_CUT degrees whose legs are
+ * boundary, and every run of wedges joined by interface legs that holds one below
+ * ACUTE_IFACE (docs/theorem6-8.md sections 6a, 6c), the isosceles triangle I with apex
+ * v and legs of length Lg(v) along the wedge's two segments is cut off: the legs get
+ * new vertices at distance Lg(v) (one Lg per vertex, so a leg shared by two wedges gets
+ * one point), the base becomes a new segment and I a hole. The rest of the domain has
+ * angles >= 90 degrees at the new vertices and is meshed by the plain mesher; then
+ * each I is triangulated from its apex and the mesh vertices on its base and glued
+ * along the base: a lone corner by qtm_acute_corner (Fig. 9), a run by qtm_acute_fan
+ * (chords at common radii: one point per radius on a shared leg), a wedge with one
+ * interface leg next to a wide wedge by the ladder (the other side's vertices kept).
+ * Lg(v) = 0.4 times the smallest of v's nearest foreign distance and its legs'
+ * lengths, so I holds nothing else and two cuts on one segment do not meet; with a
+ * size field also Lg <= max_size and I's area <= its face's max_area (I's triangles
+ * lie in I, whose longest side is a leg for apex angles < 90). Every triangle of I is
+ * checked against Theorem 8's bound and the size field; a miss is
+ * QTM_ERR_UNSUPPORTED. */
 #include "pslg_mesher.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/acute_corner.h"
@@ -405,8 +409,8 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         L *= 0.4;
         /* size field: I's triangles have edges <= its legs (apex angle < 90: the leg is
          * I's longest side) and areas <= I's area, Lg^2 sin(angle) / 2 */
-        if (opt && opt->max_size > 0)
-            L = fmin(L, opt->max_size);
+        if (opt && opt->max_size > 0) /* a wider wedge of a fan: its base is I's longest side */
+            L = fmin(L, W[w].ang < 90 ? opt->max_size : opt->max_size / (2 * sin(W[w].ang * pi / 360)));
         double A = g->face_max_area[W[w].face];
         if (A > 0)
             L = fmin(L, sqrt(2 * A / sin(W[w].ang * pi / 180)));

@@ -6,10 +6,9 @@
  *
  * Every triangle is checked as it is made against aspect ratio <= max(5, 1/sin beta)
  * and angles >= min(18.4 degrees, beta) (beta: the smallest input angle opening into
- * the domain). A miss is never output: QTM_ERR_INTERNAL when beta >= 90 degrees (the
- * construction should have reached the bound), QTM_ERR_INPUT "not supported yet" when
- * beta < 90 and neither the plain construction nor the retry with the Fig. 9 corner
- * cut (pslg_acute.c, Theorem 8) reaches it. Size fields: with opt->max_size no edge
+ * the domain). A miss is never output: QTM_ERR_UNSUPPORTED "not supported yet" when
+ * neither the plain construction nor the corner cuts (pslg_acute.c, Theorem 8: Fig. 9,
+ * fans of wedges sharing interface legs, the ladder) reach it. Size fields: with opt->max_size no edge
  * is longer than it, and every triangle of a region with a max_area has no larger
  * area (checked per triangle; docs section 7).
  * How the paper's constructions were realised: docs/theorem6-8.md. */

@@ -10,7 +10,7 @@
  * magnitude). Both checkers (qtmesh check, meshcheck.py) find a segment's chain within
  * 1e-9 of the input's diameter D (QTM_CHECK_SEGMENT_TOL); when the rounding can exceed
  * that, no mesh of the input can be recognised as one (a 1.2e-4 wedge at 1e6:
- * fuzz/known/offset_wedge.poly). QTM_ERR_INPUT naming a slanted segment in that case
+ * tests/data/thm8/offset_wedge.poly). QTM_ERR_INPUT naming a slanted segment in that case
  * (only when one exists), else QTM_OK. */
 qtm_status qtm_pslg_check_precision(qtm_context *ctx, const qtm_input *in);
 
