@@ -2,7 +2,7 @@
  * crossing and are split there; the result meshes, and the public checker finds the
  * mesh valid against the split input (every piece is a chain of mesh edges, every
  * vertex present, the area that of the domain). Inputs: an X in a square, a star of
- * chords through one point, random chords in a box (fixed seeds), chords at a 1e9
+ * chords through one point, random chords in a box (fixed seeds), chords at a 1e5
  * offset. Overlaps stay an error; an input without crossings comes back unchanged. */
 #include "qtmesh.h"
 #include "qtmesh_check.h"
@@ -140,9 +140,10 @@ int main(void)
         split_mesh_check(name, in, 10, 1);
         qtm_input_free(in);
     }
-    /* far from the origin: the rounded crossing is ~1e-7 off the exact lines */
-    in = square_with(ctx, 1e9, 1, 2, x);
-    split_mesh_check("X at 1e9", in, 1, 0);
+    /* away from the origin (at 1e9 the mesher refuses a unit-size .poly: its rounded
+     * Steiner points on slanted segments would be too far off them, README Limits) */
+    in = square_with(ctx, 1e5, 1, 2, x);
+    split_mesh_check("X at 1e5", in, 1, 0);
     qtm_input_free(in);
     /* nothing crosses: a copy, nothing inserted, no warning */
     in = square_with(ctx, 0, 1, 0, NULL);

@@ -6,10 +6,9 @@
  *
  * Every triangle is checked as it is made against aspect ratio <= max(5, 1/sin beta)
  * and angles >= min(18.4 degrees, beta) (beta: the smallest input angle opening into
- * the domain). A miss is never output: QTM_ERR_INTERNAL when beta >= 90 degrees (the
- * construction should have reached the bound), QTM_ERR_INPUT "not supported yet" when
- * beta < 90 and neither the plain construction nor the retry with the Fig. 9 corner
- * cut (pslg_acute.c, Theorem 8) reaches it. Size fields: with opt->max_size no edge
+ * the domain). A miss is never output: QTM_ERR_UNSUPPORTED "not supported yet" when
+ * neither the plain construction nor the corner cuts (pslg_acute.c, Theorem 8: Fig. 9,
+ * fans of wedges sharing interface legs, the ladder) reach it. Size fields: with opt->max_size no edge
  * is longer than it, and every triangle of a region with a max_area has no larger
  * area (checked per triangle; docs section 7).
  * How the paper's constructions were realised: docs/theorem6-8.md. */
@@ -26,5 +25,8 @@ qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_option
 qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
 /* Theorem 8 by cutting the isosceles corner triangles (Fig. 9). */
 qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+/* 1 when the input is a polygonal domain with an angle below asin(1/5) = 11.54
+ * degrees, where the plain construction cannot meet the bound: cut first. */
+int qtm__pslg_cut_first(const qtm_input *in);
 
 #endif
