@@ -7,6 +7,7 @@
 #include "pslg/split_segments.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
+#include "improve/acute_reduce.h"
 #include "geom/predicates.h"
 #include <math.h>
 #include <stdio.h>
@@ -408,7 +409,17 @@ static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm
         st = opt->guarantee == QTM_GUARANTEE_ACUTE ? qtm_mesh_acute(ctx, nu, uniq, opt, &m) /* Theorem 4 */
                                                    : qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
     qtm_coarsen_params cp;
-    if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
+    qtm_acute_reduce_params ap;
+    if (st == QTM_OK && opt->coarsen && opt->guarantee == QTM_GUARANTEE_ACUTE) {
+        qtm_acute_reduce_params_for(opt, &ap); /* its own pass: removal alone cannot */
+        st = qtm_acute_reduce(ctx, m, &ap, NULL);
+        if (st != QTM_OK) {
+            qtm_mesh_free(m);
+            m = NULL;
+        } else {
+            m->reduced = 1;
+        }
+    } else if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
         st = qtm_coarsen(ctx, m, &cp, NULL);
         if (st != QTM_OK) {
             qtm_mesh_free(m);

@@ -54,7 +54,8 @@ static void mesh_help(FILE *f)
           "                         (about 25x more triangles)\n"
           "  --coarsen              the size reduction (the default; accepted for old scripts):\n"
           "                         Steiner vertices removed while every bound still holds\n"
-          "                         (aspect and nonobtuse; acute meshes are always raw)\n"
+          "                         (acute: edges collapsed to new positions, the bounds\n"
+          "                         re-checked on every new triangle)\n"
           "  --svg-view VIEW        what an .svg output shows: mesh (the default: the whole\n"
           "                         mesh) or input (the input points with a 5% margin; the\n"
           "                         triangles around them are cut off at the edge)\n"
@@ -136,9 +137,6 @@ int cli_mesh(int argc, char **argv)
     if (coarsen_flag && raw_flag)
         return cli_fail(&c, EXIT_USAGE, "--raw and --coarsen contradict each other (the reduction "
                         "is the default; --raw turns it off)");
-    if (coarsen_flag && opt.guarantee == QTM_GUARANTEE_ACUTE)
-        return cli_fail(&c, EXIT_USAGE, "--coarsen: the acute guarantee has no size reduction yet "
-                        "(its mesh is the raw Theorem 4 construction); drop --coarsen");
     if (raw_flag)
         opt.coarsen = 0;
     if (a.npos != 1)
