@@ -11,6 +11,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef QTM_ACUTE_REDUCE_TRACE /* development only: one line per round on stderr */
+#include <stdio.h>
+#endif
 
 #define NONE UINT32_MAX
 #define MAXD 20 /* star size limit: a merged star has at most this many triangles */
@@ -31,6 +34,7 @@ typedef struct ar {
     double relax;       /* a merged star this bad may still pass once its link moves */
     int relax_sweeps, relax_budget;
     struct ring *rgp;   /* scratch of relax() */
+    uint8_t *clean;     /* 1: v's collapses failed and nothing within two edges changed */
 } ar;
 
 /* One star, counterclockwise: tri[j] has the centre at corner cor[j]; its opposite
@@ -83,6 +87,26 @@ static int get_star(const ar *a, uint32_t v, star *s)
             return 0;
         }
         t = o;
+    }
+}
+
+/* v moved or its star changed: the collapse decisions of every vertex within two
+ * edges of it are stale (a decision reads that far, up to the links' stars). */
+static void dirty(ar *a, uint32_t v)
+{
+    star s, s2;
+    a->clean[v] = 0;
+    if (get_star(a, v, &s))
+        return;
+    int n = s.bnd ? s.n + 1 : s.n;
+    for (int j = 0; j < n; j++) {
+        uint32_t x = s.link[j];
+        a->clean[x] = 0;
+        if (get_star(a, x, &s2))
+            continue;
+        int n2 = s2.bnd ? s2.n + 1 : s2.n;
+        for (int k = 0; k < n2; k++)
+            a->clean[s2.link[k]] = 0;
     }
 }
 
@@ -163,6 +187,9 @@ static int fan_ok(const ar *a, const fan *f, const double *p)
     return 1;
 }
 
+#ifdef QTM_ACUTE_REDUCE_TRACE
+static size_t n_evals, n_tris;
+#endif
 /* Pattern search for the position p minimising the worst aspect ratio of the fan.
  * Each triangle's sublevel sets in p are convex (a half-plane and two disks,
  * docs/acute-tiles.md), so the worst one is quasi-convex and a descent does not get
@@ -186,6 +213,10 @@ static double optimise(const fan *f, double p[2], int axis, double h, double hmi
                 q[axis] += d ? -h : h;
             }
             double x = fan_worst(f, q);
+#ifdef QTM_ACUTE_REDUCE_TRACE
+            n_evals++;
+            n_tris += (size_t)f->n;
+#endif
             budget--;
             if (x < bf) {
                 bf = x;
@@ -393,8 +424,10 @@ static ring *relax(ar *a, uint32_t u, uint32_t w, const uint32_t tw[2], fan *f, 
  * (the more constrained end point stays, the other is removed). Returns 1 when done;
  * 0 (nothing changed) when the merged star is not a disk, would pinch or leave the
  * boundary, or has a triangle that fails tri_ok wherever the vertex goes. */
-static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget)
+static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget, double *w0)
 {
+    if (w0)
+        *w0 = INFINITY;
     uint32_t u = y, w = x; /* default: the visited vertex x goes */
     if (rank_of(freedom(a, x)) > rank_of(freedom(a, y))) {
         u = x;
@@ -456,6 +489,10 @@ static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget)
         }
         worst = optimise(&f, p, fu, 0.25 * len, 1e-3 * len, budget);
     }
+    if (w0) { /* a dry run: how bad the merged star is before its link moves */
+        *w0 = worst;
+        return 0;
+    }
     a->st->attempts++;
     ring *rg = NULL;
     if (!(worst <= a->bound) || !fan_ok(a, &f, p)) {
@@ -490,6 +527,10 @@ static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget)
         if (sw.tri[j] != tw[0] && sw.tri[j] != tw[1])
             a->vt[u] = sw.tri[j];
     a->st->collapses++;
+    dirty(a, u);
+    if (rg)
+        for (int k = 0; k < rg->n; k++)
+            dirty(a, rg->id[k]);
     return 1;
 }
 
@@ -520,6 +561,7 @@ static int try_move(ar *a, uint32_t v, int budget)
     pv[0] = p[0];
     pv[1] = p[1];
     a->st->moves++;
+    dirty(a, v);
     return 1;
 }
 
@@ -551,40 +593,45 @@ static int try_flip(ar *a, uint32_t t, unsigned k)
     a->vt[va] = t;
     a->vt[vb] = o;
     a->st->flips++;
+    dirty(a, va);
+    dirty(a, vb);
     return 1;
 }
 
 /* One pass of collapses: each live, movable vertex tries its edges shortest first. */
+/* One pass of collapses: each live, movable vertex ranks its edges by how bad the
+ * merged star is before its link moves (a cheap dry run) and tries the best few
+ * that are not hopeless (measured: above 2.35, almost none succeeds). */
 static size_t collapse_sweep(ar *a, int tries, int budget)
 {
     size_t done = 0;
     for (size_t v = 0; v < a->nv; v++) {
-        if (a->vt[v] == NONE || freedom(a, (uint32_t)v) == 2)
+        if (a->vt[v] == NONE || freedom(a, (uint32_t)v) == 2 || a->clean[v])
             continue;
         star s;
         if (get_star(a, (uint32_t)v, &s))
             continue;
         int nl = s.bnd ? s.n + 1 : s.n;
         uint32_t cand[MAXD + 1];
-        double d2[MAXD + 1];
-        const double *pv = &a->X[2 * v];
+        double key[MAXD + 1];
         for (int j = 0; j < nl; j++) {
-            const double *q = &a->X[2 * (size_t)s.link[j]];
-            double x = (q[0] - pv[0]) * (q[0] - pv[0]) + (q[1] - pv[1]) * (q[1] - pv[1]);
+            double x;
+            try_collapse(a, (uint32_t)v, s.link[j], budget, &x);
             int i = j;
-            while (i > 0 && d2[i - 1] > x) {
-                d2[i] = d2[i - 1];
+            while (i > 0 && key[i - 1] > x) {
+                key[i] = key[i - 1];
                 cand[i] = cand[i - 1];
                 i--;
             }
-            d2[i] = x;
+            key[i] = x;
             cand[i] = s.link[j];
         }
-        for (int j = 0; j < nl && j < tries; j++)
-            if (try_collapse(a, (uint32_t)v, cand[j], budget)) {
-                done++;
-                break;
-            }
+        int ok = 0;
+        for (int j = 0; j < nl && j < tries && !ok && key[j] <= a->relax; j++)
+            ok = try_collapse(a, (uint32_t)v, cand[j], budget, NULL);
+        done += (size_t)ok;
+        if (!ok)
+            a->clean[v] = 1;
     }
     return done;
 }
@@ -743,11 +790,12 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.nv = m->nv;
     a.n_input = m->n_input;
     a.st = stats;
-    a.relax = 3.0;
+    a.relax = 2.35;
     a.relax_sweeps = 3;
     a.relax_budget = 24;
     ring scratch;
     a.rgp = &scratch;
+    int tries = 2, smooth = 1, cbudget = 16, sbudget = 32, rounds = p->max_rounds;
     a.lo[0] = a.hi[0] = a.X[0];
     a.lo[1] = a.hi[1] = a.X[1];
     for (size_t v = 1; v < a.nv; v++)
@@ -758,7 +806,9 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.nb = malloc(3 * a.nt * sizeof *a.nb);
     a.vt = malloc(a.nv * sizeof *a.vt);
     a.kind = malloc(a.nv);
-    if (!a.nb || !a.vt || !a.kind) {
+    a.clean = calloc(a.nv, 1);
+    if (!a.nb || !a.vt || !a.kind || !a.clean) {
+        free(a.clean);
         free(a.nb);
         free(a.vt);
         free(a.kind);
@@ -774,20 +824,27 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
         free(a.nb);
         free(a.vt);
         free(a.kind);
+        free(a.clean);
         return st;
     }
     size_t live = a.nv;
-    for (int r = 0; r < p->max_rounds; r++) {
-        if (qtm__progress(ctx, "reduce", (double)r / p->max_rounds)) {
+    for (int r = 0; r < rounds; r++) {
+        if (qtm__progress(ctx, "reduce", (double)r / rounds)) {
             st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
             break;
         }
-        size_t c = collapse_sweep(&a, 3, 48);
+        size_t c = collapse_sweep(&a, tries, cbudget);
         flip_sweep(&a);
-        smooth_sweep(&a, 32);
-        flip_sweep(&a);
+        size_t sm = smooth ? smooth_sweep(&a, sbudget) : 0;
+        size_t fl = flip_sweep(&a);
+        (void)sm;
+        (void)fl;
         stats->rounds = r + 1;
         live -= c;
+#ifdef QTM_ACUTE_REDUCE_TRACE
+        fprintf(stderr, "round %d: %zu collapses (%zu attempts so far), %zu vertices left, flips %zu moves %zu smooth %zu evals %zu tris %zu\n", r, c,
+                stats->attempts, live, stats->flips, stats->moves, sm, n_evals, n_tris);
+#endif
         if (c < live / 500)
             break;
     }
@@ -804,5 +861,6 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     free(a.nb);
     free(a.vt);
     free(a.kind);
+    free(a.clean);
     return st;
 }
