@@ -1,5 +1,6 @@
-/* Edge collapse to an optimised position, improving flips and smoothing for acute
- * meshes (acute_reduce.h, docs/theorem4.md Sec. 6).
+/* Edge collapse to an optimised position, with the link relaxed, and smoothing, for
+ * acute meshes (acute_reduce.h, docs/theorem4.md Sec. 6). (Improving flips were tried:
+ * in these meshes none ever lowered the worse aspect ratio of a pair.)
  *
  * Data: the element array itself (counterclockwise corners), nb[3t+e] = triangle across
  * edge e (corner e -> corner e+1) or NONE on the boundary, vt[v] = one live triangle at
@@ -35,6 +36,8 @@ typedef struct ar {
     int relax_sweeps, relax_budget;
     struct ring *rgp;   /* scratch of relax() */
     uint8_t *clean;     /* 1: v's collapses failed and nothing within two edges changed */
+    int cancelled;      /* the progress callback asked to stop */
+    double frac;        /* progress reported to it */
 } ar;
 
 /* One star, counterclockwise: tri[j] has the centre at corner cor[j]; its opposite
@@ -565,39 +568,6 @@ static int try_move(ar *a, uint32_t v, int budget)
     return 1;
 }
 
-/* Flips the edge k of t when both new triangles pass tri_ok and the larger aspect
- * ratio of the pair strictly drops. */
-static int try_flip(ar *a, uint32_t t, unsigned k)
-{
-    uint32_t *T = a->T, *nb = a->nb;
-    uint32_t o = nb[3 * t + k];
-    if (o == NONE || o < t)
-        return 0;
-    uint32_t va = T[3 * t + k], vb = T[3 * t + (k + 1) % 3], vc = T[3 * t + (k + 2) % 3];
-    unsigned j = corner_of(T, o, vb);
-    uint32_t vd = T[3 * o + (j + 2) % 3];
-    const double *A = &a->X[2 * (size_t)va], *B = &a->X[2 * (size_t)vb], *C = &a->X[2 * (size_t)vc],
-                 *Dp = &a->X[2 * (size_t)vd];
-    double old = fmax(asp(A, B, C), asp(B, A, Dp));
-    double nw = fmax(asp(A, Dp, C), asp(B, C, Dp));
-    if (!(nw < old - 1e-9) || !tri_ok(a, A, Dp, C) || !tri_ok(a, B, C, Dp))
-        return 0;
-    uint32_t nbc = nb[3 * t + (k + 1) % 3], nca = nb[3 * t + (k + 2) % 3];
-    uint32_t nad = nb[3 * o + (j + 1) % 3], ndb = nb[3 * o + (j + 2) % 3];
-    T[3 * t] = va, T[3 * t + 1] = vd, T[3 * t + 2] = vc;
-    nb[3 * t] = nad, nb[3 * t + 1] = o, nb[3 * t + 2] = nca;
-    T[3 * o] = vb, T[3 * o + 1] = vc, T[3 * o + 2] = vd;
-    nb[3 * o] = nbc, nb[3 * o + 1] = t, nb[3 * o + 2] = ndb;
-    repoint(a, nad, o, t);
-    repoint(a, nbc, t, o);
-    a->vt[va] = t;
-    a->vt[vb] = o;
-    a->st->flips++;
-    dirty(a, va);
-    dirty(a, vb);
-    return 1;
-}
-
 /* One pass of collapses: each live, movable vertex tries its edges shortest first. */
 /* One pass of collapses: each live, movable vertex ranks its edges by how bad the
  * merged star is before its link moves (a cheap dry run) and tries the best few
@@ -605,7 +575,12 @@ static int try_flip(ar *a, uint32_t t, unsigned k)
 static size_t collapse_sweep(ar *a, int tries, int budget)
 {
     size_t done = 0;
-    for (size_t v = 0; v < a->nv; v++) {
+    for (size_t v = 0; v < a->nv && !a->cancelled; v++) {
+        /* a cancellation point every 4096 vertices (a pass takes seconds) */
+        if (qtm__tick(a->ctx, "reduce", a->frac)) {
+            a->cancelled = 1;
+            break;
+        }
         if (a->vt[v] == NONE || freedom(a, (uint32_t)v) == 2 || a->clean[v])
             continue;
         star s;
@@ -636,27 +611,17 @@ static size_t collapse_sweep(ar *a, int tries, int budget)
     return done;
 }
 
-static size_t flip_sweep(ar *a)
-{
-    size_t done = 0;
-    for (size_t t = 0; t < a->nt; t++) {
-        if (a->T[3 * t] == NONE)
-            continue;
-        for (unsigned k = 0; k < 3; k++)
-            if (try_flip(a, (uint32_t)t, k)) {
-                done++;
-                break;
-            }
-    }
-    return done;
-}
-
 static size_t smooth_sweep(ar *a, int budget)
 {
     size_t done = 0;
-    for (size_t v = 0; v < a->nv; v++)
+    for (size_t v = 0; v < a->nv && !a->cancelled; v++) {
+        if (qtm__tick(a->ctx, "reduce", a->frac)) {
+            a->cancelled = 1;
+            break;
+        }
         if (a->vt[v] != NONE)
             done += (size_t)try_move(a, (uint32_t)v, budget);
+    }
     return done;
 }
 
@@ -795,7 +760,7 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.relax_budget = 24;
     ring scratch;
     a.rgp = &scratch;
-    int tries = 2, smooth = 1, cbudget = 16, sbudget = 32, rounds = p->max_rounds;
+    int tries = 2, cbudget = 16, sbudget = 32, rounds = p->max_rounds;
     a.lo[0] = a.hi[0] = a.X[0];
     a.lo[1] = a.hi[1] = a.X[1];
     for (size_t v = 1; v < a.nv; v++)
@@ -829,25 +794,29 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     }
     size_t live = a.nv;
     for (int r = 0; r < rounds; r++) {
-        if (qtm__progress(ctx, "reduce", (double)r / rounds)) {
+        a.frac = (double)r / rounds;
+        if (qtm__progress(ctx, "reduce", a.frac))
+            a.cancelled = 1;
+        if (a.cancelled) {
             st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
             break;
         }
         size_t c = collapse_sweep(&a, tries, cbudget);
-        flip_sweep(&a);
-        size_t sm = smooth ? smooth_sweep(&a, sbudget) : 0;
-        size_t fl = flip_sweep(&a);
-        (void)sm;
-        (void)fl;
+        size_t sm = smooth_sweep(&a, sbudget);
         stats->rounds = r + 1;
         live -= c;
 #ifdef QTM_ACUTE_REDUCE_TRACE
-        fprintf(stderr, "round %d: %zu collapses (%zu attempts so far), %zu vertices left, flips %zu moves %zu smooth %zu evals %zu tris %zu\n", r, c,
-                stats->attempts, live, stats->flips, stats->moves, sm, n_evals, n_tris);
+        fprintf(stderr, "round %d: %zu collapses (%zu attempts so far), %zu vertices left, moves %zu smooth %zu evals %zu tris %zu\n", r, c,
+                stats->attempts, live, stats->moves, sm, n_evals, n_tris);
+#else
+        (void)sm;
 #endif
+        /* the last rounds remove little: stop below 0.2% of the vertices */
         if (c < live / 500)
             break;
     }
+    if (a.cancelled && st == QTM_OK)
+        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
     /* every triangle once more, with the acceptance test (the unchanged ones passed
      * the mesher's own check, the changed ones this pass's) */
     for (size_t t = 0; t < a.nt && st == QTM_OK; t++) {

@@ -5,8 +5,8 @@
  * Vertex removal alone removes nothing from these meshes (docs/coarsening.md, "Not
  * coarsened"), so this pass collapses edges to a *new* position: the two end points
  * become one vertex placed where the worst triangle of the merged star is best (a
- * search over a convex feasible set), and it also flips edges and moves vertices when
- * that lowers the worst aspect ratio, which opens more collapses. Input points (the
+ * search over a convex feasible set) while the vertices around it move too, and it
+ * moves vertices when that lowers the worst aspect ratio of their star. Input points (the
  * first n_input vertices) are never moved or removed; the root box's corners stay,
  * vertices on its sides move only along them. A change is made only when every new
  * triangle is counterclockwise by the exact orientation test and has a floating-point
@@ -20,12 +20,12 @@
 typedef struct qtm_acute_reduce_params {
     double max_aspect;  /* every new triangle: aspect ratio <= this (< 5/3) */
     double max_edge;    /* every new edge at most this long (0: no limit) */
-    int max_rounds;     /* rounds of (collapse, flip, smoothing) sweeps, >= 1 */
+    int max_rounds;     /* rounds of (collapse, smoothing) sweeps, >= 1 */
 } qtm_acute_reduce_params;
 
 typedef struct qtm_acute_reduce_stats {
     size_t nv_before, ne_before, nv_after, ne_after;
-    size_t collapses, attempts, flips, moves;
+    size_t collapses, attempts, moves;
     int rounds;
 } qtm_acute_reduce_stats;
 
