@@ -167,8 +167,8 @@ typedef struct qtm_options {
                                  guarantee (angle and aspect bounds, input points and
                                  segments, markers, regions, the domain, max_size);
                                  0: the paper's construction untouched ("raw"). The
-                                 acute guarantee has no reduction yet: its meshes are
-                                 raw either way (qtm_mesh_info.reduced says so) */
+                                 acute guarantee has its own pass (edge collapse to
+                                 optimised positions, src/improve/acute_reduce.c) */
     int domain;               /* a qtm_domain, default QTM_DOMAIN_AUTO; box and hull
                                  need a point set (no segments) and the aspect
                                  guarantee, else QTM_ERR_USAGE */

@@ -48,7 +48,16 @@ grep -q "convex hull, reduced, bounds: aspect <= 5, angles >= 18.43" "$T/err" ||
 "$Q" mesh "$IN" -o "$T/no.ele" --guarantee nonobtuse 2>"$T/err" >/dev/null || say "nonobtuse default"
 grep -q "root box, reduced, bounds: aspect <= 2" "$T/err" || { say "nonobtuse summary"; cat "$T/err"; }
 "$Q" mesh "$IN" -o "$T/ac.ele" --guarantee acute 2>"$T/err" >/dev/null || say "acute default"
-grep -q "root box, raw (not reduced), bounds: aspect <= 1.667, angles >= 36.87 and <= 80" "$T/err" || { say "acute summary"; cat "$T/err"; }
+grep -q "root box, reduced, bounds: aspect <= 1.667, angles >= 36.87 and <= 80" "$T/err" || { say "acute summary"; cat "$T/err"; }
+"$Q" mesh "$IN" -o "$T/acr.ele" --guarantee acute --raw 2>"$T/err" >/dev/null || say "acute raw"
+grep -q "root box, raw (not reduced), bounds: aspect <= 1.667, angles >= 36.87 and <= 80" "$T/err" || { say "acute raw summary"; cat "$T/err"; }
+"$Q" mesh "$IN" -o "$T/acj.ele" --guarantee acute --json 2>/dev/null | grep -q '"domain": "root", "reduced": true' || say "acute --json: domain root, reduced"
+# --coarsen is the default for acute too: the same mesh
+"$Q" mesh "$IN" -o "$T/acc.ele" --guarantee acute --coarsen --quiet || say "acute --coarsen refused"
+cmp -s "$T/acc.ele" "$T/ac.ele" && cmp -s "$T/acc.node" "$T/ac.node" || say "acute --coarsen differs from the default"
+for k in ac acr; do "$Q" check "$T/$k.ele" --input "$IN" --require acute | grep -q "result: valid" || say "acute $k: check"; done
+na=$(head -1 "$T/ac.ele" | awk '{print $1}'); nr=$(head -1 "$T/acr.ele" | awk '{print $1}')
+[ "$na" -lt "$nr" ] || say "acute: reduced $na triangles, raw $nr"
 [ ! -e "$T/root.edge" ] || say "--domain root wrote an .edge file"
 A=$(area "$T/box");  [ "$A" = 64 ] || say "box area $A, expected 64"
 A=$(area "$T/hull"); [ "$A" = 32 ] || say "hull area $A, expected 32"
@@ -104,7 +113,7 @@ printf '4 2 0 0\n1 0 0\n2 1 0.2\n3 2 0\n4 3 0.5\n3 0\n1 1 2\n2 2 3\n3 3 4\n0\n' 
 "$Q" mesh "$T/open.poly" -o "$T/open.ele" 2>"$T/err" >/dev/null || say "open polyline"
 grep -q "root box, reduced, bounds: aspect <= 5, angles >= 18.43" "$T/err" || { say "open polyline summary"; cat "$T/err"; }
 expect_fail 2 "contradict" "$IN" --raw --coarsen
-expect_fail 2 "the acute guarantee has no size reduction yet" "$IN" --guarantee acute --coarsen
+expect_fail 2 "contradict" "$IN" --guarantee acute --raw --coarsen
 { echo "3 2 0 0"; echo "1 0 0"; echo "2 1 1"; echo "3 2 2"; } >"$T/line.node"
 expect_fail 1 "collinear" "$T/line.node" --domain hull
 # collinear points have no hull: the default meshes them in the root box, and says so

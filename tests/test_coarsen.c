@@ -481,8 +481,8 @@ int main(int argc, char **argv)
     free(p);
     tma_max_angle = 180.0;
 
-    /* acute mode (Theorem 4): the pass cannot keep its angle window yet and is skipped;
-     * the mesh must come out exactly as without the option */
+    /* acute mode (Theorem 4): coarsen = 1 runs its own pass (src/improve/acute_reduce.c,
+     * tests/test_acute_reduce.c); the reduced mesh keeps the angle window and is smaller */
     tma_max_angle = 80.0;
     tma_min_angle = 36.87;
     p = tps_make_uniform(30, 29);
@@ -496,7 +496,7 @@ int main(int argc, char **argv)
         o2.coarsen = 1;
         tma_result r1 = tma_mesh_and_check("acute uniform 30", 30, p, &o1, 5.0 / 3.0);
         tma_result r2 = tma_mesh_and_check("acute uniform 30 coarsen=1", 30, p, &o2, 5.0 / 3.0);
-        TMA_CHECK(r1.nt == r2.nt && r1.nv == r2.nv, "acute: coarsen changed the mesh");
+        TMA_CHECK(r2.ok && r2.nt < r1.nt, "acute: coarsen=1 gave %zu triangles, raw %zu", r2.nt, r1.nt);
     }
     free(p);
     tma_max_angle = 180.0;
