@@ -171,13 +171,15 @@ typedef struct fan {
     const double *e[2 * (2 * MAXD)];
 } fan;
 
+/* The worst aspect ratio of the fan's triangles with apex p (INFINITY when one is not
+ * counterclockwise): the search's inner loop. (Comparing the ratios by cross
+ * multiplication instead of dividing was slower: it chains the iterations.) */
 static double fan_worst(const fan *f, const double *p)
 {
     double w = 0.0;
     for (int k = 0; k < f->n; k++) {
         double x = asp(p, f->e[2 * k], f->e[2 * k + 1]);
-        if (x > w)
-            w = x;
+        w = x > w ? x : w;
     }
     return w;
 }
@@ -191,7 +193,7 @@ static int fan_ok(const ar *a, const fan *f, const double *p)
 }
 
 #ifdef QTM_ACUTE_REDUCE_TRACE
-static size_t n_evals, n_tris;
+static size_t n_evals, n_tris, n_dry, n_smooth;
 #endif
 /* Pattern search for the position p minimising the worst aspect ratio of the fan.
  * Each triangle's sublevel sets in p are convex (a half-plane and two disks,
@@ -404,11 +406,11 @@ static ring *relax(ar *a, uint32_t u, uint32_t w, const uint32_t tw[2], fan *f, 
     for (int it = 0; it < a->relax_sweeps; it++) {
         double worst = 0.0;
         if (fu != 2)
-            worst = optimise(f, p, fu, 0.1 * len, 1e-3 * len, a->relax_budget);
+            worst = optimise(f, p, fu, 0.05 * len, 1e-3 * len, a->relax_budget);
         else
             worst = fan_worst(f, p);
         for (int k = 0; k < rg->n; k++) {
-            double x = optimise(&rg->f[k], rg->pos[k], rg->axis[k], 0.1 * len, 1e-3 * len, a->relax_budget);
+            double x = optimise(&rg->f[k], rg->pos[k], rg->axis[k], 0.05 * len, 1e-3 * len, a->relax_budget);
             if (x > worst)
                 worst = x;
         }
@@ -591,7 +593,13 @@ static size_t collapse_sweep(ar *a, int tries, int budget)
         double key[MAXD + 1];
         for (int j = 0; j < nl; j++) {
             double x;
+#ifdef QTM_ACUTE_REDUCE_TRACE
+            size_t e0 = n_evals;
+#endif
             try_collapse(a, (uint32_t)v, s.link[j], budget, &x);
+#ifdef QTM_ACUTE_REDUCE_TRACE
+            n_dry += n_evals - e0;
+#endif
             int i = j;
             while (i > 0 && key[i - 1] > x) {
                 key[i] = key[i - 1];
@@ -619,8 +627,14 @@ static size_t smooth_sweep(ar *a, int budget)
             a->cancelled = 1;
             break;
         }
+#ifdef QTM_ACUTE_REDUCE_TRACE
+        size_t e0 = n_evals;
+#endif
         if (a->vt[v] != NONE)
             done += (size_t)try_move(a, (uint32_t)v, budget);
+#ifdef QTM_ACUTE_REDUCE_TRACE
+        n_smooth += n_evals - e0;
+#endif
     }
     return done;
 }
@@ -756,8 +770,8 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.n_input = m->n_input;
     a.st = stats;
     a.relax = 2.35;
-    a.relax_sweeps = 3;
-    a.relax_budget = 24;
+    a.relax_sweeps = 5;
+    a.relax_budget = 12;
     ring scratch;
     a.rgp = &scratch;
     int tries = 2, cbudget = 16, sbudget = 32, rounds = p->max_rounds;
@@ -795,10 +809,8 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     size_t live = a.nv;
     for (int r = 0; r < rounds; r++) {
         a.frac = (double)r / rounds;
-        if (qtm__progress(ctx, "reduce", a.frac))
+        if (a.cancelled || qtm__progress(ctx, "reduce", a.frac)) {
             a.cancelled = 1;
-        if (a.cancelled) {
-            st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
             break;
         }
         size_t c = collapse_sweep(&a, tries, cbudget);
@@ -806,8 +818,8 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
         stats->rounds = r + 1;
         live -= c;
 #ifdef QTM_ACUTE_REDUCE_TRACE
-        fprintf(stderr, "round %d: %zu collapses (%zu attempts so far), %zu vertices left, moves %zu smooth %zu evals %zu tris %zu\n", r, c,
-                stats->attempts, live, stats->moves, sm, n_evals, n_tris);
+        fprintf(stderr, "round %d: %zu collapses (%zu attempts so far), %zu vertices left, moves %zu smooth %zu evals %zu (dry %zu smooth %zu) tris %zu\n", r, c,
+                stats->attempts, live, stats->moves, sm, n_evals, n_dry, n_smooth, n_tris);
 #else
         (void)sm;
 #endif
