@@ -114,7 +114,8 @@ int main(void)
     fail += run_case("aspect hull reduced", points, 10000, QTM_GUARANTEE_ASPECT, QTM_DOMAIN_AUTO, 1, 100);
     fail += run_case("aspect root raw", points, 20000, QTM_GUARANTEE_ASPECT, QTM_DOMAIN_ROOT, 0, 40);
     fail += run_case("nonobtuse", points, 5000, QTM_GUARANTEE_NONOBTUSE, QTM_DOMAIN_AUTO, 1, 100);
-    fail += run_case("acute", points, 2000, QTM_GUARANTEE_ACUTE, QTM_DOMAIN_AUTO, 1, 10);
+    /* 500 points: the acute default now includes its reduction (~25 us per raw triangle) */
+    fail += run_case("acute", points, 500, QTM_GUARANTEE_ACUTE, QTM_DOMAIN_AUTO, 1, 10);
     fail += run_case("fan of 60 segments", fan, 60, QTM_GUARANTEE_ASPECT, QTM_DOMAIN_AUTO, 1, 200);
     if (fail == 0)
         printf("test_cancel: ok\n");
