@@ -84,6 +84,15 @@ static double separation2(const mesher *s)
 }
 
 #define COARSE_SEPARATION2 9.0 /* Theorem 2, coarse construction: nn_max > 3h */
+/* Theorem 2: the levels tried first, where two constructions may meet (then the
+ * points move down, refine_nonobtuse): two coarse ones of points closer than 1.25h,
+ * or shifted ones closer than 4h, always do. */
+#ifndef COARSE_START2
+#define COARSE_START2 1.5625
+#endif
+#ifndef SHIFT_START2
+#define SHIFT_START2 16.0
+#endif
 
 static int required_level(const mesher *s, double nn2, double sep2)
 {
@@ -98,14 +107,62 @@ static int required_level(const mesher *s, double nn2, double sep2)
     return L;
 }
 
+/* Theorem 2: the refinement fixpoint, then every point whose construction shares a
+ * cell with another one of the same level (constructions of different levels cannot:
+ * the finer one splits the coarser one's cells, which raises it) and is not yet at a
+ * level where its kind is provably separated moves one level down, and the fixpoint
+ * is run again. Levels only grow and stop at the separated levels, where no two
+ * constructions meet (docs/theorem2.md), so this ends. Returns as
+ * qtm_refine_points_shaped; -3 when two separated constructions meet (a bug). */
+static int refine_nonobtuse(mesher *s, size_t *bad)
+{
+    uint8_t *hit = malloc(s->n ? s->n : 1);
+    if (!hit)
+        return -1;
+    int rc;
+    for (;;) {
+        rc = qtm_refine_points_shaped(&s->tree, s->n, s->pos, s->root.finest, s->level, qtm__pm_block_shape, s, 1,
+                                      s->uniform_level, bad);
+        if (rc)
+            break;
+        long nhit = qtm__pm_find_overlaps(s, hit);
+        if (nhit <= 0) {
+            rc = (int)nhit;
+            break;
+        }
+        size_t moved = 0;
+        for (size_t i = 0; i < s->n; i++) {
+            if (!hit[i])
+                continue;
+            int64_t y[2], c[2];
+            int L = s->level[i], coarse = qtm__pm_place(s, i, L, y, c);
+            if (L >= s->safe[2 * i + (coarse ? 0 : 1)])
+                continue;
+            do
+                L++;
+            while (L < s->safe[2 * i + 1] && qtm__pm_place(s, i, L, y, c) < 0);
+            s->level[i] = L;
+            moved++;
+        }
+        if (!moved) {
+            rc = -3;
+            break;
+        }
+    }
+    free(hit);
+    return rc;
+}
+
 static qtm_status refine(mesher *s)
 {
     const size_t n = s->n;
     double *nn2 = malloc(n * sizeof *nn2);
     size_t *nni = malloc(n * sizeof *nni);
     s->level = malloc(n * sizeof *s->level);
-    if (s->nonobtuse)
+    if (s->nonobtuse) {
         s->from = malloc(2 * n);
+        s->safe = malloc(2 * n);
+    }
     s->pos = malloc(2 * n * sizeof *s->pos);
     /* Distances in units of the root side (scaling by a power of two is exact), so
      * squares neither overflow for coordinates near 1e300 nor underflow near 1e-300. */
@@ -114,7 +171,7 @@ static qtm_status refine(mesher *s)
     frexp(s->root.side, &scale_exp);
     for (size_t i = 0; scaled && i < 2 * n; i++)
         scaled[i] = ldexp(s->pts[i], -scale_exp);
-    if (!nn2 || !nni || !s->level || !s->pos || !scaled || (s->nonobtuse && !s->from) ||
+    if (!nn2 || !nni || !s->level || !s->pos || !scaled || (s->nonobtuse && (!s->from || !s->safe)) ||
         (s->nonobtuse ? qtm_nearest_neighbours_max : qtm_nearest_neighbours)(2, n, scaled, nn2, nni)) {
         free(nn2);
         free(nni);
@@ -150,13 +207,17 @@ static qtm_status refine(mesher *s)
         if (st == QTM_OK && s->nonobtuse) {
             /* Theorem 2: the coarsest level with a construction (qtm__pm_place) */
             int64_t y[2], c[2];
-            s->from[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_SEPARATION2);
-            s->from[2 * i + 1] = (uint8_t)s->level[i]; /* levels <= 63 */
+            s->safe[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_SEPARATION2);
+            s->safe[2 * i + 1] = (uint8_t)s->level[i]; /* levels <= 63 */
+            s->from[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_START2);
+            s->from[2 * i + 1] = (uint8_t)required_level(s, nn2[i], SHIFT_START2);
             for (int L = s->from[2 * i]; L < s->from[2 * i + 1]; L++)
                 if (qtm__pm_place(s, i, L, y, c) >= 0) {
                     s->level[i] = L;
                     break;
                 }
+            if (s->level[i] > s->from[2 * i + 1] && qtm__pm_place(s, i, s->from[2 * i + 1], y, c) >= 0)
+                s->level[i] = s->from[2 * i + 1];
         }
     }
     if (st == QTM_OK && qtm__progress(s->ctx, "refine", 0.2))
@@ -167,11 +228,12 @@ static qtm_status refine(mesher *s)
     }
     if (st == QTM_OK) {
         size_t bad = 0;
-        int rc = s->nonobtuse ? qtm_refine_points_shaped(&s->tree, n, s->pos, finest, s->level, qtm__pm_block_shape, s,
-                                                         1, s->uniform_level, &bad)
+        int rc = s->nonobtuse ? refine_nonobtuse(s, &bad)
                               : qtm_refine_points(&s->tree, n, s->pos, finest, s->level, 1, 1, s->uniform_level, &bad);
         if (rc == -1)
             st = qtm__pm_nomem(s);
+        else if (rc == -3)
+            st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two separated constructions overlap");
         else if (rc == -2)
             st = qtm__fail(s->ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g) needs boxes finer than double precision allows at "
@@ -529,6 +591,7 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     free(s.pos);
     free(s.level);
     free(s.from);
+    free(s.safe);
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
         return st;

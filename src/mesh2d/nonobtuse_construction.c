@@ -289,3 +289,106 @@ qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
     return QTM_OK;
 }
 
+
+/* Overlap test for the refinement (qtm__pm_find_overlaps): the cells a construction
+ * claims, as at most two half-open rectangles in level-L cell units. The coarse kind
+ * is G (2 x 2 cells around y); the shifted kind is G and the ring without its corner
+ * cells (those are ordinary leaves, which another construction may take), a cross. */
+typedef struct region {
+    int64_t lo[2][2], hi[2][2]; /* rectangle r: [lo[r][a], hi[r][a]) per axis a */
+    int nr;
+} region;
+
+static region region_of(const mesher *s, size_t i)
+{
+    int64_t y[2], c[2];
+    region g;
+    int coarse = qtm__pm_place(s, i, s->level[i], y, c);
+    g.nr = coarse ? 1 : 2;
+    for (int r = 0; r < g.nr; r++)
+        for (int a = 0; a < 2; a++) {
+            int64_t w = coarse ? 1 : (r == a ? 3 : 2);
+            g.lo[r][a] = y[a] - w;
+            g.hi[r][a] = y[a] + w;
+        }
+    return g;
+}
+
+static int regions_meet(const region *p, const region *q)
+{
+    for (int r = 0; r < p->nr; r++)
+        for (int t = 0; t < q->nr; t++)
+            if (p->lo[r][0] < q->hi[t][0] && q->lo[t][0] < p->hi[r][0] && p->lo[r][1] < q->hi[t][1] &&
+                q->lo[t][1] < p->hi[r][1])
+                return 1;
+    return 0;
+}
+
+/* Buckets of 8 x 8 cells of one level: a region (at most 6 cells wide) meets at most
+ * 2 x 2 of them, and two regions that share a cell share a bucket. */
+typedef struct bucket_entry {
+    int64_t bx, by;
+    uint32_t point;
+    int level;
+} bucket_entry;
+
+static int cmp_bucket(const void *a, const void *b)
+{
+    const bucket_entry *x = a, *y = b;
+    if (x->level != y->level)
+        return x->level < y->level ? -1 : 1;
+    if (x->bx != y->bx)
+        return x->bx < y->bx ? -1 : 1;
+    if (x->by != y->by)
+        return x->by < y->by ? -1 : 1;
+    return x->point < y->point ? -1 : x->point > y->point;
+}
+
+static int64_t floor_div8(int64_t v) { return v >= 0 ? v / 8 : -((-v + 7) / 8); }
+
+long qtm__pm_find_overlaps(const mesher *s, uint8_t *hit)
+{
+    const size_t n = s->n;
+    bucket_entry *e = malloc((4 * n + 1) * sizeof *e);
+    if (!e)
+        return -1;
+    size_t k = 0;
+    memset(hit, 0, n);
+    for (size_t i = 0; i < n; i++) {
+        region g = region_of(s, i);
+        int64_t lo[2] = {g.lo[0][0], g.lo[0][1]}, hi[2] = {g.hi[0][0], g.hi[0][1]};
+        for (int r = 1; r < g.nr; r++)
+            for (int a = 0; a < 2; a++) {
+                lo[a] = g.lo[r][a] < lo[a] ? g.lo[r][a] : lo[a];
+                hi[a] = g.hi[r][a] > hi[a] ? g.hi[r][a] : hi[a];
+            }
+        for (int64_t bx = floor_div8(lo[0]); bx <= floor_div8(hi[0] - 1); bx++)
+            for (int64_t by = floor_div8(lo[1]); by <= floor_div8(hi[1] - 1); by++) {
+                e[k].bx = bx;
+                e[k].by = by;
+                e[k].point = (uint32_t)i;
+                e[k].level = s->level[i];
+                k++;
+            }
+    }
+    qsort(e, k, sizeof *e, cmp_bucket);
+    long marked = 0;
+    for (size_t a = 0; a < k;) {
+        size_t b = a + 1;
+        while (b < k && e[b].level == e[a].level && e[b].bx == e[a].bx && e[b].by == e[a].by)
+            b++;
+        for (size_t p = a; p + 1 < b; p++) {
+            region gp = region_of(s, e[p].point);
+            for (size_t q = p + 1; q < b; q++) {
+                region gq = region_of(s, e[q].point);
+                if (!regions_meet(&gp, &gq))
+                    continue;
+                marked += !hit[e[p].point] + !hit[e[q].point];
+                hit[e[p].point] = hit[e[q].point] = 1;
+            }
+        }
+        a = b;
+    }
+    free(e);
+    return marked;
+}

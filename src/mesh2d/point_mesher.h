@@ -58,6 +58,10 @@ typedef struct mesher {
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
     uint8_t *from;       /* nonobtuse, 2 per point: the coarsest levels of its coarse and of its
                             shifted construction (qtm__pm_place; one array: one cache miss) */
+    uint8_t *safe;       /* nonobtuse, 2 per point: the levels from which its coarse and its
+                            shifted construction provably meet no other point's (the
+                            max-norm separation of docs/theorem2.md); coarser levels are
+                            tried first and kept when no two constructions overlap */
     claim *claims;       /* nonobtuse: the cells each point's construction takes, sorted */
     size_t nclaims, ccur;
 } mesher;
@@ -73,6 +77,10 @@ int qtm__pm_emit(mesher *s, uint32_t a, uint32_t b, uint32_t c);
 int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2]);
 int qtm__pm_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi);
 qtm_status qtm__pm_build_claims(mesher *s);
+/* Marks in hit[] (n bytes, zeroed first) every point whose construction at its current
+ * level shares a cell with another point's construction of the same level; returns
+ * the number of points marked, -1 out of memory. */
+long qtm__pm_find_overlaps(const mesher *s, uint8_t *hit);
 const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor);
 qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl);
 qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl);
