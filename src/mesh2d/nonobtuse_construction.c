@@ -1,6 +1,7 @@
 /* Theorem 2 (paper Sec. 3.1, Fig. 3): grid shifting of each point into the Lemma 3
  * gadget and the ring of rectangles around it (docs/theorem2.md). */
 #include "nonobtuse_gadget.h"
+#include "nonobtuse_table.h"
 #include "point_mesher.h"
 #include <math.h>
 #include <stdlib.h>
@@ -42,6 +43,28 @@ static int sort_claims(claim *a, size_t n, int bits)
     return 0;
 }
 
+/* The subcell of the point's offset from its cell's nearest corner, in the canonical
+ * frame of nonobtuse_table.h, when the table has a gadget for it at level L (1), else
+ * 0. Read from the exact integer position: with U = floor(32 u) per axis, |x - y| / h
+ * is in the closed interval [k/32, (k+1)/32] with k = U for u < 1/2 (y = c) and
+ * k = 31 - U otherwise (y = c + 1). Needs 5 bits below level L. */
+static int table_cell(const mesher *s, size_t i, int L, int t[2])
+{
+    const int fin = s->root.finest, n = qtm_nonobtuse_table_n();
+    if (L + 5 > fin || n != 16)
+        return 0;
+    int k[2], neg[2];
+    for (int a = 0; a < 2; a++) {
+        int U = (int)((s->pos[2 * i + a] >> (fin - L - 5)) & 31);
+        neg[a] = U >= 16;
+        k[a] = neg[a] ? 31 - U : U;
+    }
+    int quadrant = neg[0] ? (neg[1] ? 2 : 1) : (neg[1] ? 3 : 0);
+    double st[3][2];
+    qtm_nonobtuse_table_canon(quadrant, k[0], k[1], &t[0], &t[1]);
+    return qtm_nonobtuse_table_get(t[0], t[1], st);
+}
+
 /* Where point i's construction goes at level L (cell side h; docs/theorem2.md). Per
  * axis u = the point's offset in its cell c, in [0, 1).
  * Coarse (u in [1/4, 3/4) in both axes): y is the corner of c nearest the point and G is
@@ -77,6 +100,12 @@ int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
         }
     }
     int coarse = (q[0] == 1 || q[0] == 2) && (q[1] == 1 || q[1] == 2) && L >= s->from[2 * i];
+    int t[2];
+    if (!coarse && L >= s->from[2 * i] && table_cell(s, i, L, t)) {
+        for (int a = 0; a < 2; a++) /* y is the corner nearest the point, as for the central case */
+            q[a] = (int)((s->pos[2 * i + a] >> (fin - L - 1)) & 1) ? 3 : 0;
+        coarse = 1;
+    }
     if (!coarse && L < s->from[2 * i + 1])
         return -1;
     for (int a = 0; a < 2; a++)
@@ -204,6 +233,23 @@ static int new_vertex(mesher *s, double x, double y, uint32_t *out)
     return 0;
 }
 
+/* rel in the Lemma 3 gadget's own region, [1/4, 1/2] in both axes. */
+static int gadget_central(const double rel[2])
+{
+    for (int a = 0; a < 2; a++)
+        if (!(fabs(rel[a]) >= 0.25 && fabs(rel[a]) <= 0.5))
+            return 0;
+    return 1;
+}
+
+/* rel, rotated into the canonical frame, in the closed subcell t of the table. */
+static int table_contains(const double rel[2], int quadrant, const int t[2])
+{
+    double w = 0.5 / qtm_nonobtuse_table_n();
+    double ca = (quadrant & 1) ? fabs(rel[1]) : fabs(rel[0]), cb = (quadrant & 1) ? fabs(rel[0]) : fabs(rel[1]);
+    return ca >= t[0] * w && ca <= (t[0] + 1) * w && cb >= t[1] * w && cb <= (t[1] + 1) * w;
+}
+
 /* Lemma 3 (Fig. 3a) on G, emitted at G's lower-left cell. */
 qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
 {
@@ -227,8 +273,17 @@ qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
     }
     int quadrant = rel[0] > 0 ? (rel[1] > 0 ? 0 : 3) : (rel[1] > 0 ? 1 : 2);
     double gp[QTM_NONOBTUSE_NPTS][2];
-    int gt[QTM_NONOBTUSE_NTRIS][3], np, nt;
-    if (qtm_nonobtuse_gadget(rel, quadrant, gp, &np, gt, &nt))
+    int gt[QTM_NONOBTUSE_NTRIS][3], np, nt, t[2];
+    double st[3][2];
+    int central = u == 1 && gadget_central(rel);
+    if (u == 1 && !central && table_cell(s, i, L, t) && qtm_nonobtuse_table_get(t[0], t[1], st)) {
+        /* not central: the table's gadget for the subcell, which must contain rel
+         * (exactly it does; rounding is monotone and the ends k/32 are representable) */
+        if (!table_contains(rel, quadrant, t))
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not in its gadget's subcell", i + 1);
+        if (qtm_nonobtuse_gadget_with(rel, quadrant, (const double(*)[2])st, gp, &np, gt, &nt))
+            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: bad gadget for point %zu", i + 1);
+    } else if (qtm_nonobtuse_gadget(rel, quadrant, gp, &np, gt, &nt))
         return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not central after grid shifting", i + 1);
     uint32_t id[QTM_NONOBTUSE_NPTS];
     for (int k = 0; k < np; k++) {
@@ -241,8 +296,8 @@ qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
             return qtm__pm_nomem(s);
         }
     }
-    for (int t = 0; t < nt; t++)
-        if (qtm__pm_emit(s, id[gt[t][0]], id[gt[t][1]], id[gt[t][2]]))
+    for (int e = 0; e < nt; e++)
+        if (qtm__pm_emit(s, id[gt[e][0]], id[gt[e][1]], id[gt[e][2]]))
             return qtm__pm_nomem(s);
     return QTM_OK;
 }

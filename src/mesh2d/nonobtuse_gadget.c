@@ -38,6 +38,14 @@ int qtm_nonobtuse_gadget(const double x[2], int quadrant, double pts_out[][2], i
     double ay = sgn[quadrant][1] > 0 ? x[1] : -x[1];
     if (!in_range(ax) || !in_range(ay))
         return -1;
+    return qtm_nonobtuse_gadget_with(x, quadrant, canon_fixed + 9, pts_out, npts, tris_out, ntris);
+}
+
+int qtm_nonobtuse_gadget_with(const double x[2], int quadrant, const double steiner[3][2], double pts_out[][2],
+                              int *npts, int tris_out[][3], int *ntris)
+{
+    if (!x || !steiner || !pts_out || !npts || !tris_out || !ntris || quadrant < 0 || quadrant > 3)
+        return -1;
     /* Output = rotation by quadrant*90 degrees (counterclockwise) of the canonical
      * gadget.  The rotation (u,v) -> (-v,u) is exact in floating point.  It maps
      * boundary index i to (i + 2) mod 8 and keeps the meaning of 8..11. */
@@ -47,7 +55,7 @@ int qtm_nonobtuse_gadget(const double x[2], int quadrant, double pts_out[][2], i
                                              : i;
         if (i == 8)
             continue;
-        double u = canon_fixed[i][0], v = canon_fixed[i][1];
+        double u = i > 8 ? steiner[i - 9][0] : canon_fixed[i][0], v = i > 8 ? steiner[i - 9][1] : canon_fixed[i][1];
         for (int r = 0; r < quadrant; r++) {
             double t = u;
             u = -v;
