@@ -7,6 +7,7 @@
 #include "pslg/split_segments.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
+#include "improve/nonobtuse_reduce.h"
 #include "geom/predicates.h"
 #include <math.h>
 #include <stdio.h>
@@ -410,6 +411,8 @@ static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm
     qtm_coarsen_params cp;
     if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
         st = qtm_coarsen(ctx, m, &cp, NULL);
+        if (st == QTM_OK && cp.nonobtuse) /* Theorem 2: moves with free points (docs/nonobtuse.md) */
+            st = qtm_nonobtuse_reduce(ctx, m, &cp, NULL);
         if (st != QTM_OK) {
             qtm_mesh_free(m);
             m = NULL;

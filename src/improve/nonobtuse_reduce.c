@@ -1,0 +1,351 @@
+/* Collapse to a free point and optimal moves for nonobtuse meshes; see
+ * nonobtuse_reduce.h and docs/nonobtuse.md sec. 4. */
+#include "nonobtuse_reduce.h"
+#include "../geom/predicates.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAXDEG 16  /* larger stars are left alone */
+#define MAXPOLY 12 /* a fan of aspect <= 2 triangles has angles >= 30 degrees at q */
+/* strictly below 2 by far more than rounding: the new triangles are exactly < 2, so
+ * they have no angle of 90 degrees or more */
+#define ACCEPT (2.0 * (1.0 - 1e-9))
+
+typedef struct red {
+    qtm_mesh *m;
+    double max_edge2;       /* 0: no limit */
+    uint32_t *off, *list;   /* vertex -> triangles (CSR), valid for unlocked vertices */
+    uint8_t *tdead, *vdead; /* removed triangles and vertices */
+    uint8_t *lock;          /* vertices whose star changed in this pass */
+    size_t collapses, moves;
+} red;
+
+static double sq(const double *a, const double *b)
+{
+    double dx = a[0] - b[0], dy = a[1] - b[1];
+    return dx * dx + dy * dy;
+}
+
+/* longest^2 / (2 area), infinite when not counterclockwise or an edge is too long */
+static double aspect(const red *r, const double *a, const double *b, const double *c)
+{
+    double o = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (!(o > 0))
+        return INFINITY;
+    double l = sq(a, b), t = sq(b, c), u = sq(c, a);
+    l = t > l ? t : l;
+    l = u > l ? u : l;
+    if (r->max_edge2 > 0 && l > r->max_edge2)
+        return INFINITY;
+    return l / o;
+}
+
+/* Worst aspect ratio of the fan from q over polygon Q[0..k-1]. */
+static double fan(const red *r, const double q[2], const uint32_t *Q, int k)
+{
+    const double *C = r->m->coords;
+    double w = 0;
+    for (int j = 0; j < k; j++) {
+        double a = aspect(r, q, C + 2 * Q[j], C + 2 * Q[(j + 1) % k]);
+        if (!(a <= w))
+            w = a;
+        if (w == INFINITY)
+            break;
+    }
+    return w;
+}
+
+/* The fan is acceptable: exactly counterclockwise, aspect <= ACCEPT. */
+static int fan_ok(const red *r, const double q[2], const uint32_t *Q, int k)
+{
+    const double *C = r->m->coords;
+    for (int j = 0; j < k; j++) {
+        const double *a = C + 2 * Q[j], *b = C + 2 * Q[(j + 1) % k];
+        if (qtm_pred_orient2d(q, a, b) <= 0 || !(aspect(r, q, a, b) <= ACCEPT))
+            return 0;
+    }
+    return 1;
+}
+
+/* Pattern search for the point minimising fan(): the worst aspect ratio of a fan is
+ * quasi-convex in q (each triangle's sublevel sets are intersections of half-planes
+ * and disks), so a local search finds its minimum. Starts at q (updated). */
+static double optimise(const red *r, double q[2], const uint32_t *Q, int k, double step)
+{
+    static const double dir[8][2] = {{1, 0}, {0.70710678, 0.70710678}, {0, 1}, {-0.70710678, 0.70710678},
+                                      {-1, 0}, {-0.70710678, -0.70710678}, {0, -1}, {0.70710678, -0.70710678}};
+    double f = fan(r, q, Q, k), s = step;
+    for (int it = 0; it < 60 && s > step * 1e-5; it++) {
+        double bq[2] = {q[0], q[1]}, bf = f;
+        for (int d = 0; d < 8; d++) {
+            double c[2] = {q[0] + s * dir[d][0], q[1] + s * dir[d][1]};
+            double g = fan(r, c, Q, k);
+            if (g < bf) {
+                bf = g;
+                bq[0] = c[0];
+                bq[1] = c[1];
+            }
+        }
+        if (bf < f) {
+            f = bf;
+            q[0] = bq[0];
+            q[1] = bq[1];
+        } else {
+            s *= 0.5;
+        }
+    }
+    return f;
+}
+
+/* The link of v, counterclockwise (P), with T[j] = the triangle (v, P[j], P[j+1]);
+ * returns its size, or -1 when v is not an interior vertex with a closed star of at
+ * most MAXDEG triangles. */
+static int ring(const red *r, uint32_t v, uint32_t *P, uint32_t *T)
+{
+    const uint32_t *E = r->m->elems;
+    int deg = (int)(r->off[v + 1] - r->off[v]);
+    if (deg < 3 || deg > MAXDEG)
+        return -1;
+    uint32_t a[MAXDEG], b[MAXDEG], t[MAXDEG];
+    for (int i = 0; i < deg; i++) {
+        uint32_t tri = r->list[r->off[v] + (uint32_t)i];
+        int e = E[3 * tri] == v ? 0 : E[3 * tri + 1] == v ? 1 : 2;
+        a[i] = E[3 * tri + (e + 1) % 3];
+        b[i] = E[3 * tri + (e + 2) % 3];
+        t[i] = tri;
+    }
+    P[0] = a[0];
+    T[0] = t[0];
+    uint32_t cur = b[0];
+    for (int j = 1; j < deg; j++) {
+        int f = -1;
+        for (int i = 1; i < deg && f < 0; i++)
+            if (a[i] == cur)
+                f = i;
+        if (f < 0)
+            return -1;
+        P[j] = cur;
+        T[j] = t[f];
+        cur = b[f];
+    }
+    return cur == P[0] ? deg : -1;
+}
+
+static int steiner_free(const red *r, uint32_t v)
+{
+    return v >= r->m->n_input && !r->vdead[v] && !r->lock[v];
+}
+
+/* Collapse of the edge uw to a free point (u keeps its index). 1 when done. */
+static int try_collapse(red *r, uint32_t u, const uint32_t *Pu, const uint32_t *Tu, int k, int iw)
+{
+    uint32_t w = Pu[iw], Pw[MAXDEG], Tw[MAXDEG];
+    int m = ring(r, w, Pw, Tw);
+    if (m < 0 || k + m - 4 > MAXPOLY || k + m - 4 < 3)
+        return 0;
+    int iu = -1;
+    for (int j = 0; j < m; j++)
+        if (Pw[j] == u)
+            iu = j;
+    if (iu < 0)
+        return 0;
+    /* polygon: u's link after w up to the vertex before w, then w's link from two
+     * after u up to two before u (the two shared triangles' apexes appear once) */
+    uint32_t Q[MAXPOLY], slot[2 * MAXDEG];
+    int nq = 0, ns = 0;
+    for (int j = 1; j < k; j++)
+        Q[nq++] = Pu[(iw + j) % k];
+    for (int j = 2; j < m - 1; j++)
+        Q[nq++] = Pw[(iu + j) % m];
+    for (int a = 0; a < nq; a++)
+        for (int b = a + 1; b < nq; b++)
+            if (Q[a] == Q[b])
+                return 0; /* the two stars touch: not a simple polygon */
+    if (Pw[(iu + 1) % m] != Pu[(iw + k - 1) % k] || Pw[(iu + m - 1) % m] != Pu[(iw + 1) % k])
+        return 0;
+    for (int j = 0; j < k; j++)
+        slot[ns++] = Tu[j];
+    for (int j = 1; j < m - 1; j++)
+        slot[ns++] = Tw[(iu + j) % m];
+    const double *C = r->m->coords;
+    double scale = sqrt(sq(C + 2 * u, C + 2 * w));
+    double starts[3][2] = {{0.5 * (C[2 * u] + C[2 * w]), 0.5 * (C[2 * u + 1] + C[2 * w + 1])},
+                           {C[2 * u], C[2 * u + 1]},
+                           {C[2 * w], C[2 * w + 1]}};
+    double best[2] = {0, 0}, bf = INFINITY;
+    for (int s = 0; s < 3; s++) {
+        double q[2] = {starts[s][0], starts[s][1]};
+        double f = optimise(r, q, Q, nq, 0.25 * scale);
+        if (f < bf) {
+            bf = f;
+            best[0] = q[0];
+            best[1] = q[1];
+        }
+        if (bf <= 1.9)
+            break;
+    }
+    if (!(bf <= ACCEPT) || !fan_ok(r, best, Q, nq))
+        return 0;
+    uint32_t *E = r->m->elems;
+    for (int j = 0; j < nq; j++) {
+        uint32_t t = slot[j];
+        E[3 * t] = u;
+        E[3 * t + 1] = Q[j];
+        E[3 * t + 2] = Q[(j + 1) % nq];
+    }
+    r->tdead[slot[nq]] = r->tdead[slot[nq + 1]] = 1;
+    r->m->coords[2 * u] = best[0];
+    r->m->coords[2 * u + 1] = best[1];
+    r->vdead[w] = 1;
+    r->lock[u] = r->lock[w] = 1;
+    for (int j = 0; j < nq; j++)
+        r->lock[Q[j]] = 1;
+    r->collapses++;
+    return 1;
+}
+
+/* Moves v to the point that minimises its star's worst aspect ratio, when that is
+ * clearly better. */
+static void try_move(red *r, uint32_t v, const uint32_t *P, int k)
+{
+    double *C = r->m->coords;
+    double f0 = fan(r, C + 2 * v, P, k), q[2] = {C[2 * v], C[2 * v + 1]}, scale = 0;
+    for (int j = 0; j < k; j++)
+        scale += sqrt(sq(C + 2 * v, C + 2 * P[j]));
+    double f = optimise(r, q, P, k, 0.1 * scale / k);
+    if (f < f0 * (1 - 1e-6) && f <= ACCEPT && fan_ok(r, q, P, k)) {
+        C[2 * v] = q[0];
+        C[2 * v + 1] = q[1];
+        r->moves++;
+    }
+}
+
+/* vertex -> triangle incidence of the live mesh */
+static int build(red *r)
+{
+    qtm_mesh *m = r->m;
+    r->off = calloc(m->nv + 1, sizeof *r->off);
+    r->list = malloc((3 * m->ne + 1) * sizeof *r->list);
+    if (!r->off || !r->list)
+        return -1;
+    for (size_t i = 0; i < 3 * m->ne; i++)
+        r->off[m->elems[i] + 1]++;
+    for (size_t v = 0; v < m->nv; v++)
+        r->off[v + 1] += r->off[v];
+    for (size_t t = 0; t < m->ne; t++)
+        for (int e = 0; e < 3; e++)
+            r->list[r->off[m->elems[3 * t + e]]++] = (uint32_t)t;
+    for (size_t v = m->nv; v > 0; v--)
+        r->off[v] = r->off[v - 1];
+    r->off[0] = 0;
+    return 0;
+}
+
+/* Squeezes out dead triangles and vertices (input vertices keep their indices). */
+static void compact(red *r)
+{
+    qtm_mesh *m = r->m;
+    uint32_t *map = r->off; /* reused: nv + 1 entries */
+    size_t nv = 0;
+    for (size_t v = 0; v < m->nv; v++) {
+        map[v] = (uint32_t)nv;
+        if (r->vdead[v])
+            continue;
+        m->coords[2 * nv] = m->coords[2 * v];
+        m->coords[2 * nv + 1] = m->coords[2 * v + 1];
+        if (m->vert_marker)
+            m->vert_marker[nv] = m->vert_marker[v];
+        nv++;
+    }
+    size_t ne = 0;
+    for (size_t t = 0; t < m->ne; t++) {
+        if (r->tdead[t])
+            continue;
+        for (int e = 0; e < 3; e++)
+            m->elems[3 * ne + e] = map[m->elems[3 * t + e]];
+        if (m->elem_attr)
+            m->elem_attr[ne] = m->elem_attr[t];
+        ne++;
+    }
+    m->nv = nv;
+    m->ne = ne;
+}
+
+/* One pass: collapses, then moves, over all free Steiner vertices in index order. */
+static qtm_status pass(qtm_context *ctx, red *r)
+{
+    qtm_mesh *m = r->m;
+    r->tdead = calloc(m->ne + 1, 1);
+    r->vdead = calloc(m->nv + 1, 1);
+    r->lock = calloc(m->nv + 1, 1);
+    qtm_status st = QTM_OK;
+    if (!r->tdead || !r->vdead || !r->lock || build(r))
+        st = QTM_ERR_NOMEM;
+    uint32_t P[MAXDEG], T[MAXDEG];
+    for (size_t v = m->n_input; v < m->nv && st == QTM_OK; v++) {
+        if (qtm__tick(ctx, "reduce", 0.5)) {
+            st = QTM_ERR_LIMIT;
+            break;
+        }
+        if (!steiner_free(r, (uint32_t)v))
+            continue;
+        int k = ring(r, (uint32_t)v, P, T);
+        if (k < 0)
+            continue;
+        for (int j = 0; j < k; j++)
+            if (steiner_free(r, P[j]) && try_collapse(r, (uint32_t)v, P, T, k, j))
+                break;
+    }
+    for (size_t v = m->n_input; v < m->nv && st == QTM_OK; v++) {
+        if (!steiner_free(r, (uint32_t)v))
+            continue;
+        int k = ring(r, (uint32_t)v, P, T);
+        if (k >= 0)
+            try_move(r, (uint32_t)v, P, k);
+    }
+    if (r->off && r->tdead && r->vdead)
+        compact(r);
+    free(r->off);
+    free(r->list);
+    free(r->tdead);
+    free(r->vdead);
+    free(r->lock);
+    r->off = r->list = NULL;
+    r->tdead = r->vdead = r->lock = NULL;
+    return st;
+}
+
+qtm_status qtm_nonobtuse_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen_params *p,
+                                qtm_nonobtuse_reduce_stats *stats)
+{
+    if (stats)
+        memset(stats, 0, sizeof *stats);
+    if (!m || !p || !p->nonobtuse || m->dim != 2 || m->npe != 3 || m->nedges || m->vert_attr ||
+        m->ne > UINT32_MAX / 4 || m->nv >= UINT32_MAX)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "nonobtuse reduction: not a point mesh of 2D triangles");
+    red r;
+    memset(&r, 0, sizeof r);
+    r.m = m;
+    r.max_edge2 = p->max_edge > 0 ? p->max_edge * p->max_edge * (1 - 1e-12) : 0;
+    qtm_status st = QTM_OK;
+    int rounds = 0;
+    for (; rounds < 6 && st == QTM_OK; rounds++) {
+        size_t before = r.collapses + r.moves, ne = m->ne;
+        st = pass(ctx, &r);
+        if (st == QTM_OK)
+            st = qtm_coarsen(ctx, m, p, NULL);
+        if (r.collapses + r.moves - before < 1 + m->nv / 1000 && m->ne == ne)
+            break;
+    }
+    if (stats) {
+        stats->collapses = r.collapses;
+        stats->moves = r.moves;
+        stats->rounds = rounds;
+    }
+    if (st == QTM_ERR_NOMEM)
+        return qtm__fail(ctx, st, "out of memory in the nonobtuse reduction");
+    if (st == QTM_ERR_LIMIT)
+        return qtm__fail(ctx, st, "cancelled");
+    return st;
+}
