@@ -11,6 +11,21 @@
 /* strictly below 2 by far more than rounding: the new triangles are exactly < 2, so
  * they have no angle of 90 degrees or more */
 #define ACCEPT (2.0 * (1.0 - 1e-9))
+/* Rounds of (collapses and moves, qtm_coarsen with its own 4 rounds and smoothing):
+ * on 1000 uniform points 12 rounds give 23.5 triangles per point, 16 give 22.4 and 30
+ * give 19.5, the time growing linearly; moves are kept when they lower the star's
+ * worst aspect ratio by a relative 1e-6, with 20 search steps. */
+#define MAX_ROUNDS 16
+#define INNER_ROUNDS 4
+#define MOVE_ITERS 20
+#define MOVE_GAIN 1e-6
+/* A collapse whose best start (the edge's midpoint or ends) has a worst aspect ratio
+ * above START_MAX is not searched (on uniform points none from above 3 and 0.1% from
+ * [2.5, 3) succeeded), and a search still above GIVE_UP after GIVE_UP_AFTER steps is
+ * abandoned (the ones that succeed are below 2 by then). */
+#define START_MAX 2.75
+#define GIVE_UP 2.3
+#define GIVE_UP_AFTER 12
 
 typedef struct red {
     qtm_mesh *m;
@@ -41,17 +56,59 @@ static double aspect(const red *r, const double *a, const double *b, const doubl
     return l / o;
 }
 
-/* Worst aspect ratio of the fan from q over polygon Q[0..k-1]. */
-static double fan(const red *r, const double q[2], const uint32_t *Q, int k)
+/* A link polygon's coordinates and squared side lengths, gathered once per search. */
+typedef struct poly {
+    int k;
+    double x[MAXDEG], y[MAXDEG], e2[MAXDEG];
+} poly;
+
+static void poly_of(const red *r, const uint32_t *Q, int k, poly *g)
 {
     const double *C = r->m->coords;
-    double w = 0;
+    g->k = k;
     for (int j = 0; j < k; j++) {
-        double a = aspect(r, q, C + 2 * Q[j], C + 2 * Q[(j + 1) % k]);
-        if (!(a <= w))
-            w = a;
-        if (w == INFINITY)
-            break;
+        g->x[j] = C[2 * Q[j]];
+        g->y[j] = C[2 * Q[j] + 1];
+    }
+    for (int j = 0; j < k; j++) {
+        int i = (j + 1) % k;
+        double dx = g->x[i] - g->x[j], dy = g->y[i] - g->y[j];
+        g->e2[j] = dx * dx + dy * dy;
+    }
+}
+
+/* Worst aspect ratio (longest^2 / (2 area)) of the fan from q over g, or any value
+ * >= bound as soon as it is known to reach bound; infinite for a triangle that is
+ * not counterclockwise or has an edge over the limit. */
+static double fan(const red *r, const double q[2], const poly *g, double bound)
+{
+    double w = 0, dx0 = g->x[0] - q[0], dy0 = g->y[0] - q[1], d0 = dx0 * dx0 + dy0 * dy0;
+    double px = dx0, py = dy0, pd = d0;
+    for (int j = 0; j < g->k; j++) {
+        double nx, ny, nd;
+        if (j + 1 < g->k) {
+            nx = g->x[j + 1] - q[0];
+            ny = g->y[j + 1] - q[1];
+            nd = nx * nx + ny * ny;
+        } else {
+            nx = dx0;
+            ny = dy0;
+            nd = d0;
+        }
+        double o = px * ny - py * nx;
+        if (!(o > 0))
+            return INFINITY;
+        double l = g->e2[j] > pd ? g->e2[j] : pd;
+        l = nd > l ? nd : l;
+        if (r->max_edge2 > 0 && l > r->max_edge2)
+            return INFINITY;
+        double a = l / o;
+        w = a > w ? a : w;
+        if (w >= bound)
+            return w;
+        px = nx;
+        py = ny;
+        pd = nd;
     }
     return w;
 }
@@ -71,18 +128,18 @@ static int fan_ok(const red *r, const double q[2], const uint32_t *Q, int k)
 /* Pattern search for the point minimising fan(): the worst aspect ratio of a fan is
  * quasi-convex in q (each triangle's sublevel sets are intersections of half-planes
  * and disks), so a local search finds its minimum. Starts at q (updated). */
-static double optimise(const red *r, double q[2], const uint32_t *Q, int k, double step)
+static double optimise(const red *r, double q[2], const poly *g, double step, double give_up, int iters)
 {
     static const double dir[8][2] = {{1, 0}, {0.70710678, 0.70710678}, {0, 1}, {-0.70710678, 0.70710678},
                                       {-1, 0}, {-0.70710678, -0.70710678}, {0, -1}, {0.70710678, -0.70710678}};
-    double f = fan(r, q, Q, k), s = step;
-    for (int it = 0; it < 60 && s > step * 1e-5; it++) {
+    double f = fan(r, q, g, INFINITY), s = step;
+    for (int it = 0; it < iters && s > step * 1e-5 && !(it >= GIVE_UP_AFTER && f > give_up); it++) {
         double bq[2] = {q[0], q[1]}, bf = f;
         for (int d = 0; d < 8; d++) {
             double c[2] = {q[0] + s * dir[d][0], q[1] + s * dir[d][1]};
-            double g = fan(r, c, Q, k);
-            if (g < bf) {
-                bf = g;
+            double v = fan(r, c, g, bf);
+            if (v < bf) {
+                bf = v;
                 bq[0] = c[0];
                 bq[1] = c[1];
             }
@@ -173,18 +230,19 @@ static int try_collapse(red *r, uint32_t u, const uint32_t *Pu, const uint32_t *
     double starts[3][2] = {{0.5 * (C[2 * u] + C[2 * w]), 0.5 * (C[2 * u + 1] + C[2 * w + 1])},
                            {C[2 * u], C[2 * u + 1]},
                            {C[2 * w], C[2 * w + 1]}};
-    double best[2] = {0, 0}, bf = INFINITY;
+    /* one search from the best start: the objective is quasi-convex */
+    poly g;
+    poly_of(r, Q, nq, &g);
+    int b = 0;
+    double f[3];
     for (int s = 0; s < 3; s++) {
-        double q[2] = {starts[s][0], starts[s][1]};
-        double f = optimise(r, q, Q, nq, 0.25 * scale);
-        if (f < bf) {
-            bf = f;
-            best[0] = q[0];
-            best[1] = q[1];
-        }
-        if (bf <= 1.9)
-            break;
+        f[s] = fan(r, starts[s], &g, INFINITY);
+        b = f[s] < f[b] ? s : b;
     }
+    if (!(f[b] <= START_MAX))
+        return 0;
+    double best[2] = {starts[b][0], starts[b][1]};
+    double bf = optimise(r, best, &g, 0.25 * scale, GIVE_UP, 60);
     if (!(bf <= ACCEPT) || !fan_ok(r, best, Q, nq))
         return 0;
     uint32_t *E = r->m->elems;
@@ -210,11 +268,13 @@ static int try_collapse(red *r, uint32_t u, const uint32_t *Pu, const uint32_t *
 static void try_move(red *r, uint32_t v, const uint32_t *P, int k)
 {
     double *C = r->m->coords;
-    double f0 = fan(r, C + 2 * v, P, k), q[2] = {C[2 * v], C[2 * v + 1]}, scale = 0;
+    poly g;
+    poly_of(r, P, k, &g);
+    double f0 = fan(r, C + 2 * v, &g, INFINITY), q[2] = {C[2 * v], C[2 * v + 1]}, scale = 0;
     for (int j = 0; j < k; j++)
         scale += sqrt(sq(C + 2 * v, C + 2 * P[j]));
-    double f = optimise(r, q, P, k, 0.1 * scale / k);
-    if (f < f0 * (1 - 1e-6) && f <= ACCEPT && fan_ok(r, q, P, k)) {
+    double f = optimise(r, q, &g, 0.1 * scale / k, INFINITY, MOVE_ITERS);
+    if (f < f0 * (1 - MOVE_GAIN) && f <= ACCEPT && fan_ok(r, q, P, k)) {
         C[2 * v] = q[0];
         C[2 * v + 1] = q[1];
         r->moves++;
@@ -330,11 +390,14 @@ qtm_status qtm_nonobtuse_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen
     r.max_edge2 = p->max_edge > 0 ? p->max_edge * p->max_edge * (1 - 1e-12) : 0;
     qtm_status st = QTM_OK;
     int rounds = 0;
-    for (; rounds < 6 && st == QTM_OK; rounds++) {
+    qtm_coarsen_params cp = *p;
+    cp.smooth = 1;
+    cp.max_rounds = INNER_ROUNDS;
+    for (; rounds < MAX_ROUNDS && st == QTM_OK; rounds++) {
         size_t before = r.collapses + r.moves, ne = m->ne;
         st = pass(ctx, &r);
         if (st == QTM_OK)
-            st = qtm_coarsen(ctx, m, p, NULL);
+            st = qtm_coarsen(ctx, m, &cp, NULL);
         if (r.collapses + r.moves - before < 1 + m->nv / 1000 && m->ne == ne)
             break;
     }
