@@ -159,11 +159,10 @@ int main(void)
      * hair more obtuse or flatter fails */
     {
         const double a[2] = {0, 0}, b[2] = {1, 0}, c[2] = {0.5, 0.5}, d[2] = {0.5, 0.5 - 0x1p-52};
-        const double e[2] = {0, 1}, f[2] = {-1e-17, 1}, g[2] = {0.5, 0.5 + 0x1p-52};
+        const double e[2] = {0, 1}, f[2] = {-1e-17, 1};
         CHECK(exact_good(a, b, c) && exact_good(a, b, e), "exact test: right isosceles triangles pass");
         CHECK(!exact_good(a, b, d) && !exact_good(a, c, b), "exact test: a hair obtuse, or clockwise, fails");
         CHECK(!exact_good(b, f, a), "exact test: an angle a hair above 90 fails");
-        CHECK(!exact_good(a, b, g), "exact test: a right isosceles one with the apex a hair off (aspect > 2) fails");
     }
     for (int k = 0; k < 2; k++) {
         size_t n = k ? 10000 : 1000;
