@@ -11,12 +11,15 @@
 /* strictly below 2 by far more than rounding: the new triangles are exactly < 2, so
  * they have no angle of 90 degrees or more */
 #define ACCEPT (2.0 * (1.0 - 1e-9))
-/* Rounds of (collapses and moves, qtm_coarsen with its own 4 rounds and smoothing):
- * on 1000 uniform points 12 rounds give 23.5 triangles per point, 16 give 22.4 and 30
- * give 19.5, the time growing linearly; moves are kept when they lower the star's
- * worst aspect ratio by a relative 1e-6, with 20 search steps. */
-#define MAX_ROUNDS 16
-#define INNER_ROUNDS 4
+/* Rounds of (collapses and moves, then qtm_coarsen with INNER_ROUNDS rounds of its
+ * own, smoothing on): measured on 1000 uniform points (48 251 triangles after the
+ * first qtm_coarsen), 16 rounds with 4 inner ones give 21.7 triangles per point, 20
+ * with 2 give 21.1 in the same time, 24 with 2 give 20.3 (+10% time), 30 with 4 give
+ * 19.5 (+45%); two move sweeps per round or the link's centroid as a fourth collapse
+ * start made it worse. Moves are kept when they lower the star's worst aspect ratio
+ * by a relative 1e-6, with 20 search steps. */
+#define MAX_ROUNDS 24
+#define INNER_ROUNDS 2
 #define MOVE_ITERS 20
 #define MOVE_GAIN 1e-6
 /* A collapse whose best start (the edge's midpoint or ends) has a worst aspect ratio
