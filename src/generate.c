@@ -138,8 +138,8 @@ static void attach_map(qtm_context *ctx, qtm_mesh *m, const qtm_input *in, uint3
 static qtm_status mesh_polygonal(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
     qtm_status st = qtm_mesh_pslg(ctx, in, opt, out);
-    if (st != QTM_OK || !opt->coarsen)
-        return st;
+    if (st != QTM_OK || !opt->coarsen || (*out)->reduced)
+        return st; /* the polygon mesher reduces as it emits (src/mesh2d/pslg_mesher.h) */
     int area_limits = 0;
     for (size_t r = 0; r < in->nregion; r++)
         area_limits |= in->regions[4 * r + 3] > 0.0;

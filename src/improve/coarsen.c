@@ -974,7 +974,7 @@ static int build_adjacency(cz *c)
             c->nb[inc[k0 + j]] = twin; /* edge index = corner of v */
             open += twin == NONE;
         }
-        if (open > 1)
+        if (open > 1 || (open && c->p->fix_boundary))
             c->inq[v] = 2;
     }
     free(nx);

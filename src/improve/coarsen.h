@@ -30,6 +30,8 @@ typedef struct qtm_coarsen_params {
     double min_angle_deg; /* every new triangle: smallest angle >= this (0: no test) */
     int keep_area;      /* 1: no new triangle larger than the largest one it replaces
                            (keeps per-region area limits without knowing them) */
+    int fix_boundary;   /* 1: vertices on the boundary are never removed or moved
+                           (a window of a larger mesh: its boundary is shared) */
 } qtm_coarsen_params;
 
 typedef struct qtm_coarsen_stats {

@@ -28,11 +28,17 @@
 #include "../tree/key_sort.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
+#include "../improve/coarsen_window.h"
 #include "../util/huge_pages.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h> /* sysconf: the default thread count */
+#ifdef QTM_PSLG_TIMING /* development only: CPU time of the reduction on stderr */
+#include <stdio.h>
+#include <time.h>
+#endif
 
 #define SEP2 (s->sep2)   /* C1/C3: nearest foreign > 2 sqrt(2) l (8), or more on the retry */
 #define MAX_ON 64        /* segments one leaf polygon reaches (bits of pvert.on); a leaf may
@@ -43,6 +49,9 @@
 #define FAR_MOVE 0.7 /* repair: farthest move of the far endpoint (edge lengths) */
 #endif
 #define QTM_ERR_SIZE_RETRY ((qtm_status)101) /* internal: split the missed leaves, redo */
+#ifndef WINDOW_LEAVES
+#define WINDOW_LEAVES 65536 /* leaves per reduction window (reduce while emitting) */
+#endif
 #define TAG_FREE (-1)
 #define TAG_INPUT (-2)
 
@@ -169,6 +178,20 @@ typedef struct pm {
     double (*tplq)[QTM_POLY_MAX][2];
     unsigned char *tplq_st;
     size_t c3_splits;      /* boxes split by C3 so far (limit and cancel checks) */
+    /* reduce while emitting (opt->coarsen): every WINDOW_LEAVES leaves the triangles
+     * made since the last window are reduced with their boundary fixed (so the raw mesh
+     * is never held whole), and a last qtm_coarsen over the result does the seams */
+    int reduce;
+    int threads;           /* 2: each window is reduced in a second thread while the
+                            * next one is emitted (same result: qtm__cw_put is called
+                            * at the same point either way) */
+    qtm_coarsen_params cp;
+    qtm__cw cw[2];         /* cw[cwi] takes the next window, the other may be running */
+    int cwi;
+    size_t w_t0, w_nv0, w_neg0; /* where the current window starts */
+#ifdef QTM_PSLG_TIMING
+    double t_win;
+#endif
 } pm;
 
 static qtm_status nomem(pm *s)
@@ -1906,6 +1929,23 @@ static int choose_tri(const pm *s, int n, const double (*v)[2], int (*tri)[3], i
  * (face: the leaf's face when no segment is near, else -1: found here). tp: the
  * triangulation when known (an unwarped leaf's template), with tq its triangles'
  * aspect ratios and smallest angles when those are known too. */
+/* Room for n region attributes (meshes of inputs with regions). */
+static int reserve_attr(pm *s, size_t n)
+{
+    qtm_mesh *m = s->m;
+    if (!s->in->nregion || s->attr_cap >= n)
+        return 0;
+    size_t ncap = s->attr_cap ? 2 * s->attr_cap : 4096;
+    while (ncap < n)
+        ncap *= 2;
+    double *p = realloc(m->elem_attr, ncap * sizeof *p);
+    if (!p)
+        return -1;
+    m->elem_attr = p;
+    s->attr_cap = ncap;
+    return 0;
+}
+
 static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv, const int *idx, int n, double x0,
                              double y0, double h, const leaf_tpl *tp, const double (*tq)[2], const uint32_t *cs)
 {
@@ -2001,16 +2041,8 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
             tq = NULL;
     if (qtm__mesh_reserve_elements(m, m->ne + (size_t)nt))
         return nomem(s);
-    if (s->in->nregion && s->attr_cap < m->ne + (size_t)nt) {
-        size_t ncap = s->attr_cap ? 2 * s->attr_cap : 4096;
-        while (ncap < m->ne + (size_t)nt)
-            ncap *= 2;
-        double *p = realloc(m->elem_attr, ncap * sizeof *p);
-        if (!p)
-            return nomem(s);
-        m->elem_attr = p;
-        s->attr_cap = ncap;
-    }
+    if (reserve_attr(s, m->ne + (size_t)nt))
+        return nomem(s);
     for (int t = 0; t < nt; t++) {
         const double *a = m->coords + 2 * (size_t)id[tri[t][0]], *b = m->coords + 2 * (size_t)id[tri[t][1]],
                      *c3 = m->coords + 2 * (size_t)id[tri[t][2]];
@@ -2385,6 +2417,8 @@ static qtm_status finish_edges(pm *s)
 /* A new empty mesh holding the input vertices (numbered first). */
 static qtm_status begin_mesh(pm *s)
 {
+    qtm__cw_free(&s->cw[0]); /* windows of a thrown-away build */
+    qtm__cw_free(&s->cw[1]);
     qtm_mesh_free(s->m);
     s->m = NULL;
     phash_free(&s->mv);
@@ -2409,7 +2443,63 @@ static qtm_status begin_mesh(pm *s)
         if (id != u)
             return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: input vertex numbering");
     }
+    s->w_t0 = s->m->ne;
+    s->w_nv0 = s->m->nv;
+    s->w_neg0 = 0;
     return QTM_OK;
+}
+
+
+/* This mesh will be thrown away (a repair pass that missed the bound, or a size
+ * retry): no window is reduced or put. */
+static int window_idle(const pm *s)
+{
+    return !s->reduce || !s->build || s->nfail || s->nmiss;
+}
+
+/* Appends the survivors of window w to the mesh. */
+static qtm_status window_put(pm *s, qtm__cw *w)
+{
+    qtm_status st = qtm__cw_wait(w);
+    if (st == QTM_ERR_NOMEM)
+        return nomem(s);
+    if (st != QTM_OK)
+        return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
+    size_t n = s->m->ne + w->sub.ne;
+    if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
+        return nomem(s);
+    qtm__cw_put(w, s->m);
+    return QTM_OK;
+}
+
+/* The triangles made since the last window become a window of their own and are
+ * reduced (now, or in a second thread while the next one is made); the window before
+ * it, if still out, is put first. */
+static qtm_status window_flush(pm *s)
+{
+    if (window_idle(s))
+        return QTM_OK;
+    qtm__cw *nw = &s->cw[s->cwi], *ow = &s->cw[s->cwi ^ 1];
+    qtm_status st = qtm__cw_take(nw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
+    if (st != QTM_OK)
+        return nomem(s);
+    if ((st = window_put(s, ow)) != QTM_OK)
+        return st;
+    qtm__cw_start(nw, &s->cp, s->threads > 1);
+    s->cwi ^= 1;
+    s->w_t0 = s->m->ne;
+    s->w_nv0 = s->m->nv;
+    s->w_neg0 = s->neg;
+    return QTM_OK;
+}
+
+/* After the last leaf: the last window, then every window is back in the mesh. */
+static qtm_status window_end(pm *s)
+{
+    qtm_status st = window_flush(s);
+    if (st == QTM_OK && !window_idle(s))
+        st = window_put(s, &s->cw[s->cwi ^ 1]);
+    return st;
 }
 
 static qtm_status run(pm *s)
@@ -2516,7 +2606,11 @@ static qtm_status run(pm *s)
             size_t nf = s->nfail;
             st = mesh_leaf(s, &s->lv[i]);
             s->lfail[i] = s->nfail > nf;
+            if (st == QTM_OK && (i + 1) % WINDOW_LEAVES == 0)
+                st = window_flush(s);
         }
+        if (st == QTM_OK)
+            st = window_end(s);
         if (st != QTM_OK) {
             free(prev);
             return st;
@@ -2531,8 +2625,13 @@ static qtm_status run(pm *s)
         /* the faces of the last evaluation, now with the mesh */
         s->build = 1;
         st = begin_mesh(s);
-        for (size_t i = 0; i < s->nl && st == QTM_OK; i++)
+        for (size_t i = 0; i < s->nl && st == QTM_OK; i++) {
             st = mesh_leaf(s, &s->lv[i]);
+            if (st == QTM_OK && (i + 1) % WINDOW_LEAVES == 0)
+                st = window_flush(s);
+        }
+        if (st == QTM_OK)
+            st = window_end(s);
         if (st == QTM_OK && s->nfail)
             st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: the repair passes disagree on %zu triangles",
                            s->nfail);
@@ -2562,11 +2661,19 @@ static qtm_status run(pm *s)
  * nforced-1]; on QTM_ERR_SIZE_RETRY *miss (malloc'ed) lists the leaves that missed the
  * size field. */
 static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_pslg *g, const qtm_options *opt,
-                            double sep2, const sbox *forced, size_t nforced, sbox **miss, size_t *nmiss,
-                            qtm_mesh **out)
+                            double sep2, const sbox *forced, size_t nforced, int reduce, sbox **miss,
+                            size_t *nmiss, qtm_mesh **out)
 {
     pm s;
     memset(&s, 0, sizeof s);
+    if (reduce) {
+        int area_limits = 0;
+        for (size_t r = 0; r < in->nregion; r++)
+            area_limits |= in->regions[4 * r + 3] > 0.0;
+        s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
+        long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+        s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+    }
     s.sep2 = sep2;
     s.forced = forced;
     s.nforced = nforced;
@@ -2607,8 +2714,30 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         free(s.miss);
     }
     phash_free(&s.mv);
+#ifdef QTM_PSLG_TIMING
+    size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
+#endif
+    qtm__cw_free(&s.cw[0]);
+    qtm__cw_free(&s.cw[1]);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
+    if (st == QTM_OK && s.reduce) {
+        /* the seams between windows (and the removed vertices squeezed out), once the
+         * mesher's arrays are freed so that this pass does not add to their peak */
+#ifdef QTM_PSLG_TIMING
+        struct timespec a_, b_;
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a_);
+        size_t ne0 = s.m->ne;
+#endif
+        st = qtm_coarsen(ctx, s.m, &s.cp, NULL);
+        s.m->reduced = st == QTM_OK;
+#ifdef QTM_PSLG_TIMING
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b_);
+        fprintf(stderr, "windows %zu: %.3f s, removed %zu; seam pass %zu -> %zu triangles: %.3f s\n", nwin,
+                s.t_win, nrem, ne0, s.m->ne,
+                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec));
+#endif
+    }
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
         return retry ? QTM_ERR_UNSUPPORTED_ACUTE : st;
@@ -2621,7 +2750,7 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
  * and everything is redone; a leaf of side <= bound / NEAR_FACTOR never misses, so
  * this ends (in practice after one or two rounds). */
 static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_pslg *g, const qtm_options *opt,
-                             double sep2, qtm_mesh **out)
+                             double sep2, int reduce, qtm_mesh **out)
 {
     sbox *forced = NULL;
     size_t nforced = 0;
@@ -2629,7 +2758,7 @@ static qtm_status mesh_plain(qtm_context *ctx, const qtm_input *in, const qtm_ps
     for (int round = 0;; round++) {
         sbox *miss = NULL;
         size_t nmiss = 0;
-        st = mesh_once(ctx, in, g, opt, sep2, forced, nforced, &miss, &nmiss, out);
+        st = mesh_once(ctx, in, g, opt, sep2, forced, nforced, reduce, &miss, &nmiss, out);
         if (st != QTM_ERR_SIZE_RETRY)
             break;
         sbox *p = round < 16 ? realloc(forced, (nforced + nmiss) * sizeof *p) : NULL;
@@ -2672,7 +2801,9 @@ static void warn_outside_segments(qtm_context *ctx, const qtm_input *in, const q
                   n == 1 ? "its" : "their");
 }
 
-qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+/* reduce: reduce while emitting and return the reduced mesh (opt->coarsen permitting) */
+static qtm_status mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, int reduce,
+                                  qtm_mesh **out)
 {
     /* Theorem 6: segments that bound no face (disjoint segments, open polylines) and no
      * hole or region points are constraints in a point set: the mesh covers the root
@@ -2696,7 +2827,7 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     qtm_status first = QTM_OK;
     size_t i = 0;
     for (; i < sizeof SEPS / sizeof SEPS[0]; i++) {
-        st = mesh_plain(ctx, in, g, opt, SEPS[i], out);
+        st = mesh_plain(ctx, in, g, opt, SEPS[i], reduce, out);
         if (i == 0) {
             first = st;
             memcpy(msg, ctx ? ctx->msg : "", ctx ? sizeof msg : 1);
@@ -2718,9 +2849,14 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
     return first;
 }
 
+qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+{
+    return mesh_pslg_plain(ctx, in, opt, 0, out);
+}
+
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
-    qtm_status st = qtm__mesh_pslg_plain(ctx, in, opt, out);
+    qtm_status st = mesh_pslg_plain(ctx, in, opt, 1, out);
     if (st != QTM_ERR_UNSUPPORTED_ACUTE)
         return st;
     /* Theorem 8: cut the isosceles triangles at the acute corners and mesh them with

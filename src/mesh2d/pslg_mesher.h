@@ -18,6 +18,9 @@
 
 #include "../core.h"
 
+/* With opt->coarsen (and the aspect guarantee) the mesh comes back reduced
+ * (m->reduced = 1): each block of leaves is reduced as it is emitted, then the whole
+ * (src/improve/coarsen_window.h, docs/pslg-speed.md); else it is the raw construction. */
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
 
 /* Internal (pslg_acute.c): the mesher without the acute-corner retry; returns

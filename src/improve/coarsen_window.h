@@ -1,0 +1,70 @@
+/* Reduction of the newest part of a mesh that is still being made (docs/pslg-speed.md,
+ * "Reducing while emitting"). A mesher that emits its triangles block by block hands
+ * each block (a window: the triangles t0..ne-1 and the vertices nv0..nv-1 made for
+ * them) to qtm_coarsen on its own, so the raw mesh is never held whole and each
+ * reduction runs on arrays that fit in cache. What stays fixed, so that the triangles
+ * made before and after the window still fit:
+ *  - every vertex made before the window (index < nv0: shared with older triangles),
+ *  - every vertex on the window's boundary (shared with later triangles, or on the
+ *    domain boundary),
+ *  - every end of a segment edge of the window.
+ * A vertex not fixed has a closed fan of window triangles around it, so no triangle
+ * of a valid mesh made later can have it as a corner: it may be removed or moved.
+ * Removed vertices keep their coordinates in m (no triangle uses them; the caller's
+ * final qtm_coarsen squeezes them out). Module prefix qtm__cw_. No global state. */
+#ifndef QTM_IMPROVE_COARSEN_WINDOW_H
+#define QTM_IMPROVE_COARSEN_WINDOW_H
+#include "coarsen.h"
+
+/* One window in flight: its copy as a mesh of its own, local numbering (zero-initialise;
+ * qtm__cw_free). The reduction of a copy touches nothing else, so it may run in a
+ * second thread while the mesher emits the next window: the result is the same
+ * whichever finishes first, since m changes only in qtm__cw_put, called by the owner
+ * of m at a fixed point of its own work. */
+typedef struct qtm__cw {
+    uint32_t *fixed;    /* fixed global vertices of the window, sorted */
+    size_t nfixed, fcap;
+    uint32_t *loc;      /* window vertex g - nv0 -> local index */
+    size_t lcap;
+    double *X;          /* local coordinates */
+    size_t xcap;
+    uint32_t *T;        /* local triangles */
+    size_t tcap;
+    double *attr;       /* their region attributes (when m has them) */
+    size_t acap;
+    int32_t *gid;       /* local -> global vertex (as vert_marker: follows compaction) */
+    size_t gcap;
+    uint32_t *E;        /* local segment edges */
+    size_t ecap;
+    int32_t *em;
+    size_t emcap;
+    qtm_mesh sub;       /* the copy (its arrays are the ones above) */
+    qtm_coarsen_params p;
+    qtm_status st;      /* of the reduction */
+    int state;          /* 0 empty, 1 taken, 2 running in a thread, 3 reduced */
+    void *thread;       /* pthread_t when state 2 */
+    size_t windows, removed; /* statistics over all windows */
+} qtm__cw;
+
+/* Moves triangles t0..m->ne-1 of m into w (m->ne becomes t0); nv0: the first vertex
+ * made for them; seg: their segment edges, 3 entries each (a, b, any), nseg of them.
+ * w must be empty. Returns QTM_OK, or QTM_ERR_NOMEM with m unchanged. */
+qtm_status qtm__cw_take(qtm__cw *w, qtm_mesh *m, size_t t0, size_t nv0, const uint32_t *seg, size_t nseg);
+
+/* Reduces the taken window under p (fix_boundary forced on): in a new thread when
+ * thread is 1 and one can be made, else now. */
+void qtm__cw_start(qtm__cw *w, const qtm_coarsen_params *p, int thread);
+
+/* Waits for the reduction; returns its status (QTM_OK or QTM_ERR_NOMEM). Afterwards
+ * w->sub.ne triangles are ready for qtm__cw_put. */
+qtm_status qtm__cw_wait(qtm__cw *w);
+
+/* Appends the reduced triangles to m (elements and, when m has them, attributes:
+ * the caller reserves room for w->sub.ne more of each) and gives the window's moved
+ * vertices their new coordinates; w is empty again. */
+void qtm__cw_put(qtm__cw *w, qtm_mesh *m);
+
+/* Waits if needed, drops a window not put, frees the arrays. */
+void qtm__cw_free(qtm__cw *w);
+
+#endif
