@@ -199,6 +199,11 @@ typedef struct qtm_options {
     int domain;               /* a qtm_domain, default QTM_DOMAIN_AUTO; box and hull
                                  need a point set (no segments), else QTM_ERR_USAGE,
                                  and the aspect guarantee, else QTM_ERR_UNSUPPORTED */
+    int threads;              /* threads one call may use: 0 (default) 2 where the
+                                 machine has 2 or more cores, else 1; n >= 1: at most
+                                 n. The output is the same for any value (the polygon
+                                 mesher reduces one block in a second thread while it
+                                 emits the next, docs/pslg-speed.md) */
 } qtm_options;
 /* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
  * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call
