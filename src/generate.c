@@ -379,6 +379,9 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen must be 0 (raw) or 1 (reduced), not %d", opt->coarsen);
     if (opt->strict != 0 && opt->strict != 1)
         return qtm__fail(ctx, QTM_ERR_USAGE, "strict must be 0 or 1, not %d", opt->strict);
+    if (opt->threads < 0)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "threads must be 0 (automatic) or a positive count, not %d",
+                         opt->threads);
     if (in->n == 0)
         return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
     if (in->n >= UINT32_MAX / 4)

@@ -20,6 +20,7 @@ static void size_neg(qtm_options *o) { o->max_size = -1; }
 static void size_inf(qtm_options *o) { o->max_size = INFINITY; }
 static void coarsen7(qtm_options *o) { o->coarsen = 7; }
 static void strict2(qtm_options *o) { o->strict = 2; }
+static void threads_neg(qtm_options *o) { o->threads = -1; }
 static void domain9(qtm_options *o) { o->domain = 9; }
 static void guarantee9(qtm_options *o) { o->guarantee = (qtm_guarantee)9; }
 
@@ -50,7 +51,7 @@ int main(void)
     struct { const char *name; void (*set)(qtm_options *); } bad[] = {
         {"max_size NaN", size_nan}, {"max_size -1", size_neg}, {"max_size inf", size_inf},
         {"coarsen 7", coarsen7},    {"strict 2", strict2},     {"domain 9", domain9},
-        {"guarantee 9", guarantee9},
+        {"guarantee 9", guarantee9}, {"threads -1", threads_neg},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         m = (qtm_mesh *)&opt;

@@ -828,7 +828,7 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
             break;
     }
     if (a.cancelled && st == QTM_OK)
-        st = qtm__fail(ctx, QTM_ERR_LIMIT, "cancelled");
+        st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     /* every triangle once more, with the acceptance test (the unchanged ones passed
      * the mesher's own check, the changed ones this pass's) */
     for (size_t t = 0; t < a.nt && st == QTM_OK; t++) {
