@@ -348,7 +348,7 @@ static qtm_status pass(qtm_context *ctx, red *r)
     uint32_t P[MAXDEG], T[MAXDEG];
     for (size_t v = m->n_input; v < m->nv && st == QTM_OK; v++) {
         if (qtm__tick(ctx, "reduce", 0.5)) {
-            st = QTM_ERR_LIMIT;
+            st = QTM_ERR_CANCELLED;
             break;
         }
         if (!steiner_free(r, (uint32_t)v))
@@ -411,7 +411,7 @@ qtm_status qtm_nonobtuse_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen
     }
     if (st == QTM_ERR_NOMEM)
         return qtm__fail(ctx, st, "out of memory in the nonobtuse reduction");
-    if (st == QTM_ERR_LIMIT)
+    if (st == QTM_ERR_CANCELLED)
         return qtm__fail(ctx, st, "cancelled");
     return st;
 }
