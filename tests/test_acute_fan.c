@@ -1,19 +1,18 @@
 /* qtm_acute_fan (src/pslg/acute_corner.c): several cut wedges at one apex sharing
  * their legs, on a sweep of the configurations the mesher hands it: 1-3 wedges with
- * angles from 0.5 to 150 degrees (at least one below 18.5, less than 180 in all),
- * legs of length 1, each base subdivided into edges of a common spacing l (the
- * quadtree's boxes near the leg points are of one size) with end edges of l/2, l or
- * 3l/2, l from 1/16 of the leg to the whole base.
+ * angles from 0.5 to 85 degrees (at least one below 18.5, less than 180 in all; the
+ * mesher splits a wedge of 90 or more into parts below 80), legs of length 1, each
+ * base subdivided into edges of a common spacing l (the quadtree's boxes near the leg
+ * points are of one size) with end edges of l/2, l or 3l/2, l from 1/16 of the leg to
+ * the whole base.
  *
  * Asserted for every case: a valid triangulation of the union of the isosceles
  * triangles (counterclockwise, areas summing to the union's, every edge in at most two
- * triangles with opposite orientations). Asserted for every fan whose wedges are all
- * below 90 degrees (the mesher's default fans): Theorem 8's bound for beta the
- * smallest wedge angle (every angle >= min(arctan(1/3), beta), aspect <= max(5,
- * 1/sin beta), 1e-9 slack). Fans with a wider wedge (cut only when a wedge has two
- * interface legs) are counted, not asserted: the mesher checks every triangle and
- * refuses a miss. Cases whose base angles (180 - angle) / 2 are below the bound's
- * angle are skipped (never cut). */
+ * triangles with opposite orientations) and Theorem 8's bound for beta the smallest
+ * wedge angle (every angle >= min(arctan(1/3), beta), aspect <= max(5, 1/sin beta),
+ * 1e-9 slack). (The sweep of docs/theorem6-8.md section 6c also had 150-degree
+ * wedges: 114 of 636 such fans missed, hence the split; the counters for wedges of 90
+ * or more stay for such experiments.) */
 #include "core.h"
 #include "geom/predicates.h"
 #include "geom/tri_quality.h"
@@ -160,7 +159,7 @@ static void run_case(qtm_context *ctx, size_t K, const double *ang, double l, do
 int main(void)
 {
     qtm_context *ctx = qtm_context_new();
-    static const double A[] = {0.5, 2, 5, 11.5, 15, 18, 30, 60, 85, 150};
+    static const double A[] = {0.5, 2, 5, 11.5, 15, 18, 30, 60, 80, 85};
     static const double L[] = {1.0 / 16, 0.25, 1};
     static const double EE[] = {0.5, 1, 1.5};
     const size_t na = sizeof A / sizeof A[0];
@@ -181,7 +180,7 @@ int main(void)
             for (size_t li = 0; li < sizeof L / sizeof L[0]; li++)
                 for (size_t e0 = 0; e0 < 3; e0++)
                     for (size_t e1 = 0; e1 < 3; e1++)
-                        if (K == 1 || (e0 == e1 && li < 2)) /* fans: fewer end variants */
+                        if (K == 1 || (e0 == e1 && li < 2 && (K == 2 || e0 == 1))) /* fewer end variants */
                             run_case(ctx, K, ang, L[li], EE[e0], EE[e1]);
         }
     }

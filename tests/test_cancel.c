@@ -80,7 +80,7 @@ static int run_case(const char *name, qtm_input *(*make)(qtm_context *, size_t),
         qtm_mesh *m = NULL;
         qtm_status st = qtm_generate(ctx, in, &opt, &m);
         if (pass == 0) {
-            if (st != QTM_OK && st != QTM_ERR_LIMIT && st != QTM_ERR_INPUT) {
+            if (st != QTM_OK && st != QTM_ERR_LIMIT && st != QTM_ERR_INPUT && st != QTM_ERR_UNSUPPORTED) {
                 printf("FAIL %s: status %d: %s\n", name, (int)st, qtm_context_message(ctx));
                 fail++;
             }

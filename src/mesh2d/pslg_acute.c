@@ -4,15 +4,15 @@
  *
  * For every vertex v with a domain wedge of angle < ACUTE_CUT degrees whose legs are
  * boundary, and every run of wedges joined by interface legs that holds one below
- * ACUTE_IFACE (docs/theorem6-8.md sections 6a, 6c), the isosceles triangle I with apex
+ * ACUTE_IFACE (docs/theorem6-8.md section 6c), the isosceles triangle I with apex
  * v and legs of length Lg(v) along the wedge's two segments is cut off: the legs get
  * new vertices at distance Lg(v) (one Lg per vertex, so a leg shared by two wedges gets
  * one point), the base becomes a new segment and I a hole. The rest of the domain has
  * angles >= 90 degrees at the new vertices and is meshed by the plain mesher; then
  * each I is triangulated from its apex and the mesh vertices on its base and glued
  * along the base: a lone corner by qtm_acute_corner (Fig. 9), a run by qtm_acute_fan
- * (chords at common radii: one point per radius on a shared leg), a wedge with one
- * interface leg next to a wide wedge by the ladder (the other side's vertices kept).
+ * (chords at common radii: one point per radius on a shared leg; a wedge of a run of
+ * 90 degrees or more is split by virtual legs into parts below FAN_PART).
  * Lg(v) = 0.4 times the smallest of v's nearest foreign distance and its legs'
  * lengths, so I holds nothing else and two cuts on one segment do not meet; with a
  * size field also Lg <= max_size and I's area <= its face's max_area (I's triangles
@@ -29,8 +29,8 @@
 
 #define ACUTE_CUT 90.0
 #define ACUTE_IFACE 18.4349488229220 /* arctan(1/3) in degrees */
-#define LADDER_GRID 400
 #define FAN_MAX 90.0 /* wedges of a fan: base angles > 45 degrees */
+#define FAN_PART 80.0 /* a wider wedge of a fan is split into equal parts below this */
 
 typedef struct wedge {
     uint32_t v;        /* canonical vertex */
@@ -39,9 +39,11 @@ typedef struct wedge {
     uint32_t base;     /* the base's segment index in the new input */
     int32_t face;
     double ang;        /* degrees */
-    int iface;         /* 0, or 1 / 2 when leg sa / sb is an interface (domain beyond) */
     int32_t group;     /* -1, or the fan of wedges it is cut with (shared interface legs) */
     int cyclic;        /* the fan goes all the way round its vertex */
+    double th;         /* direction of leg a (radians); leg b is th + ang */
+    int va, vb;        /* leg a / b is virtual: a ray splitting a wide wedge of a fan (no
+                        * segment; its leg point is a new vertex, sa / sb unused) */
 } wedge;
 
 static uint32_t other_end(const qtm_pslg *g, uint32_t h) { return g->seg[h ^ 1]; }
@@ -62,142 +64,6 @@ static int on_leg(const double *P, const double *Q, const double *R, double tol,
     double dx = Q[0] - P[0], dy = Q[1] - P[1], len2 = dx * dx + dy * dy;
     *tt_out = ((R[0] - P[0]) * dx + (R[1] - P[1]) * dy) / len2;
     return fabs((R[0] - P[0]) * dy - (R[1] - P[1]) * dx) / len2 <= tol;
-}
-
-static int cmp_td(const void *a, const void *b)
-{
-    const double *x = a, *y = b;
-    return x[0] < y[0] ? -1 : x[0] > y[0];
-}
-
-/* The corner at an interface leg (docs/theorem6-8.md section 6a): the other side's
- * vertices on that leg are kept, and I is triangulated by qtm_acute_ladder between
- * that leg (then the base) and points chosen on the free leg. The vertices on the
- * interface leg are appended to *base / *bid (so that the glue takes them as existing
- * vertices, *nb grows); out gets the qtm_acute_corner layout: apex, the *nb existing
- * vertices, then the new points on the free leg. */
-static qtm_status iface_corner(qtm_context *ctx, const qtm_mesh *m, uint32_t apex, int iface, double amax,
-                               double amin, double **basep, uint32_t **bidp, size_t *nbp, qtm_acute_out *out)
-{
-    size_t nb = *nbp;
-    double *base = *basep;
-    uint32_t *bid = *bidp;
-    const double *P = m->coords + 2 * (size_t)apex;
-    size_t il = iface == 1 ? 0 : nb - 1, fl = iface == 1 ? nb - 1 : 0; /* leg ends in the base */
-    /* copies: base is reallocated below */
-    const double Q[2] = {base[2 * il], base[2 * il + 1]}, F[2] = {base[2 * fl], base[2 * fl + 1]};
-    /* the other side's vertices on the leg, by distance from the apex: (t, id) */
-    size_t nl = 0;
-    double *tl = malloc(2 * (m->nv + 1) * sizeof *tl);
-    if (!tl)
-        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
-    const double tol = leg_tol(P, Q);
-    for (size_t i = 0; i < m->nv; i++) {
-        double t;
-        if (on_leg(P, Q, m->coords + 2 * i, tol, &t) && t > 1e-12 && t < 1 - 1e-12) {
-            tl[2 * nl] = t;
-            tl[2 * nl + 1] = (double)i;
-            nl++;
-        }
-    }
-    qsort(tl, nl, 2 * sizeof *tl, cmp_td);
-    size_t na = nl + nb - 1, nc0 = LADDER_GRID - 1 + nl, nc = 0;
-    double *A = malloc(2 * na * sizeof *A), *C = malloc(2 * (nc0 + 1) * sizeof *C), *tc = malloc(nc0 * sizeof *tc);
-    double *b2 = realloc(base, 2 * (nb + nl) * sizeof *b2);
-    if (b2)
-        *basep = base = b2;
-    uint32_t *i2 = realloc(bid, (nb + nl) * sizeof *i2);
-    if (i2)
-        *bidp = bid = i2;
-    uint32_t *tri = NULL, *cmap = NULL;
-    size_t nt = 0;
-    double worst = 0;
-    qtm_status st = QTM_OK;
-    if (!A || !C || !tc || !b2 || !i2) {
-        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
-        goto done;
-    }
-    for (size_t k = 0; k < nl; k++) {
-        uint32_t id = (uint32_t)tl[2 * k + 1];
-        bid[nb + k] = id;
-        base[2 * (nb + k)] = A[2 * k] = m->coords[2 * (size_t)id];
-        base[2 * (nb + k) + 1] = A[2 * k + 1] = m->coords[2 * (size_t)id + 1];
-    }
-    for (size_t k = 0; k + 1 < nb; k++) { /* the leg's end, then the base away from it */
-        size_t bi = iface == 1 ? k : nb - 1 - k;
-        A[2 * (nl + k)] = base[2 * bi];
-        A[2 * (nl + k) + 1] = base[2 * bi + 1];
-    }
-    /* candidates on the free leg: a grid and the mirrors of the given leg points */
-    for (size_t k = 1; k < LADDER_GRID; k++)
-        tc[nc++] = (double)k / LADDER_GRID;
-    for (size_t k = 0; k < nl; k++)
-        tc[nc++] = tl[2 * k];
-    qsort(tc, nc, sizeof *tc, cmp_td);
-    for (size_t k = 0; k < nc; k++) {
-        C[2 * k] = P[0] + tc[k] * (F[0] - P[0]);
-        C[2 * k + 1] = P[1] + tc[k] * (F[1] - P[1]);
-    }
-    C[2 * nc] = F[0];
-    C[2 * nc + 1] = F[1];
-    nc++;
-    if ((st = qtm_acute_ladder(ctx, P, na, A, nc, C, amax, amin, &tri, &nt, &worst)) != QTM_OK)
-        goto done;
-    (void)worst; /* the glue checks every triangle */
-    /* out: apex, base + leg vertices (existing), then the free-leg points used */
-    cmap = malloc(nc * sizeof *cmap);
-    qtm_acute_out_free(out);
-    out->xy = malloc(2 * (1 + nb + nl + nc) * sizeof *out->xy);
-    out->tri = malloc(3 * (nt ? nt : 1) * sizeof *out->tri);
-    if (!cmap || !out->xy || !out->tri) {
-        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory gluing acute corners");
-        goto done;
-    }
-    out->pcap = 1 + nb + nl + nc;
-    out->tcap = nt ? nt : 1;
-    out->xy[0] = P[0];
-    out->xy[1] = P[1];
-    memcpy(out->xy + 2, base, 2 * (nb + nl) * sizeof *base);
-    out->npts = 1 + nb + nl;
-    for (size_t k = 0; k < nc; k++)
-        cmap[k] = UINT32_MAX;
-    cmap[nc - 1] = (uint32_t)(1 + fl);
-    for (size_t t = 0; t < nt; t++) {
-        uint32_t id[3];
-        for (int k = 0; k < 3; k++) {
-            uint32_t q = tri[3 * t + k];
-            if (q == 0) {
-                id[k] = 0;
-            } else if (q <= na) {
-                size_t a = q - 1;
-                id[k] = a < nl ? (uint32_t)(1 + nb + a) : (uint32_t)(1 + (iface == 1 ? a - nl : nb - 1 - (a - nl)));
-            } else {
-                size_t c = q - 1 - na;
-                if (cmap[c] == UINT32_MAX) {
-                    out->xy[2 * out->npts] = C[2 * c];
-                    out->xy[2 * out->npts + 1] = C[2 * c + 1];
-                    cmap[c] = (uint32_t)out->npts++;
-                }
-                id[k] = cmap[c];
-            }
-        }
-        if (qtm_tri_area2(out->xy + 2 * id[0], out->xy + 2 * id[1], out->xy + 2 * id[2]) < 0) {
-            uint32_t tmp = id[1];
-            id[1] = id[2];
-            id[2] = tmp;
-        }
-        memcpy(out->tri + 3 * t, id, sizeof id);
-    }
-    out->ntri = nt;
-    *nbp = nb + nl;
-done:
-    free(tl);
-    free(A);
-    free(C);
-    free(tc);
-    free(tri);
-    free(cmap);
-    return st;
 }
 
 /* Appends the base chain of a cut from mesh vertex ea to eb (the mesh edges with the
@@ -259,14 +125,15 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
     size_t nv = in->n, nseg = g->nseg;
     double beta = g->min_angle_domain;
     double angmin = fmin(atan(1.0 / 3.0) * 180 / pi, beta), amax = fmax(5.0, 1 / sin(beta * pi / 180));
-    wedge *W = malloc((2 * nseg + 1) * sizeof *W);
+    /* a wedge of a fan may be split into up to 5 parts (360 / FAN_PART) */
+    wedge *W = malloc(5 * (2 * nseg + 1) * sizeof *W);
     double *Lg = calloc(nv, sizeof *Lg);
     /* cut points per segment end: cut[2s + k] = new point index near endpoint k, or -1 */
     int64_t *cut = malloc(2 * (nseg ? nseg : 1) * sizeof *cut);
-    double *pts = malloc((2 * nv + 8 * nseg + 2) * sizeof *pts);
-    uint32_t *segs = malloc((2 * 3 * nseg + 4 * nseg + 2) * sizeof *segs);
-    int32_t *mk = malloc((3 * nseg + 2 * nseg + 1) * sizeof *mk);
-    double *holes = malloc((2 * in->nhole + 4 * nseg + 2) * sizeof *holes);
+    double *pts = malloc((2 * nv + 8 * nseg + 2 * 5 * (2 * nseg + 1)) * sizeof *pts);
+    uint32_t *segs = malloc(2 * (3 * nseg + 5 * (2 * nseg + 1)) * sizeof *segs);
+    int32_t *mk = malloc((3 * nseg + 5 * (2 * nseg + 1)) * sizeof *mk);
+    double *holes = malloc(2 * (in->nhole + 5 * (2 * nseg + 1)) * sizeof *holes);
     qtm_input *in2 = NULL;
     qtm_mesh *m = NULL;
     qtm_acute_out ao;
@@ -282,11 +149,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         cut[i] = -1;
     /* the acute wedges. At a vertex, a run is a maximal sequence of consecutive
      * domain wedges whose common legs are interfaces (the domain on both sides). A run
-     * of one wedge < ACUTE_CUT is cut and meshed by Fig. 9. A longer run with a wedge
-     * < ACUTE_IFACE is cut whole when all its wedges are < FAN_MAX (one fan, shared
-     * leg points: qtm_acute_fan); otherwise its wedges < ACUTE_IFACE with one
-     * interface leg are cut alone and keep the other side's vertices on that leg (the
-     * ladder, section 6a); the rest is refused (QTM_ERR_UNSUPPORTED). */
+     * of one wedge < ACUTE_CUT is cut and meshed by Fig. 9. A longer run (or a cyclic
+     * one) with a wedge < ACUTE_IFACE is cut whole as one fan (qtm_acute_fan: one
+     * point per radius on a shared leg), its wedges of FAN_MAX degrees or more split
+     * into parts by virtual legs. */
     int32_t ngroups = 0;
     for (uint32_t v = 0; v < nv && st == QTM_OK; v++) {
         if (g->canon[v] != v)
@@ -321,12 +187,12 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                 }
                 if (ia || ib)
                     continue;
-                W[nw] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, 0, -1, 0};
+                W[nw] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, -1, 0, a1, 0, 0};
                 nw++;
                 continue;
             }
             dom[i] = in_dom;
-            cand[i] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, 0, -1, 0};
+            cand[i] = (wedge){v, h1 >> 1, h2 >> 1, 0, 0, 0, f, ang, -1, 0, a1, 0, 0};
         }
         if (deg > 64 || st != QTM_OK)
             continue;
@@ -354,39 +220,23 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             }
             if (!(amn < ACUTE_IFACE))
                 continue; /* the plain mesher's bound holds there */
-            /* the ladder takes acute wedges with one interface leg; a run where one has
-             * two is cut whole while every wedge's base angles (180 - angle) / 2 stay
-             * above the bound's angle (the fan's triangles lie in the cuts) */
-            int ladder_ok = 1;
-            for (uint32_t k = 0; k < rl; k++)
-                ladder_ok &= !(cand[(s0 + k) % dn].ang < ACUTE_IFACE) || (!cyc && (k == 0 || k + 1 == rl));
-            if (amx < FAN_MAX || (!ladder_ok && amx < 180 - 2 * angmin - 1)) {
-                for (uint32_t k = 0; k < rl; k++) {
-                    W[nw] = cand[(s0 + k) % dn];
+            /* the whole run is cut as one fan; a wedge of FAN_MAX degrees or more is
+             * split by virtual legs into parts below FAN_PART (docs section 6c) */
+            for (uint32_t k = 0; k < rl; k++) {
+                wedge c = cand[(s0 + k) % dn];
+                uint32_t parts = c.ang < FAN_MAX ? 1 : (uint32_t)ceil(c.ang / FAN_PART);
+                for (uint32_t q = 0; q < parts; q++) {
+                    W[nw] = c;
+                    W[nw].ang = c.ang / parts;
+                    W[nw].th = c.th + q * (c.ang / parts) * pi / 180;
+                    W[nw].va = q > 0;
+                    W[nw].vb = q + 1 < parts;
                     W[nw].group = ngroups;
                     W[nw].cyclic = cyc;
                     nw++;
                 }
-                ngroups++;
-                continue;
             }
-            for (uint32_t k = 0; k < rl; k++) {
-                wedge c = cand[(s0 + k) % dn];
-                if (!(c.ang < ACUTE_IFACE))
-                    continue;
-                int ia = cyc || k > 0, ib = cyc || k + 1 < rl;
-                if (ia && ib) {
-                    st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
-                                   "not supported yet: the %.6g-degree wedge at vertex %u (%.17g, %.17g) has "
-                                   "interface segments as both legs and a neighbouring wedge of %.6g degrees "
-                                   "(the fan construction takes wedges below %.6g degrees only)",
-                                   c.ang, v + 1, g->pts[2 * (size_t)v], g->pts[2 * (size_t)v + 1], amx,
-                                   180 - 2 * angmin - 1);
-                    break;
-                }
-                c.iface = ia ? 1 : 2;
-                W[nw++] = c;
-            }
+            ngroups++;
         }
     }
     if (st != QTM_OK)
@@ -402,7 +252,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         uint32_t v = W[w].v;
         double L = sqrt(qtm_pslg_foreign_dist2_vertex(g, v));
         uint32_t ss[2] = {W[w].sa, W[w].sb};
+        int virt[2] = {W[w].va, W[w].vb};
         for (int k = 0; k < 2; k++) {
+            if (virt[k])
+                continue;
             const double *a = g->pts + 2 * (size_t)g->seg[2 * ss[k]], *b = g->pts + 2 * (size_t)g->seg[2 * ss[k] + 1];
             L = fmin(L, hypot(b[0] - a[0], b[1] - a[1]));
         }
@@ -423,7 +276,18 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         uint32_t v = W[w].v;
         uint32_t ss[2] = {W[w].sa, W[w].sb};
         uint32_t *pp[2] = {&W[w].pa, &W[w].pb};
+        if (W[w].va) { /* a virtual leg: the previous part made its point */
+            W[w].pa = W[w - 1].pb;
+        }
+        if (W[w].vb) { /* a new vertex on the ray, Lg from the apex */
+            double t = W[w].th + W[w].ang * pi / 180;
+            pts[2 * np] = g->pts[2 * (size_t)v] + Lg[v] * cos(t);
+            pts[2 * np + 1] = g->pts[2 * (size_t)v + 1] + Lg[v] * sin(t);
+            W[w].pb = (uint32_t)np++;
+        }
         for (int k = 0; k < 2; k++) {
+            if (k == 0 ? W[w].va : W[w].vb)
+                continue;
             uint32_t e = ss[k];
             int end = g->seg[2 * e] == v ? 0 : 1;
             if (cut[2 * e + end] < 0) {
@@ -436,17 +300,6 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             *pp[k] = (uint32_t)cut[2 * e + end];
         }
     }
-    for (size_t w = 0; w < nw; w++)
-        for (size_t u = 0; u < w && W[w].iface; u++) {
-            uint32_t lw = W[w].iface == 1 ? W[w].pa : W[w].pb;
-            if (W[u].iface && W[u].v == W[w].v && (W[u].pa == lw || W[u].pb == lw)) {
-                st = qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "not supported yet: an interface segment that is a leg of "
-                                                         "two acute wedges (at vertex %u) in a fan with a wedge of "
-                                                         "90 degrees or more",
-                               W[w].v + 1);
-                goto done;
-            }
-        }
     /* segments: each original one split at its cuts; then the bases */
     size_t ns = 0;
     for (uint32_t e = 0; e < nseg; e++) {
@@ -569,10 +422,8 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
             double worst;
             st = qtm_acute_fan(ctx, m->coords + 2 * (size_t)apex, wn - w, W[w].cyclic, nbs, base, amax, angmin, &ao,
                                &worst);
-        } else if (st == QTM_OK && !W[w].iface) {
-            st = qtm_acute_corner(ctx, m->coords + 2 * (size_t)apex, nb, base, 0, &ao);
         } else if (st == QTM_OK) {
-            st = iface_corner(ctx, m, apex, W[w].iface, amax, angmin, &base, &bid, &nb, &ao);
+            st = qtm_acute_corner(ctx, m->coords + 2 * (size_t)apex, nb, base, 0, &ao);
         }
         if (st == QTM_OK) {
             /* the corner's new points, then its triangles (checked) */
@@ -614,8 +465,7 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                                        "not supported yet: the %s triangulation of the corner at vertex %u (%.17g, "
                                        "%.17g; wedge of %.6g degrees) has a triangle with aspect ratio %.4g and "
                                        "smallest angle %.4g degrees (bound: aspect <= %.4g, angles >= %.4g)",
-                                       W[w].group >= 0 ? "fan (interface legs)"
-                                                       : W[w].iface ? "ladder (interface leg)" : "Fig. 9",
+                                       W[w].group >= 0 ? "fan (interface legs)" : "Fig. 9",
                                        W[w].v + 1, g->pts[2 * (size_t)W[w].v], g->pts[2 * (size_t)W[w].v + 1],
                                        W[w].ang, asp, mn, amax, angmin);
                         break;
@@ -663,6 +513,8 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
         uint32_t legs[2] = {m->input_map[W[w].pa], m->input_map[W[w].pb]};
         uint32_t segi[2] = {W[w].sa, W[w].sb};
         for (int L = 0; L < 2 && st == QTM_OK; L++) {
+            if (L == 0 ? W[w].va : W[w].vb)
+                continue; /* a virtual leg is inside the fan: no segment */
             const double *P = m->coords + 2 * (size_t)apex, *Q = m->coords + 2 * (size_t)legs[L];
             const double tol = leg_tol(P, Q);
             /* the vertices on this leg: scan the corner's triangles (the last ones) */
@@ -684,10 +536,10 @@ static qtm_status acute_inner(qtm_context *ctx, const qtm_input *in, const qtm_o
                         x = y;
                         y = tmp;
                     }
-                    /* each edge once: the plain mesh has edges on an interface leg
-                     * only at a ladder; the corners' own are few */
+                    /* each edge once (the plain mesh has none inside the cuts; the
+                     * corners' own are few) */
                     int seen = 0;
-                    for (size_t i = W[w].iface ? 0 : nedge_plain; i < m->nedges && !seen; i++)
+                    for (size_t i = nedge_plain; i < m->nedges && !seen; i++)
                         seen = (m->edges[2 * i] == x && m->edges[2 * i + 1] == y) ||
                                (m->edges[2 * i] == y && m->edges[2 * i + 1] == x);
                     if (seen)

@@ -52,15 +52,6 @@ qtm_status qtm_acute_corner(qtm_context *ctx, const double apex[2], size_t m,
                             const double *base, double l, qtm_acute_out *out);
 void qtm_acute_out_free(qtm_acute_out *out);
 
-/* I with one leg's vertices given (an interface leg; src/pslg/acute_ladder.c): A,
- * na points from the apex along that leg to its end and on along the base; C, nc
- * candidate points on the other leg from the apex outward, the last its end. Writes
- * triangles (ids 0 apex, 1..na A, na+1..na+nc C; orientation not fixed) to a
- * malloc'ed *tri and the worst min(amax / aspect, angle / amin) to *worst. */
-qtm_status qtm_acute_ladder(qtm_context *ctx, const double apex[2], size_t na, const double *A, size_t nc,
-                            const double *C, double amax, double amin, uint32_t **tri, size_t *ntri,
-                            double *worst);
-
 /* Several cut wedges at one apex, consecutive counterclockwise, sharing their legs
  * (interface segments: a leg point is one vertex of both wedges): wedge j's base
  * b_j has nb[j] points from leg j's point to leg j+1's point (leg nw = leg 0 when

@@ -122,9 +122,17 @@ def side_fans():
         u = polar(0.5, B, S)
         pts = [(0.0, 0.0), S, (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), u]
         segs = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (1, 5)]
-        # 11.5: the ladder of the interface leg misses the bound (docs section 6a): refused
         write("side_iface_%g" % B, pts, segs, comment="a dangling segment at %g degrees to a side" % B,
-              beta=ang(S, (1.0, 0.0), u), expect=" refuse 4" if B == 11.5 else "")
+              beta=ang(S, (1.0, 0.0), u))
+    # a dangling polyline in a square turning by 180 - B at its middle vertex: the
+    # wedges B and 360 - B there are one cyclic run (the wide one split in five)
+    for B in (3, 10):
+        c = (0.5, 0.5)
+        p0, p1 = polar(0.3, 200.0, c), polar(0.3, 200.0 + B, c)
+        pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), p0, c, p1]
+        segs = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6)]
+        write("turn_%g" % B, pts, segs, comment="a dangling polyline with a %g-degree turn" % B,
+              beta=ang(c, p0, p1))
 
 
 def notches():
