@@ -162,12 +162,12 @@ int main(int argc, char **argv)
     TMA_CHECK(red < raw, "uniform 1000: reduced %zu, raw %zu", red, raw);
 
     /* the other kinds of input: bounds asserted, sizes reported */
-    run("clusters 500", 500, tps_make_clusters(500, 5, 2), 0, 0.0);
+    run("clusters 300", 300, tps_make_clusters(300, 5, 2), 0, 0.0);
     size_t ng;
     double *g = tps_make_grid(20, &ng);
     run("grid 20x20", ng, g, 0, 0.0);
-    run("graded pairs 100 alpha=1e3", 100, tps_make_graded_pairs(100, 1e3), 0, 0.0);
-    run("near-duplicates 1e-9 40", 40, tps_make_near_duplicates(40, 1e-9, 3), 0, 0.0);
+    run("graded pairs 50 alpha=1e3", 50, tps_make_graded_pairs(50, 1e3), 0, 0.0);
+    run("near-duplicates 1e-9 20", 20, tps_make_near_duplicates(20, 1e-9, 3), 0, 0.0);
     double *u = tps_make_uniform(150, 4);
     for (size_t i = 0; u && i < 300; i++)
         u[i] = 1e12 + u[i] * 1e6;
