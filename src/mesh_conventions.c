@@ -2,6 +2,7 @@
  * domain boundary's edges, markers on the boundary, vertex markers, the input's holes
  * and regions; vertex attributes in src/mesh_vertex_attr.c. */
 #include "core.h"
+#include "util/grow.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -66,13 +67,8 @@ static int boundary_edges(qtm_mesh *m, uint8_t **bnd)
                 side |= (A[d] == lo[d] && B[d] == lo[d]) || (A[d] == hi[d] && B[d] == hi[d]);
             if (!side)
                 continue;
-            if (nnew == cap) {
-                cap = cap ? 2 * cap : 64;
-                uint32_t *p = realloc(add, 2 * cap * sizeof *p);
-                if (!p)
-                    goto nomem;
-                add = p;
-            }
+            if (qtm__grow((void **)&add, &cap, nnew + 1, 2 * sizeof *add, 64))
+                goto nomem;
             add[2 * nnew] = a; /* as in its triangle: the domain on its left */
             add[2 * nnew + 1] = b;
             nnew++;

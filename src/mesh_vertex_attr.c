@@ -13,6 +13,7 @@
  *    mesher inserts no vertex into a triangle of input vertices, hence this rule.
  *  - a vertex with no path to a vertex with values gets 0. */
 #include "core.h"
+#include "util/grow.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -64,13 +65,8 @@ static int segment_values(va_state *s)
         /* a chain ends at a vertex with values, a junction or an end, or a vertex of
          * the mesher's own input (a box corner) */
         while (!s->fixed[cur] && deg[cur] == 2 && cur >= m->n_input && n <= m->nv) {
-            if (n == ccap) {
-                ccap = ccap ? 2 * ccap : 64;
-                uint32_t *p = realloc(chain, ccap * sizeof *p);
-                if (!p)
-                    goto nomem;
-                chain = p;
-            }
+            if (qtm__grow((void **)&chain, &ccap, n + 1, sizeof *chain, 64))
+                goto nomem;
             chain[n++] = cur;
             uint32_t next = nb[2 * (size_t)cur] == prev ? nb[2 * (size_t)cur + 1] : nb[2 * (size_t)cur];
             prev = cur;

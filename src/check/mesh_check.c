@@ -6,6 +6,7 @@
  * whose two directions do not cancel) drives the geometric checks, which use exact
  * orientation tests and bounding-box hierarchies (bvh.h) instead of O(n^2) scans. */
 #include "mesh_check.h"
+#include "../util/grow.h"
 #include "domain_required.h"
 #include "bvh.h"
 #include "predicates.h"
@@ -104,14 +105,8 @@ static void find_run(const chk *c, uint32_t v, uint32_t w, size_t *lo, size_t *h
 
 static int push_chain(chk *c, uint32_t h)
 {
-    if (c->nchain == c->chain_cap) {
-        size_t cap = c->chain_cap ? 2 * c->chain_cap : 1024;
-        uint32_t *p = realloc(c->chain, cap * sizeof *p);
-        if (!p)
-            return -1;
-        c->chain = p;
-        c->chain_cap = cap;
-    }
+    if (qtm__grow((void **)&c->chain, &c->chain_cap, c->nchain + 1, sizeof *c->chain, 1024))
+        return -1;
     c->chain[c->nchain++] = h;
     return 0;
 }

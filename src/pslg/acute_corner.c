@@ -1,5 +1,6 @@
 /* Fig. 9 triangulation of an acute corner (see acute_corner.h). */
 #include "acute_corner.h"
+#include "../util/grow.h"
 #include "../geom/tri_quality.h"
 #include "../geom/predicates.h"
 #include <math.h>
@@ -20,14 +21,8 @@ void qtm_acute_out_free(qtm_acute_out *out)
 
 static int add_point(qtm_acute_out *o, double x, double y, uint32_t *id)
 {
-    if (o->npts == o->pcap) {
-        size_t cap = o->pcap ? 2 * o->pcap : 64;
-        double *p = realloc(o->xy, 2 * cap * sizeof *p);
-        if (!p)
-            return -1;
-        o->xy = p;
-        o->pcap = cap;
-    }
+    if (qtm__grow((void **)&o->xy, &o->pcap, o->npts + 1, 2 * sizeof *o->xy, 64))
+        return -1;
     o->xy[2 * o->npts] = x;
     o->xy[2 * o->npts + 1] = y;
     *id = (uint32_t)o->npts++;
@@ -36,14 +31,8 @@ static int add_point(qtm_acute_out *o, double x, double y, uint32_t *id)
 
 static int add_tri(qtm_acute_out *o, uint32_t a, uint32_t b, uint32_t c)
 {
-    if (o->ntri == o->tcap) {
-        size_t cap = o->tcap ? 2 * o->tcap : 64;
-        uint32_t *t = realloc(o->tri, 3 * cap * sizeof *t);
-        if (!t)
-            return -1;
-        o->tri = t;
-        o->tcap = cap;
-    }
+    if (qtm__grow((void **)&o->tri, &o->tcap, o->ntri + 1, 3 * sizeof *o->tri, 64))
+        return -1;
     uint32_t *t = o->tri + 3 * o->ntri++;
     t[0] = a;
     t[1] = b;

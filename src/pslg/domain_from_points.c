@@ -3,6 +3,7 @@
  * the hull by exact orientation tests, so a point that lies on the boundary is always
  * a vertex of it and never inside a segment. */
 #include "domain_from_points.h"
+#include "../util/grow.h"
 #include "../geom/predicates.h"
 #include "../tree/root_box.h"
 #include "../tree/tree_key.h"
@@ -209,15 +210,9 @@ static qtm_status snap_near_hull(qtm_context *ctx, size_t n, const double *pts, 
                 if (d != best[i])
                     continue;
                 best[i] = -1; /* taken (ties: the first edge) */
-                if (nc == ccap) {
-                    size_t cc = ccap ? 2 * ccap : 64;
-                    snapc *q = realloc(c, cc * sizeof *q);
-                    if (!q) {
-                        st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory building the hull of %zu points", n);
-                        break;
-                    }
-                    c = q;
-                    ccap = cc;
+                if (qtm__grow((void **)&c, &ccap, nc + 1, sizeof *c, 64)) {
+                    st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory building the hull of %zu points", n);
+                    break;
                 }
                 c[nc++] = (snapc){tt, (uint32_t)e, i};
             }

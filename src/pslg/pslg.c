@@ -1,5 +1,6 @@
 /* PSLG validation, faces and domain classification (see pslg.h). */
 #include "pslg.h"
+#include "../util/grow.h"
 #include "pslg_node.h"
 #include "input_pslg.h"
 #include "../geom/predicates.h"
@@ -162,15 +163,11 @@ static int32_t new_nodes(qbuild *b, int k)
 {
     qtm_pslg *g = b->g;
     if (g->nnodes + (size_t)k > b->ncap) {
-        size_t cap = b->ncap ? 2 * b->ncap : 64;
-        while (cap < g->nnodes + (size_t)k)
-            cap *= 2;
-        qtm_pslg_node *nn = realloc(g->nodes, cap * sizeof *nn);
-        if (!nn) {
+        size_t cap = b->ncap;
+        if (qtm__grow((void **)&g->nodes, &cap, g->nnodes + (size_t)k, sizeof *g->nodes, 64)) {
             b->nomem = 1;
             return -1;
         }
-        g->nodes = nn;
         b->ncap = cap;
     }
     int32_t first = (int32_t)g->nnodes;
@@ -182,15 +179,11 @@ static void make_leaf(qbuild *b, int32_t ni, const uint32_t *items, size_t n)
 {
     qtm_pslg *g = b->g;
     if (b->nitems + n > b->icap) {
-        size_t cap = b->icap ? 2 * b->icap : 256;
-        while (cap < b->nitems + n)
-            cap *= 2;
-        uint32_t *ni2 = realloc(g->items, cap * sizeof *ni2);
-        if (!ni2) {
+        size_t cap = b->icap;
+        if (qtm__grow((void **)&g->items, &cap, b->nitems + n, sizeof *g->items, 256)) {
             b->nomem = 1;
             return;
         }
-        g->items = ni2;
         b->icap = cap;
     }
     if (n)
@@ -274,15 +267,9 @@ typedef struct violation {
 /* Appends (a, b) to a growing pair list; sets *nomem on failure. */
 static void push_pair(uint32_t **pairs, size_t *n, size_t *cap, int *nomem, uint32_t a, uint32_t b)
 {
-    if (*n == *cap) {
-        size_t c = *cap ? 2 * *cap : 64;
-        uint32_t *p = realloc(*pairs, 2 * c * sizeof *p);
-        if (!p) {
-            *nomem = 1;
-            return;
-        }
-        *pairs = p;
-        *cap = c;
+    if (qtm__grow((void **)pairs, cap, *n + 1, 2 * sizeof **pairs, 64)) {
+        *nomem = 1;
+        return;
     }
     (*pairs)[2 * *n] = a;
     (*pairs)[2 * *n + 1] = b;
