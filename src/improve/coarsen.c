@@ -237,7 +237,8 @@ static int tri_ok_rest(const cz *c, const double *a, const double *b, const doub
         for (int i = 0; i < 3; i++) {
             e[i][0] = q[(i + 1) % 3][0] - q[i][0];
             e[i][1] = q[(i + 1) % 3][1] - q[i][1];
-            big = fmax(big, fmax(fabs(e[i][0]), fabs(e[i][1])));
+            /* max_nn, not fmax (a libm call here): no operand is NaN */
+            big = max_nn(big, max_nn(fabs(e[i][0]), fabs(e[i][1])));
         }
         if (!(big > 0.0) || !isfinite(big))
             return 0;
@@ -910,7 +911,9 @@ static size_t smooth_sweep(cz *c)
  * edges leaving it within its own (short, contiguous) list. Also locks every vertex
  * whose triangles are not one fan (more than one boundary edge leaves it: a pinch point
  * of the domain, where two parts touch), since walking its star from vt[v] would not
- * see them all; removals elsewhere keep the domain, so checking once is enough.
+ * see them all; removals elsewhere keep the domain, so checking once is enough. With
+ * p->fix_boundary every vertex on the boundary is locked too (a window of a larger
+ * mesh, src/improve/coarsen_window.h: its boundary is shared with other triangles).
  * Returns -1 out of memory, -2 for a mesh that is not an oriented manifold (a repeated
  * corner, an edge used twice the same way or by three triangles), -3 cancelled. */
 static int build_adjacency(cz *c)

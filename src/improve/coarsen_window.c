@@ -3,6 +3,9 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef QTM_PSLG_TIMING
+#include <time.h>
+#endif
 
 #define NONE UINT32_MAX
 
@@ -132,7 +135,15 @@ qtm_status qtm__cw_take(qtm__cw *w, qtm_mesh *m, size_t t0, size_t nv0, const ui
 static void run(qtm__cw *w)
 {
     /* no context: the window's progress and messages are the mesher's */
+#ifdef QTM_PSLG_TIMING
+    struct timespec a, b;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
+#endif
     qtm_status st = qtm_coarsen(NULL, &w->sub, &w->p, NULL);
+#ifdef QTM_PSLG_TIMING
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+    w->cpu += (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
+#endif
     w->st = st == QTM_OK || st == QTM_ERR_NOMEM ? st : QTM_ERR_INTERNAL;
 }
 
@@ -148,6 +159,10 @@ void qtm__cw_start(qtm__cw *w, const qtm_coarsen_params *p, int thread)
         return;
     w->p = *p;
     w->p.fix_boundary = 1;
+#ifdef QTM_PSLG_TIMING
+    if (getenv("QTM_WROUNDS")) /* development only */
+        w->p.max_rounds = atoi(getenv("QTM_WROUNDS"));
+#endif
     w->st = QTM_OK;
     pthread_t *t = thread ? malloc(sizeof *t) : NULL;
     if (t && pthread_create(t, NULL, run_thread, w) == 0) {

@@ -44,6 +44,7 @@ typedef struct qtm__cw {
     int state;          /* 0 empty, 1 taken, 2 running in a thread, 3 reduced */
     void *thread;       /* pthread_t when state 2 */
     size_t windows, removed; /* statistics over all windows */
+    double cpu;         /* their CPU time (development builds, QTM_PSLG_TIMING) */
 } qtm__cw;
 
 /* Moves triangles t0..m->ne-1 of m into w (m->ne becomes t0); nv0: the first vertex

@@ -182,6 +182,7 @@ typedef struct pm {
      * made since the last window are reduced with their boundary fixed (so the raw mesh
      * is never held whole), and a last qtm_coarsen over the result does the seams */
     int reduce;
+    int windows;           /* reduce in windows (else one qtm_coarsen at the end) */
     int threads;           /* 2: each window is reduced in a second thread while the
                             * next one is emitted (same result: qtm__cw_put is called
                             * at the same point either way) */
@@ -1665,6 +1666,32 @@ static uint32_t mesh_vertex(pm *s, double x, double y)
     return id;
 }
 
+/* A mesh vertex that no other point can coincide with (grid_alone): no hash entry.
+ * The numbering is that of mesh_vertex, which would have found nothing. */
+static uint32_t new_mesh_vertex(pm *s, double x, double y)
+{
+    qtm_mesh *m = s->m;
+    if (m->nv >= UINT32_MAX - 2 || qtm__mesh_reserve_vertices(m, m->nv + 1))
+        return UINT32_MAX;
+    m->coords[2 * m->nv] = x;
+    m->coords[2 * m->nv + 1] = y;
+    return (uint32_t)m->nv++;
+}
+
+/* Grid vertex v, first met by a leaf with no candidate segment, is at a point no other
+ * mesh vertex can have, so it needs no hash lookup (at 1e5 points the lookups, two
+ * cache misses each, were 8% of the run). Other vertices are: input points (an input
+ * point at a grid point warps that very vertex: tagged TAG_INPUT), vertices moved onto
+ * segments and crossings (on a segment, which would pass through v, a corner of the
+ * leaf, so be one of its candidates: a leaf's candidates are the segments meeting its
+ * box expanded by its side), and fan centres (inside a leaf's polygon, which the
+ * polygons' tiling keeps off every polygon vertex). So: unmoved and untagged. */
+static int grid_alone(const pm *s, uint32_t v)
+{
+    const vstate *w = &s->vs[v];
+    return w->tag == TAG_FREE && w->x == w->ox && w->y == w->oy;
+}
+
 static int push_edge(pm *s, uint32_t a, uint32_t b, uint32_t e)
 {
     if (s->neg == s->egcap) {
@@ -2024,7 +2051,11 @@ static qtm_status emit_piece(pm *s, const leaf *f, int32_t face, const pvert *pv
         uint32_t *mid = q->grid >= 0 ? &s->vs[q->grid].mid : NULL;
         if (mid && *mid != UINT32_MAX)
             id[k] = *mid;
-        else if ((id[k] = mesh_vertex(s, q->x, q->y)) == UINT32_MAX)
+        else if (mid && f->c0 == f->c1 && grid_alone(s, (uint32_t)q->grid)) {
+            if ((id[k] = new_mesh_vertex(s, q->x, q->y)) == UINT32_MAX)
+                return nomem(s);
+            *mid = id[k];
+        } else if ((id[k] = mesh_vertex(s, q->x, q->y)) == UINT32_MAX)
             return nomem(s);
         else if (mid)
             *mid = id[k];
@@ -2429,12 +2460,17 @@ static qtm_status begin_mesh(pm *s)
     s->nmiss = 0; /* size misses are recorded while the mesh is made */
     for (size_t i = 0; i < s->nvs; i++)
         s->vs[i].mid = UINT32_MAX;
-    s->m = qtm__mesh_new(2, 3, s->nu, 2 * s->nl);
+    /* room for about every vertex the leaves make (one per grid vertex, plus crossings
+     * and centres): growing by realloc copied the coordinates ~20 times (3-4% of the
+     * run); untouched room costs address space, not memory */
+    s->m = qtm__mesh_new(2, 3, s->nu + s->nvs + s->nvs / 8 + 1024, 2 * s->nl);
     if (!s->m)
         return nomem(s);
-    /* about one mesh vertex per input point and per grid vertex: sized once instead of
-     * ~20 doublings and rehashes (slot order does not affect which index is found) */
-    if (phash_grow(&s->mv, NULL, 2 * (s->nu + s->nvs + 1)))
+    /* the input points and the points that are no lone grid vertex (grid_alone: those
+     * take no slot): sized for an eighth of the grid vertices, which covers uniform
+     * points (about 5 such points per input point, against 38 grid vertices) without a
+     * rehash; it doubles when needed (slot order does not affect which index is found) */
+    if (phash_grow(&s->mv, NULL, 2 * (s->nu + s->nvs / 8 + 1)))
         return nomem(s);
     for (size_t u = 0; u < s->nu; u++) {
         uint32_t id = mesh_vertex(s, s->upts[2 * u], s->upts[2 * u + 1]);
@@ -2454,7 +2490,7 @@ static qtm_status begin_mesh(pm *s)
  * retry): no window is reduced or put. */
 static int window_idle(const pm *s)
 {
-    return !s->reduce || !s->build || s->nfail || s->nmiss;
+    return !s->windows || !s->build || s->nfail || s->nmiss;
 }
 
 /* Appends the survivors of window w to the mesh. */
@@ -2541,6 +2577,12 @@ static qtm_status run(pm *s)
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    /* Windows fix their boundary and segment vertices until the last pass, and that
+     * cost 9-29% more triangles on small .poly inputs dense in segments (naca0012,
+     * spiral, dangling): so windows only for meshes of several windows with few
+     * segments per leaf (point sets in their hull: a few dozen hull edges); the rest
+     * get the one reduction at the end, as before. */
+    s->windows = s->reduce && s->nl >= 4 * (size_t)WINDOW_LEAVES && (uint64_t)g->nseg * 1024 <= s->nl;
     /* early guard (leaves outside the domain make no vertices, hence the factor) */
     if (s->opt && s->opt->max_vertices && s->nl / 8 > s->opt->max_vertices)
         return qtm__fail(s->ctx, QTM_ERR_LIMIT, "the mesh needs more than %zu vertices, more than --max-vertices %zu",
@@ -2673,6 +2715,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+#ifdef QTM_PSLG_TIMING
+        if (getenv("QTM_THREADS")) /* development only */
+            s.threads = atoi(getenv("QTM_THREADS"));
+#endif
     }
     s.sep2 = sep2;
     s.forced = forced;
@@ -2716,6 +2762,7 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     phash_free(&s.mv);
 #ifdef QTM_PSLG_TIMING
     size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
+    s.t_win = s.cw[0].cpu + s.cw[1].cpu;
 #endif
     qtm__cw_free(&s.cw[0]);
     qtm__cw_free(&s.cw[1]);
