@@ -172,9 +172,9 @@ typedef struct qtm_options {
     int domain;               /* a qtm_domain, default QTM_DOMAIN_AUTO; box and hull
                                  need a point set (no segments) and the aspect
                                  guarantee, else QTM_ERR_USAGE */
-    int threads;              /* threads one call may use: 0 (default) 2 where the
-                                 machine has 2 or more cores, else 1; n >= 1: at most
-                                 n. The output is the same for any value (the polygon
+    int threads;              /* threads one call may use: 0 (default; also any value
+                                 below 1) 2 where the machine has 2 or more cores,
+                                 else 1; n >= 1: at most n (today at most 2 are used). The output is the same for any value (the polygon
                                  mesher reduces one block in a second thread while it
                                  emits the next, docs/pslg-speed.md) */
 } qtm_options;

@@ -159,10 +159,6 @@ void qtm__cw_start(qtm__cw *w, const qtm_coarsen_params *p, int thread)
         return;
     w->p = *p;
     w->p.fix_boundary = 1;
-#ifdef QTM_PSLG_TIMING
-    if (getenv("QTM_WROUNDS")) /* development only */
-        w->p.max_rounds = atoi(getenv("QTM_WROUNDS"));
-#endif
     w->st = QTM_OK;
     pthread_t *t = thread ? malloc(sizeof *t) : NULL;
     if (t && pthread_create(t, NULL, run_thread, w) == 0) {

@@ -2715,10 +2715,6 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
-#ifdef QTM_PSLG_TIMING
-        if (getenv("QTM_THREADS")) /* development only */
-            s.threads = atoi(getenv("QTM_THREADS"));
-#endif
     }
     s.sep2 = sep2;
     s.forced = forced;
