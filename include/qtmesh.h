@@ -201,7 +201,8 @@ typedef struct qtm_options {
                                  and the aspect guarantee, else QTM_ERR_UNSUPPORTED */
     int threads;              /* threads one call may use: 0 (default) 2 where the
                                  machine has 2 or more cores, else 1; n >= 1: at most
-                                 n. The output is the same for any value (the polygon
+                                 n (today at most 2 are used); negative: QTM_ERR_USAGE.
+                                 The output is the same for any value (the polygon
                                  mesher reduces one block in a second thread while it
                                  emits the next, docs/pslg-speed.md) */
 } qtm_options;
