@@ -5,10 +5,13 @@
  * 90 degrees (the sign of each corner's dot product) and aspect ratio <= 2
  * (longest^2 <= 2 |cross|), from error-free differences and products summed as an
  * expansion; plus the checker (valid, conforming) and every input point a vertex,
- * bit-exact. Clustered points, graded pairs and a grid are reported (and checked) with
+ * bit-exact. The lean construction the reduction starts from is checked the same way,
+ * unreduced. Clustered points, graded pairs and a grid are reported (and checked) with
  * a loose size bound. argv[1] (test data dir) is unused. */
 #include "qtmesh.h"
 #include "check/mesh_check.h"
+#include "core.h"
+#include "mesh2d/aspect_mesher.h"
 #include "point_sets.h"
 #include "test_check.h"
 
@@ -153,6 +156,35 @@ static double run(const char *name, size_t n, const double *pts, int coarsen)
     return tp;
 }
 
+/* The lean construction that the reduction starts from (docs/nonobtuse.md secs. 3-4;
+ * --raw gives the older one), unreduced, straight from the mesher: every triangle
+ * exactly. Returns triangles per point. */
+static double lean(const char *name, size_t n, const double *pts)
+{
+    qtm_options opt;
+    qtm_options_init(&opt);
+    opt.guarantee = QTM_GUARANTEE_NONOBTUSE;
+    opt.coarsen = 1;
+    qtm_context *ctx = qtm_context_new();
+    qtm_mesh *m = NULL;
+    double tp = 0;
+    CHECK(qtm_mesh_aspect(ctx, n, pts, &opt, &m) == QTM_OK, "%s lean: %s", name, qtm_context_message(ctx));
+    if (m) {
+        qtm_check_report rep;
+        CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK && rep.valid, "%s lean: invalid mesh", name);
+        size_t bad = 0;
+        for (size_t t = 0; t < m->ne; t++)
+            bad += !exact_good(m->coords + 2 * m->elems[3 * t], m->coords + 2 * m->elems[3 * t + 1],
+                               m->coords + 2 * m->elems[3 * t + 2]);
+        CHECK(bad == 0, "%s lean: %zu triangles fail the exact test", name, bad);
+        tp = (double)m->ne / (double)n;
+        printf("%-30s lean    n=%-6zu triangles=%-8zu tri/pt=%6.2f\n", name, n, m->ne, tp);
+    }
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+    return tp;
+}
+
 int main(void)
 {
     /* the exact test itself: a right isosceles triangle passes (aspect exactly 2), a
@@ -171,19 +203,23 @@ int main(void)
         snprintf(name, sizeof name, "uniform %zu", n);
         double tp = run(name, n, p, 1);
         CHECK(tp > 0 && tp <= 25.0, "%s: %.2f triangles per point > 25", name, tp);
-        if (!k)
-            CHECK(run(name, n, p, 0) > 0, "%s raw", name);
+        if (!k) {
+            double raw = run(name, n, p, 0), ln = lean(name, n, p);
+            CHECK(raw > 0 && ln > 0 && ln < raw, "%s: lean %.2f, raw %.2f", name, ln, raw);
+        }
         free(p);
     }
     {
         double *p = tps_make_clusters(2000, 8, 9);
         double raw = run("clusters 2000", 2000, p, 0), red = run("clusters 2000", 2000, p, 1);
+        CHECK(lean("clusters 2000", 2000, p) > 0, "clusters lean");
         CHECK(red > 0 && red < raw, "clusters: %.2f reduced vs %.2f raw", red, raw);
         free(p);
     }
     {
         double *p = tps_make_graded_pairs(1000, 1e-3);
         double raw = run("graded pairs 1000, 1e-3", 1000, p, 0), red = run("graded pairs 1000, 1e-3", 1000, p, 1);
+        CHECK(lean("graded pairs 1000, 1e-3", 1000, p) > 0, "graded pairs lean");
         CHECK(red > 0 && red < raw, "graded pairs: %.2f reduced vs %.2f raw", red, raw);
         free(p);
     }
@@ -191,6 +227,7 @@ int main(void)
         size_t n;
         double *p = tps_make_grid(30, &n);
         double raw = run("grid 30x30", n, p, 0), red = run("grid 30x30", n, p, 1);
+        CHECK(lean("grid 30x30", n, p) > 0, "grid lean");
         CHECK(red > 0 && red < raw, "grid: %.2f reduced vs %.2f raw", red, raw);
         free(p);
     }

@@ -209,8 +209,8 @@ static qtm_status refine(mesher *s)
             int64_t y[2], c[2];
             s->safe[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_SEPARATION2);
             s->safe[2 * i + 1] = (uint8_t)s->level[i]; /* levels <= 63 */
-            s->from[2 * i] = (uint8_t)required_level(s, nn2[i], COARSE_START2);
-            s->from[2 * i + 1] = (uint8_t)required_level(s, nn2[i], SHIFT_START2);
+            s->from[2 * i] = s->lean ? (uint8_t)required_level(s, nn2[i], COARSE_START2) : s->safe[2 * i];
+            s->from[2 * i + 1] = s->lean ? (uint8_t)required_level(s, nn2[i], SHIFT_START2) : s->safe[2 * i + 1];
             for (int L = s->from[2 * i]; L < s->from[2 * i + 1]; L++)
                 if (qtm__pm_place(s, i, L, y, c) >= 0) {
                     s->level[i] = L;
@@ -559,6 +559,7 @@ qtm_status qtm_mesh_aspect(qtm_context *ctx, size_t n, const double *pts, const 
     s.n = n;
     s.pts = pts;
     s.nonobtuse = opt->guarantee == QTM_GUARANTEE_NONOBTUSE;
+    s.lean = s.nonobtuse && opt->coarsen; /* --raw: the construction of docs/theorem2.md */
     *out = NULL;
     if (n < 2)
         return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);

@@ -51,7 +51,7 @@ static int sort_claims(claim *a, size_t n, int bits)
 static int table_cell(const mesher *s, size_t i, int L, int t[2])
 {
     const int fin = s->root.finest, n = qtm_nonobtuse_table_n();
-    if (L + 5 > fin || n != 16)
+    if (!s->lean || L + 5 > fin || n != 16)
         return 0;
     int k[2], neg[2];
     for (int a = 0; a < 2; a++) {

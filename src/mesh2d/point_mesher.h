@@ -55,6 +55,9 @@ typedef struct mesher {
     size_t nleaves;
     size_t vcur, wcur;     /* walk-2 cursors */
     int nonobtuse;       /* Theorem 2 instead of Theorem 1 */
+    int lean;            /* Theorem 2 for the reduction: coarser levels first and the
+                            table gadgets (docs/nonobtuse.md secs. 3-4); 0 (--raw): the
+                            construction of docs/theorem2.md as it was */
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
     uint8_t *from;       /* nonobtuse, 2 per point: the coarsest levels of its coarse and of its
                             shifted construction (qtm__pm_place; one array: one cache miss) */
