@@ -491,7 +491,7 @@ static qtm_status c3_descend(pm *s, uint32_t e, int L, qtm_key k)
 {
     double x0, y0, h, p[2], q[2];
     if (cancelled_query(s))
-        return QTM_ERR_LIMIT;
+        return QTM_ERR_CANCELLED;
     box_of(s, L, k, &x0, &y0, &h);
     double tol = 1e-9 * h;
     if (!piece(s, e, x0 - tol, y0 - tol, h + 2 * tol, p, q))
@@ -531,7 +531,7 @@ static qtm_status pair_descend(pm *s, uint32_t cv, int Lv, int L, qtm_key k, int
     if (L >= Lv)
         return QTM_OK;
     if (cancelled(s, "refine", 0.1))
-        return QTM_ERR_LIMIT;
+        return QTM_ERR_CANCELLED;
     double x0, y0, h, p[2], q[2];
     box_of(s, L, k, &x0, &y0, &h);
     double tol = 1e-9 * h;
@@ -883,7 +883,7 @@ static qtm_status refine(pm *s)
         return nomem(s);
     for (size_t u = 0; u < nu; u++) {
         if (cancelled_query(s))
-            return QTM_ERR_LIMIT;
+            return QTM_ERR_CANCELLED;
         double nn2 = qtm_pslg_foreign_dist2_vertex(g, s->u_canon[u]);
         s->level[u] = required_level(s, nn2);
         double l = bside(s, s->level[u]);
@@ -1521,7 +1521,7 @@ static qtm_status warp(pm *s)
         if (n < 0) {
             free(es);
             free(tr);
-            return n == -1 ? nomem(s) : n == -3 ? QTM_ERR_LIMIT : QTM_ERR_INTERNAL;
+            return n == -1 ? nomem(s) : n == -3 ? QTM_ERR_CANCELLED : QTM_ERR_INTERNAL;
         }
         double side = bside(s, f->L);
         unsigned char mid[8]; /* vid[k] is the midpoint of a split side (leaf_grid's order) */
