@@ -11,9 +11,29 @@
 #ifndef QTM_PREDICATES_H
 #define QTM_PREDICATES_H
 
+#include <math.h>
+
 /* Sign of det [b-a, c-a]: +1 when a, b, c turn counterclockwise, -1 clockwise,
  * 0 when exactly collinear. */
 int qtm_pred_orient2d(const double a[2], const double b[2], const double c[2]);
+
+/* The same sign, with the floating-point filter inlined for the hot loops of the
+ * reductions (qtm_pred_orient2d decides only when the filter cannot). */
+static inline int qtm_pred_orient2d_inline(const double a[2], const double b[2], const double c[2])
+{
+    double detleft = (a[0] - c[0]) * (b[1] - c[1]);
+    double detright = (a[1] - c[1]) * (b[0] - c[0]);
+    double det = detleft - detright;
+    double detsum = fabs(detleft) + fabs(detright);
+    if (detsum >= 0x1p-900 && detsum <= 0x1p1020) {
+        double errbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * detsum + 0x1p-1060;
+        if (det > errbound)
+            return 1;
+        if (-det > errbound)
+            return -1;
+    }
+    return qtm_pred_orient2d(a, b, c);
+}
 
 /* +1 when d lies strictly inside the circle through a, b, c (given counterclockwise),
  * -1 outside, 0 on it. For clockwise a, b, c the sign is reversed. */

@@ -130,29 +130,12 @@ static inline double asp(const double *p, const double *q, const double *r)
     return l / ar2;
 }
 
-/* the sign of orient2d, through a filter before the exact predicate */
-static inline int orient_pos(const double a[2], const double b[2], const double c[2])
-{
-    double detleft = (a[0] - c[0]) * (b[1] - c[1]);
-    double detright = (a[1] - c[1]) * (b[0] - c[0]);
-    double det = detleft - detright;
-    double detsum = fabs(detleft) + fabs(detright);
-    if (detsum >= 0x1p-900 && detsum <= 0x1p1020) {
-        double errbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * detsum + 0x1p-1060;
-        if (det > errbound)
-            return 1;
-        if (-det > errbound)
-            return -1;
-    }
-    return qtm_pred_orient2d(a, b, c) > 0 ? 1 : -1;
-}
-
 /* The acceptance test of a new triangle: exactly counterclockwise, aspect ratio <=
  * bound in floating point (the bound is 1e-4 below 5/3, the rounding ~1e-15), every
  * edge within the user's limit. */
 static int tri_ok(const ar *a, const double *p, const double *q, const double *r)
 {
-    if (orient_pos(p, q, r) <= 0 || !(asp(p, q, r) <= a->bound))
+    if (qtm_pred_orient2d_inline(p, q, r) <= 0 || !(asp(p, q, r) <= a->bound))
         return 0;
     if (a->edge2 > 0.0) {
         const double *v[3] = {p, q, r};

@@ -181,23 +181,6 @@ static inline double aspect3(const double a[2], const double b[2], const double 
     return aspect_l(sq_dist(a, b), sq_dist(b, c), sq_dist(c, a), a, b, c);
 }
 
-/* the sign of qtm_pred_orient2d(a, b, c) */
-static inline int orient_pos(const double a[2], const double b[2], const double c[2])
-{
-    double detleft = (a[0] - c[0]) * (b[1] - c[1]);
-    double detright = (a[1] - c[1]) * (b[0] - c[0]);
-    double det = detleft - detright;
-    double detsum = fabs(detleft) + fabs(detright);
-    if (detsum >= 0x1p-900 && detsum <= 0x1p1020) {
-        double errbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * detsum + 0x1p-1060;
-        if (det > errbound)
-            return 1;
-        if (-det > errbound)
-            return -1;
-    }
-    return qtm_pred_orient2d(a, b, c);
-}
-
 /* fmax for operands that are never NaN */
 static inline double max_nn(double a, double b)
 {
@@ -208,7 +191,7 @@ static inline double max_nn(double a, double b)
 static int tri_ok_rest(const cz *c, const double *a, const double *b, const double *d);
 static int tri_ok(const cz *c, const double *a, const double *b, const double *d)
 {
-    if (orient_pos(a, b, d) <= 0)
+    if (qtm_pred_orient2d_inline(a, b, d) <= 0)
         return 0;
     if (!(aspect3(a, b, d) <= c->bound))
         return 0;
@@ -355,7 +338,7 @@ static double star_triangulate(int n, const double v[][2], double bound, int tri
                 if (!(w < bij))
                     continue;
                 double a = aspect_l(L[i][k], L[k][j], L[j][i], v[i], v[k], v[j]);
-                if (!(a <= bound) || !(a < bij) || orient_pos(v[i], v[k], v[j]) <= 0)
+                if (!(a <= bound) || !(a < bij) || qtm_pred_orient2d_inline(v[i], v[k], v[j]) <= 0)
                     continue;
                 w = max_nn(w, a);
                 if (w < bij) {
@@ -536,7 +519,7 @@ static int try_remove(cz *c, uint32_t u)
          * the closing edge meets the (simple) chain only at its ends, and the sector
          * is a simple polygon, as the tiling argument needs (docs/coarsening.md). */
         for (int j = 1; j + 1 < S->np && !S->closed; j++)
-            if (orient_pos(v[S->np - 1], v[0], v[j]) <= 0)
+            if (qtm_pred_orient2d_inline(v[S->np - 1], v[0], v[j]) <= 0)
                 return 0;
         double worst = star_triangulate(S->np, (const double(*)[2])v, c->bound, S->tri);
         if (!(worst <= c->bound))
