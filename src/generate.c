@@ -65,7 +65,9 @@ static qtm_status import_options(qtm_context *ctx, const qtm_options *user, qtm_
     if (!user)
         return QTM_OK;
     size_t n = user->struct_size;
-    if (n < sizeof user->struct_size)
+    /* 0 or a size no header ever had (garbage of an uninitialised struct): reading
+     * that many bytes could run past the caller's object */
+    if (n < sizeof user->struct_size || n > sizeof *eff + 4096)
         return qtm__fail(ctx, QTM_ERR_USAGE, "options were not initialised (struct_size is %zu): call "
                          "qtm_options_init first", n);
     if (n > sizeof *eff) {

@@ -111,6 +111,9 @@ static void versioned_options(void)
     qtm_status st = qtm_generate(ctx, pts, &z, &m);
     CHECK(st == QTM_ERR_USAGE && !m && strstr(qtm_context_message(ctx), "qtm_options_init"),
           "zeroed options: %d %s", (int)st, qtm_context_message(ctx));
+    z.struct_size = (size_t)1 << 40; /* garbage: refused without reading past z */
+    st = qtm_generate(ctx, pts, &z, &m);
+    CHECK(st == QTM_ERR_USAGE && !m, "garbage struct_size: %d %s", (int)st, qtm_context_message(ctx));
     /* an older caller: init writes only its bytes, generate uses defaults for the
      * rest (coarsen 1, domain auto: the reduced hull mesh) */
     unsigned char buf[sizeof(qtm_options) + 64];
