@@ -1,5 +1,7 @@
 /* Checks on what the readers accept (see fuzz_read_common.h). */
 #include "fuzz_read_common.h"
+#include "fuzz_util.h"
+#include "qtmesh_io.h"
 #include "check/mesh_check.h"
 #include <math.h>
 #include <stdio.h>
@@ -50,4 +52,42 @@ void qtmf_check_read_input(const qtm_input *in)
     for (size_t i = 0; i < 2 * qtm_input_num_holes(in); i++)
         if (!isfinite(h[i]))
             fail("a hole is not finite");
+}
+
+void qtmf_read_mesh_checked(const char *path)
+{
+    qtm_context *ctx = qtm_context_new();
+    if (!ctx)
+        return;
+    qtm_mesh *m = NULL;
+    qtm_status st = qtm_read_mesh(ctx, path, &m);
+    if (st == QTM_OK)
+        qtmf_check_read_mesh(ctx, m);
+    else
+        qtmf_expect_clean_failure(ctx, st, m == NULL);
+    qtm_mesh_free(m);
+    qtm_context_free(ctx);
+}
+
+void qtmf_read_input_checked(const char *path)
+{
+    qtm_context *ctx = qtm_context_new();
+    if (!ctx)
+        return;
+    qtm_input *in = NULL;
+    qtm_status st = qtm_read_input(ctx, path, &in);
+    if (st == QTM_OK)
+        qtmf_check_read_input(in);
+    else
+        qtmf_expect_clean_failure(ctx, st, in == NULL);
+    qtm_input_free(in);
+    qtm_context_free(ctx);
+}
+
+void qtmf_write_companion(const char *name, const uint8_t *data, size_t size, size_t k)
+{
+    if (k < size)
+        qtmf_write(name, data + k + 1, size - k - 1);
+    else
+        qtmf_remove(name);
 }

@@ -11,4 +11,12 @@ void qtmf_check_read_mesh(qtm_context *ctx, const qtm_mesh *m);
 /* Finite points; segment endpoints in range. */
 void qtmf_check_read_input(const qtm_input *in);
 
+/* One reader run: qtm_read_mesh / qtm_read_input on path, then either the checks above
+ * on what it accepted or qtmf_expect_clean_failure. */
+void qtmf_read_mesh_checked(const char *path);
+void qtmf_read_input_checked(const char *path);
+/* The bytes after the first NUL (at k, from qtmf_split) become the companion file
+ * `name` (a .node next to an .ele or a .poly); no NUL: no such file. */
+void qtmf_write_companion(const char *name, const uint8_t *data, size_t size, size_t k);
+
 #endif
