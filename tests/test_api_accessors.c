@@ -12,14 +12,7 @@
 #include <string.h>
 #include <unistd.h>
 
-static int failures;
-#define EXPECT(cond)                                                                     \
-    do {                                                                                 \
-        if (!(cond)) {                                                                   \
-            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);          \
-            failures++;                                                                  \
-        }                                                                                \
-    } while (0)
+#include "test_check.h"
 
 #define NPTS 10
 /* outer 4 x 2 box, interior segment x = 2 (marker 5), hole [2.5, 3.5] x [0.5, 1.5] */

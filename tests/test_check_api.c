@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
+/* its own EXPECT: this test sees only include/ (tests/support/test_check.h has the shared one) */
 static int failures;
 #define EXPECT(cond)                                                                     \
     do {                                                                                 \

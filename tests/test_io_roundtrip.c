@@ -14,14 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static int failures;
-#define EXPECT(cond)                                                                     \
-    do {                                                                                 \
-        if (!(cond)) {                                                                   \
-            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);          \
-            failures++;                                                                  \
-        }                                                                                \
-    } while (0)
+#include "test_check.h"
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15ULL;
 static uint64_t rnd(void)

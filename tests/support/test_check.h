@@ -1,4 +1,4 @@
-/* Shared by the unit tests: a CHECK that counts failures and prints the first 30, and
+/* Shared by the unit tests: a CHECK that counts failures and prints the first 30, EXPECT, and
  * a seeded splitmix64 uniform generator (each test sets its own seed in `rng`). */
 #ifndef QTM_TEST_CHECK_H
 #define QTM_TEST_CHECK_H
@@ -15,6 +15,15 @@ static int failures;
                 fprintf(stderr, __VA_ARGS__);                                          \
                 fputc('\n', stderr);                                                   \
             }                                                                          \
+        }                                                                              \
+    } while (0)
+
+/* CHECK without a message: the condition is the message. */
+#define EXPECT(cond)                                                                   \
+    do {                                                                               \
+        if (!(cond)) {                                                                 \
+            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);        \
+            failures++;                                                                \
         }                                                                              \
     } while (0)
 
