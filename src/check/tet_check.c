@@ -48,44 +48,25 @@ static face make_face(const uint32_t *t, uint32_t tet, int side)
 
 static const double *V(const qtm_mesh *m, uint32_t i) { return m->coords + 3 * (size_t)i; }
 
-static int cmp_xyz(const void *pa, const void *pb, void *arg)
+/* A used vertex by its coordinates (for duplicates and the input points). */
+typedef struct vkey {
+    double p[3];
+    uint32_t v;
+} vkey;
+
+static int cmp_p3(const double *a, const double *b)
 {
-    const qtm_mesh *m = arg;
-    const double *a = V(m, *(const uint32_t *)pa), *b = V(m, *(const uint32_t *)pb);
     for (int k = 0; k < 3; k++)
         if (a[k] != b[k])
             return a[k] < b[k] ? -1 : 1;
     return 0;
 }
 
-/* A heap sort of uint32 indices with a context comparator (no qsort_r in C11). */
-static void sift(uint32_t *a, size_t r, size_t n, int (*cmp)(const void *, const void *, void *), void *arg)
+static int cmp_vkey(const void *pa, const void *pb)
 {
-    for (;;) {
-        size_t c = 2 * r + 1;
-        if (c >= n)
-            return;
-        if (c + 1 < n && cmp(&a[c + 1], &a[c], arg) > 0)
-            c++;
-        if (cmp(&a[c], &a[r], arg) <= 0)
-            return;
-        uint32_t t = a[r];
-        a[r] = a[c];
-        a[c] = t;
-        r = c;
-    }
-}
-
-static void sort_idx(uint32_t *a, size_t n, int (*cmp)(const void *, const void *, void *), void *arg)
-{
-    for (size_t start = n / 2; start > 0;)
-        sift(a, --start, n, cmp, arg);
-    for (size_t end = n; end > 1; end--) {
-        uint32_t t = a[0];
-        a[0] = a[end - 1];
-        a[end - 1] = t;
-        sift(a, 0, end - 1, cmp, arg);
-    }
+    const vkey *a = pa, *b = pb;
+    int c = cmp_p3(a->p, b->p);
+    return c ? c : (a->v > b->v) - (a->v < b->v);
 }
 
 /* ---- quality of one tetrahedron ------------------------------------------------- */
@@ -104,18 +85,19 @@ static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1]
 static double len3(const double *a) { return sqrt(dot3(a, a)); }
 
 typedef struct tet_q {
+    double vol6; /* six times the volume */
     double min_dih, max_dih, aspect, radius_edge;
 } tet_q;
 
 static tet_q tet_quality(const double *p[4])
 {
-    tet_q q = {180, 0, 0, 0};
+    tet_q q = {0, 180, 0, 0, 0};
     double e[3][3];
     for (int i = 0; i < 3; i++)
         sub3(p[i + 1], p[0], e[i]);
     double cr[3];
     cross3(e[0], e[1], cr);
-    double vol6 = dot3(cr, e[2]); /* six times the volume */
+    double vol6 = q.vol6 = dot3(cr, e[2]);
     /* outward face normals n_i (opposite vertex i) and their lengths (2 x area) */
     double n[4][3], area2[4];
     for (int s = 0; s < 4; s++) {
@@ -320,11 +302,11 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
     rep->num_elements = nt;
     if (nt > (size_t)UINT32_MAX / 4 || nv > (size_t)UINT32_MAX)
         return qtm__fail(ctx, QTM_ERR_LIMIT, "mesh too large to check (%zu tetrahedra)", nt);
-    unsigned char *used = calloc(nv ? nv : 1, 1), *good = calloc(nt ? nt : 1, 1);
+    unsigned char *used = calloc(nv ? nv : 1, 1);
     face *fc = malloc((nt ? 4 * nt : 1) * sizeof *fc);
-    uint32_t *order = NULL;
+    vkey *order = NULL;
     qtm_status st = QTM_OK;
-    if (!used || !good || !fc) {
+    if (!used || !fc) {
         st = qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory checking the mesh");
         goto done;
     }
@@ -366,14 +348,8 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
                 rep->first_inverted = (long long)t;
             continue;
         }
-        good[t] = 1;
-        double d[3][3];
-        for (int i = 0; i < 3; i++)
-            sub3(p[i + 1], p[0], d[i]);
-        double c[3];
-        cross3(d[0], d[1], c);
-        rep->volume_sum += dot3(c, d[2]) / 6;
         tet_q q = tet_quality(p);
+        rep->volume_sum += q.vol6 / 6;
         rep->min_dihedral_deg = fmin(rep->min_dihedral_deg, q.min_dih);
         rep->max_dihedral_deg = fmax(rep->max_dihedral_deg, q.max_dih);
         rep->max_aspect3 = fmax(rep->max_aspect3, q.aspect);
@@ -398,12 +374,14 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
         goto done;
     }
     for (size_t v = 0, k = 0; v < nv; v++)
-        if (used[v])
-            order[k++] = (uint32_t)v;
-    sort_idx(order, nu, cmp_xyz, (void *)m);
+        if (used[v]) {
+            memcpy(order[k].p, V(m, (uint32_t)v), sizeof order[k].p);
+            order[k++].v = (uint32_t)v;
+        }
+    qsort(order, nu, sizeof *order, cmp_vkey);
     for (size_t k = 1; k < nu; k++)
-        if (cmp_xyz(&order[k - 1], &order[k], (void *)m) == 0 && rep->num_duplicate_vertices++ == 0)
-            rep->first_duplicate_vertex = order[k];
+        if (cmp_p3(order[k - 1].p, order[k].p) == 0 && rep->num_duplicate_vertices++ == 0)
+            rep->first_duplicate_vertex = order[k].v;
     /* faces */
     qsort(fc, nf, sizeof *fc, cmp_face);
     size_t nb = 0;
@@ -449,17 +427,12 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
         size_t lo = 0, hi = nu;
         while (lo < hi) { /* first used vertex >= q */
             size_t mid = lo + (hi - lo) / 2;
-            const double *p = V(m, order[mid]);
-            int c = 0;
-            for (int k = 0; k < 3 && c == 0; k++)
-                c = p[k] < q[k] ? -1 : (p[k] > q[k]);
-            if (c < 0)
+            if (cmp_p3(order[mid].p, q) < 0)
                 lo = mid + 1;
             else
                 hi = mid;
         }
-        int found = lo < nu && V(m, order[lo])[0] == q[0] && V(m, order[lo])[1] == q[1] &&
-                    V(m, order[lo])[2] == q[2];
+        int found = lo < nu && cmp_p3(order[lo].p, q) == 0;
         if (!found && rep->num_missing_input++ == 0)
             rep->first_missing_input = (long long)i;
     }
@@ -469,7 +442,6 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
                  rep->num_missing_input == 0 && nt > 0;
 done:
     free(used);
-    free(good);
     free(fc);
     free(order);
     return st;
