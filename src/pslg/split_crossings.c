@@ -2,30 +2,10 @@
 #include "split_crossings.h"
 #include "input_pslg.h"
 #include "pslg.h"
+#include "split_segments.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-typedef struct cut {
-    uint32_t s, w; /* segment s is cut at point w */
-    double t;      /* w's coordinate on s's longer axis, negated when s runs towards
-                      smaller values: increases from s's first endpoint to its second */
-} cut;
-
-static int cmp_cut(const void *pa, const void *pb)
-{
-    const cut *a = pa, *b = pb;
-    if (a->s != b->s)
-        return a->s < b->s ? -1 : 1;
-    if (a->t != b->t)
-        return a->t < b->t ? -1 : 1;
-    return (a->w > b->w) - (a->w < b->w);
-}
-
-typedef struct xy_key {
-    double x, y;
-    uint32_t i; /* point index (existing) or UINT32_MAX - k (the k-th new point) */
-} xy_key;
 
 typedef struct piece {
     uint32_t lo, hi; /* endpoints, smaller first */
@@ -169,7 +149,7 @@ static qtm_status split_round(qtm_context *ctx, const qtm_input *cur, const uint
     uint32_t *pid = malloc((nx ? nx : 1) * sizeof *pid);
     xy_key *keys = malloc((n + nx) * sizeof *keys);
     uint32_t *krep = malloc((n + nx) * sizeof *krep);
-    cut *cuts = malloc((nx ? 2 * nx : 1) * sizeof *cuts);
+    qtm_pslg_cut *cuts = malloc((nx ? 2 * nx : 1) * sizeof *cuts);
     size_t ns = cur->nseg, cap = ns + 2 * nx;
     uint32_t *seg = malloc(2 * cap * sizeof *seg), *line = malloc(cap * sizeof *line);
     uint32_t *orig = malloc(cap * sizeof *orig);
@@ -233,12 +213,10 @@ static qtm_status split_round(qtm_context *ctx, const qtm_input *cur, const uint
             uint32_t a = cur->seg[2 * s], b = cur->seg[2 * s + 1];
             if (w == a || w == b)
                 continue;
-            const double *pa = cur->pts + 2 * (size_t)a, *pb = cur->pts + 2 * (size_t)b;
             const double *pw = w < n ? cur->pts + 2 * (size_t)w : newpts + 2 * (size_t)(w - n);
-            int ax = fabs(pb[0] - pa[0]) >= fabs(pb[1] - pa[1]) ? 0 : 1;
-            cuts[nc++] = (cut){s, w, pb[ax] > pa[ax] ? pw[ax] : -pw[ax]};
+            cuts[nc++] = (qtm_pslg_cut){s, w, qtm_pslg_cut_position(cur->pts + 2 * (size_t)a, cur->pts + 2 * (size_t)b, pw)};
         }
-    qsort(cuts, nc, sizeof *cuts, cmp_cut);
+    qsort(cuts, nc, sizeof *cuts, qtm_pslg_cmp_cut);
     size_t p = 0, j = 0;
     for (size_t s = 0; s < ns; s++) {
         uint32_t from = cur->seg[2 * s];

@@ -5,16 +5,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct on_key {
-    uint32_t s, w;  /* segment, canonical vertex on its interior */
-    double t;       /* position along s: the coordinate of w on s's longer axis, negated
-                       when s runs towards smaller values (exact: points exactly on a
-                       line have distinct coordinates on that axis) */
-} on_key;
-
-static int cmp_on(const void *pa, const void *pb)
+double qtm_pslg_cut_position(const double a[2], const double b[2], const double w[2])
 {
-    const on_key *a = pa, *b = pb;
+    int ax = fabs(b[0] - a[0]) >= fabs(b[1] - a[1]) ? 0 : 1;
+    return b[ax] > a[ax] ? w[ax] : -w[ax];
+}
+
+int qtm_pslg_cmp_cut(const void *pa, const void *pb)
+{
+    const qtm_pslg_cut *a = pa, *b = pb;
     if (a->s != b->s)
         return a->s < b->s ? -1 : 1;
     if (a->t != b->t)
@@ -44,7 +43,7 @@ qtm_status qtm_pslg_split_at_vertices(qtm_context *ctx, const qtm_input *in, qtm
         qtm_pslg_free(g);
         return QTM_OK;
     }
-    on_key *k = malloc(n * sizeof *k);
+    qtm_pslg_cut *k = malloc(n * sizeof *k);
     if (!k) {
         qtm_pslg_free(g);
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory splitting segments at vertices");
@@ -52,14 +51,12 @@ qtm_status qtm_pslg_split_at_vertices(qtm_context *ctx, const qtm_input *in, qtm
     for (size_t i = 0; i < n; i++) {
         uint32_t s = g->on_segment[2 * i], w = g->on_segment[2 * i + 1];
         const double *a = in->pts + 2 * (size_t)g->seg[2 * s], *b = in->pts + 2 * (size_t)g->seg[2 * s + 1];
-        int ax = fabs(b[0] - a[0]) >= fabs(b[1] - a[1]) ? 0 : 1;
-        double c = in->pts[2 * (size_t)w + (size_t)ax];
         k[i].s = s;
         k[i].w = w;
-        k[i].t = b[ax] > a[ax] ? c : -c;
+        k[i].t = qtm_pslg_cut_position(a, b, in->pts + 2 * (size_t)w);
     }
     qtm_pslg_free(g);
-    qsort(k, n, sizeof *k, cmp_on);
+    qsort(k, n, sizeof *k, qtm_pslg_cmp_cut);
     size_t m = 0; /* distinct incidences (a vertex on a box edge is listed by both boxes) */
     for (size_t i = 0; i < n; i++)
         if (m == 0 || k[i].s != k[m - 1].s || k[i].w != k[m - 1].w)

@@ -26,4 +26,16 @@ typedef struct qtm_split_input {
 qtm_status qtm_pslg_split_at_vertices(qtm_context *ctx, const qtm_input *in, qtm_split_input *out);
 void qtm_pslg_split_free(qtm_split_input *s);
 
+/* A segment s cut at a vertex w, and where along s: qtm_pslg_cut_position, the
+ * coordinate of w on the segment's longer axis, negated when the segment runs towards
+ * smaller values, so it grows from the first endpoint a to b (exact: points on one
+ * line have distinct coordinates on that axis). Sorted by qtm_pslg_cmp_cut: by
+ * segment, then along it. Shared with split_crossings.c. */
+typedef struct qtm_pslg_cut {
+    uint32_t s, w;
+    double t;
+} qtm_pslg_cut;
+double qtm_pslg_cut_position(const double a[2], const double b[2], const double w[2]);
+int qtm_pslg_cmp_cut(const void *pa, const void *pb);
+
 #endif
