@@ -7,6 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+typedef struct xy_key {
+    double x, y;
+    uint32_t i; /* point index (existing) or UINT32_MAX - k (the k-th new point) */
+} xy_key;
+
 typedef struct piece {
     uint32_t lo, hi; /* endpoints, smaller first */
     uint32_t at;     /* position in the piece list */
