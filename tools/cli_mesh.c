@@ -9,14 +9,15 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_THREADS };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
-    {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {NULL, 0, 0, 0}};
+    {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {"threads", 0, 1, O_THREADS},
+    {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
 {
@@ -63,6 +64,9 @@ static void mesh_help(FILE *f)
           "  --svg-view VIEW        what an .svg output shows: mesh (the default: the whole\n"
           "                         mesh) or input (the input points with a 5% margin; the\n"
           "                         triangles around them are cut off at the edge)\n"
+          "  --threads N            threads one mesh may use: 0 (default) 2 if the machine\n"
+          "                         has 2 or more cores, else 1; N >= 1: at most N (today\n"
+          "                         at most 2 are used); the mesh is the same for any N\n"
           "  --quiet                no progress, summary or warnings on stderr\n"
           "  -h, --help             this help\n"
           "Exit status: 0 ok, 1 bad input or a file error, 2 usage error, 3 out of memory or\n"
@@ -131,6 +135,15 @@ int cli_mesh(int argc, char **argv)
             if (cli_count(&c, "--max-vertices", v, &opt.max_vertices))
                 return EXIT_USAGE;
             break;
+        case O_THREADS: {
+            size_t n;
+            if (cli_count(&c, "--threads", v, &n))
+                return EXIT_USAGE;
+            if (n > 1024)
+                return cli_fail(&c, EXIT_USAGE, "--threads must be at most 1024, got '%s'", v);
+            opt.threads = (int)n;
+            break;
+        }
         case O_MAXS: {
             double h;
             if (cli_number(&c, "--max-size", v, 0.0, 1.7976931348623157e308, &h))
