@@ -27,6 +27,7 @@ typedef struct t9 {
     qtm_tree tree;
     uint64_t *pos;      /* n*3 integer coordinates at level root.finest */
     int *level;         /* final level of each point's box */
+    int *safe;          /* the level the distance rule guarantees (stage 2) */
     qtm_kmap vmap;      /* vertex key -> vertex index (warped corners -> their point) */
     qtm_mesh *m;
     size_t leaves, done;
@@ -35,11 +36,14 @@ typedef struct t9 {
 
 static qtm_status nomem(t9 *s) { return qtm__fail(s->ctx, QTM_ERR_NOMEM, "out of memory"); }
 
-/* Stage 2: the first level whose boxes separate each point from its nearest neighbour
- * so that no box lies around the warped corners of two points: boxes within one step of
- * each other hold points closer than 2 sqrt(3) l, so nn^2 > 12 l^2 (non-strict, with a
- * relative margin against rounding) keeps every point's 3^3 block free of others. */
-static qtm_status required_levels(t9 *s)
+/* Stage 2, the guaranteed level: boxes within one step of each other per axis hold
+ * points closer than 2 sqrt(3) l, so nn^2 > 12 l^2 (non-strict, with a relative margin
+ * against rounding) keeps every point's 3^3 block free of others, and no box lies
+ * around the warped corners of two points (each point is within l/2 of its corner per
+ * axis). The required level is then the coarsest one whose block is empty (the paper's
+ * condition, decided exactly on the boxes: coarser than the distance rule for most
+ * points), and warp_conflicts() lowers points whose warps would meet. */
+static qtm_status distance_levels(t9 *s, double *nninf)
 {
     const size_t n = s->n;
     double *nn2 = malloc((n ? n : 1) * sizeof *nn2);
@@ -49,7 +53,8 @@ static qtm_status required_levels(t9 *s)
     frexp(s->root.side, &e);
     for (size_t i = 0; scaled && i < 3 * n; i++)
         scaled[i] = ldexp(s->pts[i], -e); /* units of the root side: no overflow */
-    if (!nn2 || !nni || !scaled || qtm_nearest_neighbours(3, n, scaled, nn2, nni)) {
+    if (!nn2 || !nni || !scaled || qtm_nearest_neighbours(3, n, scaled, nn2, nni) ||
+        qtm_nearest_neighbours_max(3, n, scaled, nninf, NULL)) {
         free(nn2), free(nni), free(scaled);
         return nomem(s);
     }
@@ -71,12 +76,154 @@ static qtm_status required_levels(t9 *s)
             }
             L++;
         }
-        s->level[i] = L;
+        s->safe[i] = L;
+        /* a box of side l > nn (max norm) has the nearest point in its block for sure */
+        int lo = 0;
+        while (lo < L && ldexp(qtm_root_box_side(&s->root, lo), -e) > sqrt(nninf[i]))
+            lo++;
+        s->level[i] = lo; /* candidate: tested by empty_block_levels */
         qtm_root_locate(&s->root, s->pts + 3 * i, s->root.finest, s->pos + 3 * i);
     }
     free(nn2);
     free(nni);
     return st;
+}
+
+static qtm_key box_at(const t9 *s, size_t i, int L)
+{
+    uint64_t b[3];
+    for (int a = 0; a < 3; a++)
+        b[a] = s->pos[3 * i + a] >> (s->root.finest - L);
+    return qtm_key_encode(3, b);
+}
+
+/* For each point, the coarsest level in [candidate, safe) at which no other point lies
+ * in its 3^3 block (levels coarse to fine, one hash of every point's box per level). */
+static qtm_status empty_block_levels(t9 *s)
+{
+    const size_t n = s->n;
+    uint8_t *done = calloc(n ? n : 1, 1);
+    if (!done)
+        return nomem(s);
+    int lmin = s->root.finest, lmax = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (s->level[i] >= s->safe[i]) {
+            s->level[i] = s->safe[i];
+            done[i] = 1;
+            continue;
+        }
+        lmin = s->level[i] < lmin ? s->level[i] : lmin;
+        lmax = s->safe[i] > lmax ? s->safe[i] : lmax;
+    }
+    qtm_kmap boxes = {0};
+    qtm_status st = QTM_OK;
+    for (int L = lmin; L < lmax && st == QTM_OK; L++) {
+        size_t todo = 0;
+        for (size_t i = 0; i < n; i++)
+            todo += !done[i] && s->level[i] <= L;
+        if (!todo)
+            continue;
+        qtm_kmap_free(&boxes);
+        for (size_t i = 0; i < n && st == QTM_OK; i++) {
+            int found;
+            qtm_kentry *e = qtm_kmap_slot(&boxes, box_at(s, i, L), &found);
+            if (!e)
+                st = nomem(s);
+            else
+                e->v = found ? UINT32_MAX : (uint32_t)i;
+        }
+        const int64_t lim = (int64_t)1 << L;
+        for (size_t i = 0; i < n && st == QTM_OK; i++) {
+            if (done[i] || s->level[i] > L)
+                continue;
+            uint64_t b[3];
+            for (int a = 0; a < 3; a++)
+                b[a] = s->pos[3 * i + a] >> (s->root.finest - L);
+            int empty = 1;
+            for (int k = 0; k < 27 && empty; k++) {
+                int64_t c[3] = {(int64_t)b[0] + k % 3 - 1, (int64_t)b[1] + (k / 3) % 3 - 1, (int64_t)b[2] + k / 9 - 1};
+                if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= lim || c[1] >= lim || c[2] >= lim) {
+                    empty = 0; /* the block must lie in the root */
+                    break;
+                }
+                uint64_t u[3] = {(uint64_t)c[0], (uint64_t)c[1], (uint64_t)c[2]};
+                uint32_t v;
+                if (qtm_kmap_get(&boxes, qtm_key_encode(3, u), &v) && v != (uint32_t)i)
+                    empty = 0;
+            }
+            if (empty) {
+                s->level[i] = L;
+                done[i] = 1;
+            }
+        }
+        if (qtm__tick_w(s->ctx, "refine", 0.1, (unsigned)todo)) 
+            st = qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
+    }
+    for (size_t i = 0; i < n; i++)
+        if (!done[i])
+            s->level[i] = s->safe[i];
+    qtm_kmap_free(&boxes);
+    free(done);
+    return st;
+}
+
+/* The corner each point's box warps (key at level K). */
+static void warp_corner(const t9 *s, size_t i, uint64_t c[3])
+{
+    const int F = s->root.finest, L = s->level[i];
+    const double l = qtm_root_box_side(&s->root, L);
+    for (int a = 0; a < 3; a++) {
+        uint64_t b = s->pos[3 * i + a] >> (F - L);
+        double u = (s->pts[3 * i + a] - qtm_root_coord(&s->root, a, L, b)) / l;
+        c[a] = (b + (u >= 0.5 ? 1 : 0)) << (s->K - L);
+    }
+}
+
+/* Points whose warped corners share a box around them (possible below the guaranteed
+ * level) move one level down; returns how many moved (0: the warps are separate), or
+ * -1 out of memory, -2 when a point at its guaranteed level would have to (a bug). */
+static long warp_conflicts(t9 *s)
+{
+    qtm_kmap around = {0};
+    long moved = 0;
+    uint8_t *lower = calloc(s->n ? s->n : 1, 1);
+    if (!lower)
+        return -1;
+    for (size_t i = 0; i < s->n; i++) {
+        uint64_t c[3];
+        warp_corner(s, i, c);
+        const int L = s->level[i], sh = s->K - L;
+        for (int k = 0; k < 8; k++) {
+            uint64_t b[3];
+            for (int a = 0; a < 3; a++)
+                b[a] = (c[a] >> sh) - ((k >> a) & 1);
+            /* a leading one makes boxes of different levels distinct keys */
+            qtm_key key = qtm_key_encode(3, b) | ((qtm_key)1 << (3 * L));
+            int found;
+            qtm_kentry *e = qtm_kmap_slot(&around, key, &found);
+            if (!e) {
+                qtm_kmap_free(&around);
+                free(lower);
+                return -1;
+            }
+            if (!found)
+                e->v = (uint32_t)i;
+            else if (e->v != (uint32_t)i)
+                lower[i] = lower[e->v] = 1;
+        }
+    }
+    for (size_t i = 0; i < s->n; i++)
+        if (lower[i]) {
+            if (s->level[i] >= s->safe[i])
+                moved = -2;
+            else if (moved >= 0) {
+                s->level[i]++;
+                moved++;
+            }
+        }
+    qtm_kmap_free(&around);
+    free(lower);
+    return moved;
 }
 
 /* max_size: every tetrahedron's edge is shorter than 2.7 box sides (the longest joins
@@ -103,16 +250,9 @@ static qtm_key vkey(const uint64_t c[3]) { return qtm_key_encode(3, c); }
  * as the half-open boxes have it) becomes that point. */
 static qtm_status warp(t9 *s)
 {
-    const int F = s->root.finest;
     for (size_t i = 0; i < s->n; i++) {
-        const int L = s->level[i];
-        const double l = qtm_root_box_side(&s->root, L);
         uint64_t c[3];
-        for (int a = 0; a < 3; a++) {
-            uint64_t b = s->pos[3 * i + a] >> (F - L);
-            double u = (s->pts[3 * i + a] - qtm_root_coord(&s->root, a, L, b)) / l;
-            c[a] = (b + (u >= 0.5 ? 1 : 0)) << (s->K - L);
-        }
+        warp_corner(s, i, c);
         int found;
         qtm_kentry *e = qtm_kmap_slot(&s->vmap, vkey(c), &found);
         if (!e)
@@ -303,14 +443,19 @@ qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, cons
     qtm_root_set_min_box(&s.root, 4, qtm_key_max_level(3) - KEY_EXTRA);
     s.K = s.root.finest + KEY_EXTRA;
     s.level = malloc((n ? n : 1) * sizeof *s.level);
+    s.safe = malloc((n ? n : 1) * sizeof *s.safe);
+    double *nninf = malloc((n ? n : 1) * sizeof *nninf);
     s.pos = malloc((n ? n : 1) * 3 * sizeof *s.pos);
     s.m = qtm__mesh_new(3, 4, n, 0);
-    qtm_status st = !s.level || !s.pos || !s.m ? nomem(&s) : QTM_OK;
+    qtm_status st = !s.level || !s.safe || !nninf || !s.pos || !s.m ? nomem(&s) : QTM_OK;
     int uniform_level = 0;
     if (st == QTM_OK)
         st = size_level(&s, &uniform_level);
     if (st == QTM_OK)
-        st = required_levels(&s); /* stage 2 */
+        st = distance_levels(&s, nninf); /* stage 2 */
+    free(nninf);
+    if (st == QTM_OK)
+        st = empty_block_levels(&s);
     if (st == QTM_OK && qtm__progress(ctx, "refine", 0.1))
         st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     if (st == QTM_OK && qtm_tree_init(&s.tree, 3, s.root.finest))
@@ -319,9 +464,22 @@ qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, cons
         /* stages 3-4: each point's box a leaf amid 26 of its size, strongly balanced
          * (faces, edges and corners), which the face rules of theorem9_leaf.c need */
         size_t bad = 0;
-        rc = qtm_refine_points(&s.tree, n, s.pos, s.root.finest, s.level, 1, 2, uniform_level, &bad);
+        for (;;) {
+            rc = qtm_refine_points(&s.tree, n, s.pos, s.root.finest, s.level, 1, 2, uniform_level, &bad);
+            if (rc)
+                break;
+            long moved = warp_conflicts(&s); /* then again with the moved points */
+            if (moved == 0)
+                break;
+            if (moved < 0) {
+                rc = moved == -1 ? -1 : -3;
+                break;
+            }
+        }
         if (rc == -1)
             st = nomem(&s);
+        else if (rc == -3)
+            st = qtm__fail(ctx, QTM_ERR_INTERNAL, "internal error: two warps meet at their guaranteed levels");
         else if (rc == -2)
             st = qtm__fail(ctx, QTM_ERR_INPUT,
                            "point %zu (%.17g, %.17g, %.17g) needs boxes finer than double precision allows at this "
@@ -356,6 +514,7 @@ qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, cons
     qtm_kmap_free(&s.vmap);
     qtm_tree_free(&s.tree);
     free(s.level);
+    free(s.safe);
     free(s.pos);
     if (st != QTM_OK) {
         qtm_mesh_free(s.m);
