@@ -107,7 +107,9 @@ typedef int (*qtm_progress_fn)(void *user, const char *stage, double fraction);
 QTM_API void qtm_context_set_progress(qtm_context *ctx, qtm_progress_fn fn, void *user);
 
 /* ---- input ------------------------------------------------------------------ */
-/* dim must be 2 (3 and more are reserved for Theorems 9-10). */
+/* dim 2, or 3 for a point set meshed with tetrahedra (Theorem 9: aspect ratio, longest
+ * edge over smallest height, <= 14.1, dihedral angles in [8.9, 164.6] degrees, in the
+ * root box; qtm_mesh_get_info reports these bounds, its angles being dihedral). */
 QTM_API qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out);
 QTM_API void qtm_input_free(qtm_input *in);
 /* Appends n points; coords holds n*dim doubles. Values are copied. */
@@ -262,9 +264,12 @@ typedef struct qtm_mesh_info {
     int domain;                 /* qtm_domain meshed: ROOT, BOX, HULL or POLYGON */
     int reduced;                /* 1: the size reduction ran; 0: the raw construction */
     qtm_guarantee guarantee;
-    double max_aspect;          /* every triangle: aspect ratio <= this */
-    double min_angle_deg;       /* every triangle: smallest angle >= this (0: none) */
-    double max_angle_deg;       /* every triangle: largest angle <= this (180: none) */
+    double max_aspect;          /* every triangle: aspect ratio <= this (tetrahedra:
+                                   longest edge / smallest height <= this) */
+    double min_angle_deg;       /* every triangle: smallest angle >= this (0: none;
+                                   tetrahedra: smallest dihedral angle) */
+    double max_angle_deg;       /* every triangle: largest angle <= this (180: none;
+                                   tetrahedra: largest dihedral angle) */
     double input_angle_deg;     /* polygonal domains: the smallest input angle b the
                                    bounds depend on (360: none); else 0 */
 } qtm_mesh_info;

@@ -1,6 +1,8 @@
 /* qtm_generate: validate and normalise the input (finite values, duplicates), then run
  * the mesher of the requested guarantee. */
 #include "core.h"
+#include "mesh3d/generate3d.h"
+#include "mesh3d/theorem9_bound.h"
 #include "mesh2d/acute_mesher.h"
 #include "mesh2d/aspect_mesher.h"
 #include "mesh2d/pslg_mesher.h"
@@ -371,8 +373,8 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
     *out = NULL;
     if (!in)
         return qtm__fail(ctx, QTM_ERR_USAGE, "generate: input is NULL");
-    if (in->dim != 2)
-        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "only 2D input is supported (Theorems 9-10 are not implemented)");
+    if (in->dim != 2 && in->dim != 3)
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "dimension %d is not supported", in->dim);
     /* options out of range are the caller's mistake, never silently clamped */
     if (!(opt->max_size >= 0) || isinf(opt->max_size))
         return qtm__fail(ctx, QTM_ERR_USAGE, "max_size must be 0 (off) or a finite positive length, not %g",
@@ -388,6 +390,8 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
     if (in->n >= UINT32_MAX / 4)
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu); the limit is %u", in->n, UINT32_MAX / 4);
+    if (in->dim == 3) /* Theorem 9 (src/mesh3d) */
+        return qtm__generate_3d(ctx, in, opt, out);
     for (size_t i = 0; i < 2 * in->n; i++)
         if (!isfinite(in->pts[i]))
             return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
@@ -517,6 +521,13 @@ void qtm_mesh_get_info(const qtm_mesh *m, qtm_mesh_info *info)
     info->domain = m->domain;
     info->reduced = m->reduced;
     info->guarantee = (qtm_guarantee)m->guarantee;
+    if (m->dim == 3) {
+        /* Theorem 9: aspect = longest edge / smallest height; the angles are dihedral */
+        info->max_aspect = QTM_T9_ASPECT_BOUND;
+        info->min_angle_deg = QTM_T9_MIN_DIHEDRAL;
+        info->max_angle_deg = QTM_T9_MAX_DIHEDRAL;
+        return;
+    }
     info->max_angle_deg = 180.0;
     switch (m->guarantee) {
     case QTM_GUARANTEE_NONOBTUSE:

@@ -9,8 +9,8 @@ qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out)
     if (!out)
         return qtm__fail(ctx, QTM_ERR_USAGE, "input_new: out is NULL");
     *out = NULL;
-    if (dim != 2)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "dimension %d is not supported (only 2)", dim);
+    if (dim != 2 && dim != 3)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "dimension %d is not supported (only 2, or 3 for point sets)", dim);
     qtm_input *in = calloc(1, sizeof *in);
     if (!in)
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory creating the input");

@@ -4,7 +4,8 @@
 # 12 boundary faces and dihedral angles 45-90; converted to .vtu, .msh and back to
 # .ele it stays valid (and `gmsh -check` and meshio read the .msh / .vtu); the same
 # file with one tetrahedron's corners swapped is INVALID (exit 1, "inverted"); a
-# tetrahedral mesh with --require is refused (exit 4).
+# tetrahedral mesh with --require is refused (exit 4). (Meshing 3D points:
+# test_cli_mesh3d.sh.)
 # Usage: bash test_cli_check_tets.sh QTMESH DATA_DIR
 Q=$1
 T=$(mktemp -d)
@@ -63,11 +64,5 @@ grep -q "inverted  *1  FAIL" "$T/out3" && grep -q "result: INVALID" "$T/out3" ||
 "$Q" check "$T/k.ele" --require acute >"$T/out4" 2>&1
 rc=$?
 [ $rc = 4 ] || { echo "FAIL: --require on tetrahedra: exit $rc: $(cat "$T/out4")"; fail=1; }
-# a 3D point set is valid input this version cannot mesh: exit 4, naming file and line
-"$Q" mesh "$T/k.node" -o "$T/p.msh" 2>"$T/err5"
-rc=$?
-[ $rc = 4 ] || { echo "FAIL: mesh of 3D points: exit $rc"; fail=1; }
-grep -q "k.node:1: 3D points" "$T/err5" || { echo "FAIL: message: $(cat "$T/err5")"; fail=1; }
-[ -e "$T/p.msh" ] && { echo "FAIL: output written"; fail=1; }
 [ $fail = 0 ] && echo "test_cli_check_tets: ok"
 exit $fail

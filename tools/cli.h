@@ -97,6 +97,10 @@ void cli_print_report(FILE *f, const qtm_check_report *r, qtm_requirement requir
                       const char *mesh_name, const qtm_mesh_info *info);
 /* "hull domain, reduced, aspect <= 5, angles >= 18.43" for a generated mesh. */
 void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info);
+/* The same for a tetrahedral mesh (Theorem 9): the angles are dihedral. */
+void cli_info_text_tets(char *buf, size_t n, const qtm_mesh_info *info);
+/* 1 when a tetrahedral mesh's report meets the bounds info claims (1e-9 tolerance). */
+int cli_info_holds_tets(const qtm_mesh_info *info, const qtm_check_report *r);
 /* 1 when the measured quality q meets the bounds info claims (1e-9 tolerance). */
 int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q);
 /* The construction as a JSON object (no trailing newline). */

@@ -29,6 +29,9 @@ static void mesh_help(FILE *f)
           "with the pair), .poly (the output as a PSLG, with the input's holes and\n"
           "regions), .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .mesh (MEDIT),\n"
           ".off, .svg (picture). Markers and attributes follow Triangle's conventions.\n"
+          "A TetGen .node with 3 coordinates is meshed with tetrahedra (Theorem 9: aspect\n"
+          "ratio <= 14.1, dihedral angles in [8.9, 164.6], the root box, no reduction yet;\n"
+          "output .node/.ele, .msh, .vtu, .vtk or .mesh).\n"
           "\n"
           "Options:\n"
           "  -o, --output FILE      where to write the mesh (required)\n"
@@ -234,8 +237,19 @@ int cli_mesh(int argc, char **argv)
             rc = cli_fail(&c, cli_exit_code(st), "checking the mesh: %s", qtm_context_message(ctx));
             goto done;
         }
-        cli_print_report(stdout, &rep, QTM_REQUIRE_NONE, json, out, &info);
-        if (!rep.valid || !cli_info_holds(&info, &rep.quality)) {
+        const int tets = qtm_mesh_dim(m) == 3;
+        if (tets) {
+            cli_print_tet_report(stdout, &rep, json, out);
+            if (!json) {
+                char buf[256];
+                cli_info_text_tets(buf, sizeof buf, &info);
+                printf("construction: %s: %s\n", buf, cli_info_holds_tets(&info, &rep) ? "hold" : "NOT MET");
+            }
+        } else {
+            cli_print_report(stdout, &rep, QTM_REQUIRE_NONE, json, out, &info);
+        }
+        if (!rep.valid || rep.num_missing_input ||
+            !(tets ? cli_info_holds_tets(&info, &rep) : cli_info_holds(&info, &rep.quality))) {
             fprintf(stderr, "qtmesh mesh: internal error: the generated mesh fails the check "
                             "(not written); please report this with the input\n");
             rc = EXIT_LIMIT;
@@ -261,20 +275,26 @@ int cli_mesh(int argc, char **argv)
         cli_json_string(stdout, in_path);
         fputs(", \"output\": ", stdout);
         cli_json_string(stdout, out);
-        printf(", \"input_points\": %zu, \"vertices\": %zu, \"triangles\": %zu, "
+        printf(", \"input_points\": %zu, \"vertices\": %zu, \"%s\": %zu, "
                "\"duplicates_merged\": %zu, \"seconds_read\": %.3f, \"seconds_mesh\": %.3f, "
                "\"seconds_write\": %.3f, \"construction\": ",
-               qtm_input_num_points(in), qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m),
+               qtm_input_num_points(in), qtm_mesh_num_vertices(m),
+               qtm_mesh_dim(m) == 3 ? "tetrahedra" : "triangles", qtm_mesh_num_elements(m),
                qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1, t4 - t3);
         cli_info_json(stdout, &info);
         fputs("}\n", stdout);
     }
     else if (!quiet) {
         char buf[256];
-        cli_info_text(buf, sizeof buf, &info);
-        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles; %s "
+        const int tets = qtm_mesh_dim(m) == 3;
+        if (tets)
+            cli_info_text_tets(buf, sizeof buf, &info);
+        else
+            cli_info_text(buf, sizeof buf, &info);
+        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu %s; %s "
                         "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),
-                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), buf, t1 - t0, t2 - t1, t4 - t3);
+                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), tets ? "tetrahedra" : "triangles", buf, t1 - t0,
+                t2 - t1, t4 - t3);
     }
 done:
     qtm_mesh_free(m);

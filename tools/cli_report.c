@@ -57,6 +57,19 @@ void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info)
         snprintf(buf + k, n - (size_t)k, " and <= %.4g", info->max_angle_deg);
 }
 
+void cli_info_text_tets(char *buf, size_t n, const qtm_mesh_info *info)
+{
+    snprintf(buf, n, "%s, %s, bounds: aspect <= %.4g, dihedral angles in [%.4g, %.4g]", domain_name(info->domain, 0),
+             info->reduced ? "reduced" : "raw (not reduced)", info->max_aspect, info->min_angle_deg,
+             info->max_angle_deg);
+}
+
+int cli_info_holds_tets(const qtm_mesh_info *info, const qtm_check_report *r)
+{
+    return r->max_aspect3 <= info->max_aspect * (1 + 1e-9) && r->min_dihedral_deg >= info->min_angle_deg - 1e-9 &&
+           r->max_dihedral_deg <= info->max_angle_deg + 1e-9;
+}
+
 int cli_info_holds(const qtm_mesh_info *info, const qtm_quality *q)
 {
     return q->max_aspect <= info->max_aspect * (1 + 1e-9) && q->min_angle_deg >= info->min_angle_deg - 1e-9 &&
@@ -113,6 +126,9 @@ void cli_print_tet_report(FILE *f, const qtm_check_report *r, int json, const ch
         jnum(f, r->volume_sum);
         fprintf(f, ",\n  \"boundary_volume\": ");
         jnum(f, r->volume_boundary);
+        if (r->num_input)
+            fprintf(f, ",\n  \"input_points\": %zu,\n  \"missing_input_points\": %zu", r->num_input,
+                    r->num_missing_input);
         fprintf(f, ",\n  \"checks\": {\n");
         for (size_t i = 0; i < nrows; i++)
             fprintf(f, "    \"%s\": %zu%s\n", rows[i].name, rows[i].count, i + 1 < nrows ? "," : "");
@@ -129,6 +145,9 @@ void cli_print_tet_report(FILE *f, const qtm_check_report *r, int json, const ch
     for (size_t i = 0; i < nrows; i++)
         fprintf(f, "  %-22s %12zu  %s\n", rows[i].name, rows[i].count,
                 rows[i].count == 0 ? "ok" : rows[i].fails ? "FAIL" : "note");
+    if (r->num_input)
+        fprintf(f, "  %-22s %12zu  (%zu present bit-exact)\n", "input_points", r->num_input,
+                r->num_input - r->num_missing_input);
     if (r->first_inverted >= 0)
         fprintf(f, "  first inverted tetrahedron: %lld (0-based)\n", r->first_inverted);
     if (r->first_zero_area >= 0)

@@ -12,10 +12,13 @@
 static qtm_status check_full(qtm_context *ctx, const qtm_mesh *m, const qtm_input *input, qtm_check_report *rep)
 {
     if (m->dim == 3 && m->npe == 4) {
-        if (input)
+        if (input && input->dim != 3)
+            return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: a tetrahedral mesh needs a 3D input, not dimension %d",
+                             input->dim);
+        if (input && (input->nseg || input->nhole))
             return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
-                             "check_mesh: an input for a tetrahedral mesh is not supported yet");
-        return qtm_check_tets(ctx, m, NULL, 0, rep);
+                             "check_mesh: segments or holes of a 3D input are not supported");
+        return qtm_check_tets(ctx, m, input ? input->pts : NULL, input ? input->n : 0, rep);
     }
     if (input && input->dim != 2)
         return qtm__fail(ctx, QTM_ERR_USAGE, "check_mesh: the input has dimension %d, not 2",

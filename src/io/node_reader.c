@@ -141,14 +141,7 @@ qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out)
         return st;
     qtm_io_nodes nd;
     st = qtm_io_read_node_section_dim(&lx, 0, 3, &nd);
-    if (st == QTM_OK && nd.dim == 3) {
-        /* a valid TetGen point set that this version cannot mesh: say so (exit 4) */
-        unsigned long long line = nd.header_line;
-        qtm_io_nodes_free(&nd);
-        qtm_io_lex_close(&lx);
-        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "%s:%llu: 3D points: meshing in 3 dimensions (Theorems 9-10) "
-                         "is not implemented yet", path, line);
-    }
+    /* a TetGen .node (3 coordinates) is a 3D point set (Theorem 9) */
     if (st == QTM_OK) {
         int r = qtm_io_lex_next_data_line(&lx);
         if (r < 0)
@@ -159,7 +152,7 @@ qtm_status qtm_io_read_node(qtm_context *ctx, const char *path, qtm_input **out)
     }
     if (st == QTM_OK) {
         qtm_input *in = NULL;
-        st = qtm_input_new(ctx, 2, &in);
+        st = qtm_input_new(ctx, nd.dim, &in);
         if (st == QTM_OK)
             st = qtm_input_add_points(ctx, in, nd.n, nd.xy);
         if (st == QTM_OK && nd.nattr)
