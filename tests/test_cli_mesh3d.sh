@@ -16,6 +16,34 @@ grep -q "input_points  *120  (120 present bit-exact)" "$T/stats" || { echo "FAIL
 grep -q "construction: .*aspect <= 14.1, dihedral angles in \[8.9, 164.6\]: hold" "$T/stats" ||
     { echo "FAIL: construction line: $(grep construction "$T/stats")"; fail=1; }
 grep -q "120 points -> .* tetrahedra; root box, raw" "$T/err" || { echo "FAIL: summary: $(cat "$T/err")"; fail=1; }
+# the boundary as TetGen's .face: as many faces as the check's boundary faces, outward,
+# covering the root box's surface
+nb=$(sed -n 's/.* tetrahedra, [0-9]* faces (\([0-9]*\) on the boundary)/\1/p' "$T/stats")
+[ -n "$nb" ] && [ "$(head -1 "$T/m.face")" = "$nb 1" ] || { echo "FAIL: m.face header $(head -1 "$T/m.face") vs $nb boundary faces"; fail=1; }
+/usr/bin/python3 - "$T" <<'PY' || fail=1
+import sys
+d = sys.argv[1]
+def rows(f):
+    with open(f) as h:
+        return [l.split() for l in h if l.strip() and not l.startswith("#")]
+nodes = rows(d + "/m.node")
+pts = {int(r[0]): tuple(map(float, r[1:4])) for r in nodes[1:]}
+lo = [min(p[a] for p in pts.values()) for a in range(3)]
+hi = [max(p[a] for p in pts.values()) for a in range(3)]
+ctr = [(lo[a] + hi[a]) / 2 for a in range(3)]
+area = 0.0
+for r in rows(d + "/m.face")[1:]:
+    a, b, c = (pts[int(x)] for x in r[1:4])
+    u = [b[k] - a[k] for k in range(3)]; v = [c[k] - a[k] for k in range(3)]
+    n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    g = [(a[k] + b[k] + c[k]) / 3 - ctr[k] for k in range(3)]
+    if sum(n[k] * g[k] for k in range(3)) <= 0:
+        print("FAIL: .face %s is not outward" % r[0]); sys.exit(1)
+    area += 0.5 * sum(x * x for x in n) ** 0.5
+want = 2 * ((hi[0] - lo[0]) * (hi[1] - lo[1]) + (hi[1] - lo[1]) * (hi[2] - lo[2]) + (hi[0] - lo[0]) * (hi[2] - lo[2]))
+if abs(area - want) > 1e-9 * want:
+    print("FAIL: .face area %g, the box's surface %g" % (area, want)); sys.exit(1)
+PY
 "$Q" check "$T/m.ele" --input "$T/p.node" >"$T/chk" 2>&1 || { echo "FAIL: check --input: $(tail -3 "$T/chk")"; fail=1; }
 "$Q" mesh "$T/p.node" -o "$T/j.ele" --json >"$T/json" 2>/dev/null || { echo "FAIL: --json"; fail=1; }
 grep -q '"tetrahedra": [0-9]' "$T/json" && grep -q '"max_aspect": 14.1' "$T/json" || { echo "FAIL: json: $(cat "$T/json")"; fail=1; }

@@ -1,4 +1,4 @@
-/* Triangle's files (.node, .ele, .edge, .neigh) written as one set, and the writer
+/* Triangle's files (.node, .ele, .edge, .neigh; TetGen's .face for tetrahedra) written as one set, and the writer
  * dispatch. A set is all or nothing: every file goes to a temporary first and the
  * temporaries are renamed only once all are written. */
 #include "mesh_reader.h"
@@ -134,6 +134,11 @@ static qtm_status write_edges(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *
 }
 
 /* Triangle .neigh: the neighbour opposite each corner, 1-based, -1 for none. */
+static qtm_status write_faces(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
+{
+    return qtm_io_put_face_lines(ctx, ob, m);
+}
+
 static qtm_status write_neigh(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *m)
 {
     if (m->npe != 3)
@@ -163,18 +168,20 @@ static qtm_status write_neigh(qtm_context *ctx, qtm_outbuf *ob, const qtm_mesh *
 
 qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const char *base, unsigned parts)
 {
-    static const char *const ext[4] = {".node", ".ele", ".edge", ".neigh"};
-    qtm_status (*const fn[4])(qtm_context *, qtm_outbuf *, const qtm_mesh *) = {write_nodes, write_elems,
-                                                                                write_edges, write_neigh};
-    unsigned want[4] = {parts & QTM_IO_NODE, parts & QTM_IO_ELE,
-                        (parts & QTM_IO_EDGE) || ((parts & QTM_IO_EDGE_IF_ANY) && m->nedges > m->nedges_added),
-                        parts & QTM_IO_NEIGH};
+    enum { NPARTS = 5 };
+    static const char *const ext[NPARTS] = {".node", ".ele", ".edge", ".neigh", ".face"};
+    qtm_status (*const fn[NPARTS])(qtm_context *, qtm_outbuf *, const qtm_mesh *) = {
+        write_nodes, write_elems, write_edges, write_neigh, write_faces};
+    /* a tetrahedral mesh's .ele comes with its boundary as TetGen's .face */
+    unsigned want[NPARTS] = {parts & QTM_IO_NODE, parts & QTM_IO_ELE,
+                             (parts & QTM_IO_EDGE) || ((parts & QTM_IO_EDGE_IF_ANY) && m->nedges > m->nedges_added),
+                             parts & QTM_IO_NEIGH, (parts & QTM_IO_ELE) && m->dim == 3 && m->npe == 4};
     size_t n = strlen(base);
-    qtm_outbuf ob[4];
-    char *path[4] = {NULL, NULL, NULL, NULL};
-    int open[4] = {0, 0, 0, 0};
+    qtm_outbuf ob[NPARTS];
+    char *path[NPARTS] = {NULL, NULL, NULL, NULL, NULL};
+    int open[NPARTS] = {0, 0, 0, 0, 0};
     qtm_status st = QTM_OK;
-    for (int i = 0; i < 4 && st == QTM_OK; i++) {
+    for (int i = 0; i < NPARTS && st == QTM_OK; i++) {
         if (!want[i])
             continue;
         if (!(path[i] = malloc(n + 8))) {
@@ -188,7 +195,7 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
     }
     if (open[0])
         qtm_io_out_expect(&ob[0], (unsigned long long)m->nv * 45);
-    for (int i = 0; i < 4 && st == QTM_OK; i++)
+    for (int i = 0; i < NPARTS && st == QTM_OK; i++)
         if (open[i]) {
             if (i == 1)
                 qtm_io_out_expect(&ob[1], (unsigned long long)m->ne * 35);
@@ -197,7 +204,7 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
     /* All or nothing, and an existing file of the set is never lost: every file is
      * finished (flushed and closed: write errors show here) before any is renamed;
      * a target that cannot be replaced (a directory) was refused at open. */
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < NPARTS; i++) {
         if (!open[i])
             continue;
         if (st == QTM_OK)
@@ -207,7 +214,7 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
         if (st != QTM_OK)
             open[i] = 0;
     }
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < NPARTS; i++) {
         if (!open[i])
             continue;
         if (st == QTM_OK)
@@ -215,7 +222,7 @@ qtm_status qtm_io_write_triangle_set(qtm_context *ctx, const qtm_mesh *m, const 
         else
             qtm_io_out_abort(&ob[i]);
     }
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < NPARTS; i++)
         free(path[i]);
     return st;
 }
