@@ -71,7 +71,7 @@ int main(void)
     qtm_input_free(in);
     qtm_input_free(NULL);
     /* a NULL context: failures still return their status */
-    CHECK(qtm_input_new(NULL, 3, &in) == QTM_ERR_USAGE && in == NULL, "NULL context");
+    CHECK(qtm_input_new(NULL, 4, &in) == QTM_ERR_USAGE && in == NULL, "NULL context");
     CHECK(strcmp(qtm_context_message(NULL), "") == 0, "message of a NULL context");
     qtm_context_free(ctx);
     qtm_context_free(NULL);

@@ -1,6 +1,10 @@
 /* TetGen's .face for a tetrahedral mesh: its boundary faces (faces of exactly one
- * tetrahedron), outward (counterclockwise seen from outside), marker 1. */
+ * tetrahedron), outward (counterclockwise seen from outside), marker 1. A mesh that
+ * fills its bounding box (Theorem 9's root box) has its boundary on the box's sides,
+ * so only the faces lying in one of them are sorted: 4 faces per tetrahedron sorted
+ * took 30 s and 1 GB for 1e7 tetrahedra. */
 #include "triangle_lines.h"
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,14 +28,53 @@ qtm_status qtm_io_put_face_lines(qtm_context *ctx, qtm_outbuf *ob, const qtm_mes
     static const int opp[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
     if (m->ne > SIZE_MAX / (4 * sizeof(face)))
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many tetrahedra for the .face list");
-    face *f = malloc((m->ne ? 4 * m->ne : 1) * sizeof *f);
-    if (!f)
-        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory listing the boundary faces");
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, vol6 = 0;
+    for (size_t i = 0; i < m->nv; i++)
+        for (int a = 0; a < 3; a++)
+            lo[a] = fmin(lo[a], m->coords[3 * i + (size_t)a]), hi[a] = fmax(hi[a], m->coords[3 * i + (size_t)a]);
+    for (size_t t = 0; t < m->ne; t++) {
+        const double *p[4];
+        for (int k = 0; k < 4; k++)
+            p[k] = m->coords + 3 * (size_t)m->elems[4 * t + (size_t)k];
+        double u[3], v[3], w[3];
+        for (int a = 0; a < 3; a++)
+            u[a] = p[1][a] - p[0][a], v[a] = p[2][a] - p[0][a], w[a] = p[3][a] - p[0][a];
+        vol6 += fabs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                     u[2] * (v[0] * w[1] - v[1] * w[0]));
+    }
+    const double box6 = 6 * (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    const int fills_box = m->ne && box6 > 0 && fabs(vol6 - box6) <= 1e-9 * box6;
+    size_t cap = 0;
+    face *f = NULL;
+    size_t nf = 0;
     for (size_t t = 0; t < m->ne; t++)
         for (int i = 0; i < 4; i++) {
-            face *g = &f[4 * t + (size_t)i];
+            const uint32_t *e = m->elems + 4 * t;
+            if (fills_box) {
+                /* keep the face only if its corners share a side of the box */
+                int on = 0;
+                for (int a = 0; a < 3 && !on; a++)
+                    for (int side = 0; side < 2 && !on; side++) {
+                        const double c = side ? hi[a] : lo[a];
+                        on = 1;
+                        for (int k = 0; k < 3; k++)
+                            on &= m->coords[3 * (size_t)e[opp[i][k]] + (size_t)a] == c;
+                    }
+                if (!on)
+                    continue;
+            }
+            if (nf == cap) {
+                size_t nc = cap ? 2 * cap : (fills_box ? 1024 : 4 * m->ne);
+                face *g = realloc(f, nc * sizeof *f);
+                if (!g) {
+                    free(f);
+                    return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory listing the boundary faces");
+                }
+                f = g, cap = nc;
+            }
+            face *g = &f[nf++];
             for (int k = 0; k < 3; k++)
-                g->v[k] = g->key[k] = m->elems[4 * t + (size_t)opp[i][k]];
+                g->v[k] = g->key[k] = e[opp[i][k]];
             for (int a = 0; a < 2; a++) /* sort the three keys */
                 for (int b = 0; b < 2 - a; b++)
                     if (g->key[b] > g->key[b + 1]) {
@@ -40,8 +83,8 @@ qtm_status qtm_io_put_face_lines(qtm_context *ctx, qtm_outbuf *ob, const qtm_mes
                         g->key[b + 1] = x;
                     }
         }
-    const size_t nf = 4 * m->ne;
-    qsort(f, nf, sizeof *f, cmp_face);
+    if (nf)
+        qsort(f, nf, sizeof *f, cmp_face);
     size_t nb = 0;
     for (size_t i = 0; i < nf;) {
         size_t j = i + 1;
