@@ -43,15 +43,22 @@ set_target_properties(qtmesh_obj PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIB
 
 # Both libraries are installed as libqtmesh; the exported names are qtmesh::qtmesh
 # (shared) and qtmesh::qtmesh_static, with the same aliases for add_subdirectory users.
-# The static one needs libm and pthreads from its user (Libs.private in qtmesh.pc).
+# The static one needs libm, pthreads and libqhull_r from its user (Libs.private in qtmesh.pc).
 # The reduction windows run in a second thread (coarsen_window.c): link pthreads.
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)
+# Theorem 10's Delaunay tetrahedralization: libqhull_r (Debian libqhull-dev).
+find_path(QHULL_R_INCLUDE_DIR libqhull_r/qhull_ra.h)
+find_library(QHULL_R_LIBRARY qhull_r)
+if(NOT QHULL_R_INCLUDE_DIR OR NOT QHULL_R_LIBRARY)
+  message(FATAL_ERROR "libqhull_r not found: apt-get install libqhull-dev (scripts/setup-debian.sh does)")
+endif()
+target_include_directories(qtmesh_obj SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
 add_library(qtmesh_static STATIC $<TARGET_OBJECTS:qtmesh_obj>)
 set_target_properties(qtmesh_static PROPERTIES OUTPUT_NAME qtmesh EXPORT_NAME qtmesh_static)
 target_include_directories(qtmesh_static PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(qtmesh_static PUBLIC m Threads::Threads)
+target_link_libraries(qtmesh_static PUBLIC m Threads::Threads ${QHULL_R_LIBRARY})
 add_library(qtmesh::qtmesh_static ALIAS qtmesh_static)
 
 add_library(qtmesh_shared SHARED $<TARGET_OBJECTS:qtmesh_obj>)
@@ -59,7 +66,7 @@ set_target_properties(qtmesh_shared PROPERTIES OUTPUT_NAME qtmesh EXPORT_NAME qt
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(qtmesh_shared PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(qtmesh_shared PRIVATE m Threads::Threads)
+target_link_libraries(qtmesh_shared PRIVATE m Threads::Threads ${QHULL_R_LIBRARY})
 add_library(qtmesh::qtmesh ALIAS qtmesh_shared)
 
 # The command-line tool links the static library and uses only the public API (the

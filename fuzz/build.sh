@@ -25,6 +25,6 @@ for t in generate generate_pslg read_node read_poly read_ele read_msh vtu; do
   [ -f "fuzz/fuzz_$t.c" ] || continue
   extra=()
   [ "$t" = generate ] || [ "$t" = vtu ] || extra=(fuzz/fuzz_util.c fuzz/fuzz_read_common.c)
-  "$cc" "${flags[@]}" -fsanitize=fuzzer "fuzz/fuzz_$t.c" "${extra[@]}" "${objs[@]}" -lm -o "$out/fuzz_$t"
+  "$cc" "${flags[@]}" -fsanitize=fuzzer "fuzz/fuzz_$t.c" "${extra[@]}" "${objs[@]}" -lqhull_r -lm -o "$out/fuzz_$t"
   echo "built $out/fuzz_$t"
 done

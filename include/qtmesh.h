@@ -207,6 +207,11 @@ typedef struct qtm_options {
                                  The output is the same for any value (the polygon
                                  mesher reduces one block in a second thread while it
                                  emits the next, docs/pslg-speed.md) */
+    int delaunay;             /* 3D point sets: 1 = Theorem 10, the Delaunay
+                                 tetrahedralization of Steiner points Y (the input and
+                                 the warped octree's corners), O(|Y|) tetrahedra, no
+                                 shape bound; 0 (default): Theorem 9's mesh. 2D input
+                                 with 1: QTM_ERR_UNSUPPORTED; other values: USAGE */
 } qtm_options;
 /* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
  * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call

@@ -132,6 +132,8 @@ struct qtm_mesh {
     int reduced;                /* 1 after the size reduction (src/improve/coarsen.c) */
     int covers_root;            /* polygon mesher: 1 when the segments bound no face
                                    (Theorem 6 in the root box), 0 for a domain */
+    int delaunay;               /* Theorem 10's Delaunay tetrahedralization: no shape
+                                   bound is claimed (qtm_mesh_get_info) */
     double input_angle;         /* polygon mesher: the smallest input angle b in
                                    degrees (360 when there is none); 0 for the point
                                    meshers (Theorems 1, 2, 4): qtm_mesh_get_info

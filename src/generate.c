@@ -383,6 +383,11 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         return qtm__fail(ctx, QTM_ERR_USAGE, "coarsen must be 0 (raw) or 1 (reduced), not %d", opt->coarsen);
     if (opt->strict != 0 && opt->strict != 1)
         return qtm__fail(ctx, QTM_ERR_USAGE, "strict must be 0 or 1, not %d", opt->strict);
+    if (opt->delaunay != 0 && opt->delaunay != 1)
+        return qtm__fail(ctx, QTM_ERR_USAGE, "delaunay must be 0 or 1, not %d", opt->delaunay);
+    if (opt->delaunay && in && in->dim != 3)
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "delaunay (Theorem 10) is implemented for 3D point sets only, not for dimension %d", in->dim);
     if (opt->threads < 0)
         return qtm__fail(ctx, QTM_ERR_USAGE, "threads must be 0 (automatic) or a positive count, not %d",
                          opt->threads);
@@ -521,6 +526,13 @@ void qtm_mesh_get_info(const qtm_mesh *m, qtm_mesh_info *info)
     info->domain = m->domain;
     info->reduced = m->reduced;
     info->guarantee = (qtm_guarantee)m->guarantee;
+    if (m->dim == 3 && m->delaunay) {
+        /* Theorem 10 bounds the size, not the shape */
+        info->max_aspect = INFINITY;
+        info->min_angle_deg = 0;
+        info->max_angle_deg = 180;
+        return;
+    }
     if (m->dim == 3) {
         /* Theorem 9: aspect = longest edge / smallest height; the angles are dihedral */
         info->max_aspect = QTM_T9_ASPECT_BOUND;

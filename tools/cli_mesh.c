@@ -9,7 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_THREADS };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_THREADS, O_DELAUNAY };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
@@ -17,6 +17,7 @@ static const cli_opt mesh_opts[] = {
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
     {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {"threads", 0, 1, O_THREADS},
+    {"delaunay", 0, 0, O_DELAUNAY},
     {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
@@ -67,6 +68,10 @@ static void mesh_help(FILE *f)
           "  --svg-view VIEW        what an .svg output shows: mesh (the default: the whole\n"
           "                         mesh) or input (the input points with a 5% margin; the\n"
           "                         triangles around them are cut off at the edge)\n"
+          "  --delaunay             3D points: Theorem 10, the Delaunay tetrahedralization of\n"
+          "                         Steiner points (the input and the warped octree's\n"
+          "                         corners) with O(n) tetrahedra where the plain Delaunay\n"
+          "                         of the input can have O(n^2); no shape bound\n"
           "  --threads N            threads one mesh may use: 0 (default) 2 if the machine\n"
           "                         has 2 or more cores, else 1; N >= 1: at most N (today\n"
           "                         at most 2 are used); the mesh is the same for any N\n"
@@ -107,6 +112,7 @@ int cli_mesh(int argc, char **argv)
         case O_RAW: raw_flag = 1; break;
         case O_STRICT: opt.strict = 1; break;
         case O_SPLITX: split_crossings = 1; break;
+        case O_DELAUNAY: opt.delaunay = 1; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
                 opt.guarantee = QTM_GUARANTEE_ASPECT;

@@ -59,6 +59,11 @@ void cli_info_text(char *buf, size_t n, const qtm_mesh_info *info)
 
 void cli_info_text_tets(char *buf, size_t n, const qtm_mesh_info *info)
 {
+    if (!(info->max_aspect < INFINITY)) {
+        snprintf(buf, n, "%s, Delaunay tetrahedralization of Steiner points (Theorem 10: linear size, no shape bound)",
+                 domain_name(info->domain, 0));
+        return;
+    }
     snprintf(buf, n, "%s, %s, bounds: aspect <= %.4g, dihedral angles in [%.4g, %.4g]", domain_name(info->domain, 0),
              info->reduced ? "reduced" : "raw (not reduced)", info->max_aspect, info->min_angle_deg,
              info->max_angle_deg);

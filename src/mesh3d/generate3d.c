@@ -1,5 +1,6 @@
 /* The 3D branch of qtm_generate (see generate3d.h). */
 #include "generate3d.h"
+#include "theorem10.h"
 #include "theorem9_mesher.h"
 #include <math.h>
 #include <stdlib.h>
@@ -80,7 +81,7 @@ qtm_status qtm__generate_3d(qtm_context *ctx, const qtm_input *in, const qtm_opt
         st = qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (the input has %zu)", nu);
     qtm_mesh *m = NULL;
     if (st == QTM_OK)
-        st = qtm_mesh_theorem9(ctx, nu, uniq, opt, &m);
+        st = opt->delaunay ? qtm_mesh_theorem10(ctx, nu, uniq, opt, &m) : qtm_mesh_theorem9(ctx, nu, uniq, opt, &m);
     free(uniq);
     if (st != QTM_OK) {
         free(map);
@@ -92,6 +93,11 @@ qtm_status qtm__generate_3d(qtm_context *ctx, const qtm_input *in, const qtm_opt
     if (ndup)
         qtm__warn(ctx, "merged %zu duplicate point%s", ndup, ndup == 1 ? "" : "s");
     m->reduced = 0; /* no 3D reduction yet: the mesh info says "raw" */
+    m->n_input = nu;
+    m->generated = 1;
+    m->guarantee = QTM_GUARANTEE_ASPECT;
+    m->domain = QTM_DOMAIN_ROOT;
+    m->delaunay = opt->delaunay;
     *out = m;
     return QTM_OK;
 }

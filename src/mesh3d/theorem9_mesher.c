@@ -31,6 +31,7 @@ typedef struct t9 {
     qtm_kmap vmap;      /* vertex key -> vertex index (warped corners -> their point) */
     qtm_mesh *m;
     size_t leaves, done;
+    int corners_only;   /* Theorem 10: the leaves' corners (after warping), no tetrahedra */
     qtm_status st;
 } t9;
 
@@ -362,6 +363,21 @@ static int mesh_leaf(void *user, qtm_walk *w, int L, qtm_key k)
             leaf.apex_warped = (uint8_t)(inside && s->level[p] == L);
         }
     }
+    if (s->corners_only) {
+        for (int corner = 0; corner < 8; corner++) {
+            const int id = qtm_t9_id(2 * (corner & 1), 2 * ((corner >> 1) & 1), 2 * ((corner >> 2) & 1));
+            uint32_t v;
+            int rc = id == leaf.warped ? 0 : grid_vertex(s, L, c, id, &v);
+            if (rc) {
+                s->st = rc == -2 ? qtm__fail_vertex_limit(s->ctx, "the point set needs more than %zu vertices "
+                                                          "(max_vertices)", s->opt->max_vertices)
+                                 : nomem(s);
+                return 1;
+            }
+        }
+        s->done++;
+        return 0;
+    }
     uint8_t tets[QTM_T9_MAX_TETS][4];
     const int nt = qtm_t9_leaf_tets(&leaf, tets, NULL);
     uint32_t vid[28];
@@ -425,12 +441,14 @@ static int mesh_leaf(void *user, qtm_walk *w, int L, qtm_key k)
     return 0;
 }
 
-qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+static qtm_status run(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int corners_only,
+                      qtm_mesh **out)
 {
     *out = NULL;
     t9 s;
     memset(&s, 0, sizeof s);
     s.ctx = ctx, s.opt = opt, s.n = n, s.pts = pts;
+    s.corners_only = corners_only;
     /* stage 1: the root box, deep enough for the quarter steps of the vertex keys */
     int rc = qtm_root_init(&s.root, 3, n, pts, qtm_key_max_level(3) - KEY_EXTRA);
     if (rc == -1)
@@ -499,7 +517,7 @@ qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, cons
     if (st == QTM_OK) {
         memcpy(s.m->coords, pts, 3 * n * sizeof *pts); /* vertices 0..n-1: the input, bit-exact */
         s.m->nv = n;
-        if (qtm_kmap_rehash(&s.vmap, 64) || qtm__mesh_reserve_elements(s.m, 12 * s.leaves))
+        if (qtm_kmap_rehash(&s.vmap, 64) || (!corners_only && qtm__mesh_reserve_elements(s.m, 12 * s.leaves)))
             st = nomem(&s);
     }
     if (st == QTM_OK)
@@ -526,4 +544,14 @@ qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, cons
     s.m->domain = QTM_DOMAIN_ROOT;
     *out = s.m;
     return QTM_OK;
+}
+
+qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+{
+    return run(ctx, n, pts, opt, 0, out);
+}
+
+qtm_status qtm_theorem10_points(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
+{
+    return run(ctx, n, pts, opt, 1, out);
 }

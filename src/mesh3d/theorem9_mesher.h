@@ -13,4 +13,9 @@
  * ignored. *out: vertices 0..n-1 are the points in their order. */
 qtm_status qtm_mesh_theorem9(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out);
 
+/* Theorem 10's Steiner set Y (paper Sec. 6): the same tree and warp, and *out holds the
+ * corners of every leaf after warping as its vertices (0..n-1 the points), no elements.
+ * The Delaunay tetrahedralization of Y is src/mesh3d/theorem10.c's. */
+qtm_status qtm_theorem10_points(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out);
+
 #endif
