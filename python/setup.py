@@ -31,7 +31,7 @@ lib = Extension(
     include_dirs=[os.path.join(ROOT, "include"), SRC],
     define_macros=[("_POSIX_C_SOURCE", "200809L"), ("NDEBUG", None)],
     extra_compile_args=["-std=c11", "-O2"],
-    libraries=["m"],
+    libraries=["qhull_r", "m"],  # libqhull_r: Theorem 10 (Debian libqhull-dev)
 )
 
 setup(ext_modules=[lib], options={"build_ext": {"parallel": os.cpu_count() or 1}})
