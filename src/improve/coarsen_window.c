@@ -145,46 +145,12 @@ static void run(qtm__cw *w)
     w->cpu += (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
 #endif
     w->st = st == QTM_OK || st == QTM_ERR_NOMEM ? st : QTM_ERR_INTERNAL;
-}
-
-static void *run_thread(void *arg)
-{
-    run(arg);
-    return NULL;
-}
-
-void qtm__cw_start(qtm__cw *w, const qtm_coarsen_params *p, int thread)
-{
-    if (w->state != 1)
-        return;
-    w->p = *p;
-    w->p.fix_boundary = 1;
-    w->st = QTM_OK;
-    pthread_t *t = thread ? malloc(sizeof *t) : NULL;
-    if (t && pthread_create(t, NULL, run_thread, w) == 0) {
-        w->thread = t;
-        w->state = 2;
-        return;
-    }
-    free(t); /* no thread: the same reduction, now */
-    run(w);
     w->state = 3;
-}
-
-qtm_status qtm__cw_wait(qtm__cw *w)
-{
-    if (w->state == 2) {
-        pthread_join(*(pthread_t *)w->thread, NULL);
-        free(w->thread);
-        w->thread = NULL;
-        w->state = 3;
-    }
-    return w->state == 3 ? w->st : QTM_OK;
 }
 
 void qtm__cw_put(qtm__cw *w, qtm_mesh *m)
 {
-    if (qtm__cw_wait(w) != QTM_OK || w->state != 3) {
+    if (w->st != QTM_OK || w->state != 3) {
         w->state = 0;
         return;
     }
@@ -208,7 +174,6 @@ void qtm__cw_free(qtm__cw *w)
 {
     if (!w)
         return;
-    qtm__cw_wait(w);
     free(w->fixed);
     free(w->loc);
     free(w->X);
@@ -218,4 +183,175 @@ void qtm__cw_free(qtm__cw *w)
     free(w->E);
     free(w->em);
     memset(w, 0, sizeof *w);
+}
+
+/* ---- the windows in flight and their threads ------------------------------------ */
+
+/* The oldest queued window in flight (slot index), or -1; under mu. */
+static int oldest_queued(const qtm__cwp *q)
+{
+    for (size_t k = 0; k < q->n; k++) {
+        int i = (int)((q->head + k) % QTM__CWP_SLOTS);
+        if (q->st[i] == 1)
+            return i;
+    }
+    return -1;
+}
+
+/* Reduces slot i, claimed (st 2) under mu by the caller, who holds mu on entry and
+ * on return. */
+static void reduce_claimed(qtm__cwp *q, int i)
+{
+    pthread_mutex_unlock(&q->mu);
+    run(&q->w[i]);
+    pthread_mutex_lock(&q->mu);
+    q->st[i] = 3;
+    pthread_cond_broadcast(&q->cv_done);
+}
+
+static void *worker(void *arg)
+{
+    qtm__cwp *q = arg;
+    pthread_mutex_lock(&q->mu);
+    while (!q->quit) {
+        int i = oldest_queued(q);
+        if (i < 0) {
+            pthread_cond_wait(&q->cv_work, &q->mu);
+            continue;
+        }
+        q->st[i] = 2;
+        reduce_claimed(q, i);
+    }
+    pthread_mutex_unlock(&q->mu);
+    return NULL;
+}
+
+qtm_status qtm__cwp_init(qtm__cwp *q, const qtm_coarsen_params *p, int workers)
+{
+    q->p = *p;
+    q->p.fix_boundary = 1;
+    q->nworkers = workers > 0 ? workers : 0;
+    if (pthread_mutex_init(&q->mu, NULL))
+        return QTM_ERR_NOMEM;
+    if (pthread_cond_init(&q->cv_work, NULL)) {
+        pthread_mutex_destroy(&q->mu);
+        return QTM_ERR_NOMEM;
+    }
+    if (pthread_cond_init(&q->cv_done, NULL)) {
+        pthread_cond_destroy(&q->cv_work);
+        pthread_mutex_destroy(&q->mu);
+        return QTM_ERR_NOMEM;
+    }
+    q->sync_ok = 1;
+    return QTM_OK;
+}
+
+/* The threads, at the first window (a mesh with no window starts none); fewer when
+ * they cannot be made: the owner then does their share. */
+static void start_workers(qtm__cwp *q)
+{
+    if (q->workers || q->nworkers == 0)
+        return;
+    q->workers = malloc((size_t)q->nworkers * sizeof *q->workers);
+    if (!q->workers) {
+        q->nworkers = 0;
+        return;
+    }
+    while (q->nstarted < q->nworkers && pthread_create(&q->workers[q->nstarted], NULL, worker, q) == 0)
+        q->nstarted++;
+}
+
+qtm_status qtm__cwp_take(qtm__cwp *q, qtm_mesh *m, size_t t0, size_t nv0, const uint32_t *seg, size_t nseg)
+{
+    if (q->n >= QTM__CWP_SLOTS)
+        return QTM_ERR_INTERNAL; /* the caller puts before it takes more */
+    int i = (int)((q->head + q->n) % QTM__CWP_SLOTS);
+    /* slot i is out of every thread's sight (not in flight): no lock needed to fill it */
+    qtm_status st = qtm__cw_take(&q->w[i], m, t0, nv0, seg, nseg);
+    if (st != QTM_OK || q->w[i].state != 1)
+        return st;
+    q->w[i].p = q->p;
+    q->w[i].st = QTM_OK;
+    start_workers(q);
+    pthread_mutex_lock(&q->mu);
+    q->st[i] = 1;
+    q->n++;
+    pthread_cond_signal(&q->cv_work);
+    pthread_mutex_unlock(&q->mu);
+    return QTM_OK;
+}
+
+qtm__cw *qtm__cwp_oldest(qtm__cwp *q, size_t keep)
+{
+    if (q->n <= keep)
+        return NULL;
+    int h = (int)(q->head % QTM__CWP_SLOTS);
+    pthread_mutex_lock(&q->mu);
+    while (q->st[h] != 3) {
+        /* the oldest if queued, else (a worker has it) the next queued one */
+        int i = q->st[h] == 1 ? h : oldest_queued(q);
+        if (i >= 0) {
+            q->st[i] = 2;
+            reduce_claimed(q, i);
+        } else {
+            pthread_cond_wait(&q->cv_done, &q->mu);
+        }
+    }
+    pthread_mutex_unlock(&q->mu);
+    return &q->w[h];
+}
+
+void qtm__cwp_pop(qtm__cwp *q)
+{
+    int h = (int)(q->head % QTM__CWP_SLOTS);
+    q->w[h].state = 0;
+    pthread_mutex_lock(&q->mu);
+    q->st[h] = 0;
+    q->head++;
+    q->n--;
+    pthread_mutex_unlock(&q->mu);
+}
+
+void qtm__cwp_drop(qtm__cwp *q)
+{
+    if (!q->sync_ok)
+        return;
+    pthread_mutex_lock(&q->mu);
+    /* queued ones are taken back from the threads' sight; running ones are waited for */
+    for (size_t k = 0; k < q->n; k++) {
+        int i = (int)((q->head + k) % QTM__CWP_SLOTS);
+        if (q->st[i] == 1)
+            q->st[i] = 3;
+    }
+    for (size_t k = 0; k < q->n; k++) {
+        int i = (int)((q->head + k) % QTM__CWP_SLOTS);
+        while (q->st[i] == 2)
+            pthread_cond_wait(&q->cv_done, &q->mu);
+        q->st[i] = 0;
+        q->w[i].state = 0;
+    }
+    q->head = q->n = 0;
+    pthread_mutex_unlock(&q->mu);
+}
+
+void qtm__cwp_free(qtm__cwp *q)
+{
+    if (!q)
+        return;
+    if (q->sync_ok) {
+        qtm__cwp_drop(q);
+        pthread_mutex_lock(&q->mu);
+        q->quit = 1;
+        pthread_cond_broadcast(&q->cv_work);
+        pthread_mutex_unlock(&q->mu);
+        for (int k = 0; k < q->nstarted; k++)
+            pthread_join(q->workers[k], NULL);
+        pthread_cond_destroy(&q->cv_done);
+        pthread_cond_destroy(&q->cv_work);
+        pthread_mutex_destroy(&q->mu);
+    }
+    free(q->workers);
+    for (int i = 0; i < QTM__CWP_SLOTS; i++)
+        qtm__cw_free(&q->w[i]);
+    memset(q, 0, sizeof *q);
 }

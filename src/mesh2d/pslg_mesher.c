@@ -183,12 +183,11 @@ typedef struct pm {
      * is never held whole), and a last qtm_coarsen over the result does the seams */
     int reduce;
     int windows;           /* reduce in windows (else one qtm_coarsen at the end) */
-    int threads;           /* 2: each window is reduced in a second thread while the
-                            * next one is emitted (same result: qtm__cw_put is called
-                            * at the same point either way) */
+    int threads;           /* 2: the windows are reduced by a second thread and, when it
+                            * falls behind, by this one between windows (same result:
+                            * windows are put at the same points either way) */
     qtm_coarsen_params cp;
-    qtm__cw cw[2];         /* cw[cwi] takes the next window, the other may be running */
-    int cwi;
+    qtm__cwp cw;           /* the windows in flight */
     size_t w_t0, w_nv0, w_neg0; /* where the current window starts */
 #ifdef QTM_PSLG_TIMING
     double t_win;
@@ -2451,8 +2450,7 @@ static qtm_status finish_edges(pm *s)
 /* A new empty mesh holding the input vertices (numbered first). */
 static qtm_status begin_mesh(pm *s)
 {
-    qtm__cw_free(&s->cw[0]); /* windows of a thrown-away build */
-    qtm__cw_free(&s->cw[1]);
+    qtm__cwp_drop(&s->cw); /* windows of a thrown-away build */
     qtm_mesh_free(s->m);
     s->m = NULL;
     phash_free(&s->mv);
@@ -2496,36 +2494,42 @@ static int window_idle(const pm *s)
     return !s->windows || !s->build || s->nfail || s->nmiss;
 }
 
-/* Appends the survivors of window w to the mesh. */
-static qtm_status window_put(pm *s, qtm__cw *w)
+/* Windows in flight after a flush: the threads reduce them while the next ones are
+ * made; the owner helps when the oldest is not done by the time it must be put. */
+#define WINDOWS_OUT (QTM__CWP_SLOTS - 1)
+
+/* Appends the survivors of the oldest windows to the mesh until at most keep are out. */
+static qtm_status window_put(pm *s, size_t keep)
 {
-    qtm_status st = qtm__cw_wait(w);
-    if (st == QTM_ERR_NOMEM)
-        return nomem(s);
-    if (st != QTM_OK)
-        return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
-    size_t n = s->m->ne + w->sub.ne;
-    if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
-        return nomem(s);
-    qtm__cw_put(w, s->m);
+    qtm__cw *w;
+    while ((w = qtm__cwp_oldest(&s->cw, keep)) != NULL) {
+        qtm_status st = w->st;
+        if (st == QTM_ERR_NOMEM)
+            return nomem(s);
+        if (st != QTM_OK)
+            return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
+        size_t n = s->m->ne + w->sub.ne;
+        if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
+            return nomem(s);
+        qtm__cw_put(w, s->m);
+        qtm__cwp_pop(&s->cw);
+    }
     return QTM_OK;
 }
 
-/* The triangles made since the last window become a window of their own and are
- * reduced (now, or in a second thread while the next one is made); the window before
- * it, if still out, is put first. */
+/* The triangles made since the last window become a window of their own, queued for
+ * reduction; the oldest windows are put back while more than WINDOWS_OUT are out. */
 static qtm_status window_flush(pm *s)
 {
     if (window_idle(s))
         return QTM_OK;
-    qtm__cw *nw = &s->cw[s->cwi], *ow = &s->cw[s->cwi ^ 1];
-    qtm_status st = qtm__cw_take(nw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
-    if (st != QTM_OK)
+    qtm_status st = qtm__cwp_take(&s->cw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
+    if (st == QTM_ERR_NOMEM)
         return nomem(s);
-    if ((st = window_put(s, ow)) != QTM_OK)
+    if (st != QTM_OK)
+        return qtm__fail(s->ctx, st, "internal error: too many windows of the mesh in flight");
+    if ((st = window_put(s, s->threads > 1 ? WINDOWS_OUT : 0)) != QTM_OK)
         return st;
-    qtm__cw_start(nw, &s->cp, s->threads > 1);
-    s->cwi ^= 1;
     s->w_t0 = s->m->ne;
     s->w_nv0 = s->m->nv;
     s->w_neg0 = s->neg;
@@ -2537,7 +2541,7 @@ static qtm_status window_end(pm *s)
 {
     qtm_status st = window_flush(s);
     if (st == QTM_OK && !window_idle(s))
-        st = window_put(s, &s->cw[s->cwi ^ 1]);
+        st = window_put(s, 0);
     return st;
 }
 
@@ -2718,6 +2722,8 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads - 1) != QTM_OK)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     }
     s.sep2 = sep2;
     s.forced = forced;
@@ -2760,11 +2766,14 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     }
     phash_free(&s.mv);
 #ifdef QTM_PSLG_TIMING
-    size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
-    s.t_win = s.cw[0].cpu + s.cw[1].cpu;
+    size_t nwin = 0, nrem = 0;
+    for (int k = 0; k < QTM__CWP_SLOTS; k++) {
+        nwin += s.cw.w[k].windows;
+        nrem += s.cw.w[k].removed;
+        s.t_win += s.cw.w[k].cpu;
+    }
 #endif
-    qtm__cw_free(&s.cw[0]);
-    qtm__cw_free(&s.cw[1]);
+    qtm__cwp_free(&s.cw);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
     if (st == QTM_OK && s.reduce) {
