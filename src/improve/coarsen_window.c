@@ -292,7 +292,10 @@ qtm__cw *qtm__cwp_oldest(qtm__cwp *q, size_t keep)
         int i = q->st[h] == 1 ? h : oldest_queued(q);
         if (i >= 0) {
             q->st[i] = 2;
+            double c0 = q->w[i].cpu;
             reduce_claimed(q, i);
+            q->owner_windows++;
+            q->owner_cpu += q->w[i].cpu - c0;
         } else {
             pthread_cond_wait(&q->cv_done, &q->mu);
         }

@@ -81,6 +81,8 @@ typedef struct qtm__cwp {
     pthread_t *workers;
     pthread_mutex_t mu;
     pthread_cond_t cv_work, cv_done;
+    size_t owner_windows;      /* windows the owner reduced itself (statistics) */
+    double owner_cpu;          /* their CPU time (QTM_PSLG_TIMING) */
 } qtm__cwp;
 
 /* workers: threads besides the caller's (0: the caller reduces every window itself).

@@ -194,6 +194,18 @@ typedef struct pm {
 #endif
 } pm;
 
+#ifdef QTM_PSLG_TIMING /* the mesher thread's CPU time at the ends of the stages */
+static double pm_cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+#define PM_STAGE(name) fprintf(stderr, "pslg stage %-8s ends at %.3f s (mesher thread CPU)\n", name, pm_cpu())
+#else
+#define PM_STAGE(name) ((void)0)
+#endif
+
 static qtm_status nomem(pm *s)
 {
     return qtm__fail(s->ctx, QTM_ERR_NOMEM, "out of memory meshing %zu segments", s->in->nseg);
@@ -1089,6 +1101,10 @@ static qtm_status build_leaves(pm *s)
     }
     s->ncand = nc;
     free(il.a);
+    /* the leaves (and leaf_near over them) stand for the tree from here on: freed
+     * before the largest arrays (grid vertices, slots, the mesh) are made */
+    qtm_tree_free(&s->tree);
+    memset(&s->tree, 0, sizeof s->tree);
     return leaf_faces(s);
 }
 
@@ -2576,14 +2592,17 @@ static qtm_status run(pm *s)
     s->amax = fmax(5.0, beta < 90.0 ? 1.0 / sin(beta * pi / 180.0) : 5.0);
     s->worst_aspect = 0;
     s->worst_angle = 180;
+    PM_STAGE("start");
     qtm_status st = refine(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("refine");
     if (qtm__progress(s->ctx, "warp", 0.4))
         return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("leaves");
     /* Windows fix their boundary and segment vertices until the last pass, and that
      * cost 9-29% more triangles on small .poly inputs dense in segments (naca0012,
      * spiral, dangling): so windows only for meshes of several windows with few
@@ -2634,6 +2653,7 @@ static qtm_status run(pm *s)
             }
         }
         st = warp(s);
+        PM_STAGE("warp");
         if (st == QTM_OK && pass > 0)
             for (size_t i = 0; i < s->nvs; i++) {
                 const vstate *w = &s->vs[i];
@@ -2660,6 +2680,7 @@ static qtm_status run(pm *s)
         }
         if (st == QTM_OK)
             st = window_end(s);
+        PM_STAGE("emit");
         if (st != QTM_OK) {
             free(prev);
             return st;
@@ -2734,6 +2755,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     s.g = g;
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
+#ifdef QTM_PSLG_TIMING
+    struct timespec t0_;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0_);
+#endif
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
@@ -2772,6 +2797,8 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         nrem += s.cw.w[k].removed;
         s.t_win += s.cw.w[k].cpu;
     }
+    size_t cw_owner_windows = s.cw.owner_windows;
+    double cw_owner_cpu = s.cw.owner_cpu;
 #endif
     qtm__cwp_free(&s.cw);
     if (s.tree.split)
@@ -2788,9 +2815,12 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.m->reduced = st == QTM_OK;
 #ifdef QTM_PSLG_TIMING
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b_);
-        fprintf(stderr, "windows %zu: %.3f s, removed %zu; seam pass %zu -> %zu triangles: %.3f s\n", nwin,
-                s.t_win, nrem, ne0, s.m->ne,
-                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec));
+        fprintf(stderr,
+                "windows %zu (%zu by the mesher's thread, %.3f s): %.3f s, removed %zu; seam pass %zu -> %zu "
+                "triangles: %.3f s; mesher's thread before the seam pass %.3f s\n",
+                nwin, cw_owner_windows, cw_owner_cpu, s.t_win, nrem, ne0, s.m->ne,
+                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec),
+                (double)(a_.tv_sec - t0_.tv_sec) + 1e-9 * (double)(a_.tv_nsec - t0_.tv_nsec));
 #endif
     }
     if (st != QTM_OK) {
