@@ -205,8 +205,9 @@ typedef struct qtm_options {
                                  machine has 2 or more cores, else 1; n >= 1: at most
                                  n (today at most 2 are used); negative: QTM_ERR_USAGE.
                                  The output is the same for any value (the polygon
-                                 mesher reduces one block in a second thread while it
-                                 emits the next, docs/pslg-speed.md) */
+                                 mesher's blocks are reduced by a second thread and,
+                                 when it falls behind, by the calling one between
+                                 blocks, docs/pslg-speed.md) */
 } qtm_options;
 /* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
  * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call

@@ -2743,7 +2743,9 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
-        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads - 1) != QTM_OK)
+        /* one worker at most: qtm_options.threads documents "at most 2 are used" (more
+         * workers would work the same way, with the same output) */
+        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads > 1 ? 1 : 0) != QTM_OK)
             return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     }
     s.sep2 = sep2;
