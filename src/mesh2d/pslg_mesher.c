@@ -183,17 +183,28 @@ typedef struct pm {
      * is never held whole), and a last qtm_coarsen over the result does the seams */
     int reduce;
     int windows;           /* reduce in windows (else one qtm_coarsen at the end) */
-    int threads;           /* 2: each window is reduced in a second thread while the
-                            * next one is emitted (same result: qtm__cw_put is called
-                            * at the same point either way) */
+    int threads;           /* 2: the windows are reduced by a second thread and, when it
+                            * falls behind, by this one between windows (same result:
+                            * windows are put at the same points either way) */
     qtm_coarsen_params cp;
-    qtm__cw cw[2];         /* cw[cwi] takes the next window, the other may be running */
-    int cwi;
+    qtm__cwp cw;           /* the windows in flight */
     size_t w_t0, w_nv0, w_neg0; /* where the current window starts */
 #ifdef QTM_PSLG_TIMING
     double t_win;
 #endif
 } pm;
+
+#ifdef QTM_PSLG_TIMING /* the mesher thread's CPU time at the ends of the stages */
+static double pm_cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+#define PM_STAGE(name) fprintf(stderr, "pslg stage %-8s ends at %.3f s (mesher thread CPU)\n", name, pm_cpu())
+#else
+#define PM_STAGE(name) ((void)0)
+#endif
 
 static qtm_status nomem(pm *s)
 {
@@ -1090,6 +1101,10 @@ static qtm_status build_leaves(pm *s)
     }
     s->ncand = nc;
     free(il.a);
+    /* the leaves (and leaf_near over them) stand for the tree from here on: freed
+     * before the largest arrays (grid vertices, slots, the mesh) are made */
+    qtm_tree_free(&s->tree);
+    memset(&s->tree, 0, sizeof s->tree);
     return leaf_faces(s);
 }
 
@@ -2451,8 +2466,7 @@ static qtm_status finish_edges(pm *s)
 /* A new empty mesh holding the input vertices (numbered first). */
 static qtm_status begin_mesh(pm *s)
 {
-    qtm__cw_free(&s->cw[0]); /* windows of a thrown-away build */
-    qtm__cw_free(&s->cw[1]);
+    qtm__cwp_drop(&s->cw); /* windows of a thrown-away build */
     qtm_mesh_free(s->m);
     s->m = NULL;
     phash_free(&s->mv);
@@ -2496,36 +2510,42 @@ static int window_idle(const pm *s)
     return !s->windows || !s->build || s->nfail || s->nmiss;
 }
 
-/* Appends the survivors of window w to the mesh. */
-static qtm_status window_put(pm *s, qtm__cw *w)
+/* Windows in flight after a flush: the threads reduce them while the next ones are
+ * made; the owner helps when the oldest is not done by the time it must be put. */
+#define WINDOWS_OUT (QTM__CWP_SLOTS - 1)
+
+/* Appends the survivors of the oldest windows to the mesh until at most keep are out. */
+static qtm_status window_put(pm *s, size_t keep)
 {
-    qtm_status st = qtm__cw_wait(w);
-    if (st == QTM_ERR_NOMEM)
-        return nomem(s);
-    if (st != QTM_OK)
-        return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
-    size_t n = s->m->ne + w->sub.ne;
-    if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
-        return nomem(s);
-    qtm__cw_put(w, s->m);
+    qtm__cw *w;
+    while ((w = qtm__cwp_oldest(&s->cw, keep)) != NULL) {
+        qtm_status st = w->st;
+        if (st == QTM_ERR_NOMEM)
+            return nomem(s);
+        if (st != QTM_OK)
+            return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
+        size_t n = s->m->ne + w->sub.ne;
+        if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
+            return nomem(s);
+        qtm__cw_put(w, s->m);
+        qtm__cwp_pop(&s->cw);
+    }
     return QTM_OK;
 }
 
-/* The triangles made since the last window become a window of their own and are
- * reduced (now, or in a second thread while the next one is made); the window before
- * it, if still out, is put first. */
+/* The triangles made since the last window become a window of their own, queued for
+ * reduction; the oldest windows are put back while more than WINDOWS_OUT are out. */
 static qtm_status window_flush(pm *s)
 {
     if (window_idle(s))
         return QTM_OK;
-    qtm__cw *nw = &s->cw[s->cwi], *ow = &s->cw[s->cwi ^ 1];
-    qtm_status st = qtm__cw_take(nw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
-    if (st != QTM_OK)
+    qtm_status st = qtm__cwp_take(&s->cw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
+    if (st == QTM_ERR_NOMEM)
         return nomem(s);
-    if ((st = window_put(s, ow)) != QTM_OK)
+    if (st != QTM_OK)
+        return qtm__fail(s->ctx, st, "internal error: too many windows of the mesh in flight");
+    if ((st = window_put(s, s->threads > 1 ? WINDOWS_OUT : 0)) != QTM_OK)
         return st;
-    qtm__cw_start(nw, &s->cp, s->threads > 1);
-    s->cwi ^= 1;
     s->w_t0 = s->m->ne;
     s->w_nv0 = s->m->nv;
     s->w_neg0 = s->neg;
@@ -2537,7 +2557,7 @@ static qtm_status window_end(pm *s)
 {
     qtm_status st = window_flush(s);
     if (st == QTM_OK && !window_idle(s))
-        st = window_put(s, &s->cw[s->cwi ^ 1]);
+        st = window_put(s, 0);
     return st;
 }
 
@@ -2572,14 +2592,17 @@ static qtm_status run(pm *s)
     s->amax = fmax(5.0, beta < 90.0 ? 1.0 / sin(beta * pi / 180.0) : 5.0);
     s->worst_aspect = 0;
     s->worst_angle = 180;
+    PM_STAGE("start");
     qtm_status st = refine(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("refine");
     if (qtm__progress(s->ctx, "warp", 0.4))
         return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("leaves");
     /* Windows fix their boundary and segment vertices until the last pass, and that
      * cost 9-29% more triangles on small .poly inputs dense in segments (naca0012,
      * spiral, dangling): so windows only for meshes of several windows with few
@@ -2630,6 +2653,7 @@ static qtm_status run(pm *s)
             }
         }
         st = warp(s);
+        PM_STAGE("warp");
         if (st == QTM_OK && pass > 0)
             for (size_t i = 0; i < s->nvs; i++) {
                 const vstate *w = &s->vs[i];
@@ -2656,6 +2680,7 @@ static qtm_status run(pm *s)
         }
         if (st == QTM_OK)
             st = window_end(s);
+        PM_STAGE("emit");
         if (st != QTM_OK) {
             free(prev);
             return st;
@@ -2718,6 +2743,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+        /* one worker at most: qtm_options.threads documents "at most 2 are used" (more
+         * workers would work the same way, with the same output) */
+        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads > 1 ? 1 : 0) != QTM_OK)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     }
     s.sep2 = sep2;
     s.forced = forced;
@@ -2728,6 +2757,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     s.g = g;
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
+#ifdef QTM_PSLG_TIMING
+    struct timespec t0_;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0_);
+#endif
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
@@ -2760,11 +2793,16 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     }
     phash_free(&s.mv);
 #ifdef QTM_PSLG_TIMING
-    size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
-    s.t_win = s.cw[0].cpu + s.cw[1].cpu;
+    size_t nwin = 0, nrem = 0;
+    for (int k = 0; k < QTM__CWP_SLOTS; k++) {
+        nwin += s.cw.w[k].windows;
+        nrem += s.cw.w[k].removed;
+        s.t_win += s.cw.w[k].cpu;
+    }
+    size_t cw_owner_windows = s.cw.owner_windows;
+    double cw_owner_cpu = s.cw.owner_cpu;
 #endif
-    qtm__cw_free(&s.cw[0]);
-    qtm__cw_free(&s.cw[1]);
+    qtm__cwp_free(&s.cw);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
     if (st == QTM_OK && s.reduce) {
@@ -2779,9 +2817,12 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.m->reduced = st == QTM_OK;
 #ifdef QTM_PSLG_TIMING
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b_);
-        fprintf(stderr, "windows %zu: %.3f s, removed %zu; seam pass %zu -> %zu triangles: %.3f s\n", nwin,
-                s.t_win, nrem, ne0, s.m->ne,
-                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec));
+        fprintf(stderr,
+                "windows %zu (%zu by the mesher's thread, %.3f s): %.3f s, removed %zu; seam pass %zu -> %zu "
+                "triangles: %.3f s; mesher's thread before the seam pass %.3f s\n",
+                nwin, cw_owner_windows, cw_owner_cpu, s.t_win, nrem, ne0, s.m->ne,
+                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec),
+                (double)(a_.tv_sec - t0_.tv_sec) + 1e-9 * (double)(a_.tv_nsec - t0_.tv_nsec));
 #endif
     }
     if (st != QTM_OK) {
