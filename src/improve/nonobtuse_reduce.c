@@ -17,18 +17,25 @@
  * with 2 give 21.1 in the same time, 24 with 2 give 20.3 (+10% time), 30 with 4 give
  * 19.5 (+45%); two move sweeps per round or the link's centroid as a fourth collapse
  * start made it worse. Moves are kept when they lower the star's worst aspect ratio
- * by a relative 1e-6, with 20 search steps. */
+ * by a relative 1e-6, with MOVE_ITERS search steps: 6 steps instead of 20 gave a
+ * smaller mesh in 60% of the time (uniform 1e3 seed 5: 21 800 triangles against
+ * 22 404; a move need not reach the optimum, the next round goes on). */
 #define MAX_ROUNDS 24
 #define INNER_ROUNDS 2
-#define MOVE_ITERS 20
+#define MOVE_ITERS 6
 #define MOVE_GAIN 1e-6
 /* A collapse whose best start (the edge's midpoint or ends) has a worst aspect ratio
  * above START_MAX is not searched (on uniform points none from above 3 and 0.1% from
- * [2.5, 3) succeeded), and a search still above GIVE_UP after GIVE_UP_AFTER steps is
- * abandoned (the ones that succeed are below 2 by then). */
+ * [2.5, 3) succeeded). A search is abandoned when it is still above GIVE_UP_1 after
+ * GIVE_UP_AFTER_1 steps or above GIVE_UP_2 after GIVE_UP_AFTER_2: measured on 1000
+ * uniform points, of the 9 233 successful searches 2 were above 2.3 after one step
+ * and none above 2.2 after four, while 70% of the 320 000 failing ones were above 2.3
+ * after one step, and failing searches ran up to 60 steps. */
 #define START_MAX 2.75
-#define GIVE_UP 2.3
-#define GIVE_UP_AFTER 12
+#define GIVE_UP_1 2.3
+#define GIVE_UP_AFTER_1 1
+#define GIVE_UP_2 2.05
+#define GIVE_UP_AFTER_2 6
 
 typedef struct red {
     qtm_mesh *m;
@@ -128,15 +135,22 @@ static int fan_ok(const red *r, const double q[2], const uint32_t *Q, int k)
     return 1;
 }
 
+/* A collapse search this far above the bound after `it` steps will not reach it. */
+static int hopeless(int it, double f)
+{
+    return (it >= GIVE_UP_AFTER_1 && f > GIVE_UP_1) || (it >= GIVE_UP_AFTER_2 && f > GIVE_UP_2);
+}
+
 /* Pattern search for the point minimising fan(): the worst aspect ratio of a fan is
  * quasi-convex in q (each triangle's sublevel sets are intersections of half-planes
- * and disks), so a local search finds its minimum. Starts at q (updated). */
-static double optimise(const red *r, double q[2], const poly *g, double step, double give_up, int iters)
+ * and disks), so a local search finds its minimum. Starts at q (updated); a collapse
+ * search stops when hopeless(). */
+static double optimise(const red *r, double q[2], const poly *g, double step, int collapse, int iters)
 {
     static const double dir[8][2] = {{1, 0}, {0.70710678, 0.70710678}, {0, 1}, {-0.70710678, 0.70710678},
                                       {-1, 0}, {-0.70710678, -0.70710678}, {0, -1}, {0.70710678, -0.70710678}};
     double f = fan(r, q, g, INFINITY), s = step;
-    for (int it = 0; it < iters && s > step * 1e-5 && !(it >= GIVE_UP_AFTER && f > give_up); it++) {
+    for (int it = 0; it < iters && s > step * 1e-5 && !(collapse && hopeless(it, f)); it++) {
         double bq[2] = {q[0], q[1]}, bf = f;
         for (int d = 0; d < 8; d++) {
             double c[2] = {q[0] + s * dir[d][0], q[1] + s * dir[d][1]};
@@ -245,7 +259,7 @@ static int try_collapse(red *r, uint32_t u, const uint32_t *Pu, const uint32_t *
     if (!(f[b] <= START_MAX))
         return 0;
     double best[2] = {starts[b][0], starts[b][1]};
-    double bf = optimise(r, best, &g, 0.25 * scale, GIVE_UP, 60);
+    double bf = optimise(r, best, &g, 0.25 * scale, 1, 60);
     if (!(bf <= ACCEPT) || !fan_ok(r, best, Q, nq))
         return 0;
     uint32_t *E = r->m->elems;
@@ -276,7 +290,7 @@ static void try_move(red *r, uint32_t v, const uint32_t *P, int k)
     double f0 = fan(r, C + 2 * v, &g, INFINITY), q[2] = {C[2 * v], C[2 * v + 1]}, scale = 0;
     for (int j = 0; j < k; j++)
         scale += sqrt(sq(C + 2 * v, C + 2 * P[j]));
-    double f = optimise(r, q, &g, 0.1 * scale / k, INFINITY, MOVE_ITERS);
+    double f = optimise(r, q, &g, 0.1 * scale / k, 0, MOVE_ITERS);
     if (f < f0 * (1 - MOVE_GAIN) && f <= ACCEPT && fan_ok(r, q, P, k)) {
         C[2 * v] = q[0];
         C[2 * v + 1] = q[1];
