@@ -34,6 +34,7 @@ typedef struct ar {
     qtm_acute_reduce_stats *st;
     double relax;       /* a merged star this bad may still pass once its link moves */
     int relax_sweeps, relax_budget;
+    double hopeless[4]; /* a relaxation still above hopeless[i] after sweep i stops */
     struct ring *rgp;   /* scratch of relax() */
     uint8_t *clean;     /* 1: v's collapses failed and nothing within two edges changed */
     int cancelled;      /* the progress callback asked to stop */
@@ -167,6 +168,66 @@ static double fan_worst(const fan *f, const double *p)
     return w;
 }
 
+/* A fan copied for one search (its edges stay put while p moves): coordinates side by
+ * side and each far edge's squared length computed once. fan_worst_flat gives
+ * exactly fan_worst's value (the same operations on the same numbers). */
+typedef struct flat {
+    int n;
+    double ax[2 * MAXD], ay[2 * MAXD], bx[2 * MAXD], by[2 * MAXD], n2[2 * MAXD];
+} flat;
+
+static void flatten(const fan *f, flat *g)
+{
+    g->n = f->n;
+    for (int k = 0; k < f->n; k++) {
+        const double *q = f->e[2 * k], *r = f->e[2 * k + 1];
+        double wx = r[0] - q[0], wy = r[1] - q[1];
+        g->ax[k] = q[0];
+        g->ay[k] = q[1];
+        g->bx[k] = r[0];
+        g->by[k] = r[1];
+        g->n2[k] = wx * wx + wy * wy;
+    }
+}
+
+static double fan_worst_flat(const flat *g, const double *p)
+{
+    double w = 0.0, px = p[0], py = p[1];
+    for (int k = 0; k < g->n; k++) {
+        double ux = g->ax[k] - px, uy = g->ay[k] - py, vx = g->bx[k] - px, vy = g->by[k] - py;
+        double ar2 = ux * vy - uy * vx;
+        double l = ux * ux + uy * uy, m = vx * vx + vy * vy, n = g->n2[k];
+        if (m > l)
+            l = m;
+        if (n > l)
+            l = n;
+        double x = ar2 > 0.0 ? l / ar2 : INFINITY;
+        w = x > w ? x : w;
+    }
+    return w;
+}
+
+/* fan_worst_flat at the 8 points (qx[d], qy[d]) at once: 8 independent chains per
+ * triangle (measured 5% faster than 8 calls); each value is the one fan_worst_flat
+ * gives, so the search is the same. */
+static void fan_worst8(const flat *g, const double qx[8], const double qy[8], double w[8])
+{
+    for (int d = 0; d < 8; d++)
+        w[d] = 0.0;
+    for (int k = 0; k < g->n; k++) {
+        double ax = g->ax[k], ay = g->ay[k], bx = g->bx[k], by = g->by[k], n = g->n2[k];
+        for (int d = 0; d < 8; d++) {
+            double ux = ax - qx[d], uy = ay - qy[d], vx = bx - qx[d], vy = by - qy[d];
+            double ar2 = ux * vy - uy * vx;
+            double l = ux * ux + uy * uy, m = vx * vx + vy * vy;
+            l = m > l ? m : l;
+            l = n > l ? n : l;
+            double x = ar2 > 0.0 ? l / ar2 : INFINITY;
+            w[d] = x > w[d] ? x : w[d];
+        }
+    }
+}
+
 static int fan_ok(const ar *a, const fan *f, const double *p)
 {
     for (int k = 0; k < f->n; k++)
@@ -188,19 +249,32 @@ static double optimise(const fan *f, double p[2], int axis, double h, double hmi
     static const double D[8][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1},
                                    {0.70710678, 0.70710678}, {-0.70710678, 0.70710678},
                                    {-0.70710678, -0.70710678}, {0.70710678, -0.70710678}};
-    double best = fan_worst(f, p);
+    flat g;
+    flatten(f, &g);
+    double best = fan_worst_flat(&g, p);
     while (budget > 0 && h > hmin) {
         double bq[2] = {p[0], p[1]}, bf = best;
         int nd = axis < 0 ? 8 : 2;
+        double qx[8], qy[8], val[8];
         for (int d = 0; d < nd; d++) {
-            double q[2] = {p[0], p[1]};
+            qx[d] = p[0];
+            qy[d] = p[1];
             if (axis < 0) {
-                q[0] += h * D[d][0];
-                q[1] += h * D[d][1];
+                qx[d] += h * D[d][0];
+                qy[d] += h * D[d][1];
+            } else if (axis == 0) {
+                qx[d] += d ? -h : h;
             } else {
-                q[axis] += d ? -h : h;
+                qy[d] += d ? -h : h;
             }
-            double x = fan_worst(f, q);
+        }
+        if (nd == 8)
+            fan_worst8(&g, qx, qy, val);
+        else
+            for (int d = 0; d < nd; d++)
+                val[d] = fan_worst_flat(&g, (const double[2]){qx[d], qy[d]});
+        for (int d = 0; d < nd; d++) {
+            double x = val[d];
 #ifdef QTM_ACUTE_REDUCE_TRACE
             n_evals++;
             n_tris += (size_t)f->n;
@@ -208,8 +282,8 @@ static double optimise(const fan *f, double p[2], int axis, double h, double hmi
             budget--;
             if (x < bf) {
                 bf = x;
-                bq[0] = q[0];
-                bq[1] = q[1];
+                bq[0] = qx[d];
+                bq[1] = qy[d];
             }
         }
         if (bf < best) {
@@ -398,6 +472,8 @@ static ring *relax(ar *a, uint32_t u, uint32_t w, const uint32_t tw[2], fan *f, 
                 worst = x;
         }
         if (worst <= a->bound)
+            break;
+        if (it < 4 && worst > a->hopeless[it])
             break;
     }
     if (!fan_ok(a, f, p))
@@ -752,12 +828,21 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.nv = m->nv;
     a.n_input = m->n_input;
     a.st = stats;
-    a.relax = 2.35;
+    /* Measured on 200 uniform points (88 800 raw triangles; docs/theorem4.md Sec. 6.8):
+     * of the relaxations still above 2.2 after one sweep, 1.9 after two, 1.8 after
+     * three or 1.75 after four, 2% of the successful ones and 40-60% of the failing
+     * ones; with those cut, one try per vertex, dry runs of 8 evaluations and no
+     * relaxation from above 2.2, the pass took 40% less time for a 5% larger mesh. */
+    a.relax = 2.2;
     a.relax_sweeps = 5;
     a.relax_budget = 12;
+    a.hopeless[0] = 2.2;
+    a.hopeless[1] = 1.9;
+    a.hopeless[2] = 1.8;
+    a.hopeless[3] = 1.75;
     ring scratch;
     a.rgp = &scratch;
-    int tries = 2, cbudget = 16, sbudget = 32, rounds = p->max_rounds;
+    int tries = 1, cbudget = 8, sbudget = 32, rounds = p->max_rounds;
     a.lo[0] = a.hi[0] = a.X[0];
     a.lo[1] = a.hi[1] = a.X[1];
     for (size_t v = 1; v < a.nv; v++)
