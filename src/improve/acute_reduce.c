@@ -37,6 +37,7 @@ typedef struct ar {
     double hopeless[4]; /* a relaxation still above hopeless[i] after sweep i stops */
     struct ring *rgp;   /* scratch of relax() */
     uint8_t *clean;     /* 1: v's collapses failed and nothing within two edges changed */
+    uint32_t *seen, epoch; /* scratch of dirty(): vertices stamped in its current call */
     int cancelled;      /* the progress callback asked to stop */
     double frac;        /* progress reported to it */
 } ar;
@@ -56,23 +57,58 @@ static unsigned corner_of(const uint32_t *T, uint32_t t, uint32_t v)
     return (unsigned)(T[3 * t + 1] == v) + 2u * (unsigned)(T[3 * t + 2] == v);
 }
 
-/* Gathers the star of v; returns 0, or -1 when it has more than MAXD triangles. */
+/* Gathers the star of v; returns 0, or -1 when it has more than MAXD triangles.
+ * The star starts at the triangle after vt[v] counterclockwise when v is interior,
+ * at the clockwise-most one on the boundary. */
 static int get_star(const ar *a, uint32_t v, star *s)
 {
     const uint32_t *T = a->T, *nb = a->nb;
     uint32_t t0 = a->vt[v], t = t0;
-    /* clockwise (across v -> next corner) to the boundary, or once round */
+    /* interior vertices (almost all): one walk counterclockwise from t0, then the
+     * arrays start one later */
+    s->n = 0;
+    s->bnd = 0;
+    for (;;) {
+        if (s->n >= MAXD)
+            return -1;
+        unsigned i = corner_of(T, t, v);
+        s->tri[s->n] = t;
+        s->cor[s->n] = i;
+        s->link[s->n] = T[3 * t + (i + 1) % 3];
+        s->n++;
+        uint32_t o = nb[3 * t + (i + 2) % 3];
+        if (o == NONE)
+            break; /* on the boundary: walk again from its clockwise end */
+        if (o == t0) {
+            int n = s->n;
+            uint32_t tr = s->tri[0], lk = s->link[0];
+            unsigned co = s->cor[0];
+            for (int j = 0; j + 1 < n; j++) {
+                s->tri[j] = s->tri[j + 1];
+                s->cor[j] = s->cor[j + 1];
+                s->link[j] = s->link[j + 1];
+            }
+            s->tri[n - 1] = tr;
+            s->cor[n - 1] = co;
+            s->link[n - 1] = lk;
+            s->link[n] = s->link[0];
+            return 0;
+        }
+        t = o;
+    }
+    t = t0;
+    /* clockwise (across v -> next corner) to the boundary */
     for (int k = 0;; k++) {
         if (k > MAXD)
             return -1;
         uint32_t p = nb[3 * t + corner_of(T, t, v)];
-        if (p == NONE || p == t0)
+        if (p == NONE)
             break;
         t = p;
     }
     uint32_t start = t;
     s->n = 0;
-    s->bnd = nb[3 * start + corner_of(T, start, v)] == NONE;
+    s->bnd = 1;
     for (t = start;;) {
         if (s->n >= MAXD)
             return -1;
@@ -86,31 +122,44 @@ static int get_star(const ar *a, uint32_t v, star *s)
             s->link[s->n] = T[3 * t + (i + 2) % 3];
             return 0;
         }
-        if (o == start) {
-            s->link[s->n] = s->link[0];
-            return 0;
-        }
         t = o;
     }
 }
 
-/* v moved or its star changed: the collapse decisions of every vertex within two
- * edges of it are stale (a decision reads that far, up to the links' stars). */
-static void dirty(ar *a, uint32_t v)
+/* The vertices vs[0..nvs-1] moved or their stars changed: the collapse decisions of
+ * every vertex within two edges of one of them are stale (a decision reads that far,
+ * up to the links' stars). Each star of the first ring is walked once, however many
+ * of the moved vertices it neighbours (a->seen, a->epoch). */
+static void dirty(ar *a, const uint32_t *vs, int nvs)
 {
-    star s, s2;
-    a->clean[v] = 0;
-    if (get_star(a, v, &s))
-        return;
-    int n = s.bnd ? s.n + 1 : s.n;
-    for (int j = 0; j < n; j++) {
-        uint32_t x = s.link[j];
-        a->clean[x] = 0;
-        if (get_star(a, x, &s2))
+    star s;
+    uint32_t ring1[(MAXD + 2) * (MAXD + 2)];
+    int n1 = 0;
+    if (++a->epoch == 0) { /* wrapped: forget the old stamps */
+        memset(a->seen, 0, a->nv * sizeof *a->seen);
+        a->epoch = 1;
+    }
+    for (int i = 0; i < nvs; i++) {
+        a->clean[vs[i]] = 0;
+        if (get_star(a, vs[i], &s))
             continue;
-        int n2 = s2.bnd ? s2.n + 1 : s2.n;
-        for (int k = 0; k < n2; k++)
-            a->clean[s2.link[k]] = 0;
+        int n = s.bnd ? s.n + 1 : s.n;
+        for (int j = 0; j < n; j++) {
+            uint32_t x = s.link[j];
+            if (a->seen[x] != a->epoch && n1 < (int)(sizeof ring1 / sizeof *ring1)) {
+                a->seen[x] = a->epoch;
+                ring1[n1++] = x;
+            }
+        }
+    }
+    for (int i = 0; i < n1; i++) {
+        uint32_t x = ring1[i];
+        a->clean[x] = 0;
+        if (get_star(a, x, &s))
+            continue;
+        int n = s.bnd ? s.n + 1 : s.n;
+        for (int k = 0; k < n; k++)
+            a->clean[s.link[k]] = 0;
     }
 }
 
@@ -487,8 +536,9 @@ static ring *relax(ar *a, uint32_t u, uint32_t w, const uint32_t tw[2], fan *f, 
 /* Collapses the edge x-y into one vertex at the best position its constraints allow
  * (the more constrained end point stays, the other is removed). Returns 1 when done;
  * 0 (nothing changed) when the merged star is not a disk, would pinch or leave the
- * boundary, or has a triangle that fails tri_ok wherever the vertex goes. */
-static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget, double *w0)
+ * boundary, or has a triangle that fails tri_ok wherever the vertex goes. sx is x's
+ * current star (the caller has it). */
+static int try_collapse(ar *a, uint32_t x, const star *sx, uint32_t y, int budget, double *w0)
 {
     if (w0)
         *w0 = INFINITY;
@@ -501,7 +551,13 @@ static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget, double *w0)
     if (fw == 2)
         return 0;
     star su, sw;
-    if (get_star(a, u, &su) || get_star(a, w, &sw))
+    if (u == x)
+        su = *sx;
+    else if (get_star(a, u, &su))
+        return 0;
+    if (w == x)
+        sw = *sx;
+    else if (get_star(a, w, &sw))
         return 0;
     uint32_t tw[2] = {NONE, NONE};
     int ntw = 0;
@@ -591,10 +647,13 @@ static int try_collapse(ar *a, uint32_t x, uint32_t y, int budget, double *w0)
         if (sw.tri[j] != tw[0] && sw.tri[j] != tw[1])
             a->vt[u] = sw.tri[j];
     a->st->collapses++;
-    dirty(a, u);
+    uint32_t moved[MAXD + 2];
+    int nm = 0;
+    moved[nm++] = u;
     if (rg)
         for (int k = 0; k < rg->n; k++)
-            dirty(a, rg->id[k]);
+            moved[nm++] = rg->id[k];
+    dirty(a, moved, nm);
     return 1;
 }
 
@@ -625,7 +684,7 @@ static int try_move(ar *a, uint32_t v, int budget)
     pv[0] = p[0];
     pv[1] = p[1];
     a->st->moves++;
-    dirty(a, v);
+    dirty(a, &v, 1);
     return 1;
 }
 
@@ -655,7 +714,7 @@ static size_t collapse_sweep(ar *a, int tries, int budget)
 #ifdef QTM_ACUTE_REDUCE_TRACE
             size_t e0 = n_evals;
 #endif
-            try_collapse(a, (uint32_t)v, s.link[j], budget, &x);
+            try_collapse(a, (uint32_t)v, &s, s.link[j], budget, &x);
 #ifdef QTM_ACUTE_REDUCE_TRACE
             n_dry += n_evals - e0;
 #endif
@@ -670,7 +729,7 @@ static size_t collapse_sweep(ar *a, int tries, int budget)
         }
         int ok = 0;
         for (int j = 0; j < nl && j < tries && !ok && key[j] <= a->relax; j++)
-            ok = try_collapse(a, (uint32_t)v, cand[j], budget, NULL);
+            ok = try_collapse(a, (uint32_t)v, &s, cand[j], budget, NULL); /* s: unchanged until one succeeds */
         done += (size_t)ok;
         if (!ok)
             a->clean[v] = 1;
@@ -854,7 +913,9 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.vt = malloc(a.nv * sizeof *a.vt);
     a.kind = malloc(a.nv);
     a.clean = calloc(a.nv, 1);
-    if (!a.nb || !a.vt || !a.kind || !a.clean) {
+    a.seen = calloc(a.nv, sizeof *a.seen);
+    if (!a.nb || !a.vt || !a.kind || !a.clean || !a.seen) {
+        free(a.seen);
         free(a.clean);
         free(a.nb);
         free(a.vt);
@@ -872,6 +933,7 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
         free(a.vt);
         free(a.kind);
         free(a.clean);
+        free(a.seen);
         return st;
     }
     size_t live = a.nv;
@@ -911,5 +973,6 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     free(a.vt);
     free(a.kind);
     free(a.clean);
+    free(a.seen);
     return st;
 }
