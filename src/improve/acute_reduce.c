@@ -887,11 +887,11 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.nv = m->nv;
     a.n_input = m->n_input;
     a.st = stats;
-    /* Measured on 200 uniform points (88 800 raw triangles; docs/theorem4.md Sec. 6.8):
-     * of the relaxations still above 2.2 after one sweep, 1.9 after two, 1.8 after
-     * three or 1.75 after four, 2% of the successful ones and 40-60% of the failing
-     * ones; with those cut, one try per vertex, dry runs of 8 evaluations and no
-     * relaxation from above 2.2, the pass took 40% less time for a 5% larger mesh. */
+    /* Measured on 200 uniform points (docs/theorem4.md Sec. 6.8): of the relaxations
+     * still above 2.2 after one sweep, 1.9 after two, 1.8 after three or 1.75 after
+     * four, at most 2% of the successful ones and 28-45% of the failing ones; with
+     * those cut, one try per vertex, dry runs of 8 evaluations and no relaxation from
+     * above 2.2, the pass took 40% less time for a 5% larger mesh. */
     a.relax = 2.2;
     a.relax_sweeps = 5;
     a.relax_budget = 12;
