@@ -32,3 +32,8 @@ if(QTM_BENCH_CGAL)
     message(STATUS "bench: CGAL not found, skipping cgal_mesh2 (apt-get install libcgal-dev)")
   endif()
 endif()
+
+# The polygon mesher's early size estimate next to the raw mesh (docs/size-estimate.md).
+add_executable(qtm_size_estimate size_estimate.c)
+target_link_libraries(qtm_size_estimate PRIVATE qtmesh_static)
+set_target_properties(qtm_size_estimate PROPERTIES OUTPUT_NAME size_estimate)

@@ -18,6 +18,12 @@ struct qtm_context {
     int vertex_limit_hit;       /* the last generate failed on max_vertices (set by
                                    qtm__fail_vertex_limit), so it can say where a
                                    default limit came from */
+    double size_estimate;       /* the last polygon mesher's early estimate of its leaf
+                                   count (src/mesh2d/refine_estimate.h; 0: none), for
+                                   bench/size_estimate.c's table */
+    double mem_budget;          /* bytes the default vertex limit was derived from (0:
+                                   the caller set max_vertices), for the estimate's
+                                   memory check */
 };
 
 /* Records the message (printf-style) in ctx and returns st. ctx may be NULL. */

@@ -11,6 +11,7 @@
 #include "improve/acute_reduce.h"
 #include "improve/nonobtuse_reduce.h"
 #include "geom/predicates.h"
+#include "util/machine_memory.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -313,22 +314,25 @@ static void stamp(qtm_mesh *m, const qtm_options *opt, int domain)
     m->domain = domain;
 }
 
-/* The default vertex limit (max_vertices = 0): what this machine's memory can hold at
- * the constructions' measured peak of about QTM_BYTES_PER_VERTEX per vertex (docs/
- * benchmarks.md: 1e5 uniform points, 3.7 M raw vertices in 688 MB), so an input whose
- * mesh cannot fit is refused with exit 3 and the estimate instead of being killed. */
+/* The default vertex limit (max_vertices = 0): what this process's memory (physical,
+ * or less under ulimit -v / -d) holds at the construction's measured peak per raw
+ * vertex (docs/size-estimate.md): ~160-250 bytes for point sets (1e6 uniform points in
+ * their hull, 36 M raw vertices in 5.75 GB; 1e4: 365 572 in 76 MB), up to ~730 for
+ * polygons (a 50-tip star, 732 671 raw vertices in 534 MB), so an input whose mesh
+ * cannot fit is refused with exit 3 and the estimate instead of being killed. The
+ * polygon mesher's early estimate has its own figure per estimated leaf
+ * (refine_estimate.h). */
 #define QTM_BYTES_PER_VERTEX 256.0
+#define QTM_BYTES_PER_VERTEX_PSLG 768.0
 
-static size_t default_vertex_limit(double *mem_bytes)
+static size_t default_vertex_limit(double mem, double per_vertex)
 {
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    double mem = pages > 0 && page > 0 ? (double)pages * (double)page : 0x1p34; /* unknown: 16 GiB */
-    *mem_bytes = mem;
-    double v = mem / QTM_BYTES_PER_VERTEX;
+    double v = mem / per_vertex;
     return v >= (double)SIZE_MAX ? SIZE_MAX : (size_t)v;
 }
 
-static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
+static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out,
+                                      double mem);
 
 /* The mesh of the input's guarantee and domain, then Triangle's conventions
  * (src/mesh_conventions.c: markers, vertex attributes). */
@@ -340,11 +344,11 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
     qtm_status ist = import_options(ctx, opt_in, &eff);
     if (ist != QTM_OK)
         return ist;
-    double mem = 0;
+    double mem = 0, per = in && in->nseg ? QTM_BYTES_PER_VERTEX_PSLG : QTM_BYTES_PER_VERTEX;
     int automatic = eff.max_vertices == 0;
     if (automatic)
-        eff.max_vertices = default_vertex_limit(&mem);
-    qtm_status st = generate_with_limit(ctx, in, &eff, out);
+        eff.max_vertices = default_vertex_limit(mem = qtm__machine_memory(), per);
+    qtm_status st = generate_with_limit(ctx, in, &eff, out, mem);
     if (st == QTM_OK && (st = qtm__mesh_conventions(ctx, *out, in)) != QTM_OK) {
         qtm_mesh_free(*out);
         *out = NULL;
@@ -354,17 +358,20 @@ qtm_status qtm_generate(qtm_context *ctx, const qtm_input *in, const qtm_options
         snprintf(ctx->msg + used, sizeof ctx->msg - used,
                  " (the default limit for this machine's %.1f GiB of memory at ~%.0f bytes per vertex; "
                  "qtm_options.max_vertices sets another)",
-                 mem / 0x1p30, QTM_BYTES_PER_VERTEX);
+                 mem / 0x1p30, per);
     }
     return st;
 }
 
-static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
+static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out,
+                                      double mem)
 {
     if (ctx) {
         ctx->msg[0] = '\0';
         ctx->warn[0] = '\0';
         ctx->vertex_limit_hit = 0;
+        ctx->size_estimate = 0;
+        ctx->mem_budget = mem;
     }
     if (!out)
         return qtm__fail(ctx, QTM_ERR_USAGE, "generate: out is NULL");

@@ -2,8 +2,8 @@
  * generate, not only between stages, so a signal stops a run promptly; and a cancel
  * at any point of it (here: half-way through the calls) fails cleanly with
  * QTM_ERR_LIMIT, no mesh and nothing leaked (ASan). Every construction: the point
- * meshers (reduced and raw, nonobtuse, acute) and the polygon mesher on a fan of
- * segments, whose refinement is most of its time. */
+ * meshers (reduced and raw, nonobtuse, acute) and the polygon mesher on a star with
+ * thin spikes (the corner cut, refinement, balance, emission and reduction). */
 #include "qtmesh.h"
 #include <math.h>
 #include <stdio.h>
@@ -38,20 +38,23 @@ static qtm_input *points(qtm_context *ctx, size_t n)
     return in;
 }
 
-static qtm_input *fan(qtm_context *ctx, size_t k)
+/* A star polygon of k/2 spikes with inner radius 3e-2 (spike angles of ~0.5 degrees,
+ * Theorem 8's corner cut: ~26 000 raw vertices for k = 40). A fan of segments at one
+ * vertex used to be this case; below 11.5 degrees it is now refused before meshing. */
+static qtm_input *star(qtm_context *ctx, size_t k)
 {
-    double *p = malloc(2 * (k + 1) * sizeof *p);
+    double *p = malloc(2 * k * sizeof *p);
     uint32_t *s = malloc(2 * k * sizeof *s);
-    p[0] = p[1] = 0.0;
     for (size_t i = 0; i < k; i++) {
-        p[2 * i + 2] = cos(6.283185307179586 * (double)i / (double)k);
-        p[2 * i + 3] = sin(6.283185307179586 * (double)i / (double)k);
-        s[2 * i] = 0;
-        s[2 * i + 1] = (uint32_t)i + 1;
+        double r = i % 2 ? 3e-2 : 1.0, a = 6.283185307179586 * (double)i / (double)k;
+        p[2 * i] = r * cos(a);
+        p[2 * i + 1] = r * sin(a);
+        s[2 * i] = (uint32_t)i;
+        s[2 * i + 1] = (uint32_t)((i + 1) % k);
     }
     qtm_input *in = NULL;
     qtm_input_new(ctx, 2, &in);
-    qtm_input_add_points(ctx, in, k + 1, p);
+    qtm_input_add_points(ctx, in, k, p);
     qtm_input_add_segments(ctx, in, k, s, NULL);
     free(p);
     free(s);
@@ -116,7 +119,7 @@ int main(void)
     fail += run_case("nonobtuse", points, 5000, QTM_GUARANTEE_NONOBTUSE, QTM_DOMAIN_AUTO, 1, 100);
     /* 500 points: the acute default now includes its reduction (~25 us per raw triangle) */
     fail += run_case("acute", points, 500, QTM_GUARANTEE_ACUTE, QTM_DOMAIN_AUTO, 1, 10);
-    fail += run_case("fan of 60 segments", fan, 60, QTM_GUARANTEE_ASPECT, QTM_DOMAIN_AUTO, 1, 200);
+    fail += run_case("star of 20 spikes", star, 40, QTM_GUARANTEE_ASPECT, QTM_DOMAIN_AUTO, 1, 200);
     if (fail == 0)
         printf("test_cancel: ok\n");
     return fail != 0;

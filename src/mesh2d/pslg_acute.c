@@ -609,10 +609,14 @@ int qtm__pslg_cut_first(const qtm_input *in)
     const double lim = asin(0.2) * 180 / 3.14159265358979323846;
     qtm_pslg *g = NULL;
     int first = 0;
-    if (qtm_pslg_build(NULL, in, 0, &g) == QTM_OK && (g->nfaces > 1 || in->nhole || in->nregion)) {
-        qtm_pslg_free(g);
-        g = NULL;
-        first = qtm_pslg_build(NULL, in, QTM_PSLG_DOMAIN, &g) == QTM_OK && g->min_angle_domain < lim;
+    if (qtm_pslg_build(NULL, in, 0, &g) == QTM_OK) {
+        if (g->nfaces > 1 || in->nhole || in->nregion) {
+            qtm_pslg_free(g);
+            g = NULL;
+            first = qtm_pslg_build(NULL, in, QTM_PSLG_DOMAIN, &g) == QTM_OK && g->min_angle_domain < lim;
+        } else if (g->min_angle_all < lim) {
+            first = 2; /* no domain to cut in (Theorem 6): the cut cannot help either */
+        }
     }
     qtm_pslg_free(g);
     return first;

@@ -21,6 +21,7 @@
  *     limits of an unwarped box; leaves whose triangles still miss are split and
  *     everything is redone (size retry). */
 #include "pslg_mesher.h"
+#include "refine_estimate.h"
 #include "polygon_triangulate.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
@@ -881,6 +882,7 @@ static qtm_status refine(pm *s)
     s->pos = malloc(2 * (nu ? nu : 1) * sizeof *s->pos);
     if (!s->level || !s->pos || qtm_tree_init(&s->tree, 2, s->finest))
         return nomem(s);
+    s->tree.ctx = s->ctx; /* balance is a cancellation point */
     for (size_t u = 0; u < nu; u++) {
         if (cancelled_query(s))
             return QTM_ERR_CANCELLED;
@@ -891,7 +893,10 @@ static qtm_status refine(pm *s)
             return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
     }
-    qtm_status st = size_refine(s);
+    /* an early refusal of a huge mesh, before the tree holds it (refine_estimate.h) */
+    qtm_status st = qtm_refine_estimate_check(s->ctx, g, bside(s, s->finest - 2), s->opt ? s->opt->max_vertices : 0);
+    if (st == QTM_OK)
+        st = size_refine(s);
     s->c3_splits = 0;
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
@@ -947,8 +952,9 @@ static qtm_status refine(pm *s)
         }
         if (st != QTM_OK)
             break;
-        if (qtm_tree_close(&s->tree, 2) || (!first && c1_memo_delta(&memo, &s->tree))) {
-            st = nomem(s); /* freed after the loop */
+        int rc = qtm_tree_close(&s->tree, 2);
+        if (rc || (!first && c1_memo_delta(&memo, &s->tree))) {
+            st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s); /* freed after the loop */
             break;
         }
         /* the tree does not change here, so each point's test is independent of the
@@ -1010,8 +1016,9 @@ static qtm_status refine(pm *s)
     free(dirty);
     free(seeded);
     free(order);
-    if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
-        st = nomem(s);
+    int rc = st == QTM_OK ? qtm_tree_close(&s->tree, 2) : 0;
+    if (rc)
+        st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s);
     qtm_tree_trim(&s->tree); /* complete: only looked up from here on */
     return st;
 }
@@ -2902,15 +2909,22 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
-    if (qtm__pslg_cut_first(in)) {
+    int cut = qtm__pslg_cut_first(in);
+    if (cut == 2) /* what the plain attempt and the cut would end with, hours earlier on a fan of 1000 */
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "not supported yet: the segments enclose no part of the domain (Theorem 6, the root box) "
+                         "and two of them meet at less than asin(1/5) = 11.54 degrees: the plain construction "
+                         "cannot meet the bound there and the acute-corner cut needs a polygonal domain");
+    if (cut) {
         /* the plain attempt would only spend its separations and repair passes */
         qtm_status sc = qtm__mesh_pslg_acute(ctx, in, opt, out);
-        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL)
+        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL ||
+            sc == QTM_ERR_CANCELLED)
             return sc;
         char mc[QTM_MSG_LEN];
         memcpy(mc, ctx ? ctx->msg : "", ctx ? sizeof mc : 1);
         qtm_status sp = mesh_pslg_plain(ctx, in, opt, 1, out);
-        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT)
+        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT || sp == QTM_ERR_CANCELLED)
             return sp;
         if (ctx) {
             char m2[QTM_MSG_LEN];

@@ -29,7 +29,9 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
 /* Theorem 8 by cutting the isosceles corner triangles (Fig. 9). */
 qtm_status qtm__mesh_pslg_acute(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out);
 /* 1 when the input is a polygonal domain with an angle below asin(1/5) = 11.54
- * degrees, where the plain construction cannot meet the bound: cut first. */
+ * degrees, where the plain construction cannot meet the bound: cut first; 2 when
+ * the segments bound no face (Theorem 6, the root box) and meet at such an angle:
+ * neither construction can, refuse before meshing. */
 int qtm__pslg_cut_first(const qtm_input *in);
 
 #endif

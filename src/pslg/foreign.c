@@ -13,6 +13,7 @@ typedef struct fquery {
     const double *p, *q;   /* the piece (p == q for a vertex) */
     double bx0, by0, bx1, by1; /* its bounding box, translated */
     double best;           /* squared distance found so far */
+    uint32_t item;         /* its item (s < nseg segment, nseg + v vertex) */
 } fquery;
 
 static double pt_seg_d2(const double *x, const double *a, const double *b)
@@ -63,8 +64,10 @@ static void visit_leaf(fquery *f, const qtm_pslg_node *nd)
             const double *a = g->pts + 2 * (size_t)t0, *b = g->pts + 2 * (size_t)t1;
             d2 = f->is_vertex ? pt_seg_d2(f->p, a, b) : seg_seg_d2(f->p, f->q, a, b);
         }
-        if (d2 < f->best)
+        if (d2 < f->best) {
             f->best = d2;
+            f->item = it[i];
+        }
     }
 }
 
@@ -99,6 +102,7 @@ static double run(fquery *f)
     f->by0 = fmin(f->p[1], f->q[1]) - g->cy;
     f->by1 = fmax(f->p[1], f->q[1]) - g->cy;
     f->best = INFINITY;
+    f->item = UINT32_MAX;
     if (g->nnodes)
         visit(f, 0);
     return f->best;
@@ -107,13 +111,31 @@ static double run(fquery *f)
 double qtm_pslg_foreign_dist2_vertex(const qtm_pslg *g, uint32_t v)
 {
     const double *p = g->pts + 2 * (size_t)v;
-    fquery f = {g, 1, g->canon[v], 0, 0, 0, p, p, 0, 0, 0, 0, 0};
+    fquery f = {g, 1, g->canon[v], 0, 0, 0, p, p, 0, 0, 0, 0, 0, 0};
     return run(&f);
 }
 
 double qtm_pslg_foreign_dist2_piece(const qtm_pslg *g, uint32_t s, const double p[2],
                                     const double q[2])
 {
-    fquery f = {g, 0, 0, s, g->seg[2 * s], g->seg[2 * s + 1], p, q, 0, 0, 0, 0, 0};
+    fquery f = {g, 0, 0, s, g->seg[2 * s], g->seg[2 * s + 1], p, q, 0, 0, 0, 0, 0, 0};
     return run(&f);
+}
+
+double qtm_pslg_foreign_nearest_piece(const qtm_pslg *g, uint32_t s, const double p[2], const double q[2],
+                                      uint32_t *item)
+{
+    fquery f = {g, 0, 0, s, g->seg[2 * s], g->seg[2 * s + 1], p, q, 0, 0, 0, 0, 0, 0};
+    double d2 = run(&f);
+    *item = f.item;
+    return d2;
+}
+
+double qtm_pslg_item_dist2_point(const qtm_pslg *g, uint32_t item, const double x[2])
+{
+    if (item >= g->nseg) {
+        const double *w = g->pts + 2 * (size_t)(item - g->nseg);
+        return (w[0] - x[0]) * (w[0] - x[0]) + (w[1] - x[1]) * (w[1] - x[1]);
+    }
+    return pt_seg_d2(x, g->pts + 2 * (size_t)g->seg[2 * item], g->pts + 2 * (size_t)g->seg[2 * item + 1]);
 }

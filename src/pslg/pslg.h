@@ -135,5 +135,11 @@ double qtm_pslg_foreign_dist2_vertex(const qtm_pslg *g, uint32_t v);
  * s). */
 double qtm_pslg_foreign_dist2_piece(const qtm_pslg *g, uint32_t s, const double p[2],
                                     const double q[2]);
+/* The same, also naming the nearest foreign item in *item (s < nseg a segment,
+ * nseg + v a canonical vertex; UINT32_MAX when nothing is foreign). */
+double qtm_pslg_foreign_nearest_piece(const qtm_pslg *g, uint32_t s, const double p[2],
+                                      const double q[2], uint32_t *item);
+/* Squared distance from point x to an item named as above (a vertex or a segment). */
+double qtm_pslg_item_dist2_point(const qtm_pslg *g, uint32_t item, const double x[2]);
 
 #endif

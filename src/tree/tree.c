@@ -1,6 +1,7 @@
 /* Split sets per level; closure under "parent split" and 2:1 face balance. */
 #include "tree.h"
 #include "key_sort.h"
+#include "../core.h"
 #include "../util/huge_pages.h"
 #include <stdlib.h>
 #include <string.h>
@@ -146,9 +147,15 @@ int qtm_tree_close(qtm_tree *t, int balance)
                 break;
             }
             size_t m = t->n[L - 1];
-            for (size_t j = 0; j < nn; j++)
+            for (size_t j = 0; j < nn && rc == 0; j++) {
+                /* balancing 1e8 boxes takes seconds: a cancellation point */
+                if ((j & 4095) == 4095 && t->ctx && qtm__progress(t->ctx, "refine", 0.1))
+                    rc = -2;
                 propagate(t, L, tmp[j], balance, t->split[L - 1], &m);
+            }
             t->n[L - 1] = m;
+            if (rc)
+                break;
             a = t->split[L]; /* (reserve on L-1 does not move level L) */
         }
         /* merge prefix [0, old) and tmp[0, nn) into a[0, old + nn), from the back */

@@ -19,6 +19,8 @@ typedef struct qtm_tree {
     size_t *nsorted;    /* split[L][0..nsorted[L]) is sorted, unique and closed */
     int closed;         /* 1 after qtm_tree_close, 0 after any add */
     int closed_balance; /* balance mode the sorted prefixes were closed under */
+    struct qtm_context *ctx; /* set by a caller that wants qtm_tree_close cancellable
+                                (its progress callback asked every 4096 keys); NULL */
 } qtm_tree;
 
 /* Boxes up to level maxlevel may exist (so splits up to maxlevel-1). Returns 0, or
@@ -40,8 +42,9 @@ static inline int qtm_tree_add_node(qtm_tree *t, int L, qtm_key k)
  * neighbours, faces, edges and corners (strong balance, paper Sec. 4). The result is
  * the coarsest tree that contains the requested nodes. Incremental: only what was added
  * since the last close is sorted (then merged) and propagated, so closing again after a
- * few additions costs little more than a pass over the arrays. Returns 0 or -1 out of
- * memory. */
+ * few additions costs little more than a pass over the arrays. Returns 0, -1 out of
+ * memory, or -2 when t->ctx's progress callback asked to stop (the tree is then
+ * unclosed: only freeing it is allowed). */
 int qtm_tree_close(qtm_tree *t, int balance);
 
 /* Returns the spare capacity of the level arrays (closing reserves room for every
