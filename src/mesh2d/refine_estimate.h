@@ -33,7 +33,8 @@
 #define QTM_BYTES_PER_ESTIMATED_LEAF 1536.0
 
 typedef struct qtm_refine_estimate_result {
-    double leaves;     /* the estimate (a lower count of leaves along the segments) */
+    double leaves;     /* the estimate: the lower count of leaves along the segments,
+                          or the number of input vertices when larger */
     int stopped;       /* 1: stopped early, the count passed the limit */
     int too_fine;      /* 1: a foreign feature closer than the precision scale: stopped
                           without a verdict (the mesher reports such inputs itself) */
