@@ -183,10 +183,14 @@ typedef struct qtm_options {
                                  size, so binaries built against an older header keep
                                  working; 0 (never initialised) is QTM_ERR_USAGE */
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
-    size_t max_vertices;      /* 0 (default): what this machine's memory holds,
-                                 physical memory / 256 bytes (~100 M vertices at
-                                 24 GiB); SIZE_MAX: none. Generate fails with
-                                 QTM_ERR_LIMIT and a message when exceeded */
+    size_t max_vertices;      /* 0 (default): what this process's memory holds
+                                 (physical memory or less under ulimit -v / -d),
+                                 / 256 bytes for point sets (~100 M vertices at
+                                 24 GiB), / 768 with segments, and segment input
+                                 whose early size estimate would not fit in it is
+                                 refused before refining (docs/size-estimate.md);
+                                 SIZE_MAX: none. Generate fails with QTM_ERR_LIMIT
+                                 and a message when exceeded or estimated beyond */
     int strict;               /* 1: duplicate points are an error; 0 (default): merge
                                  them and record a warning */
     double max_size;          /* user size field, constant part: no element edge longer
