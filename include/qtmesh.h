@@ -173,6 +173,32 @@ QTM_API qtm_status qtm_input_set_point_attributes(qtm_context *ctx, qtm_input *i
 QTM_API qtm_status qtm_input_set_point_markers(qtm_context *ctx, qtm_input *in,
                                                const int32_t *markers);
 
+/* ---- size field -------------------------------------------------------------- */
+/* The wanted edge length at point x (dim coordinates; dim is 2 today, the signature
+ * is the same for 3D), or +INFINITY for no constraint there. */
+typedef double (*qtm_size_fn)(const double *x, int dim, void *user);
+
+/* A size field given by a background triangle mesh: one wanted edge length h per
+ * vertex, linearly interpolated inside each triangle, +INFINITY (no constraint)
+ * outside the mesh. Use it as qtm_options.size_field = qtm_size_field_eval with
+ * size_field_user = the field (the meshers then take the field's exact minimum
+ * over a box instead of sampling it). */
+typedef struct qtm_size_field qtm_size_field;
+/* Builds the field from nv vertices (xy: 2 nv doubles), their lengths (h: nv
+ * doubles, each finite and > 0) and nt triangles (tri: 3 nt 0-based vertex indices,
+ * counterclockwise). Values are copied. The mesh must be valid: QTM_ERR_INPUT with a
+ * message naming the 1-based vertex or triangle for a length that is not finite
+ * and positive, a coordinate that is not finite, an index out of range, a
+ * degenerate or clockwise (inverted) triangle, or overlapping triangles (an edge in
+ * more than two triangles or twice in one direction, a vertex or a triangle's
+ * centroid strictly inside another triangle); no triangles: QTM_ERR_INPUT. */
+QTM_API qtm_status qtm_size_field_new(qtm_context *ctx, size_t nv, const double *xy, const double *h, size_t nt,
+                                      const uint32_t *tri, qtm_size_field **out);
+QTM_API void qtm_size_field_free(qtm_size_field *f);
+/* The field at x (dim must be 2, else NaN): the interpolated length inside the mesh,
+ * +INFINITY outside. user is a const qtm_size_field *. Thread-safe. */
+QTM_API double qtm_size_field_eval(const double *x, int dim, void *user);
+
 /* ---- options ---------------------------------------------------------------- */
 typedef struct qtm_options {
     size_t struct_size;       /* sizeof(qtm_options) as the caller was compiled: set by
@@ -205,6 +231,16 @@ typedef struct qtm_options {
                                  The output is the same for any value (the polygon
                                  mesher reduces one block in a second thread while it
                                  emits the next, docs/pslg-speed.md) */
+    /* ---- a size field (docs/size-field.md); appended in 0.2 ---- */
+    qtm_size_fn size_field;   /* NULL (default): none. Else the wanted edge length at
+                                 a point: every edge of the mesh is at most
+                                 size_field(its midpoint) (docs/size-field.md says so
+                                 per construction); +INFINITY: no constraint there;
+                                 0, negative or NaN: generate fails with
+                                 QTM_ERR_INPUT. Called from up to `threads` threads
+                                 at once, so it must be thread-safe; with
+                                 max_size the smaller length holds */
+    void *size_field_user;    /* passed to size_field as `user` */
 } qtm_options;
 /* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
  * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call

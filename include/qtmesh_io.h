@@ -37,6 +37,12 @@ QTM_API qtm_status qtm_write_mesh(qtm_context *ctx, const qtm_mesh *m, const cha
 typedef enum qtm_svg_view { QTM_SVG_VIEW_MESH = 0, QTM_SVG_VIEW_INPUT = 1 } qtm_svg_view;
 QTM_API qtm_status qtm_write_svg(qtm_context *ctx, const qtm_mesh *m, const char *path, qtm_svg_view view);
 
+/* Reads a size field (qtm_size_field_new) from a Triangle mesh: path is BASE.node or
+ * BASE.ele (both are read); the FIRST vertex attribute of BASE.node is the wanted edge
+ * length h. Errors as qtm_read_input: FILE:LINE of the point or triangle at fault for
+ * a bad length or a triangle that is degenerate, inverted or overlaps another. */
+QTM_API qtm_status qtm_read_size_field(qtm_context *ctx, const char *path, qtm_size_field **out);
+
 /* 1 when path ends with ext (".node", compared case-insensitively), else 0. */
 QTM_API int qtm_path_has_extension(const char *path, const char *ext);
 

@@ -9,14 +9,15 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_SIZEF };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
     {"json", 0, 0, O_JSON},         {"strict", 0, 0, O_STRICT},  {"max-vertices", 0, 1, O_MAXV},
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
-    {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {NULL, 0, 0, 0}};
+    {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX},
+    {"size-field", 0, 1, O_SIZEF},  {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
 {
@@ -42,6 +43,11 @@ static void mesh_help(FILE *f)
           "  --strict               duplicate input points are an error (default: merged)\n"
           "  --max-vertices N       fail (exit 3) rather than make more than N vertices\n"
           "  --max-size H           no element edge longer than H\n"
+          "  --size-field BG.node   a wanted edge length per place: BG.node + BG.ele is a\n"
+          "                         triangle mesh whose FIRST point attribute is the length\n"
+          "                         h, interpolated linearly (outside it: no constraint);\n"
+          "                         every edge is at most h at its midpoint, in every mode\n"
+          "                         (docs/size-field.md); with --max-size the smaller holds\n"
           "  --split-crossings      segments that cross get a vertex at the crossing (rounded\n"
           "                         to doubles, so not exact; a warning says how many) and\n"
           "                         are split there, as Triangle does; without it crossing\n"
@@ -84,7 +90,7 @@ int cli_mesh(int argc, char **argv)
     cli_args a;
     if (cli_parse(&c, argc, argv, mesh_opts, &a))
         return EXIT_USAGE;
-    const char *out = NULL;
+    const char *out = NULL, *size_path = NULL;
     int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0, split_crossings = 0, svg_view = QTM_SVG_VIEW_MESH;
     qtm_options opt;
     qtm_options_init(&opt);
@@ -100,6 +106,7 @@ int cli_mesh(int argc, char **argv)
         case O_RAW: raw_flag = 1; break;
         case O_STRICT: opt.strict = 1; break;
         case O_SPLITX: split_crossings = 1; break;
+        case O_SIZEF: size_path = v; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
                 opt.guarantee = QTM_GUARANTEE_ASPECT;
@@ -164,10 +171,21 @@ int cli_mesh(int argc, char **argv)
     if (!ctx)
         return cli_fail(&c, EXIT_LIMIT, "out of memory");
     int rc = EXIT_OK;
+    qtm_status st = QTM_OK;
     qtm_input *in = NULL;
     qtm_mesh *m = NULL;
+    qtm_size_field *field = NULL;
     double t0 = now();
-    qtm_status st = cli_read_input(ctx, in_path, &in);
+    if (size_path) {
+        st = qtm_read_size_field(ctx, size_path, &field);
+        if (st) {
+            rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
+            goto done;
+        }
+        opt.size_field = qtm_size_field_eval;
+        opt.size_field_user = field;
+    }
+    st = cli_read_input(ctx, in_path, &in);
     if (st) {
         rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
         goto done;
@@ -254,18 +272,25 @@ int cli_mesh(int argc, char **argv)
                qtm_input_num_points(in), qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m),
                qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1, t4 - t3);
         cli_info_json(stdout, &info);
+        fputs(", \"size_field\": ", stdout);
+        if (size_path)
+            cli_json_string(stdout, size_path);
+        else
+            fputs("null", stdout);
         fputs("}\n", stdout);
     }
     else if (!quiet) {
         char buf[256];
         cli_info_text(buf, sizeof buf, &info);
-        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles; %s "
+        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu triangles; %s%s%s "
                         "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),
-                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), buf, t1 - t0, t2 - t1, t4 - t3);
+                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), buf, size_path ? "; size field " : "",
+                size_path ? size_path : "", t1 - t0, t2 - t1, t4 - t3);
     }
 done:
     qtm_mesh_free(m);
     qtm_input_free(in);
+    qtm_size_field_free(field);
     qtm_context_free(ctx);
     return rc;
 }

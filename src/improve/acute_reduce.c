@@ -26,6 +26,7 @@ typedef struct ar {
     qtm_context *ctx;
     double bound;   /* accepted aspect ratio of a new triangle */
     double edge2;   /* squared edge limit (0: none) */
+    const qtm__size *size; /* the user's size field */
     uint32_t *T, *nb, *vt;
     double *X;
     uint8_t *kind;
@@ -145,7 +146,7 @@ static int tri_ok(const ar *a, const double *p, const double *q, const double *r
                 return 0;
         }
     }
-    return 1;
+    return qtm__size_tri_ok(a->size, p, q, r);
 }
 
 /* The edges a moving vertex sees: triangles (p, e[2k], e[2k+1]). */
@@ -721,6 +722,7 @@ void qtm_acute_reduce_params_for(const qtm_options *opt, qtm_acute_reduce_params
     memset(p, 0, sizeof *p);
     p->max_aspect = 1.6665; /* as the acute mesher checks its own triangles */
     p->max_edge = opt && opt->max_size > 0.0 ? opt->max_size : 0.0;
+    qtm__size_of(opt, &p->size);
     p->max_rounds = 12;
 }
 
@@ -746,6 +748,7 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.ctx = ctx;
     a.bound = p->max_aspect;
     a.edge2 = p->max_edge * p->max_edge;
+    a.size = &p->size;
     a.T = m->elems;
     a.X = m->coords;
     a.nt = m->ne;

@@ -16,10 +16,12 @@
 #ifndef QTM_IMPROVE_ACUTE_REDUCE_H
 #define QTM_IMPROVE_ACUTE_REDUCE_H
 #include "../core.h"
+#include "../size/size_field.h"
 
 typedef struct qtm_acute_reduce_params {
     double max_aspect;  /* every new triangle: aspect ratio <= this (< 5/3) */
     double max_edge;    /* every new edge at most this long (0: no limit) */
+    qtm__size size;     /* every new edge at most the user's size field at its midpoint */
     int max_rounds;     /* rounds of (collapse, smoothing) sweeps, >= 1 */
 } qtm_acute_reduce_params;
 

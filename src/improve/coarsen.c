@@ -209,6 +209,8 @@ static int tri_ok_rest(const cz *c, const double *a, const double *b, const doub
                 return 0;
         }
     }
+    if (!qtm__size_tri_ok(&c->p->size, a, b, d))
+        return 0;
     if (c->p->nonobtuse &&
         (!angle_not_obtuse(a, b, d) || !angle_not_obtuse(b, d, a) || !angle_not_obtuse(d, a, b)))
         return 0;
@@ -1071,6 +1073,7 @@ static void common_params(const qtm_options *opt, int rounds, qtm_coarsen_params
     p->smooth = 1;
     p->collapse = 1;
     p->max_edge = opt->max_size > 0.0 ? opt->max_size : 0.0;
+    qtm__size_of(opt, &p->size);
 }
 
 int qtm_coarsen_params_for(const qtm_options *opt, qtm_coarsen_params *p)

@@ -15,11 +15,13 @@
 #ifndef QTM_IMPROVE_COARSEN_H
 #define QTM_IMPROVE_COARSEN_H
 #include "../core.h"
+#include "../size/size_field.h"
 
 typedef struct qtm_coarsen_params {
     double max_aspect;  /* every new triangle: aspect ratio <= this (paper definition) */
     int nonobtuse;      /* 1: every new triangle also has no angle above 90 degrees */
     double max_edge;    /* every new edge at most this long (0: no limit) */
+    qtm__size size;     /* every new edge at most the user's size field at its midpoint */
     int max_rounds;     /* rounds of (removals, flip sweep, smoothing sweep); >= 1 */
     int smooth;         /* 1: move Steiner vertices off the boundary to the centroid
                            of their link when that improves their star */

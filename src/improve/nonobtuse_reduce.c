@@ -33,6 +33,7 @@
 typedef struct red {
     qtm_mesh *m;
     double max_edge2;       /* 0: no limit */
+    const qtm__size *size;  /* the user's size field */
     uint32_t *off, *list;   /* vertex -> triangles (CSR), valid for unlocked vertices */
     uint8_t *tdead, *vdead; /* removed triangles and vertices */
     uint8_t *lock;          /* vertices whose star changed in this pass */
@@ -54,7 +55,7 @@ static double aspect(const red *r, const double *a, const double *b, const doubl
     double l = sq(a, b), t = sq(b, c), u = sq(c, a);
     l = t > l ? t : l;
     l = u > l ? u : l;
-    if (r->max_edge2 > 0 && l > r->max_edge2)
+    if ((r->max_edge2 > 0 && l > r->max_edge2) || !qtm__size_tri_ok(r->size, a, b, c))
         return INFINITY;
     return l / o;
 }
@@ -105,6 +106,12 @@ static double fan(const red *r, const double q[2], const poly *g, double bound)
         l = nd > l ? nd : l;
         if (r->max_edge2 > 0 && l > r->max_edge2)
             return INFINITY;
+        if (r->size->fn) { /* the triangle (q, g[j], g[j + 1]) */
+            int jn = j + 1 < g->k ? j + 1 : 0;
+            const double gj[2] = {g->x[j], g->y[j]}, gn[2] = {g->x[jn], g->y[jn]};
+            if (!qtm__size_tri_ok(r->size, q, gj, gn))
+                return INFINITY;
+        }
         double a = l / o;
         w = a > w ? a : w;
         if (w >= bound)
@@ -391,6 +398,7 @@ qtm_status qtm_nonobtuse_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_coarsen
     memset(&r, 0, sizeof r);
     r.m = m;
     r.max_edge2 = p->max_edge > 0 ? p->max_edge * p->max_edge * (1 - 1e-12) : 0;
+    r.size = &p->size;
     qtm_status st = QTM_OK;
     int rounds = 0;
     qtm_coarsen_params cp = *p;

@@ -10,17 +10,31 @@ void qtm_io_nodes_free(qtm_io_nodes *nd)
     free(nd->xy);
     free(nd->marker);
     free(nd->attr);
+    free(nd->line);
+    nd->line = NULL;
     nd->xy = NULL;
     nd->marker = NULL;
     nd->attr = NULL;
 }
 
+static qtm_status read_section(qtm_lexer *lx, int allow_empty, int max_dim, int lines, qtm_io_nodes *out);
+
 qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes *out)
 {
-    return qtm_io_read_node_section_dim(lx, allow_empty, 2, out);
+    return read_section(lx, allow_empty, 2, 0, out);
 }
 
 qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_dim, qtm_io_nodes *out)
+{
+    return read_section(lx, allow_empty, max_dim, 0, out);
+}
+
+qtm_status qtm_io_read_node_section_with_lines(qtm_lexer *lx, qtm_io_nodes *out)
+{
+    return read_section(lx, 0, 2, 1, out);
+}
+
+static qtm_status read_section(qtm_lexer *lx, int allow_empty, int max_dim, int lines, qtm_io_nodes *out)
 {
     memset(out, 0, sizeof *out);
     int r = qtm_io_lex_next_data_line(lx);
@@ -75,7 +89,9 @@ qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_
         }
         out->attr = malloc((size_t)n * (size_t)nattr * sizeof *out->attr);
     }
-    if (!out->xy || !seen || (nmark && !out->marker) || (nattr && n && !out->attr)) {
+    if (lines)
+        out->line = malloc(((size_t)n ? (size_t)n : 1) * sizeof *out->line);
+    if (!out->xy || !seen || (nmark && !out->marker) || (nattr && n && !out->attr) || (lines && !out->line)) {
         free(seen);
         qtm_io_nodes_free(out);
         return qtm__fail(lx->ctx, QTM_ERR_NOMEM, "out of memory reading %lld points from %s", n,
@@ -108,6 +124,8 @@ qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_
             goto fail;
         }
         seen[k] = 1;
+        if (lines)
+            out->line[k] = lx->line_no;
         if ((st = qtm_io_lex_double(lx, "x coordinate", &out->xy[(size_t)dim * k])) ||
             (st = qtm_io_lex_double(lx, "y coordinate", &out->xy[(size_t)dim * k + 1])) ||
             (dim == 3 && (st = qtm_io_lex_double(lx, "z coordinate", &out->xy[3 * k + 2]))))

@@ -22,6 +22,7 @@ typedef struct qtm_io_nodes {
     double *xy;         /* n*dim, in index order */
     double *attr;       /* n*nattr attributes (exact) or NULL */
     int32_t *marker;    /* n markers or NULL */
+    unsigned long long *line; /* n file lines, in index order (only _with_lines) */
 } qtm_io_nodes;
 
 /* Reads the header line and the n point lines from lx. allow_empty: a count of 0 is
@@ -31,6 +32,8 @@ qtm_status qtm_io_read_node_section(qtm_lexer *lx, int allow_empty, qtm_io_nodes
 /* The same, accepting dimension 2 or, when max_dim >= 3, 3 (a TetGen .node of a
  * tetrahedral mesh). */
 qtm_status qtm_io_read_node_section_dim(qtm_lexer *lx, int allow_empty, int max_dim, qtm_io_nodes *out);
+/* The same (dimension 2), also recording each point's line (for messages about it). */
+qtm_status qtm_io_read_node_section_with_lines(qtm_lexer *lx, qtm_io_nodes *out);
 void qtm_io_nodes_free(qtm_io_nodes *nd);
 
 /* Reads a .node file into a new input (the points in index order, with their

@@ -25,6 +25,7 @@
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/pslg.h"
+#include "../size/size_field.h"
 #include "../tree/key_sort.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
@@ -163,6 +164,8 @@ typedef struct pm {
     unsigned char *lfail;  /* per leaf: a triangle missed the bound when last evaluated */
     unsigned char *vdirty; /* per vstate: moved or retagged by this pass's warp */
     double max_edge;       /* opt->max_size, 0 none */
+    qtm__size size;        /* opt->size_field: every edge <= h at its midpoint */
+    size_t size_splits;    /* boxes split by the size field (vertex limit) */
     double *lim;           /* per face: largest box side (INFINITY: no size bound) */
     uint32_t *sbuf;        /* size descent: stack of item lists */
     size_t nsbuf, sbcap;
@@ -668,6 +671,7 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
     }
     size_t j1 = s->nsbuf;
     int far = j1 == j0;
+    int outside = 0; /* the expanded box is in one face, outside the domain */
     if (!nsegs) {
         int32_t f = box_face(s, x0, y0, h);
         if (f >= 0)
@@ -675,6 +679,22 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
         else /* all five sample points are isolated vertices: the smallest limit */
             for (size_t ff = 0; ff < g->nfaces; ff++)
                 lim = fmin(lim, s->lim[ff]);
+        outside = f >= 0 && !g->face_in_domain[f];
+    }
+    if (qtm__size_on(&s->size) && !outside) {
+        /* the user's field: an unwarped leaf's edges (<= sqrt 2 h) are <= its
+         * minimum over the expanded box, which holds every edge's midpoint; graded,
+         * so a far box is split one level at a time, not uniformly to its minimum */
+        double w[2], hm = qtm__size_box_min(&s->size, X0, Y0, X1, Y1, w);
+        if (!(hm > 0))
+            return qtm__size_bad(s->ctx, hm, w);
+        if (h * SQRT2 > hm) {
+            lim = fmin(lim, hm / SQRT2);
+            far = 0;
+            if (s->opt && s->opt->max_vertices && ++s->size_splits > s->opt->max_vertices / 3)
+                return qtm__fail_vertex_limit(s->ctx, "the size field needs more than %zu boxes: more than the "
+                                              "vertex limit %zu allows", s->size_splits, s->opt->max_vertices);
+        }
     }
     qtm_status st = QTM_OK;
     if (h > lim) {
@@ -704,7 +724,7 @@ static qtm_status size_refine(pm *s)
     int any = size_limits(s);
     if (any < 0)
         return nomem(s);
-    if (!any && !s->nforced)
+    if (!any && !s->nforced && !qtm__size_on(&s->size))
         return QTM_OK;
     /* guard: the far limit alone needs domain area / lim^2 boxes */
     double lmin = INFINITY;
@@ -717,7 +737,7 @@ static qtm_status size_refine(pm *s)
         y0 = fmin(y0, s->upts[2 * u + 1]);
         y1 = fmax(y1, s->upts[2 * u + 1]);
     }
-    double need = (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
+    double need = !any ? 0 : (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
     if (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices)
         return qtm__fail_vertex_limit(s->ctx,
                          "the size field needs at least %.3g boxes of side <= %.3g, more than the vertex limit %zu", need,
@@ -1855,17 +1875,29 @@ static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, con
  * argument of section 7 excludes (message set). */
 static int size_check(pm *s, const leaf *f, const double *a, const double *b, const double *c, double marea)
 {
-    if (!(s->max_edge > 0) && !(marea > 0))
+    if (!(s->max_edge > 0) && !(marea > 0) && !qtm__size_on(&s->size))
         return 1; /* no size field here */
     double e = fmax(hypot(b[0] - a[0], b[1] - a[1]), fmax(hypot(c[0] - b[0], c[1] - b[1]), hypot(a[0] - c[0], a[1] - c[1])));
     double A = 0.5 * fabs(qtm_tri_area2(a, b, c));
     int long_e = s->max_edge > 0 && !(e <= s->max_edge * (1 + 1e-12));
     int big_a = marea > 0 && !(A <= marea * (1 + 1e-12));
-    if (!long_e && !big_a)
-        return 1;
     double l = bside(s, f->L);
+    int long_f = 0, f_excluded = 1; /* the user's field: an edge over h at its midpoint */
+    if (qtm__size_on(&s->size)) {
+        const double *q[3] = {a, b, c};
+        for (int i = 0; i < 3; i++) {
+            const double *u = q[i], *v = q[(i + 1) % 3];
+            double hm = qtm__size_at(&s->size, 0.5 * (u[0] + v[0]), 0.5 * (u[1] + v[1]));
+            if (!(hypot(v[0] - u[0], v[1] - u[1]) <= hm)) {
+                long_f = 1;
+                f_excluded &= l * NEAR_FACTOR <= hm;
+            }
+        }
+    }
+    if (!long_e && !big_a && !long_f)
+        return 1;
     if ((!long_e || l * NEAR_FACTOR <= s->max_edge) &&
-        (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea)) {
+        (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea) && (!long_f || f_excluded)) {
         qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                   "internal error: a triangle near (%.17g, %.17g) in a box of side %.17g has longest edge %.17g "
                   "(max size %.17g) and area %.17g (region max area %.17g)",
@@ -2728,6 +2760,7 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     s.g = g;
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
+    qtm__size_of(opt, &s.size);
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
