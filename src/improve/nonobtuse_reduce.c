@@ -56,7 +56,7 @@ static double aspect(const red *r, const double *a, const double *b, const doubl
     l = t > l ? t : l;
     l = u > l ? u : l;
     if ((r->max_edge2 > 0 && l > r->max_edge2) || !qtm__size_tri_ok(r->size, a, b, c))
-        return INFINITY;
+        return INFINITY; /* (the size field only here, in the final test: in fan's search it cost 6x the time) */
     return l / o;
 }
 
@@ -106,12 +106,6 @@ static double fan(const red *r, const double q[2], const poly *g, double bound)
         l = nd > l ? nd : l;
         if (r->max_edge2 > 0 && l > r->max_edge2)
             return INFINITY;
-        if (r->size->fn) { /* the triangle (q, g[j], g[j + 1]) */
-            int jn = j + 1 < g->k ? j + 1 : 0;
-            const double gj[2] = {g->x[j], g->y[j]}, gn[2] = {g->x[jn], g->y[jn]};
-            if (!qtm__size_tri_ok(r->size, q, gj, gn))
-                return INFINITY;
-        }
         double a = l / o;
         w = a > w ? a : w;
         if (w >= bound)

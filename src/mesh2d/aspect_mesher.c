@@ -21,6 +21,7 @@
 #include "../geom/tri_quality.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
+#include "../tree/size_split.h"
 #include "nonobtuse_gadget.h"
 #include "point_mesher.h"
 #include <math.h>
@@ -121,8 +122,9 @@ static int refine_nonobtuse(mesher *s, size_t *bad)
         return -1;
     int rc;
     for (;;) {
-        rc = qtm_refine_points_shaped(&s->tree, s->n, s->pos, s->root.finest, s->level, qtm__pm_block_shape, s, 1,
-                                      s->uniform_level, bad);
+        rc = qtm_refine_points_sized(&s->tree, s->n, s->pos, s->root.finest, s->level, qtm__pm_block_shape, s, 1,
+                                     s->uniform_level, s->size_rule ? qtm_size_split_rule : NULL, s->size_rule,
+                                     bad);
         if (rc)
             break;
         long nhit = qtm__pm_find_overlaps(s, hit);
@@ -226,11 +228,20 @@ static qtm_status refine(mesher *s)
         if (qtm_tree_init(&s->tree, 2, finest))
             st = qtm__pm_nomem(s);
     }
+    /* the user's size field: every edge of a box's triangles is shorter than 2.2 box
+     * sides (as for max_size above) and within one side of the box */
+    qtm_size_split rule;
+    qtm_size_split_init(&rule, s->ctx, s->opt, &s->root, 2.2, 1.0, finest - 1);
+    s->size_rule = qtm__size_on(&rule.size) ? &rule : NULL;
     if (st == QTM_OK) {
         size_t bad = 0;
         int rc = s->nonobtuse ? refine_nonobtuse(s, &bad)
-                              : qtm_refine_points(&s->tree, n, s->pos, finest, s->level, 1, 1, s->uniform_level, &bad);
-        if (rc == -1)
+                              : qtm_refine_points_radius_sized(&s->tree, n, s->pos, finest, s->level, 1, 1,
+                                                               s->uniform_level, s->size_rule ? qtm_size_split_rule : NULL,
+                                                               s->size_rule, &bad);
+        if (rc == -4)
+            st = rule.st;
+        else if (rc == -1)
             st = qtm__pm_nomem(s);
         else if (rc == -3)
             st = qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two separated constructions overlap");
@@ -244,7 +255,8 @@ static qtm_status refine(mesher *s)
     free(nni);
     if (st != QTM_OK)
         return st;
-    s->F = 0;
+    s->F = s->size_rule ? qtm_size_split_depth(&rule) : 0; /* leaves the field made */
+    s->size_rule = NULL;
     for (size_t i = 0; i < n; i++)
         s->F = s->level[i] > s->F ? s->level[i] : s->F;
     for (int L = s->F; L < s->tree.nlevels; L++)

@@ -59,6 +59,7 @@ typedef struct mesher {
                             table gadgets (docs/nonobtuse.md secs. 3-4); 0 (--raw): the
                             construction of docs/theorem2.md as it was */
     int uniform_level;   /* max_size: every box of this level is a node (0: off) */
+    struct qtm_size_split *size_rule; /* the user's size field as a split rule (NULL: none) */
     uint8_t *from;       /* nonobtuse, 2 per point: the coarsest levels of its coarse and of its
                             shifted construction (qtm__pm_place; one array: one cache miss) */
     uint8_t *safe;       /* nonobtuse, 2 per point: the levels from which its coarse and its

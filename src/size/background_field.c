@@ -13,6 +13,7 @@ struct qtm_size_field {
     double *xy, *h;
     uint32_t *tri;
     double x0, y0, cw, ch; /* grid origin and cell size */
+    double icw, ich;       /* 1 / cell size */
     size_t gx, gy;
     size_t *cstart;        /* gx*gy + 1: cell c lists cidx[cstart[c] .. cstart[c+1]-1] */
     uint32_t *cidx;
@@ -32,13 +33,13 @@ void qtm_size_field_free(qtm_size_field *f)
 
 static size_t cell_x(const qtm_size_field *f, double x)
 {
-    double c = floor((x - f->x0) / f->cw);
+    double c = floor((x - f->x0) * f->icw);
     return !(c > 0) ? 0 : c >= (double)f->gx ? f->gx - 1 : (size_t)c;
 }
 
 static size_t cell_y(const qtm_size_field *f, double y)
 {
-    double c = floor((y - f->y0) / f->ch);
+    double c = floor((y - f->y0) * f->ich);
     return !(c > 0) ? 0 : c >= (double)f->gy ? f->gy - 1 : (size_t)c;
 }
 
@@ -71,6 +72,8 @@ static int build_grid(qtm_size_field *f)
         f->cw = 1;
     if (!(f->ch > 0))
         f->ch = 1;
+    f->icw = 1 / f->cw;
+    f->ich = 1 / f->ch;
     size_t nc = f->gx * f->gy;
     f->cstart = calloc(nc + 1, sizeof *f->cstart);
     if (!f->cstart)
@@ -115,10 +118,9 @@ static void weights(const qtm_size_field *f, size_t t, const double p[2], double
 
 static double interp(const qtm_size_field *f, size_t t, const double w[3])
 {
-    double s = w[0] + w[1] + w[2], v = 0;
-    for (int i = 0; i < 3; i++)
-        v += fmax(w[i], 0.0) / s * f->h[f->tri[3 * t + i]];
-    return v;
+    const uint32_t *T = f->tri + 3 * t;
+    double w0 = w[0] > 0 ? w[0] : 0, w1 = w[1] > 0 ? w[1] : 0, w2 = w[2] > 0 ? w[2] : 0;
+    return (w0 * f->h[T[0]] + w1 * f->h[T[1]] + w2 * f->h[T[2]]) / (w0 + w1 + w2);
 }
 
 double qtm_size_field_eval(const double *x, int dim, void *user)
@@ -131,7 +133,7 @@ double qtm_size_field_eval(const double *x, int dim, void *user)
         size_t t = f->cidx[k];
         double w[3];
         weights(f, t, x, w);
-        double tol = -1e-12 * (fabs(w[0]) + fabs(w[1]) + fabs(w[2]));
+        double tol = -1e-12 * (w[0] + w[1] + w[2]); /* the sum is twice the area, > 0 */
         if (w[0] >= tol && w[1] >= tol && w[2] >= tol)
             return interp(f, t, w);
     }

@@ -78,6 +78,14 @@ int qtm_refine_points(qtm_tree *t, size_t n, const uint64_t *pos, int finest, in
     return qtm_refine_points_shaped(t, n, pos, finest, level, radius_block, &rs, balance, uniform_level, bad);
 }
 
+int qtm_refine_points_radius_sized(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
+                                   int balance, int uniform_level, qtm_split_rule rule, void *rule_user, size_t *bad)
+{
+    radius_shape rs = {radius};
+    return qtm_refine_points_sized(t, n, pos, finest, level, radius_block, &rs, balance, uniform_level, rule,
+                                   rule_user, bad);
+}
+
 /* seed: makes the seed boxes of point i's block at level L nodes (-1 out of memory);
  * otherwise returns non-zero when one of its checked boxes is split or the point has
  * no block at level L. */
@@ -91,8 +99,31 @@ static int point_block(qtm_tree *t, const uint64_t *p, int finest, size_t i, int
     return seed ? for_block(t, L, b, slo, shi, seed_fn, hints) : for_block(t, L, b, clo, chi, is_split_fn, hints);
 }
 
+/* The size rule's splits, from box (L, k) down. */
+static int rule_seed(qtm_tree *t, int L, qtm_key k, qtm_split_rule rule, void *user)
+{
+    int r = rule(user, L, k);
+    if (r <= 0)
+        return r < 0 ? -4 : 0;
+    if (qtm_tree_add_split(t, L, k))
+        return -1;
+    for (unsigned c = 0; c < (1u << t->d); c++) {
+        r = rule_seed(t, L + 1, qtm_key_child(t->d, k, c), rule, user);
+        if (r)
+            return r;
+    }
+    return 0;
+}
+
 int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
                              void *user, int balance, int uniform_level, size_t *bad)
+{
+    return qtm_refine_points_sized(t, n, pos, finest, level, shape, user, balance, uniform_level, NULL, NULL, bad);
+}
+
+int qtm_refine_points_sized(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
+                            void *user, int balance, int uniform_level, qtm_split_rule rule, void *rule_user,
+                            size_t *bad)
 {
     const int d = t->d;
     unsigned char *raised = calloc(n ? n : 1, 1);
@@ -111,6 +142,8 @@ int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int fin
     if (uniform_level > 0) /* all boxes of level uniform_level - 1 split: keys 0 .. 2^(d L) - 1 */
         for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))) && rc == 0; k++)
             rc = qtm_tree_add_split(t, uniform_level - 1, k);
+    if (rule && rc == 0)
+        rc = rule_seed(t, 0, 0, rule, rule_user);
     for (size_t i = 0; i < n && rc == 0; i++)
         rc = point_block(t, pos + i * (size_t)d, finest, i, level[i], shape, user, 1, hints);
     /* Rounds: close (incrementally), raise every point whose block is split, seed the

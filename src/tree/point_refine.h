@@ -33,6 +33,21 @@ typedef int (*qtm_block_shape)(void *user, size_t i, int L, int *seed_lo, int *s
 int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
                              void *user, int balance, int uniform_level, size_t *bad);
 
+/* A user size rule (docs/size-field.md): before the points' blocks are seeded, every
+ * box for which rule(user, L, k) returns 1 is split, from the root down, so the tree
+ * starts from the coarsest subdivision the rule asks for (the fixpoint only adds
+ * splits, so it stays met); the rule returns 0 to leave a box, -1 to fail (it keeps
+ * its own message). */
+typedef int (*qtm_split_rule)(void *user, int L, qtm_key k);
+/* qtm_refine_points_shaped with a size rule (NULL: none); -4 when the rule failed. */
+int qtm_refine_points_sized(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
+                            void *user, int balance, int uniform_level, qtm_split_rule rule, void *rule_user,
+                            size_t *bad);
+
+/* qtm_refine_points with a size rule. */
+int qtm_refine_points_radius_sized(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, int radius,
+                                   int balance, int uniform_level, qtm_split_rule rule, void *rule_user, size_t *bad);
+
 /* Key of the level-L box containing point i. */
 qtm_key qtm_point_box(int d, const uint64_t *pos_i, int finest, int L);
 
