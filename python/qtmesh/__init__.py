@@ -206,7 +206,7 @@ class _Context:
 
 def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", domain="auto",
          size=None, raw=False, max_vertices=0, strict=False, segment_markers=None,
-         point_attributes=None, point_markers=None, split_crossings=False):
+         point_attributes=None, point_markers=None, split_crossings=False, size_field=None):
     """Meshes a point set or a planar straight-line graph.
 
     points: (n, 2) coordinates. segments: (m, 2) 0-based point indices (Triangle -p);
@@ -218,6 +218,10 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
     point_attributes (n, a) / point_markers (n,): Triangle .node columns.
     split_crossings: segments that cross get a vertex at the (rounded) crossing and are
     split there, as Triangle does; otherwise crossing segments raise QtmeshError.
+    size_field: the wanted edge length per place (docs/size-field.md): a callable
+    h(x, y) -> length (inf: no constraint), or a background mesh (vertices (n, 2),
+    triangles (t, 3) counterclockwise, h (n,)) interpolated linearly (no constraint
+    outside it); every edge is then at most h at its midpoint.
     Returns a Mesh; raises QtmeshError (library message) or ValueError (bad arrays).
     """
     if guarantee not in GUARANTEES:
@@ -229,6 +233,8 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
     inp = ctypes.c_void_p()
     out = ctypes.c_void_p()
     split_warnings = ""
+    field = ctypes.c_void_p()
+    callback = None  # kept alive until generate returns
     try:
         ctx.check(_lib.qtm_input_new(ctx.ptr, 2, ctypes.byref(inp)))
         ctx.check(_lib.qtm_input_add_points(ctx.ptr, inp, len(pts), _as(pts, ctypes.c_double)))
@@ -287,6 +293,26 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
         opt.strict = 1 if strict else 0
         if size is not None:
             opt.max_size = float(size)
+        if callable(size_field):
+            def h_of(x, dim, user, f=size_field):
+                return float(f(x[0], x[1]))
+            callback = _native.SizeFn(h_of)
+            opt.size_field = ctypes.cast(callback, ctypes.c_void_p).value
+        elif size_field is not None:
+            if len(size_field) != 3:
+                raise ValueError("size_field must be a callable h(x, y) or (vertices, triangles, h)")
+            bv = _points_array(size_field[0], "size_field vertices", 2)
+            bt = np.asarray(size_field[1])
+            bh = np.ascontiguousarray(size_field[2], dtype=np.float64)
+            if bt.ndim != 2 or bt.shape[1] != 3 or (len(bt) and (bt.min() < 0 or bt.max() >= len(bv))):
+                raise ValueError("size_field triangles must have shape (t, 3) with vertex indices")
+            if bh.shape != (len(bv),):
+                raise ValueError("size_field h must have one value per vertex")
+            bt = np.ascontiguousarray(bt, dtype=np.uint32)
+            ctx.check(_lib.qtm_size_field_new(ctx.ptr, len(bv), _as(bv, ctypes.c_double), _as(bh, ctypes.c_double),
+                                              len(bt), _as(bt, ctypes.c_uint32), ctypes.byref(field)))
+            opt.size_field = ctypes.cast(_lib.qtm_size_field_eval, ctypes.c_void_p).value
+            opt.size_field_user = field.value
         ctx.check(_lib.qtm_generate(ctx.ptr, inp, ctypes.byref(opt), ctypes.byref(out)))
         warnings = split_warnings + (_lib.qtm_context_warnings(ctx.ptr) or b"").decode(errors="replace")
         result = Mesh(out.value, warnings, len(pts))
@@ -297,4 +323,6 @@ def mesh(points, segments=None, holes=None, regions=None, guarantee="aspect", do
             _lib.qtm_mesh_free(out)
         if inp.value:
             _lib.qtm_input_free(inp)
+        if field.value:
+            _lib.qtm_size_field_free(field)
         ctx.free()

@@ -28,7 +28,14 @@ class Options(ctypes.Structure):
         ("max_size", ctypes.c_double),
         ("coarsen", ctypes.c_int),
         ("domain", ctypes.c_int),
+        ("threads", ctypes.c_int),
+        ("size_field", c_void_p),       # a qtm_size_fn (SizeFn or qtm_size_field_eval)
+        ("size_field_user", c_void_p),
     ]
+
+
+# qtm_size_fn: double (*)(const double *x, int dim, void *user)
+SizeFn = ctypes.CFUNCTYPE(ctypes.c_double, c_double_p, ctypes.c_int, c_void_p)
 
 
 class MeshInfo(ctypes.Structure):
@@ -81,6 +88,10 @@ _SIGNATURES = {
     # qtm_options_init is a macro over this: the size tells a newer library which
     # fields this binding knows (the others keep the library's defaults)
     "qtm_options_init_size": (None, [ctypes.POINTER(Options), c_size_t]),
+    "qtm_size_field_new": (status_t, [c_void_p, c_size_t, c_double_p, c_double_p, c_size_t, c_u32_p,
+                                      ctypes.POINTER(c_void_p)]),
+    "qtm_size_field_free": (None, [c_void_p]),
+    "qtm_size_field_eval": (ctypes.c_double, [c_double_p, ctypes.c_int, c_void_p]),
     "qtm_generate": (status_t, [c_void_p, c_void_p, ctypes.POINTER(Options), ctypes.POINTER(c_void_p)]),
     "qtm_mesh_free": (None, [c_void_p]),
     "qtm_mesh_dim": (ctypes.c_int, [c_void_p]),

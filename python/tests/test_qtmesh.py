@@ -129,6 +129,28 @@ class PointSets(unittest.TestCase):
         lengths = np.linalg.norm(m.vertices[e[:, 0]] - m.vertices[e[:, 1]], axis=1)
         self.assertLessEqual(lengths.max(), 0.05 * (1 + 1e-12))
 
+    def test_size_field_callback_and_background_mesh(self):
+        # h = 0.01 + |x - 0.5| (50x graded): every edge <= h at its midpoint
+        def h(x, y):
+            return 0.01 + abs(x - 0.5)
+        bv = np.array([[0, 0], [0.5, 0], [1, 0], [0, 1], [0.5, 1], [1, 1]], dtype=float)
+        bt = np.array([[0, 1, 4], [0, 4, 3], [1, 2, 5], [1, 5, 4]])
+        bh = 0.01 + np.abs(bv[:, 0] - 0.5)
+        for field in (h, (bv, bt, bh)):
+            m = qtmesh.mesh(self.pts[:50], size_field=field)
+            t = m.triangles
+            e = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+            a, b = m.vertices[e[:, 0]], m.vertices[e[:, 1]]
+            mid = 0.5 * (a + b)
+            inside = (mid >= 0).all(axis=1) & (mid <= 1).all(axis=1)
+            self.assertTrue(inside.all())
+            self.assertLessEqual((np.linalg.norm(a - b, axis=1) / (0.01 + np.abs(mid[:, 0] - 0.5))).max(), 1 + 1e-9)
+            self.check_bounds(m)
+        with self.assertRaises(qtmesh.QtmeshError):
+            qtmesh.mesh(self.pts[:50], size_field=(bv, bt[:, ::-1], bh))  # clockwise triangles
+        with self.assertRaises(qtmesh.QtmeshError):
+            qtmesh.mesh(self.pts[:50], size_field=lambda x, y: 0.0)
+
     def test_duplicates_merged_with_warning(self):
         p = np.vstack([self.pts[:20], self.pts[3:4]])
         m = qtmesh.mesh(p)

@@ -816,7 +816,10 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     if (a.cancelled && st == QTM_OK)
         st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     /* every triangle once more, with the acceptance test (the unchanged ones passed
-     * the mesher's own check, the changed ones this pass's) */
+     * the mesher's own check, the changed ones this pass's, the size field too: it
+     * is not asked again, a construction's edge over a sampled callback is no bug) */
+    qtm__size no_size = {0};
+    a.size = &no_size;
     for (size_t t = 0; t < a.nt && st == QTM_OK; t++) {
         const uint32_t *c = &a.T[3 * t];
         if (c[0] != NONE && !tri_ok(&a, &a.X[2 * (size_t)c[0]], &a.X[2 * (size_t)c[1]], &a.X[2 * (size_t)c[2]]))

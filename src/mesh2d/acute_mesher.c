@@ -25,7 +25,9 @@
 #include "key_map.h"
 #include "../geom/nearest.h"
 #include "../geom/predicates.h"
+#include "../tree/point_refine.h"
 #include "../tree/root_box.h"
+#include "../tree/size_split.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1250,6 +1252,12 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         }
         max_size_level = L;
     }
+    /* the user's size field: tile edges are shorter than 2 box sides; a point's block
+     * and the ring of boxes that grades into it (within 7 boxes) are at a level
+     * whose boxes the field's rule does not split */
+    qtm_size_split rule;
+    qtm_size_split_init(&rule, b->ctx, opt, r, 2.0, 1.0, r->finest - 1);
+    int field = qtm__size_on(&rule.size);
     int Vmax = 0;
     qtm_status st = QTM_OK;
     int *lev = malloc(n * sizeof *lev);
@@ -1259,20 +1267,41 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
         int L = required_level(r, nn2[i], am->sep2);
         double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
         L = L > max_size_level ? L : max_size_level;
+        if (field && (L = qtm_size_split_point_level(&rule, am->pts + 2 * i, L, 7.0)) < 0) {
+            st = rule.st;
+            break;
+        }
         lev[i] = L;
         am->pt[i].block = 0;
         if (!(am->sep2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
             (am->force_k >= 0 && choose_point_box(am, i, L, &am->pt[i])))
             st = too_close(b, am->pts, i);
     }
-    if (st == QTM_OK && am->force_k < 0) {
+    for (int again = 1; st == QTM_OK && am->force_k < 0 && again;) {
         size_t bad = 0;
         st = assign_block_levels(am, scaled, lev, &bad);
         if (st == QTM_ERR_NOMEM)
             st = nomem(b);
         else if (st != QTM_OK)
             st = too_close(b, am->pts, bad - 1);
+        /* a sampled field (a callback) may still split a box of a block's 4x4: that
+         * point moves one level finer and the blocks are assigned again */
+        again = 0;
+        for (size_t i = 0; i < n && st == QTM_OK && field; i++)
+            for (int q = 0; q < 16 && st == QTM_OK; q++) {
+                uint64_t c[2] = {am->pt[i].o[0] - 2 + (uint64_t)(q & 3), am->pt[i].o[1] - 2 + (uint64_t)(q >> 2)};
+                int s = qtm_size_split_rule(&rule, am->pt[i].Lh, qtm_key_encode(2, c));
+                if (s < 0)
+                    st = rule.st;
+                else if (s > 0) {
+                    lev[i] = am->pt[i].Lh + 1;
+                    again = 1;
+                    break;
+                }
+            }
     }
+    rule.nsplits = 0;
+    rule.depth = 0;
     for (size_t i = 0; i < n && st == QTM_OK; i++)
         Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
     free(lev);
@@ -1287,8 +1316,20 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     /* global tree: the nodes of every point's construction */
     if (max_size_level > b->V)
         b->V = max_size_level;
+    if (field) { /* a dry run for the depth of the field's leaves, then the splits */
+        int rc = qtm_tree_seed_rule(NULL, 2, qtm_size_split_rule, &rule);
+        if (rc)
+            return rule.st;
+        b->V = rule.depth > b->V ? rule.depth : b->V;
+        rule.nsplits = 0;
+    }
     if (qtm_tree_init(&am->tree, 2, b->V))
         return nomem(b);
+    if (field) {
+        int rc = qtm_tree_seed_rule(&am->tree, 2, qtm_size_split_rule, &rule);
+        if (rc)
+            return rc == -1 ? nomem(b) : rule.st;
+    }
     for (int L = 0; L < max_size_level; L++) /* every box of max_size_level is a node */
         for (uint64_t y = 0; y < (1ULL << L); y++)
             for (uint64_t x = 0; x < (1ULL << L); x++) {

@@ -721,6 +721,7 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
  * the limits stay met). */
 static qtm_status size_refine(pm *s)
 {
+    s->size.probe = bside(s, 8); /* a callback sampled at least every root side / 256 */
     int any = size_limits(s);
     if (any < 0)
         return nomem(s);

@@ -26,6 +26,8 @@ typedef struct qtm__size {
     qtm_size_fn fn;            /* NULL: no size field */
     void *user;
     const qtm_size_field *bg;  /* fn == qtm_size_field_eval: its field */
+    double probe;              /* a callback's samples in a box are at most this far
+                                  apart (up to 33 per axis; 0: 3 per axis) */
 } qtm__size;
 
 /* The field of opt (none for NULL opt or no callback). */
@@ -34,7 +36,8 @@ static inline int qtm__size_on(const qtm__size *s) { return s->fn != NULL; }
 /* h at (x, y). */
 double qtm__size_at(const qtm__size *s, double x, double y);
 /* min h over the box [x0, x1] x [y0, y1]: exact for the background field, the
- * smallest of a 3x3 grid of samples (corners, side midpoints, centre) for a callback.
+ * smallest of a grid of samples for a callback: 3x3 (corners, side midpoints,
+ * centre), finer in boxes wider than 2 probe (at most 33x33).
  * A value that is not > 0 (0, negative, NaN) is returned as soon as it is seen, with
  * *where set to its point (the caller reports it with qtm__size_bad). */
 double qtm__size_box_min(const qtm__size *s, double x0, double y0, double x1, double y1, double where[2]);

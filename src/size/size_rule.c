@@ -7,6 +7,17 @@ void qtm__size_of(const qtm_options *opt, qtm__size *s)
     s->fn = opt ? opt->size_field : NULL;
     s->user = opt ? opt->size_field_user : NULL;
     s->bg = s->fn == qtm_size_field_eval ? (const qtm_size_field *)s->user : NULL;
+    s->probe = 0;
+}
+
+/* Samples per axis over a width w: odd, 3 to 33, spaced at most probe where it can. */
+static int samples(const qtm__size *s, double w)
+{
+    if (!(s->probe > 0) || !(w > 2 * s->probe))
+        return 3;
+    double k = ceil(w / s->probe);
+    int n = k > 32 ? 33 : (int)k + 1;
+    return n | 1;
 }
 
 double qtm__size_at(const qtm__size *s, double x, double y)
@@ -26,9 +37,11 @@ double qtm__size_box_min(const qtm__size *s, double x0, double y0, double x1, do
         return qtm__size_field_box_min(s->bg, lo, hi, where);
     }
     double best = INFINITY;
-    for (int j = 0; j < 3; j++)
-        for (int i = 0; i < 3; i++) {
-            double p[2] = {x0 + 0.5 * i * (x1 - x0), y0 + 0.5 * j * (y1 - y0)};
+    int nx = samples(s, x1 - x0), ny = samples(s, y1 - y0);
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            double p[2] = {i == nx - 1 ? x1 : x0 + i * (x1 - x0) / (nx - 1),
+                           j == ny - 1 ? y1 : y0 + j * (y1 - y0) / (ny - 1)};
             double v = s->fn(p, 2, s->user);
             if (!(v > 0) || v < best) {
                 best = v;

@@ -99,20 +99,25 @@ static int point_block(qtm_tree *t, const uint64_t *p, int finest, size_t i, int
     return seed ? for_block(t, L, b, slo, shi, seed_fn, hints) : for_block(t, L, b, clo, chi, is_split_fn, hints);
 }
 
-/* The size rule's splits, from box (L, k) down. */
-static int rule_seed(qtm_tree *t, int L, qtm_key k, qtm_split_rule rule, void *user)
+/* The size rule's splits, from box (L, k) down (t NULL: only asks the rule). */
+static int rule_seed(qtm_tree *t, int d, int L, qtm_key k, qtm_split_rule rule, void *user)
 {
     int r = rule(user, L, k);
     if (r <= 0)
         return r < 0 ? -4 : 0;
-    if (qtm_tree_add_split(t, L, k))
+    if (t && qtm_tree_add_split(t, L, k))
         return -1;
-    for (unsigned c = 0; c < (1u << t->d); c++) {
-        r = rule_seed(t, L + 1, qtm_key_child(t->d, k, c), rule, user);
+    for (unsigned c = 0; c < (1u << d); c++) {
+        r = rule_seed(t, d, L + 1, qtm_key_child(d, k, c), rule, user);
         if (r)
             return r;
     }
     return 0;
+}
+
+int qtm_tree_seed_rule(qtm_tree *t, int d, qtm_split_rule rule, void *user)
+{
+    return rule_seed(t, d, 0, 0, rule, user);
 }
 
 int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
@@ -143,7 +148,7 @@ int qtm_refine_points_sized(qtm_tree *t, size_t n, const uint64_t *pos, int fine
         for (qtm_key k = 0; k < ((qtm_key)1 << (d * (uniform_level - 1))) && rc == 0; k++)
             rc = qtm_tree_add_split(t, uniform_level - 1, k);
     if (rule && rc == 0)
-        rc = rule_seed(t, 0, 0, rule, rule_user);
+        rc = rule_seed(t, d, 0, 0, rule, rule_user);
     for (size_t i = 0; i < n && rc == 0; i++)
         rc = point_block(t, pos + i * (size_t)d, finest, i, level[i], shape, user, 1, hints);
     /* Rounds: close (incrementally), raise every point whose block is split, seed the

@@ -39,6 +39,10 @@ int qtm_refine_points_shaped(qtm_tree *t, size_t n, const uint64_t *pos, int fin
  * splits, so it stays met); the rule returns 0 to leave a box, -1 to fail (it keeps
  * its own message). */
 typedef int (*qtm_split_rule)(void *user, int L, qtm_key k);
+/* Splits in t (d dimensions) every box the rule asks for, from the root down; t NULL:
+ * only runs the rule (e.g. to learn how deep it goes). 0, -1 out of memory, -4 the
+ * rule failed. */
+int qtm_tree_seed_rule(qtm_tree *t, int d, qtm_split_rule rule, void *user);
 /* qtm_refine_points_shaped with a size rule (NULL: none); -4 when the rule failed. */
 int qtm_refine_points_sized(qtm_tree *t, size_t n, const uint64_t *pos, int finest, int *level, qtm_block_shape shape,
                             void *user, int balance, int uniform_level, qtm_split_rule rule, void *rule_user,

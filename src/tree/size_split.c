@@ -7,6 +7,7 @@ void qtm_size_split_init(qtm_size_split *r, qtm_context *ctx, const qtm_options 
 {
     r->ctx = ctx;
     qtm__size_of(opt, &r->size);
+    r->size.probe = qtm_root_box_side(root, 8); /* a callback sampled at least every root side / 256 */
     r->root = root;
     r->factor = factor;
     r->reach = reach;
@@ -49,3 +50,24 @@ int qtm_size_split_rule(void *user, int L, qtm_key k)
 }
 
 int qtm_size_split_depth(const qtm_size_split *r) { return r->depth; }
+
+int qtm_size_split_point_level(qtm_size_split *r, const double *p, int L0, double radius)
+{
+    for (int L = L0 < 0 ? 0 : L0;; L++) {
+        double l = qtm_root_box_side(r->root, L), e = radius * l;
+        double w[2], hm = qtm__size_box_min(&r->size, p[0] - e, p[1] - e, p[0] + e, p[1] + e, w);
+        if (!(hm > 0)) {
+            r->st = qtm__size_bad(r->ctx, hm, w);
+            return -1;
+        }
+        if (r->factor * l <= hm)
+            return L;
+        if (L >= r->max_level) {
+            r->st = qtm__fail(r->ctx, QTM_ERR_LIMIT,
+                              "the size field asks for edges of %g near (%.17g, %.17g): boxes that small are finer "
+                              "than double precision allows at this coordinate magnitude",
+                              hm, w[0], w[1]);
+            return -1;
+        }
+    }
+}

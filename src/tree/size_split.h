@@ -28,6 +28,11 @@ void qtm_size_split_init(qtm_size_split *r, qtm_context *ctx, const qtm_options 
                          double factor, double reach, int max_level);
 /* The rule: 1 split, 0 not, -1 failed (r->st and the message set). */
 int qtm_size_split_rule(void *user, int L, qtm_key k);
+/* For a construction that owns the boxes around a point (Theorem 4's blocks): the
+ * first level L >= L0 at which factor * l <= the field's minimum over p +- radius * l
+ * (l the side of level L), so that the rule splits no box of level L there; -1 when
+ * it fails (r->st and the message set). */
+int qtm_size_split_point_level(qtm_size_split *r, const double *p, int L0, double radius);
 /* The level of the finest leaves the rule made (0: it split nothing). */
 int qtm_size_split_depth(const qtm_size_split *r);
 
