@@ -33,6 +33,9 @@ qtm_status qtm__generate_3d(qtm_context *ctx, const qtm_input *in, const qtm_opt
         return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
                          "in 3D only the aspect-ratio guarantee (Theorem 9) is implemented, not guarantee %d",
                          (int)opt->guarantee);
+    if (opt->size_field)
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "a size field is not supported for 3D point sets yet (max_size is: a uniform bound)");
     if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_AUTO)
         return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
                          "in 3D only the root box is meshed so far (domain root), not the bounding box or hull");
