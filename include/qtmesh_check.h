@@ -112,6 +112,15 @@ typedef struct qtm_check_report {
     double max_aspect3;             /* longest edge / smallest height, over all */
     double max_radius_edge;         /* circumradius / shortest edge, over all */
     long long first_nonmanifold_face[3], first_folded_face[3]; /* faces (vertices) */
+    /* Euler characteristics: of the mesh, V - E + F - T, and of its boundary surface,
+     * V - E + F over the boundary faces. A conforming mesh of a 3-manifold with
+     * boundary has the second twice the first; euler_mismatch (invalid) otherwise,
+     * e.g. for interfaces triangulated differently on their two sides in ways that do
+     * not close up, or a domain pinched at a vertex or edge. Not caught by it (nor by
+     * anything else yet): two tetrahedra meeting in a square with crossing diagonals,
+     * which looks like a flat cavity (docs/tet-check.md). */
+    long long euler_char, euler_char_boundary;
+    int euler_mismatch;
     /* new fields go here, at the end */
 } qtm_check_report;
 

@@ -222,12 +222,26 @@ static void defects(qtm_context *ctx)
     qtm_mesh_free(b);
 }
 
+/* A conforming mesh: the boundary's Euler characteristic is twice the mesh's (2 and 1
+ * for a ball). (Two cubes whose shared square has crossing diagonals are NOT found by
+ * this count, nor by any check yet: they look like a ball with a flat cavity, 2 and 4;
+ * docs/tet-check.md.) */
+static void euler_counts(qtm_context *ctx)
+{
+    qtm_mesh *m = kuhn(3, 1, 0);
+    qtm_check_report r = check(ctx, m);
+    CHECK(r.valid && r.euler_char == 1 && r.euler_char_boundary == 2 && !r.euler_mismatch, "kuhn 3: euler %lld / %lld",
+          r.euler_char, r.euler_char_boundary);
+    qtm_mesh_free(m);
+}
+
 int main(void)
 {
     qtm_context *ctx = qtm_context_new();
     predicates();
     valid_grids(ctx);
     defects(ctx);
+    euler_counts(ctx);
     qtm_context_free(ctx);
     if (failures) {
         printf("test_tet_check: %d failure(s)\n", failures);

@@ -110,6 +110,7 @@ void cli_print_tet_report(FILE *f, const qtm_check_report *r, int json, const ch
         {"folded_faces", r->num_folded_faces, 1},
         {"hanging_vertices", r->num_hanging, 1},
         {"volume_mismatch", (size_t)r->volume_mismatch, 1},
+        {"euler_mismatch", (size_t)r->euler_mismatch, 1},
         {"unused_vertices", r->num_unused_vertices, 0},
     };
     const size_t nrows = sizeof rows / sizeof rows[0];

@@ -283,6 +283,58 @@ static qtm_status hanging_vertices(qtm_context *ctx, const qtm_mesh *m, const fa
 
 /* ---- the check ------------------------------------------------------------------- */
 
+static int cmp_u64(const void *pa, const void *pb)
+{
+    uint64_t a = *(const uint64_t *)pa, b = *(const uint64_t *)pb;
+    return a < b ? -1 : a > b;
+}
+
+static size_t distinct(uint64_t *k, size_t n)
+{
+    qsort(k, n, sizeof *k, cmp_u64);
+    size_t d = 0;
+    for (size_t i = 0; i < n; i++)
+        d += i == 0 || k[i] != k[i - 1];
+    return d;
+}
+
+/* The Euler characteristics of the mesh and of its boundary (the report's fields):
+ * used vertices, distinct edges, rep->num_faces faces and the tetrahedra; boundary
+ * vertices, edges and faces. */
+static qtm_status euler(qtm_context *ctx, const qtm_mesh *m, const face *bf, size_t nb, qtm_check_report *rep)
+{
+    static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    const size_t nt = m->ne;
+    size_t cap = 6 * nt > 3 * nb ? 6 * nt : 3 * nb;
+    uint64_t *k = malloc((cap ? cap : 1) * sizeof *k);
+    if (!k)
+        return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory checking the mesh");
+    for (size_t t = 0; t < nt; t++)
+        for (int e = 0; e < 6; e++) {
+            uint64_t a = m->elems[4 * t + (size_t)E[e][0]], b = m->elems[4 * t + (size_t)E[e][1]];
+            k[6 * t + (size_t)e] = a < b ? a << 32 | b : b << 32 | a;
+        }
+    const size_t ne = distinct(k, 6 * nt);
+    for (size_t t = 0; t < 4 * nt; t++)
+        k[t] = m->elems[t];
+    const size_t nv = distinct(k, 4 * nt);
+    rep->euler_char = (long long)nv - (long long)ne + (long long)rep->num_faces - (long long)nt;
+    for (size_t f = 0; f < nb; f++)
+        for (int e = 0; e < 3; e++) {
+            uint64_t a = bf[f].v[e], b = bf[f].v[(e + 1) % 3];
+            k[3 * f + (size_t)e] = a < b ? a << 32 | b : b << 32 | a;
+        }
+    const size_t nbe = distinct(k, 3 * nb);
+    for (size_t f = 0; f < nb; f++)
+        for (int e = 0; e < 3; e++)
+            k[3 * f + (size_t)e] = bf[f].v[e];
+    const size_t nbv = distinct(k, 3 * nb);
+    free(k);
+    rep->euler_char_boundary = (long long)nbv - (long long)nbe + (long long)nb;
+    rep->euler_mismatch = nt > 0 && rep->euler_char_boundary != 2 * rep->euler_char;
+    return QTM_OK;
+}
+
 qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *input_xyz, size_t n_input,
                           qtm_check_report *rep)
 {
@@ -417,6 +469,9 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
     st = hanging_vertices(ctx, m, fc, nb, rep);
     if (st != QTM_OK)
         goto done;
+    st = euler(ctx, m, fc, nb, rep);
+    if (st != QTM_OK)
+        goto done;
     rep->volume_mismatch = !(fabs(rep->volume_sum - rep->volume_boundary) <= 1e-9 * fabs(rep->volume_sum));
     if (nt == 0)
         rep->volume_mismatch = 0;
@@ -438,7 +493,7 @@ qtm_status qtm_check_tets(qtm_context *ctx, const qtm_mesh *m, const double *inp
     }
     rep->valid = rep->num_bad_elements == 0 && rep->num_nonfinite == 0 && rep->num_duplicate_vertices == 0 &&
                  rep->num_inverted == 0 && rep->num_zero_area == 0 && rep->num_nonmanifold_faces == 0 &&
-                 rep->num_folded_faces == 0 && rep->num_hanging == 0 && !rep->volume_mismatch &&
+                 rep->num_folded_faces == 0 && rep->num_hanging == 0 && !rep->volume_mismatch && !rep->euler_mismatch &&
                  rep->num_missing_input == 0 && nt > 0;
 done:
     free(used);

@@ -10,8 +10,15 @@
  *    hanging vertex: the neighbours do not conform), decided exactly;
  *  - the volumes add up to the volume the boundary faces enclose (divergence theorem;
  *    1e-9 relative): a mesh wrapped twice around its boundary fails it;
+ *  - the boundary's Euler characteristic is twice the mesh's (V - E + F over the
+ *    boundary faces against V - E + F - T): an interface triangulated differently on
+ *    its two sides leaves faces of one tetrahedron inside, which the volume test cannot
+ *    see (they cancel), but which break this count when they do not close up; so does
+ *    a domain pinched at a vertex or an edge (not a manifold);
  *  - with input points (x, y, z triples): each is a vertex, bit-exact.
- * Not checked yet: boundary faces that cross each other (self-intersecting boundary).
+ * Not checked yet: boundary faces that cross or overlap each other (a self-intersecting
+ * boundary; two tetrahedra meeting in a square with crossing diagonals, which looks
+ * like a flat cavity and passes every test above).
  * Quality: dihedral angles, aspect ratio (longest edge / smallest height), radius-edge
  * ratio (circumradius / shortest edge). Prefix qtm_check_tets. */
 #ifndef QTM_CHECK_TET_CHECK_H
