@@ -21,6 +21,7 @@
  *     limits of an unwarped box; leaves whose triangles still miss are split and
  *     everything is redone (size retry). */
 #include "pslg_mesher.h"
+#include "refine_estimate.h"
 #include "polygon_triangulate.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
@@ -186,17 +187,28 @@ typedef struct pm {
      * is never held whole), and a last qtm_coarsen over the result does the seams */
     int reduce;
     int windows;           /* reduce in windows (else one qtm_coarsen at the end) */
-    int threads;           /* 2: each window is reduced in a second thread while the
-                            * next one is emitted (same result: qtm__cw_put is called
-                            * at the same point either way) */
+    int threads;           /* 2: the windows are reduced by a second thread and, when it
+                            * falls behind, by this one between windows (same result:
+                            * windows are put at the same points either way) */
     qtm_coarsen_params cp;
-    qtm__cw cw[2];         /* cw[cwi] takes the next window, the other may be running */
-    int cwi;
+    qtm__cwp cw;           /* the windows in flight */
     size_t w_t0, w_nv0, w_neg0; /* where the current window starts */
 #ifdef QTM_PSLG_TIMING
     double t_win;
 #endif
 } pm;
+
+#ifdef QTM_PSLG_TIMING /* the mesher thread's CPU time at the ends of the stages */
+static double pm_cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+#define PM_STAGE(name) fprintf(stderr, "pslg stage %-8s ends at %.3f s (mesher thread CPU)\n", name, pm_cpu())
+#else
+#define PM_STAGE(name) ((void)0)
+#endif
 
 static qtm_status nomem(pm *s)
 {
@@ -902,6 +914,7 @@ static qtm_status refine(pm *s)
     s->pos = malloc(2 * (nu ? nu : 1) * sizeof *s->pos);
     if (!s->level || !s->pos || qtm_tree_init(&s->tree, 2, s->finest))
         return nomem(s);
+    s->tree.ctx = s->ctx; /* balance is a cancellation point */
     for (size_t u = 0; u < nu; u++) {
         if (cancelled_query(s))
             return QTM_ERR_CANCELLED;
@@ -912,7 +925,10 @@ static qtm_status refine(pm *s)
             return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
     }
-    qtm_status st = size_refine(s);
+    /* an early refusal of a huge mesh, before the tree holds it (refine_estimate.h) */
+    qtm_status st = qtm_refine_estimate_check(s->ctx, g, bside(s, s->finest - 2), s->opt ? s->opt->max_vertices : 0);
+    if (st == QTM_OK)
+        st = size_refine(s);
     s->c3_splits = 0;
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
@@ -968,8 +984,9 @@ static qtm_status refine(pm *s)
         }
         if (st != QTM_OK)
             break;
-        if (qtm_tree_close(&s->tree, 2) || (!first && c1_memo_delta(&memo, &s->tree))) {
-            st = nomem(s); /* freed after the loop */
+        int rc = qtm_tree_close(&s->tree, 2);
+        if (rc || (!first && c1_memo_delta(&memo, &s->tree))) {
+            st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s); /* freed after the loop */
             break;
         }
         /* the tree does not change here, so each point's test is independent of the
@@ -1031,8 +1048,9 @@ static qtm_status refine(pm *s)
     free(dirty);
     free(seeded);
     free(order);
-    if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
-        st = nomem(s);
+    int rc = st == QTM_OK ? qtm_tree_close(&s->tree, 2) : 0;
+    if (rc)
+        st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s);
     qtm_tree_trim(&s->tree); /* complete: only looked up from here on */
     return st;
 }
@@ -1111,6 +1129,10 @@ static qtm_status build_leaves(pm *s)
     }
     s->ncand = nc;
     free(il.a);
+    /* the leaves (and leaf_near over them) stand for the tree from here on: freed
+     * before the largest arrays (grid vertices, slots, the mesh) are made */
+    qtm_tree_free(&s->tree);
+    memset(&s->tree, 0, sizeof s->tree);
     return leaf_faces(s);
 }
 
@@ -2484,8 +2506,7 @@ static qtm_status finish_edges(pm *s)
 /* A new empty mesh holding the input vertices (numbered first). */
 static qtm_status begin_mesh(pm *s)
 {
-    qtm__cw_free(&s->cw[0]); /* windows of a thrown-away build */
-    qtm__cw_free(&s->cw[1]);
+    qtm__cwp_drop(&s->cw); /* windows of a thrown-away build */
     qtm_mesh_free(s->m);
     s->m = NULL;
     phash_free(&s->mv);
@@ -2529,36 +2550,42 @@ static int window_idle(const pm *s)
     return !s->windows || !s->build || s->nfail || s->nmiss;
 }
 
-/* Appends the survivors of window w to the mesh. */
-static qtm_status window_put(pm *s, qtm__cw *w)
+/* Windows in flight after a flush: the threads reduce them while the next ones are
+ * made; the owner helps when the oldest is not done by the time it must be put. */
+#define WINDOWS_OUT (QTM__CWP_SLOTS - 1)
+
+/* Appends the survivors of the oldest windows to the mesh until at most keep are out. */
+static qtm_status window_put(pm *s, size_t keep)
 {
-    qtm_status st = qtm__cw_wait(w);
-    if (st == QTM_ERR_NOMEM)
-        return nomem(s);
-    if (st != QTM_OK)
-        return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
-    size_t n = s->m->ne + w->sub.ne;
-    if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
-        return nomem(s);
-    qtm__cw_put(w, s->m);
+    qtm__cw *w;
+    while ((w = qtm__cwp_oldest(&s->cw, keep)) != NULL) {
+        qtm_status st = w->st;
+        if (st == QTM_ERR_NOMEM)
+            return nomem(s);
+        if (st != QTM_OK)
+            return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
+        size_t n = s->m->ne + w->sub.ne;
+        if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
+            return nomem(s);
+        qtm__cw_put(w, s->m);
+        qtm__cwp_pop(&s->cw);
+    }
     return QTM_OK;
 }
 
-/* The triangles made since the last window become a window of their own and are
- * reduced (now, or in a second thread while the next one is made); the window before
- * it, if still out, is put first. */
+/* The triangles made since the last window become a window of their own, queued for
+ * reduction; the oldest windows are put back while more than WINDOWS_OUT are out. */
 static qtm_status window_flush(pm *s)
 {
     if (window_idle(s))
         return QTM_OK;
-    qtm__cw *nw = &s->cw[s->cwi], *ow = &s->cw[s->cwi ^ 1];
-    qtm_status st = qtm__cw_take(nw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
-    if (st != QTM_OK)
+    qtm_status st = qtm__cwp_take(&s->cw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
+    if (st == QTM_ERR_NOMEM)
         return nomem(s);
-    if ((st = window_put(s, ow)) != QTM_OK)
+    if (st != QTM_OK)
+        return qtm__fail(s->ctx, st, "internal error: too many windows of the mesh in flight");
+    if ((st = window_put(s, s->threads > 1 ? WINDOWS_OUT : 0)) != QTM_OK)
         return st;
-    qtm__cw_start(nw, &s->cp, s->threads > 1);
-    s->cwi ^= 1;
     s->w_t0 = s->m->ne;
     s->w_nv0 = s->m->nv;
     s->w_neg0 = s->neg;
@@ -2570,7 +2597,7 @@ static qtm_status window_end(pm *s)
 {
     qtm_status st = window_flush(s);
     if (st == QTM_OK && !window_idle(s))
-        st = window_put(s, &s->cw[s->cwi ^ 1]);
+        st = window_put(s, 0);
     return st;
 }
 
@@ -2605,14 +2632,17 @@ static qtm_status run(pm *s)
     s->amax = fmax(5.0, beta < 90.0 ? 1.0 / sin(beta * pi / 180.0) : 5.0);
     s->worst_aspect = 0;
     s->worst_angle = 180;
+    PM_STAGE("start");
     qtm_status st = refine(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("refine");
     if (qtm__progress(s->ctx, "warp", 0.4))
         return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("leaves");
     /* Windows fix their boundary and segment vertices until the last pass, and that
      * cost 9-29% more triangles on small .poly inputs dense in segments (naca0012,
      * spiral, dangling): so windows only for meshes of several windows with few
@@ -2663,6 +2693,7 @@ static qtm_status run(pm *s)
             }
         }
         st = warp(s);
+        PM_STAGE("warp");
         if (st == QTM_OK && pass > 0)
             for (size_t i = 0; i < s->nvs; i++) {
                 const vstate *w = &s->vs[i];
@@ -2689,6 +2720,7 @@ static qtm_status run(pm *s)
         }
         if (st == QTM_OK)
             st = window_end(s);
+        PM_STAGE("emit");
         if (st != QTM_OK) {
             free(prev);
             return st;
@@ -2751,6 +2783,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+        /* one worker at most: qtm_options.threads documents "at most 2 are used" (more
+         * workers would work the same way, with the same output) */
+        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads > 1 ? 1 : 0) != QTM_OK)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     }
     s.sep2 = sep2;
     s.forced = forced;
@@ -2762,6 +2798,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
     qtm__size_of(opt, &s.size);
+#ifdef QTM_PSLG_TIMING
+    struct timespec t0_;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0_);
+#endif
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
@@ -2794,11 +2834,16 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     }
     phash_free(&s.mv);
 #ifdef QTM_PSLG_TIMING
-    size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
-    s.t_win = s.cw[0].cpu + s.cw[1].cpu;
+    size_t nwin = 0, nrem = 0;
+    for (int k = 0; k < QTM__CWP_SLOTS; k++) {
+        nwin += s.cw.w[k].windows;
+        nrem += s.cw.w[k].removed;
+        s.t_win += s.cw.w[k].cpu;
+    }
+    size_t cw_owner_windows = s.cw.owner_windows;
+    double cw_owner_cpu = s.cw.owner_cpu;
 #endif
-    qtm__cw_free(&s.cw[0]);
-    qtm__cw_free(&s.cw[1]);
+    qtm__cwp_free(&s.cw);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
     if (st == QTM_OK && s.reduce) {
@@ -2813,9 +2858,12 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.m->reduced = st == QTM_OK;
 #ifdef QTM_PSLG_TIMING
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b_);
-        fprintf(stderr, "windows %zu: %.3f s, removed %zu; seam pass %zu -> %zu triangles: %.3f s\n", nwin,
-                s.t_win, nrem, ne0, s.m->ne,
-                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec));
+        fprintf(stderr,
+                "windows %zu (%zu by the mesher's thread, %.3f s): %.3f s, removed %zu; seam pass %zu -> %zu "
+                "triangles: %.3f s; mesher's thread before the seam pass %.3f s\n",
+                nwin, cw_owner_windows, cw_owner_cpu, s.t_win, nrem, ne0, s.m->ne,
+                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec),
+                (double)(a_.tv_sec - t0_.tv_sec) + 1e-9 * (double)(a_.tv_nsec - t0_.tv_nsec));
 #endif
     }
     if (st != QTM_OK) {
@@ -2936,15 +2984,22 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
-    if (qtm__pslg_cut_first(in)) {
+    int cut = qtm__pslg_cut_first(in);
+    if (cut == 2) /* what the plain attempt and the cut would end with, hours earlier on a fan of 1000 */
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "not supported yet: the segments enclose no part of the domain (Theorem 6, the root box) "
+                         "and two of them meet at less than asin(1/5) = 11.54 degrees: the plain construction "
+                         "cannot meet the bound there and the acute-corner cut needs a polygonal domain");
+    if (cut) {
         /* the plain attempt would only spend its separations and repair passes */
         qtm_status sc = qtm__mesh_pslg_acute(ctx, in, opt, out);
-        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL)
+        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL ||
+            sc == QTM_ERR_CANCELLED)
             return sc;
         char mc[QTM_MSG_LEN];
         memcpy(mc, ctx ? ctx->msg : "", ctx ? sizeof mc : 1);
         qtm_status sp = mesh_pslg_plain(ctx, in, opt, 1, out);
-        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT)
+        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT || sp == QTM_ERR_CANCELLED)
             return sp;
         if (ctx) {
             char m2[QTM_MSG_LEN];
