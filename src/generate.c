@@ -402,8 +402,6 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
     if (in->n >= UINT32_MAX / 4)
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu); the limit is %u", in->n, UINT32_MAX / 4);
-    if (in->dim == 3 && opt->size_field)
-        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED, "a size field is implemented for 2D input only (not yet in 3D)");
     if (in->dim == 3) /* Theorem 9 (src/mesh3d) */
         return qtm__generate_3d(ctx, in, opt, out);
     for (size_t i = 0; i < 2 * in->n; i++)

@@ -2797,11 +2797,11 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     s.g = g;
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
-    qtm__size_of(opt, &s.size);
 #ifdef QTM_PSLG_TIMING
     struct timespec t0_;
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0_);
 #endif
+    qtm__size_of(opt, &s.size);
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
