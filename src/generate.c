@@ -1,15 +1,13 @@
 /* qtm_generate: validate and normalise the input (finite values, duplicates), then run
- * the mesher of the requested guarantee. */
+ * the mesher of the requested guarantee: the point pipeline (src/mesh_pipeline.c) or
+ * the polygon mesher (src/mesh2d/pslg_mesher.c). */
 #include "core.h"
-#include "mesh2d/acute_mesher.h"
-#include "mesh2d/aspect_mesher.h"
+#include "mesh_pipeline.h"
 #include "mesh2d/pslg_mesher.h"
 #include "pslg/segment_precision.h"
 #include "pslg/split_segments.h"
 #include "pslg/domain_from_points.h"
 #include "improve/coarsen.h"
-#include "improve/acute_reduce.h"
-#include "improve/nonobtuse_reduce.h"
 #include "geom/predicates.h"
 #include <math.h>
 #include <stdio.h>
@@ -472,31 +470,8 @@ static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm
     if (st == QTM_OK && nu < 2)
         st = qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (the input has %zu)", nu);
     qtm_mesh *m = NULL;
-    if (st == QTM_OK)
-        st = opt->guarantee == QTM_GUARANTEE_ACUTE ? qtm_mesh_acute(ctx, nu, uniq, opt, &m) /* Theorem 4 */
-                                                   : qtm_mesh_aspect(ctx, nu, uniq, opt, &m);
-    qtm_coarsen_params cp;
-    qtm_acute_reduce_params ap;
-    if (st == QTM_OK && opt->coarsen && opt->guarantee == QTM_GUARANTEE_ACUTE) {
-        qtm_acute_reduce_params_for(opt, &ap); /* its own pass: removal alone cannot */
-        st = qtm_acute_reduce(ctx, m, &ap, NULL);
-        if (st != QTM_OK) {
-            qtm_mesh_free(m);
-            m = NULL;
-        } else {
-            m->reduced = 1;
-        }
-    } else if (st == QTM_OK && opt->coarsen && qtm_coarsen_params_for(opt, &cp) == 0) {
-        st = qtm_coarsen(ctx, m, &cp, NULL);
-        if (st == QTM_OK && cp.nonobtuse) /* Theorem 2: moves with free points (docs/nonobtuse.md) */
-            st = qtm_nonobtuse_reduce(ctx, m, &cp, NULL);
-        if (st != QTM_OK) {
-            qtm_mesh_free(m);
-            m = NULL;
-        } else {
-            m->reduced = 1;
-        }
-    }
+    if (st == QTM_OK) /* Theorems 1, 2, 4: src/mesh_pipeline.c */
+        st = qtm_mesh_points(ctx, qtm_construction_for(opt->guarantee), nu, uniq, opt, &m);
     free(uniq);
     if (st != QTM_OK) {
         free(map);

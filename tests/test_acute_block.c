@@ -1,13 +1,13 @@
-/* Test of the point block (src/mesh2d/acute_block.c, Theorem 4): for the offsets of the
+/* Test of the point block (src/construct/theorem4_block.c, Theorem 4): for the offsets of the
  * input point on a 121 x 121 grid over the covered square, plus each variant's cell
- * corners under its 8 symmetries, qtm_acute_block_get gives a block whose boundary is
+ * corners under its 8 symmetries, qtm_theorem4_block_get gives a block whose boundary is
  * exactly the 24 multiples of 1/6 (counterclockwise from (0,0)) and whose triangles,
  * with the point vertex moved to the offset, are counterclockwise, have aspect
  * <= 5/3 + 1e-12 and angles in [36.87 - 1e-9, 80 + 1e-9] degrees, sum to the block's
  * area, and pair every interior edge (conforming).  Offsets beyond the covered square
  * are refused.  The exact rational proof is tools/tilegen/point_block.py --check.
  * argv[1] (test data dir) is unused. */
-#include "mesh2d/acute_block.h"
+#include "construct/theorem4_block.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -33,21 +33,21 @@ static double angle_at(const double *o, const double *u, const double *v)
 /* Checks the block for offset (dx, dy). */
 static void check_offset(double dx, double dy)
 {
-    qtm_acute_block_inst t;
-    int rc = qtm_acute_block_get(dx, dy, &t);
+    qtm_theorem4_block_inst t;
+    int rc = qtm_theorem4_block_get(dx, dy, &t);
     CHECK(rc == 0, "offset (%.6f, %.6f) refused", dx, dy);
     if (rc)
         return;
     tested++;
-    CHECK(t.nt == t.nv + (t.nv - QTM_ACUTE_BLOCK_NB) - 2, "variant %d: %d triangles for %d vertices", t.variant, t.nt,
+    CHECK(t.nt == t.nv + (t.nv - QTM_THEOREM4_BLOCK_NB) - 2, "variant %d: %d triangles for %d vertices", t.variant, t.nt,
           t.nv);
     /* boundary: the multiples of 1/6, counterclockwise from (0,0), exact integers */
-    for (int i = 0; i < QTM_ACUTE_BLOCK_NB; i++) {
+    for (int i = 0; i < QTM_THEOREM4_BLOCK_NB; i++) {
         int s = i / 6, k = i % 6;
         int ex = s == 0 ? k : s == 1 ? 6 : s == 2 ? 6 - k : 0;
         int ey = s == 0 ? 0 : s == 1 ? k : s == 2 ? 6 : 6 - k;
         int m = -1;
-        for (int j = 0; j < QTM_ACUTE_BLOCK_NB; j++)
+        for (int j = 0; j < QTM_THEOREM4_BLOCK_NB; j++)
             if (t.six[j][0] == ex && t.six[j][1] == ey)
                 m = j;
         CHECK(m >= 0, "variant %d t %d: no boundary vertex at (%d, %d)/6", t.variant, t.transform, ex, ey);
@@ -57,12 +57,12 @@ static void check_offset(double dx, double dy)
     }
     CHECK(fabs(dx + 0.5 - t.rest[0]) <= t.r + 1e-12 && fabs(dy + 0.5 - t.rest[1]) <= t.r + 1e-12,
           "offset (%.6f, %.6f) outside the cell of variant %d", dx, dy, t.variant);
-    double v[QTM_ACUTE_BLOCK_MAX_VERTS][2];
+    double v[QTM_THEOREM4_BLOCK_MAX_VERTS][2];
     memcpy(v, t.v, sizeof v);
     v[t.point_vertex][0] = 0.5 + dx;
     v[t.point_vertex][1] = 0.5 + dy;
     double area = 0.0;
-    static int edge[QTM_ACUTE_BLOCK_MAX_VERTS][QTM_ACUTE_BLOCK_MAX_VERTS];
+    static int edge[QTM_THEOREM4_BLOCK_MAX_VERTS][QTM_THEOREM4_BLOCK_MAX_VERTS];
     memset(edge, 0, sizeof edge);
     for (int k = 0; k < t.nt; k++) {
         const double *a = v[t.tri[k][0]], *b = v[t.tri[k][1]], *c = v[t.tri[k][2]];
@@ -93,10 +93,10 @@ static void check_offset(double dx, double dy)
             if (!edge[p][q])
                 continue;
             CHECK(edge[p][q] == 1, "variant %d: edge (%d, %d) used twice", t.variant, p, q);
-            int bnd = p < QTM_ACUTE_BLOCK_NB && q < QTM_ACUTE_BLOCK_NB;
+            int bnd = p < QTM_THEOREM4_BLOCK_NB && q < QTM_THEOREM4_BLOCK_NB;
             if (bnd) { /* consecutive boundary vertices counterclockwise? then no twin */
                 int ip = -1, iq = -1;
-                for (int i = 0; i < QTM_ACUTE_BLOCK_NB; i++) {
+                for (int i = 0; i < QTM_THEOREM4_BLOCK_NB; i++) {
                     int s = i / 6, k = i % 6;
                     int ex = s == 0 ? k : s == 1 ? 6 : s == 2 ? 6 - k : 0;
                     int ey = s == 0 ? 0 : s == 1 ? k : s == 2 ? 6 : 6 - k;
@@ -105,7 +105,7 @@ static void check_offset(double dx, double dy)
                     if (t.six[q][0] == ex && t.six[q][1] == ey)
                         iq = i;
                 }
-                if ((ip + 1) % QTM_ACUTE_BLOCK_NB == iq)
+                if ((ip + 1) % QTM_THEOREM4_BLOCK_NB == iq)
                     continue;
             }
             CHECK(edge[q][p] == 1, "variant %d: edge (%d, %d) has no twin", t.variant, p, q);
@@ -114,14 +114,14 @@ static void check_offset(double dx, double dy)
 
 int main(void)
 {
-    const double C = qtm_acute_block_cover;
+    const double C = qtm_theorem4_block_cover;
     CHECK(C >= 0.25 + 1e-3, "the variants cover offsets up to %.6f only (1/4 needed)", C);
     for (int i = 0; i <= 120; i++)
         for (int j = 0; j <= 120; j++)
             check_offset(-C + 2 * C * i / 120.0, -C + 2 * C * j / 120.0);
     /* the corners of every cell, under every symmetry (the worst places) */
-    for (int v = 0; v < qtm_acute_block_nvariants; v++) {
-        const qtm_acute_block_variant *c = &qtm_acute_block_variants[v];
+    for (int v = 0; v < qtm_theorem4_block_nvariants; v++) {
+        const qtm_theorem4_block_variant *c = &qtm_theorem4_block_variants[v];
         for (int sx = -1; sx <= 1; sx += 2)
             for (int sy = -1; sy <= 1; sy += 2)
                 for (int t = 0; t < 8; t++) {
@@ -137,11 +137,11 @@ int main(void)
                         check_offset(x * (1 - 1e-9), y * (1 - 1e-9));
                 }
     }
-    qtm_acute_block_inst t;
-    CHECK(qtm_acute_block_get(0.3, 0.0, &t) != 0 && qtm_acute_block_get(0.1, -0.4, &t) != 0,
+    qtm_theorem4_block_inst t;
+    CHECK(qtm_theorem4_block_get(0.3, 0.0, &t) != 0 && qtm_theorem4_block_get(0.1, -0.4, &t) != 0,
           "offsets far outside the covered square accepted");
     printf("point block: %d variants, %d offsets checked; worst aspect %.6f, angles [%.3f, %.3f]\n",
-           qtm_acute_block_nvariants, tested, worst_aspect, min_angle, max_angle);
+           qtm_theorem4_block_nvariants, tested, worst_aspect, min_angle, max_angle);
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

@@ -1,13 +1,13 @@
-/* Test of the acute tiles (src/mesh2d/acute_tiles.c, Theorem 4): every canonical tile
+/* Test of the acute tiles (src/construct/theorem4_tiles.c, Theorem 4): every canonical tile
  * under each of its 8 rotations/reflections (applied here independently of the
- * library), and qtm_acute_tile_get for every one of the 81 label strings, is checked in
+ * library), and qtm_theorem4_tile_get for every one of the 81 label strings, is checked in
  * floating point: counterclockwise triangles, aspect <= 5/3 + 1e-12, angles within
  * [36.87 - 1e-9, 80 + 1e-9] degrees, triangle areas summing to the polygon area,
  * conforming (edges paired, no vertex inside a triangle or on an edge), and boundary
  * vertices along each side exactly those the side's label prescribes (exact integer
  * comparison in units of 1/12).  The exact rational proof is
  * tools/tilegen/acute_tiles.py --check.  argv[1] (test data dir) is unused. */
-#include "mesh2d/acute_tiles.h"
+#include "construct/theorem4_tiles.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -78,9 +78,9 @@ static void check_tile(const char *what, const char lab[4], int nb, int nv, int 
         const double *a = v[i], *b = v[(i + 1) % nb];
         parea += a[0] * b[1] - a[1] * b[0];
     }
-    static int use[QTM_ACUTE_MAX_VERTS][QTM_ACUTE_MAX_VERTS];
+    static int use[QTM_THEOREM4_MAX_VERTS][QTM_THEOREM4_MAX_VERTS];
     memset(use, 0, sizeof use);
-    int used[QTM_ACUTE_MAX_VERTS] = {0};
+    int used[QTM_THEOREM4_MAX_VERTS] = {0};
     for (int k = 0; k < nt; k++) {
         const double *a = v[tri[k][0]], *b = v[tri[k][1]], *c = v[tri[k][2]];
         double ar = orient(a, b, c);
@@ -179,19 +179,19 @@ int main(int argc, char **argv)
     (void)argv;
     int ninst = 0;
     /* 1. each canonical tile under each of the 8 symmetries, transformed here */
-    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++) {
-        const qtm_acute_tile *c = &qtm_acute_tiles[p];
-        CHECK(c->nb + c->ni <= QTM_ACUTE_MAX_VERTS && c->nt <= QTM_ACUTE_MAX_TRIS, "sizes");
+    for (int p = 0; p < QTM_THEOREM4_NPATTERNS; p++) {
+        const qtm_theorem4_tile *c = &qtm_theorem4_tiles[p];
+        CHECK(c->nb + c->ni <= QTM_THEOREM4_MAX_VERTS && c->nt <= QTM_THEOREM4_MAX_TRIS, "sizes");
         CHECK(c->worst_aspect <= 5.0 / 3.0, "%s: recorded worst aspect %g", c->pattern,
               c->worst_aspect);
         for (int t = 0; t < 8; t++) {
             char lab[4];
             labels_of(t, c->pattern, lab);
             int nv = c->nb + c->ni;
-            int num[QTM_ACUTE_MAX_VERTS][2], onum[QTM_ACUTE_MAX_VERTS][2];
-            double v[QTM_ACUTE_MAX_VERTS][2];
-            int key[QTM_ACUTE_MAX_VERTS], map[QTM_ACUTE_MAX_VERTS];
-            int tri[QTM_ACUTE_MAX_TRIS][3];
+            int num[QTM_THEOREM4_MAX_VERTS][2], onum[QTM_THEOREM4_MAX_VERTS][2];
+            double v[QTM_THEOREM4_MAX_VERTS][2];
+            int key[QTM_THEOREM4_MAX_VERTS], map[QTM_THEOREM4_MAX_VERTS];
+            int tri[QTM_THEOREM4_MAX_TRIS][3];
             for (int i = 0; i < nv; i++)
                 apply(t, c->den, c->num[i], num[i]);
             /* reorder the boundary counterclockwise from (0,0) by the angle of its
@@ -257,9 +257,9 @@ int main(int argc, char **argv)
         }
         if ((lab[0] == 'c' && lab[2] == 'c') || (lab[1] == 'c' && lab[3] == 'c'))
             valid = 0;
-        qtm_acute_tile_inst in;
+        qtm_theorem4_tile_inst in;
         memset(&in, 0x5a, sizeof in);
-        int rc = qtm_acute_tile_get(lab, &in);
+        int rc = qtm_theorem4_tile_get(lab, &in);
         CHECK((rc == 0) == valid, "labels %.4s: rc %d, expected valid=%d", lab, rc, valid);
         if (rc != 0)
             continue;
@@ -292,7 +292,7 @@ int main(int argc, char **argv)
         for (int i = in.nb; i < in.nv; i++)
             CHECK(in.key[i] == -1, "%.4s: interior key", lab);
         int pat, tr;
-        CHECK(qtm_acute_tile_find(lab, &pat, &tr) == 0 && pat == in.pattern && tr == in.transform,
+        CHECK(qtm_theorem4_tile_find(lab, &pat, &tr) == 0 && pat == in.pattern && tr == in.transform,
               "find/get disagree");
         CHECK(in.point_vertex == -1, "point vertex outside the point tile");
     }
@@ -300,18 +300,18 @@ int main(int argc, char **argv)
     /* 3. the point tile: a valid aaaa tile, and its point vertex may move anywhere in the
      * square of half-side delta (sampled on a 41 x 41 grid including the corners) */
     {
-        qtm_acute_tile_inst pt;
-        CHECK(qtm_acute_point_tile_get(&pt) == 0, "point tile");
-        CHECK(qtm_acute_point_tile_get(NULL) == -1, "point tile NULL");
-        check_tile("point tile", qtm_acute_point_tile.pattern, pt.nb, pt.nv, pt.nt, pt.den, (const int(*)[2])pt.num,
+        qtm_theorem4_tile_inst pt;
+        CHECK(qtm_theorem4_point_tile_get(&pt) == 0, "point tile");
+        CHECK(qtm_theorem4_point_tile_get(NULL) == -1, "point tile NULL");
+        check_tile("point tile", qtm_theorem4_point_tile.pattern, pt.nb, pt.nv, pt.nt, pt.den, (const int(*)[2])pt.num,
                    (const double(*)[2])pt.v, (const int(*)[3])pt.tri);
         ninst++;
         int pv = pt.point_vertex;
         CHECK(pv >= pt.nb && pv < pt.nv, "point vertex %d", pv);
-        CHECK(pv == qtm_acute_point_tile.point_vertex, "point vertex index moved");
+        CHECK(pv == qtm_theorem4_point_tile.point_vertex, "point vertex index moved");
         double d = pv >= 0 ? pt.delta[pv] : 0.0;
         CHECK(d >= 0.03, "point tile delta %g", d);
-        CHECK(strncmp(qtm_acute_tiles[pt.pattern].pattern, qtm_acute_point_tile.pattern, 4) == 0,
+        CHECK(strncmp(qtm_theorem4_tiles[pt.pattern].pattern, qtm_theorem4_point_tile.pattern, 4) == 0,
               "point tile pattern");
         CHECK(d >= 0.05, "point tile delta %g", d);
         double worst_moved = 0.0;
@@ -319,7 +319,7 @@ int main(int argc, char **argv)
             double c0 = pt.v[pv][0], c1 = pt.v[pv][1];
             for (int i = 0; i <= 40; i++)
                 for (int j = 0; j <= 40; j++) {
-                    double m[QTM_ACUTE_MAX_VERTS][2];
+                    double m[QTM_THEOREM4_MAX_VERTS][2];
                     memcpy(m, pt.v, sizeof m);
                     m[pv][0] = c0 - d + 2 * d * i / 40.0;
                     m[pv][1] = c1 - d + 2 * d * j / 40.0;
@@ -344,9 +344,9 @@ int main(int argc, char **argv)
                d, worst_moved);
     }
     const char bad[4] = {'a', 'x', 'b', 'b'};
-    qtm_acute_tile_inst in;
-    CHECK(qtm_acute_tile_get(bad, &in) == -1, "bad label accepted");
-    CHECK(qtm_acute_tile_get(NULL, &in) == -1, "NULL labels accepted");
+    qtm_theorem4_tile_inst in;
+    CHECK(qtm_theorem4_tile_get(bad, &in) == -1, "bad label accepted");
+    CHECK(qtm_theorem4_tile_get(NULL, &in) == -1, "NULL labels accepted");
     printf("test_acute_tiles: %d placed tiles, %d valid label strings; worst aspect %.9f, "
            "angles %.6f..%.6f deg; %d failures\n",
            ninst, nvalid, worst_aspect, min_angle, max_angle, failures);

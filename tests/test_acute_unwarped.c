@@ -1,10 +1,10 @@
 /* Unwarped acute triangulation (Theorem 4 without input points): for seeded random
- * strongly balanced trees, qtm_acute_mesh_tree gives a valid, conforming mesh
+ * strongly balanced trees, qtm_theorem4_tile_tree gives a valid, conforming mesh
  * (qtm_check_mesh_points) that covers the root box exactly (compensated area sum), with every
  * angle in [36.87 - 1e-9, 80 + 1e-9] degrees and aspect ratio <= 5/3 (+1e-12).
  * argv[1] (test data dir) is unused. */
 #include "check/mesh_check.h"
-#include "mesh2d/acute_mesher.h"
+#include "construct/theorem4.h"
 #include "mesh_asserts.h"
 
 #include <math.h>
@@ -28,7 +28,7 @@ static void check_tree(const qtm_tree *t, const double origin[2], double side, c
 {
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
-    qtm_status st = qtm_acute_mesh_tree(ctx, t, origin, side, &m);
+    qtm_status st = qtm_theorem4_tile_tree(ctx, t, origin, side, &m);
     CHECK(st == QTM_OK, "%s: mesh failed: %s", name, qtm_context_message(ctx));
     if (st != QTM_OK) {
         qtm_context_free(ctx);

@@ -1,10 +1,10 @@
-/* Test of the Lemma 3 gadget (src/mesh2d/nonobtuse_gadget.c): over a grid and a
+/* Test of the Lemma 3 gadget (src/construct/theorem2_gadget.c): over a grid and a
  * seeded random sample of the accepted region, in all four quadrants, every triangle
  * is counterclockwise, has aspect ratio <= 2 and no angle above 90 degrees (1e-12
  * slack for rounding), the areas sum to 4 (= (2l)^2 with l = 1), the triangulation is
  * conforming, and the boundary vertices are exactly the 8 documented points.
  * Points outside the region must be rejected.  argv[1] (test data dir) is unused. */
-#include "mesh2d/nonobtuse_gadget.h"
+#include "construct/theorem2_gadget.h"
 
 #include <math.h>
 #include <stdint.h>

@@ -11,7 +11,7 @@
 #include "qtmesh.h"
 #include "check/mesh_check.h"
 #include "core.h"
-#include "mesh2d/aspect_mesher.h"
+#include "mesh_pipeline.h"
 #include "point_sets.h"
 #include "test_check.h"
 
@@ -168,7 +168,7 @@ static double lean(const char *name, size_t n, const double *pts)
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
     double tp = 0;
-    CHECK(qtm_mesh_aspect(ctx, n, pts, &opt, &m) == QTM_OK, "%s lean: %s", name, qtm_context_message(ctx));
+    CHECK(qtm_construct_points(ctx, &qtm_theorem2, n, pts, &opt, &m) == QTM_OK, "%s lean: %s", name, qtm_context_message(ctx));
     if (m) {
         qtm_check_report rep;
         CHECK(qtm_check_mesh_points(ctx, m, pts, n, &rep) == QTM_OK && rep.valid, "%s lean: invalid mesh", name);

@@ -1,4 +1,4 @@
-/* Test of the gadget table for non-central points (src/mesh2d/nonobtuse_table.c,
+/* Test of the gadget table for non-central points (src/construct/theorem2_table.c,
  * docs/nonobtuse.md sec. 3): for every subcell with a gadget and every quadrant, at
  * the subcell's 4 corners, EXACTLY in 64-bit integers (coordinates in units of 1/256):
  * all 14 triangles counterclockwise, longest side^2 <= 2 * orient (aspect <= 2, hence
@@ -7,8 +7,8 @@
  * corners prove the whole closed subcell. Then seeded random points inside each
  * subcell in floating point (aspect <= 2 + 1e-12, all angles <= 90 + 1e-9).
  * argv[1] (test data dir) is unused. */
-#include "mesh2d/nonobtuse_gadget.h"
-#include "mesh2d/nonobtuse_table.h"
+#include "construct/theorem2_gadget.h"
+#include "construct/theorem2_table.h"
 
 #include <math.h>
 #include <stdint.h>

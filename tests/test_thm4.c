@@ -2,7 +2,7 @@
  * 900 triangles per point on uniform points, docs/theorem4.md): every angle in [36.87, 80] degrees (1e-9 slack), aspect
  * ratio <= 5/3 (+1e-12 relative), valid and conforming (qtm_check_mesh_points), input points
  * the first vertices, bit-exact, the root box covered exactly (compensated area sum);
- * size on the graded pairs grows like log(alpha).  Calls qtm_mesh_acute directly, so it
+ * size on the graded pairs grows like log(alpha).  Calls the Theorem 4 construction directly (qtm_construct_points), so it
  * runs whether or not qtm_generate dispatches the acute mode.  The size of the point
  * block construction is checked too: uniform points below 1100 triangles per point
  * (about 900 with the pairwise separation rule; 1.45e3 with the earlier nn > 5 l,
@@ -12,7 +12,8 @@
  * through qtm_generate. */
 #include "check/mesh_check.h"
 #include "hard_inputs.h"
-#include "mesh2d/acute_mesher.h"
+#include "mesh_pipeline.h"
+#include "test_hooks.h"
 #include "mesh_asserts.h"
 #include "point_sets.h"
 
@@ -39,7 +40,7 @@ static size_t run_k(const char *name, size_t n, double *p, int force_k)
     opt.guarantee = QTM_GUARANTEE_ACUTE;
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
-    qtm_status st = force_k < 0 ? qtm_mesh_acute(ctx, n, p, &opt, &m) : qtm__mesh_acute_force_k(ctx, n, p, &opt, force_k, &m);
+    qtm_status st = force_k < 0 ? qtm_construct_points(ctx, &qtm_theorem4, n, p, &opt, &m) : qtm__test_theorem4_grid_shift(ctx, n, p, &opt, force_k, &m);
     TMA_CHECK(st == QTM_OK, "%s: mesh failed: %s", name, qtm_context_message(ctx));
     size_t nt = 0;
     if (st == QTM_OK) {
@@ -155,7 +156,7 @@ static void options_test(void)
     opt.max_size = 0.3;
     qtm_context *ctx = qtm_context_new();
     qtm_mesh *m = NULL;
-    qtm_status st = qtm_mesh_acute(ctx, 10, p, &opt, &m);
+    qtm_status st = qtm_construct_points(ctx, &qtm_theorem4, 10, p, &opt, &m);
     TMA_CHECK(st == QTM_OK, "max_size: %s", qtm_context_message(ctx));
     if (st == QTM_OK) {
         double longest = longest_edge(m);
@@ -170,7 +171,7 @@ static void options_test(void)
      * size field's level (coarser blocks would be split by its nodes) */
     double two[4] = {0.0, 0.0, 1.0, 0.5};
     opt.max_size = 0.2;
-    st = qtm_mesh_acute(ctx, 2, two, &opt, &m);
+    st = qtm_construct_points(ctx, &qtm_theorem4, 2, two, &opt, &m);
     TMA_CHECK(st == QTM_OK, "max_size 0.2, two points: %s", qtm_context_message(ctx));
     if (st == QTM_OK) {
         qtm_check_report rep;
@@ -185,7 +186,7 @@ static void options_test(void)
     m = NULL;
     opt.max_size = 0;
     opt.max_vertices = 1000;
-    st = qtm_mesh_acute(ctx, 10, p, &opt, &m);
+    st = qtm_construct_points(ctx, &qtm_theorem4, 10, p, &opt, &m);
     TMA_CHECK(st == QTM_ERR_LIMIT && m == NULL, "max_vertices: got %d", (int)st);
     qtm_context_free(ctx);
     free(p);

@@ -9,7 +9,7 @@
  * the smaller worst aspect ratio) must stay below 10/3 + 1e-9 < 4. The function is
  * continuous in x, and a grid step of 1/800 moves any aspect ratio below 3.34 by far less
  * than the remaining margin to 4. Also checks the unwarped patterns (<= 2.5). */
-#include "mesh2d/polygon_triangulate.h"
+#include "geom/polygon_triangulate.h"
 #include <math.h>
 #include <stdio.h>
 

@@ -30,14 +30,14 @@
 #define QTM_CHECK_MESH_CHECK_H
 
 #include "../core.h"
+#include "../geom/tolerances.h"
 #include "qtmesh_check.h"
 
 #define QTM_CHECK_MAX_SAMPLES 200000
 #define QTM_CHECK_ANGLE_TOL 1e-9 /* degrees */
-/* Segment chains may pass through vertices this far (relative to the diameter of the
- * input points) from the segment: Steiner points splitting a slanted segment are
- * rounded to doubles. Same rule and value as meshcheck.py. */
-#define QTM_CHECK_SEGMENT_TOL 1e-9
+/* Segment chains may pass through vertices this far from the segment (relative to
+ * the diameter of the input points; src/geom/tolerances.h). */
+#define QTM_CHECK_SEGMENT_TOL QTM_SEGMENT_TOL
 /* Relative tolerance of the meshed area against the domain's area (rounding only). */
 #define QTM_CHECK_AREA_TOL 1e-9
 

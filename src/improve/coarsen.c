@@ -10,7 +10,7 @@
 #include "coarsen.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
-#include "../mesh2d/polygon_triangulate.h" /* QTM_POLY_MAX, qtm_poly_unwind */
+#include "../geom/polygon_triangulate.h" /* QTM_POLY_MAX, qtm_poly_unwind */
 #include "../tree/key_sort.h"
 #include "../util/huge_pages.h"
 #include <math.h>

@@ -2,7 +2,7 @@
  *
  * Removes Steiner vertices (never the input points 0..n_input-1, never a corner of the
  * root box) and re-triangulates each removed vertex's star with the min-max aspect
- * ratio triangulation of its link polygon (src/mesh2d/polygon_triangulate.h); flips
+ * ratio triangulation of its link polygon (src/geom/polygon_triangulate.h); flips
  * edges when that strictly lowers the larger aspect ratio of the two triangles, and
  * moves Steiner vertices off the boundary to the centroid of their link when that
  * lowers the worst aspect ratio of their star; both open more removals. Input points

@@ -21,7 +21,7 @@
  *     limits of an unwarped box; leaves whose triangles still miss are split and
  *     everything is redone (size retry). */
 #include "pslg_mesher.h"
-#include "polygon_triangulate.h"
+#include "../geom/polygon_triangulate.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/pslg.h"

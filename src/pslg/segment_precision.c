@@ -1,6 +1,6 @@
 /* See segment_precision.h. */
 #include "segment_precision.h"
-#include "../check/mesh_check.h"
+#include "../geom/tolerances.h"
 #include <math.h>
 
 qtm_status qtm_pslg_check_precision(qtm_context *ctx, const qtm_input *in)
@@ -14,7 +14,7 @@ qtm_status qtm_pslg_check_precision(qtm_context *ctx, const qtm_input *in)
             M = fmax(M, fabs(v));
         }
     double D = hypot(hi[0] - lo[0], hi[1] - lo[1]);
-    double err = sqrt(2.0) * 0x1p-53 * M, tol = QTM_CHECK_SEGMENT_TOL * D;
+    double err = sqrt(2.0) * 0x1p-53 * M, tol = QTM_SEGMENT_TOL * D;
     if (!(err > tol))
         return QTM_OK;
     for (size_t s = 0; s < in->nseg; s++) {

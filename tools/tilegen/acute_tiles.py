@@ -4,7 +4,7 @@
   python3 tools/tilegen/acute_tiles.py --check   exact re-check of the stored tiles
                                                  (tools/tilegen/acute_tiles.json) and of
                                                  the generated files being up to date
-  python3 tools/tilegen/acute_tiles.py --write   regenerate src/mesh2d/acute_tiles.c,
+  python3 tools/tilegen/acute_tiles.py --write   regenerate src/construct/theorem4_tiles.c,
                                                  docs/tiles/*.svg, docs/acute-tiles.md
   /usr/bin/python3 tools/tilegen/acute_tiles.py --search [--patterns aaaa,bbbb]
                    [--seconds 90] [--seed 11]    re-run the design search (needs numpy
@@ -26,7 +26,7 @@ sys.path.insert(0, HERE)
 import tilecommon as tc  # noqa: E402
 
 DATA = os.path.join(HERE, "acute_tiles.json")
-C_OUT = os.path.join(ROOT, "src", "mesh2d", "acute_tiles.c")
+C_OUT = os.path.join(ROOT, "src", "construct", "theorem4_tiles.c")
 DOC_OUT = os.path.join(ROOT, "docs", "acute-tiles.md")
 SVG_DIR = os.path.join(ROOT, "docs", "tiles")
 # The box that carries an input point uses a separate "point tile" (json: point_tile): a
@@ -158,16 +158,16 @@ static int transform_side(int t, int s)
     return (s + 3 * k) % 4;
 }
 
-int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
+int qtm_theorem4_tile_find(const char labels[4], int *pattern, int *transform)
 {
     for (int i = 0; i < 4; i++)
         if (label_code(labels[i]) < 0)
             return -1;
-    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
+    for (int p = 0; p < QTM_THEOREM4_NPATTERNS; p++)
         for (int t = 0; t < 8; t++) {
             int ok = 1;
             for (int s = 0; s < 4 && ok; s++)
-                ok = labels[transform_side(t, s)] == qtm_acute_tiles[p].pattern[s];
+                ok = labels[transform_side(t, s)] == qtm_theorem4_tiles[p].pattern[s];
             if (ok) {
                 *pattern = p;
                 *transform = t;
@@ -178,11 +178,11 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
 }
 
 /* Places canonical tile c (table index p) under transform t into *out. */
-static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out)
+static int place(const qtm_theorem4_tile *c, int p, int t, qtm_theorem4_tile_inst *out)
 {
     const int den = c->den, refl = t / 4, k = t % 4;
-    int nv = c->nb + c->ni, map[QTM_ACUTE_MAX_VERTS];
-    int num[QTM_ACUTE_MAX_VERTS][2], key[QTM_ACUTE_MAX_VERTS];
+    int nv = c->nb + c->ni, map[QTM_THEOREM4_MAX_VERTS];
+    int num[QTM_THEOREM4_MAX_VERTS][2], key[QTM_THEOREM4_MAX_VERTS];
     for (int i = 0; i < nv; i++) {
         long x = c->num[i][0], y = c->num[i][1];
         if (refl)
@@ -239,24 +239,24 @@ static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out
     return 0;
 }
 
-int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+int qtm_theorem4_tile_get(const char labels[4], qtm_theorem4_tile_inst *out)
 {
     int p, t;
-    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
+    if (!labels || !out || qtm_theorem4_tile_find(labels, &p, &t) != 0)
         return -1;
-    return place(&qtm_acute_tiles[p], p, t, out);
+    return place(&qtm_theorem4_tiles[p], p, t, out);
 }
 
-int qtm_acute_point_tile_get(qtm_acute_tile_inst *out)
+int qtm_theorem4_point_tile_get(qtm_theorem4_tile_inst *out)
 {
     if (!out)
         return -1;
-    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
-        if (qtm_acute_tiles[p].pattern[0] == qtm_acute_point_tile.pattern[0] &&
-            qtm_acute_tiles[p].pattern[1] == qtm_acute_point_tile.pattern[1] &&
-            qtm_acute_tiles[p].pattern[2] == qtm_acute_point_tile.pattern[2] &&
-            qtm_acute_tiles[p].pattern[3] == qtm_acute_point_tile.pattern[3])
-            return place(&qtm_acute_point_tile, p, 0, out);
+    for (int p = 0; p < QTM_THEOREM4_NPATTERNS; p++)
+        if (qtm_theorem4_tiles[p].pattern[0] == qtm_theorem4_point_tile.pattern[0] &&
+            qtm_theorem4_tiles[p].pattern[1] == qtm_theorem4_point_tile.pattern[1] &&
+            qtm_theorem4_tiles[p].pattern[2] == qtm_theorem4_point_tile.pattern[2] &&
+            qtm_theorem4_tiles[p].pattern[3] == qtm_theorem4_point_tile.pattern[3])
+            return place(&qtm_theorem4_point_tile, p, 0, out);
     return -1;
 }
 '''
@@ -303,23 +303,23 @@ def gen_c(tiles, an):
     w(" * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles")
     w(" * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;")
     w(" * plus the point tile (a bbbb tile whose centre vertex carries an input point). */")
-    w('#include "acute_tiles.h"')
+    w('#include "theorem4_tiles.h"')
     w("")
     w("#include <stddef.h>")
     w("")
-    w("#if QTM_ACUTE_MAX_VERTS < %d || QTM_ACUTE_MAX_TRIS < %d || QTM_ACUTE_MAX_INTERIOR < %d"
+    w("#if QTM_THEOREM4_MAX_VERTS < %d || QTM_THEOREM4_MAX_TRIS < %d || QTM_THEOREM4_MAX_INTERIOR < %d"
       % (maxv, maxt, maxi))
     w("#error acute_tiles.h limits too small for the generated table")
     w("#endif")
     w("")
-    w("const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {")
+    w("const qtm_theorem4_tile qtm_theorem4_tiles[QTM_THEOREM4_NPATTERNS] = {")
     for p in tc.CANONICAL:
         gen_tile_init(w, p, p, tiles[p], an[p], -1)
         L[-1] += ","
     w("};")
     w("")
     t = tiles["point"]
-    w("const qtm_acute_tile qtm_acute_point_tile =")
+    w("const qtm_theorem4_tile qtm_theorem4_point_tile =")
     gen_tile_init(w, "point tile (%s, input point at vertex %d, delta %s)" % (t["pattern"], t["vertex"], point_delta(tiles, an)),
                   t["pattern"], t, an["point"], t["vertex"], indent="")
     L[-1] += ";"
@@ -439,7 +439,7 @@ def gen_doc(d, tiles, an):
             a["min_angle"], a["max_angle"], t["search"].get("D", "?")))
     w("")
     w("Worst aspect ratios are exact values rounded to 6 digits (the exact value is the")
-    w("square root of the rational recorded in `src/mesh2d/acute_tiles.c`); angles are in")
+    w("square root of the rational recorded in `src/construct/theorem4_tiles.c`); angles are in")
     w("degrees.  Overall: worst aspect %s < 5/3 = 1.666667, smallest angle %.2f deg, largest"
       % (sqrt_str(max(an[p]["worst_aspect2"] for p in tc.CANONICAL)),
          min(an[p]["min_angle"] for p in tc.CANONICAL)))
@@ -460,7 +460,7 @@ def gen_doc(d, tiles, an):
     w("Theorem 4's proof puts each input point at an interior vertex of a tile whose incident")
     w("triangles stay within the bound when that vertex moves in a small neighbourhood; the")
     w("paper uses the centre of the `aaaa` tile (incident aspect 8/5).  We use a separate")
-    w("**point tile** (`qtm_acute_point_tile`, `qtm_acute_point_tile_get`) for the pattern")
+    w("**point tile** (`qtm_theorem4_point_tile`, `qtm_theorem4_point_tile_get`) for the pattern")
     w("`%s`, designed for a large movable square around its centre vertex: structured" % tp["pattern"])
     w("seeds with a centre vertex, the search's triangulation step, then")
     w("`tools/tilegen/point_tile_opt.py` maximises delta (incident triangles <= 1.655 at the")
@@ -505,16 +505,16 @@ def gen_doc(d, tiles, an):
         w("| `%s` | %s |" % (p, ", ".join("%d: %s" % (a["nb"] + j, dd)
                                           for j, dd in enumerate(a["deltas"]))))
     w("")
-    w("## C interface (src/mesh2d/acute_tiles.h)")
+    w("## C interface (src/construct/theorem4_tiles.h)")
     w("")
-    w("`qtm_acute_tiles[9]` is the canonical table (exact coordinates as integers over a")
-    w("common denominator, perimeter keys, triangles, deltas).  `qtm_acute_tile_get(labels,")
+    w("`qtm_theorem4_tiles[9]` is the canonical table (exact coordinates as integers over a")
+    w("common denominator, perimeter keys, triangles, deltas).  `qtm_theorem4_tile_get(labels,")
     w("&inst)` takes the four labels clockwise from the top, finds the canonical pattern and")
     w("the symmetry t (0..7: reflect x -> 1-x if t >= 4, then t mod 4 counterclockwise quarter")
     w("turns about the centre), and returns the transformed tile in unit-box coordinates:")
     w("boundary vertices again counterclockwise from (0,0) with their perimeter keys, interior")
     w("vertices after them, triangles counterclockwise (a reflection swaps two indices), the")
-    w("exact coordinates `num/den`, and per-vertex `delta`.  `qtm_acute_point_tile_get(&inst)`")
+    w("exact coordinates `num/den`, and per-vertex `delta`.  `qtm_theorem4_point_tile_get(&inst)`")
     w("returns the point tile (`point_vertex` set; it is -1 in all other instances).")
     w("`tests/test_acute_tiles.c` re-checks, in floating point, all 72 symmetric images of the")
     w("nine tiles (transformed by the test's own code), the 28 valid label strings through the")
@@ -559,7 +559,7 @@ def gen_doc(d, tiles, an):
     w("## Notes for the mesher")
     w("")
     w("* The tiles assume the strongly balanced tree and the labels exactly as above; a box")
-    w("  with an `a` next to a `c`, or two opposite `c`s, has no tile (`qtm_acute_tile_get`")
+    w("  with an `a` next to a `c`, or two opposite `c`s, has no tile (`qtm_theorem4_tile_get`")
     w("  returns -1).")
     w("* A triangle of aspect exactly 5/3 does not occur (worst %s in the nine tiles, %s in"
       % (sqrt_str(max(an[p]["worst_aspect2"] for p in tc.CANONICAL)), sqrt_str(an["point"]["worst_aspect2"])))

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Verification of the Lemma 3 gadget (Theorem 2, nonobtuse): the construction of
-src/mesh2d/nonobtuse_gadget.c, re-implemented here independently from the paper's text.
+src/construct/theorem2_gadget.c, re-implemented here independently from the paper's text.
 
 Units: y (the quadtree corner) at the origin, surrounding boxes of side 1, the 2l
 square G = [-1,1]^2.  x in quadrant 0, accepted region R = [1/4,1/2]^2 (the other

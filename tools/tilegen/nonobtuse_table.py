@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Table of Lemma 3 gadgets for points that are not central (Theorem 2, coarse kind).
 
-The Lemma 3 gadget (src/mesh2d/nonobtuse_gadget.c) accepts x (relative to the grid
+The Lemma 3 gadget (src/construct/theorem2_gadget.c) accepts x (relative to the grid
 corner y, surrounding boxes of side 1) in [1/4,1/2]^2 only.  Its triangulation stays
 good for other x when its three interior points 9, 10, 11 move.  This program splits
 the quadrant [0,1/2]^2 into N x N closed subcells (N = 16: side 1/32) and, per subcell,
@@ -17,7 +17,7 @@ the subcell iff it contains its corners.  Aspect <= 2 implies no angle above 90 
 All 14 triangles counterclockwise with the fixed boundary of G and the same
 combinatorics as the Lemma 3 gadget: a valid triangulation of G (docs/nonobtuse.md).
 
-Output: src/mesh2d/nonobtuse_table.inc (a C table; 0 = no gadget for the subcell).
+Output: src/construct/theorem2_table.inc (a C table; 0 = no gadget for the subcell).
 tests/test_nonobtuse_table.c re-checks every entry exactly in integers.
 Run:  /usr/bin/python3 tools/tilegen/nonobtuse_table.py [--n 16] [--out PATH]
 Needs numpy and scipy (search only; the exact check is standard library).
@@ -127,7 +127,7 @@ def emit(table, n, out):
 if __name__ == '__main__':
     ap = argparse.ArgumentParser()
     ap.add_argument('--n', type=int, default=16)
-    ap.add_argument('--out', default='src/mesh2d/nonobtuse_table.inc')
+    ap.add_argument('--out', default='src/construct/theorem2_table.inc')
     a = ap.parse_args()
     t = search(a.n)
     emit(t, a.n, a.out)

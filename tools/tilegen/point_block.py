@@ -9,7 +9,7 @@ half-side r, block units) with every triangle keeping aspect <= 5/3.
 
   python3 tools/tilegen/point_block.py --check   exact check of point_block.json and that
                                                  the generated C file is up to date
-  python3 tools/tilegen/point_block.py --write   regenerate src/mesh2d/acute_block.c
+  python3 tools/tilegen/point_block.py --write   regenerate src/construct/theorem4_block.c
   python3 tools/tilegen/point_block.py --snap    snap point_block_raw.json (the search's
                                                  float result) to 1/DEN and store the
                                                  exactly checked variants in point_block.json
@@ -30,7 +30,7 @@ import tilecommon as tc  # noqa: E402
 
 DATA = os.path.join(HERE, "point_block.json")
 RAW = os.path.join(HERE, "point_block_raw.json")
-C_OUT = os.path.join(ROOT, "src", "mesh2d", "acute_block.c")
+C_OUT = os.path.join(ROOT, "src", "construct", "theorem4_block.c")
 
 # The offsets to cover: the block centre is the l-grid point nearest the input point,
 # so the offset is at most l/2 = 1/4 (block units) per axis; COVER leaves a margin for
@@ -184,12 +184,12 @@ static void block_map(int t, long den, long *x, long *y)
     }
 }
 
-void qtm_acute_block_cells_init(qtm_acute_block_cells *cells)
+void qtm_theorem4_block_cells_init(qtm_theorem4_block_cells *cells)
 {
     int n = 0;
-    for (int i = 0; i < qtm_acute_block_nvariants; i++) {
-        const qtm_acute_block_variant *c = &qtm_acute_block_variants[i];
-        for (int t = 0; t < 8 && n < QTM_ACUTE_BLOCK_MAX_CELLS; t++, n++) {
+    for (int i = 0; i < qtm_theorem4_block_nvariants; i++) {
+        const qtm_theorem4_block_variant *c = &qtm_theorem4_block_variants[i];
+        for (int t = 0; t < 8 && n < QTM_THEOREM4_BLOCK_MAX_CELLS; t++, n++) {
             long x = c->cden + 2L * c->cx, y = c->cden + 2L * c->cy; /* rest * 2 cden */
             block_map(t, 2L * c->cden, &x, &y);
             cells->ox[n] = (double)(x - c->cden) / (2.0 * c->cden);
@@ -200,14 +200,14 @@ void qtm_acute_block_cells_init(qtm_acute_block_cells *cells)
     cells->n = n;
 }
 
-int qtm_acute_block_get(double dx, double dy, qtm_acute_block_inst *out)
+int qtm_theorem4_block_get(double dx, double dy, qtm_theorem4_block_inst *out)
 {
-    qtm_acute_block_cells cells;
-    qtm_acute_block_cells_init(&cells);
-    return qtm_acute_block_find(&cells, dx, dy, out);
+    qtm_theorem4_block_cells cells;
+    qtm_theorem4_block_cells_init(&cells);
+    return qtm_theorem4_block_find(&cells, dx, dy, out);
 }
 
-int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double dy, qtm_acute_block_inst *out)
+int qtm_theorem4_block_find(const qtm_theorem4_block_cells *cells, double dx, double dy, qtm_theorem4_block_inst *out)
 {
     int best = -1;
     double broom = 1e-9;
@@ -224,7 +224,7 @@ int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double d
     if (!out)
         return 0;
     const int bv = best / 8, bt = best % 8;
-    const qtm_acute_block_variant *c = &qtm_acute_block_variants[bv];
+    const qtm_theorem4_block_variant *c = &qtm_theorem4_block_variants[bv];
     const int refl = bt >= 4;
     out->variant = bv;
     out->transform = bt;
@@ -236,7 +236,7 @@ int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double d
         block_map(bt, c->den, &x, &y);
         out->v[i][0] = (double)x / c->den;
         out->v[i][1] = (double)y / c->den;
-        if (i < QTM_ACUTE_BLOCK_NB) {
+        if (i < QTM_THEOREM4_BLOCK_NB) {
             out->six[i][0] = (int)(6 * x / c->den);
             out->six[i][1] = (int)(6 * y / c->den);
         }
@@ -270,18 +270,18 @@ def gen_c(variants, figs):
     w(" * The point block: %d variants (cells, up to the 8 symmetries of the square) covering" % len(variants))
     w(" * every offset of the input point up to %s of the block side from its centre; in" % COVER)
     w(" * each, every triangle has aspect <= 5/3 with the point anywhere in the cell (exact). */")
-    w('#include "acute_block.h"')
+    w('#include "theorem4_block.h"')
     w("")
     w("#include <math.h>")
     w("")
-    w("#if QTM_ACUTE_BLOCK_MAX_VERTS < %d || QTM_ACUTE_BLOCK_MAX_TRIS < %d" % (maxv, maxt))
+    w("#if QTM_THEOREM4_BLOCK_MAX_VERTS < %d || QTM_THEOREM4_BLOCK_MAX_TRIS < %d" % (maxv, maxt))
     w("#error acute_block.h limits too small for the generated table")
     w("#endif")
     w("")
-    w("const double qtm_acute_block_cover = %s; /* %s */" % (float(COVER), COVER))
-    w("const int qtm_acute_block_nvariants = %d;" % len(variants))
+    w("const double qtm_theorem4_block_cover = %s; /* %s */" % (float(COVER), COVER))
+    w("const int qtm_theorem4_block_nvariants = %d;" % len(variants))
     w("")
-    w("const qtm_acute_block_variant qtm_acute_block_variants[] = {")
+    w("const qtm_theorem4_block_variant qtm_theorem4_block_variants[] = {")
     for v, f in zip(variants, figs):
         pts = block_boundary() + v["interior"]
         den = 1

@@ -19,7 +19,7 @@ checked exactly by point_block.py.
   /usr/bin/python3 tools/tilegen/point_block_search.py [--jobs 2] [--seconds 40]
 writes tools/tilegen/point_block_raw.json (floats, not kept in git); then
   python3 tools/tilegen/point_block.py --snap --write   snaps, checks exactly, stores
-  tools/tilegen/point_block.json and regenerates src/mesh2d/acute_block.c.
+  tools/tilegen/point_block.json and regenerates src/construct/theorem4_block.c.
 """
 import argparse
 import json

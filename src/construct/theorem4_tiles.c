@@ -7,15 +7,15 @@
  * and a triangulation in which every triangle has aspect ratio <= 5/3 and all angles
  * in [atan(3/4) = 36.87, 80) degrees, verified exactly with rational arithmetic;
  * plus the point tile (a bbbb tile whose centre vertex carries an input point). */
-#include "acute_tiles.h"
+#include "theorem4_tiles.h"
 
 #include <stddef.h>
 
-#if QTM_ACUTE_MAX_VERTS < 25 || QTM_ACUTE_MAX_TRIS < 32 || QTM_ACUTE_MAX_INTERIOR < 9
+#if QTM_THEOREM4_MAX_VERTS < 25 || QTM_THEOREM4_MAX_TRIS < 32 || QTM_THEOREM4_MAX_INTERIOR < 9
 #error acute_tiles.h limits too small for the generated table
 #endif
 
-const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {
+const qtm_theorem4_tile qtm_theorem4_tiles[QTM_THEOREM4_NPATTERNS] = {
     /* aaaa: 16 boundary + 9 interior vertices, 32 triangles;
      * worst aspect 1.553571 (exact: sqrt(7569/3136)), angles 41.6335..74.6315 deg */
     {"aaaa", 16, 9, 32, 84,
@@ -333,7 +333,7 @@ const qtm_acute_tile qtm_acute_tiles[QTM_ACUTE_NPATTERNS] = {
      -1, 1.562500, 42.709390, 75.963757},
 };
 
-const qtm_acute_tile qtm_acute_point_tile =
+const qtm_theorem4_tile qtm_theorem4_point_tile =
 /* point tile (bbbb, input point at vertex 20, delta 27/500): 12 boundary + 9 interior vertices, 28 triangles;
  * worst aspect 1.636364 (exact: sqrt(324/121)), angles 42.5104..78.5788 deg */
 {"bbbb", 12, 9, 28, 48,
@@ -390,16 +390,16 @@ static int transform_side(int t, int s)
     return (s + 3 * k) % 4;
 }
 
-int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
+int qtm_theorem4_tile_find(const char labels[4], int *pattern, int *transform)
 {
     for (int i = 0; i < 4; i++)
         if (label_code(labels[i]) < 0)
             return -1;
-    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
+    for (int p = 0; p < QTM_THEOREM4_NPATTERNS; p++)
         for (int t = 0; t < 8; t++) {
             int ok = 1;
             for (int s = 0; s < 4 && ok; s++)
-                ok = labels[transform_side(t, s)] == qtm_acute_tiles[p].pattern[s];
+                ok = labels[transform_side(t, s)] == qtm_theorem4_tiles[p].pattern[s];
             if (ok) {
                 *pattern = p;
                 *transform = t;
@@ -410,11 +410,11 @@ int qtm_acute_tile_find(const char labels[4], int *pattern, int *transform)
 }
 
 /* Places canonical tile c (table index p) under transform t into *out. */
-static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out)
+static int place(const qtm_theorem4_tile *c, int p, int t, qtm_theorem4_tile_inst *out)
 {
     const int den = c->den, refl = t / 4, k = t % 4;
-    int nv = c->nb + c->ni, map[QTM_ACUTE_MAX_VERTS];
-    int num[QTM_ACUTE_MAX_VERTS][2], key[QTM_ACUTE_MAX_VERTS];
+    int nv = c->nb + c->ni, map[QTM_THEOREM4_MAX_VERTS];
+    int num[QTM_THEOREM4_MAX_VERTS][2], key[QTM_THEOREM4_MAX_VERTS];
     for (int i = 0; i < nv; i++) {
         long x = c->num[i][0], y = c->num[i][1];
         if (refl)
@@ -471,24 +471,24 @@ static int place(const qtm_acute_tile *c, int p, int t, qtm_acute_tile_inst *out
     return 0;
 }
 
-int qtm_acute_tile_get(const char labels[4], qtm_acute_tile_inst *out)
+int qtm_theorem4_tile_get(const char labels[4], qtm_theorem4_tile_inst *out)
 {
     int p, t;
-    if (!labels || !out || qtm_acute_tile_find(labels, &p, &t) != 0)
+    if (!labels || !out || qtm_theorem4_tile_find(labels, &p, &t) != 0)
         return -1;
-    return place(&qtm_acute_tiles[p], p, t, out);
+    return place(&qtm_theorem4_tiles[p], p, t, out);
 }
 
-int qtm_acute_point_tile_get(qtm_acute_tile_inst *out)
+int qtm_theorem4_point_tile_get(qtm_theorem4_tile_inst *out)
 {
     if (!out)
         return -1;
-    for (int p = 0; p < QTM_ACUTE_NPATTERNS; p++)
-        if (qtm_acute_tiles[p].pattern[0] == qtm_acute_point_tile.pattern[0] &&
-            qtm_acute_tiles[p].pattern[1] == qtm_acute_point_tile.pattern[1] &&
-            qtm_acute_tiles[p].pattern[2] == qtm_acute_point_tile.pattern[2] &&
-            qtm_acute_tiles[p].pattern[3] == qtm_acute_point_tile.pattern[3])
-            return place(&qtm_acute_point_tile, p, 0, out);
+    for (int p = 0; p < QTM_THEOREM4_NPATTERNS; p++)
+        if (qtm_theorem4_tiles[p].pattern[0] == qtm_theorem4_point_tile.pattern[0] &&
+            qtm_theorem4_tiles[p].pattern[1] == qtm_theorem4_point_tile.pattern[1] &&
+            qtm_theorem4_tiles[p].pattern[2] == qtm_theorem4_point_tile.pattern[2] &&
+            qtm_theorem4_tiles[p].pattern[3] == qtm_theorem4_point_tile.pattern[3])
+            return place(&qtm_theorem4_point_tile, p, 0, out);
     return -1;
 }
 

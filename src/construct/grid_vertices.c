@@ -1,17 +1,14 @@
 /* Sorted key lists with forward galloping search. */
 #include "grid_vertices.h"
+#include "../util/grow.h"
 #include <stdlib.h>
 
 int qtm_keylist_push(qtm_keylist *l, qtm_key k)
 {
-    if (l->n == l->cap) {
-        size_t c = l->cap ? l->cap + l->cap / 2 : 1024;
-        qtm_key *p = realloc(l->k, c * sizeof *p);
-        if (!p)
-            return -1;
-        l->k = p;
-        l->cap = c;
-    }
+    void *arr = l->k;
+    if (l->n == l->cap && qtm__grow(&arr, &l->cap, l->n + 1, sizeof *l->k, 1024))
+        return -1;
+    l->k = arr;
     l->k[l->n++] = k;
     return 0;
 }

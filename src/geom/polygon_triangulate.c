@@ -4,7 +4,7 @@
  * that every chosen diagonal is interior even when warping made the polygon
  * non-convex. O(n^3) with n <= 12. */
 #include "polygon_triangulate.h"
-#include "../geom/tri_quality.h"
+#include "tri_quality.h"
 #include <math.h>
 
 static double orient(const double a[2], const double b[2], const double c[2])

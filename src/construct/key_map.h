@@ -1,6 +1,6 @@
 /* Hash map from a 128-bit key to a uint32: open addressing, linear probing, load at
  * most 1/2, no deletion (the acute mesher drops entries by rebuilding, see
- * acute_mesher.c).  Key and value sit side by side (24 bytes a slot), so a look-up
+ * theorem4.c).  Key and value sit side by side (24 bytes a slot), so a look-up
  * touches one cache line, not one in a key array and one in a value array. */
 #ifndef QTM_KEY_MAP_H
 #define QTM_KEY_MAP_H

@@ -1,7 +1,7 @@
 /* Theorem 4 (paper Sec. 4): acute triangulations from a strongly balanced quadtree and
  * the acute tiles (acute_tiles.h); each input point is a vertex of a point block, 2x2
  * boxes of the tree triangulated as one (acute_block.h), or, only when the tests ask
- * for it (qtm__mesh_acute_force_k), of a point tile placed by grid shifting with a
+ * for it (qtm__test_theorem4_grid_shift), of a point tile placed by grid shifting with a
  * local shifted quadtree, the earlier construction (docs/theorem4.md).
  *
  * Every face of the output is one of the nine tiles of Lemma 5, a point block or (grid
@@ -19,11 +19,13 @@
  * named by its undeformed position in units of 1/12 lattice unit and created once (hash
  * map), so both tiles get the same id and bit-identical coordinates; during the walk a
  * name is dropped once no later leaf can touch it (docs/theorem4.md, Sec. 1a). */
-#include "acute_mesher.h"
-#include "acute_block.h"
-#include "acute_tiles.h"
+#include "theorem4.h"
+#include "point_levels.h"
+#include "../tree/point_refine.h"
+#include "../util/grow.h"
+#include "theorem4_block.h"
+#include "theorem4_tiles.h"
 #include "key_map.h"
-#include "../geom/nearest.h"
 #include "../geom/predicates.h"
 #include "../tree/root_box.h"
 #include <math.h>
@@ -52,9 +54,9 @@ typedef struct abuild {
     size_t nleaf, capleaf;
     qtm_kmap lmap;         /* corner -> leaf index */
     qtm_kmap vmap;         /* vertex name (12 * undeformed position) -> vertex id */
-    qtm_acute_tile_inst *tiles;    /* placed tile per label string (base-3 code), */
+    qtm_theorem4_tile_inst *tiles;    /* placed tile per label string (base-3 code), */
     unsigned char tile_state[81];  /* made on first use: 0 not yet, 1 made, 2 none */
-    qtm_acute_block_cells cells;   /* the point block's cells, for qtm_acute_block_find */
+    qtm_theorem4_block_cells cells;   /* the point block's cells, for qtm_theorem4_block_find */
     qtm_mesh *m;
     size_t n;          /* input points (vertices 0..n-1) */
     const double *pts;
@@ -70,14 +72,10 @@ static qtm_status nomem(abuild *b)
 
 static int add_leaf(abuild *b, uint64_t x, uint64_t y, int e, uint32_t point)
 {
-    if (b->nleaf == b->capleaf) {
-        size_t cap = b->capleaf ? 2 * b->capleaf : 4096;
-        aleaf *l = realloc(b->leaf, cap * sizeof *l);
-        if (!l)
-            return -1;
-        b->leaf = l;
-        b->capleaf = cap;
-    }
+    void *arr = b->leaf;
+    if (b->nleaf == b->capleaf && qtm__grow(&arr, &b->capleaf, b->nleaf + 1, sizeof *b->leaf, 4096))
+        return -1;
+    b->leaf = arr;
     if (b->nleaf >= UINT32_MAX - 1)
         return -1;
     aleaf *l = &b->leaf[b->nleaf];
@@ -246,11 +244,11 @@ static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_
     double d[2];
     for (int a = 0; a < 2; a++)
         d[a] = (p[a] - lattice_coord(b, a, (double)(a ? y0 : x0) + (double)s)) / side2;
-    qtm_acute_block_inst t;
-    if (qtm_acute_block_find(&b->cells, d[0], d[1], &t))
+    qtm_theorem4_block_inst t;
+    if (qtm_theorem4_block_find(&b->cells, d[0], d[1], &t))
         return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %lu is too far from its block's centre",
                          (unsigned long)point + 1);
-    uint32_t id[QTM_ACUTE_BLOCK_MAX_VERTS];
+    uint32_t id[QTM_THEOREM4_BLOCK_MAX_VERTS];
     for (int i = 0; i < t.nv; i++) {
         double X = (double)x0 + 2.0 * t.v[i][0] * (double)s, Y = (double)y0 + 2.0 * t.v[i][1] * (double)s;
         if (i == t.point_vertex) {
@@ -263,7 +261,7 @@ static qtm_status emit_block(abuild *b, uint64_t x0, uint64_t y0, int e, uint32_
                                      (unsigned long)point + 1);
             }
             id[i] = point;
-        } else if (i >= QTM_ACUTE_BLOCK_NB) {
+        } else if (i >= QTM_THEOREM4_BLOCK_NB) {
             if (new_vertex(b, lattice_coord(b, 0, X), lattice_coord(b, 1, Y), &id[i]))
                 return nomem(b);
         } else {
@@ -299,7 +297,7 @@ static qtm_status leafset_labels(abuild *b, const aleaf *l, char lab[4])
 /* The placed tile for labels lab, made once per label string (placing one costs about
  * as much as emitting it); NULL if there is none (an internal error) or, with b->tiles
  * still NULL, out of memory. */
-static const qtm_acute_tile_inst *cached_tile(abuild *b, const char lab[4])
+static const qtm_theorem4_tile_inst *cached_tile(abuild *b, const char lab[4])
 {
     if (!b->tiles && !(b->tiles = malloc(81 * sizeof *b->tiles)))
         return NULL;
@@ -310,30 +308,30 @@ static const qtm_acute_tile_inst *cached_tile(abuild *b, const char lab[4])
         code = 3 * code + (lab[i] - 'a');
     }
     if (!b->tile_state[code])
-        b->tile_state[code] = qtm_acute_tile_get(lab, &b->tiles[code]) ? 2 : 1;
+        b->tile_state[code] = qtm_theorem4_tile_get(lab, &b->tiles[code]) ? 2 : 1;
     return b->tile_state[code] == 1 ? &b->tiles[code] : NULL;
 }
 
 /* The tile of labels lab (top, right, bottom, left) on leaf l. */
 static qtm_status emit_leaf(abuild *b, const aleaf *l, const char lab[4])
 {
-    qtm_acute_tile_inst pt;
-    const qtm_acute_tile_inst *tp;
+    qtm_theorem4_tile_inst pt;
+    const qtm_theorem4_tile_inst *tp;
     if (l->point != NO_POINT) {
         if (memcmp(lab, "bbbb", 4) != 0)
             return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the box of point %lu is not a bbbb box",
                              (unsigned long)l->point + 1);
-        qtm_acute_point_tile_get(&pt);
+        qtm_theorem4_point_tile_get(&pt);
         tp = &pt;
     } else if (!(tp = cached_tile(b, lab))) {
         return b->tiles ? qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no acute tile for labels %c%c%c%c",
                                     lab[0], lab[1], lab[2], lab[3])
                         : nomem(b);
     }
-    const qtm_acute_tile_inst *t = tp;
+    const qtm_theorem4_tile_inst *t = tp;
     const uint64_t s = (uint64_t)1 << l->e;
     const double sd = (double)s; /* products by a power of two are exact: as ldexp */
-    uint32_t id[QTM_ACUTE_MAX_VERTS];
+    uint32_t id[QTM_THEOREM4_MAX_VERTS];
     for (int i = 0; i < t->nv; i++) {
         if (i == t->point_vertex) {
             /* the input point replaces the centre: check it is within delta */
@@ -675,7 +673,7 @@ static int tree_depth(const qtm_tree *t)
     return V;
 }
 
-qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double origin[2], double side,
+qtm_status qtm_theorem4_tile_tree(qtm_context *ctx, const qtm_tree *t, const double origin[2], double side,
                                qtm_mesh **out)
 {
     *out = NULL;
@@ -715,7 +713,7 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
  * boxes are leaves with same-size neighbours (b sides all round); they stay in the leaf
  * set (for the labels of the boxes around) and are triangulated as one by the variant.
  *
- * Grid shifting (the earlier construction, now only for qtm__mesh_acute_force_k): point p
+ * Grid shifting (the earlier construction, now only for qtm__test_theorem4_grid_shift): point p
  * gets a point box P of side l (level Lp) on a shifted grid: P's corner lies on the
  * grid of cells h = l / 2^k (level Lp + k, k = 0..4), chosen so that P's centre is
  * within delta * l of p (delta = 0.054; k = 4 always works since h/2 = l/32 < 0.054 l;
@@ -731,12 +729,10 @@ qtm_status qtm_acute_mesh_tree(qtm_context *ctx, const qtm_tree *t, const double
 
 #define LOCAL_M 3  /* S has side 2^3 l = 8 l */
 #define LOCAL_P 3  /* P is the l-cell (3,3) of S */
-#define MAX_K 4    /* h = l / 2^k, k <= MAX_K */
+#define MAX_K QTM_THEOREM4_MAX_SHIFT_DEPTH /* h = l / 2^k, k <= MAX_K */
 #define MAX_J 8    /* P may be up to 2^MAX_J times finer than the separation needs */
 #define POINT_DELTA 0.054
-#ifndef ACUTE_LEVEL_COST
 #define ACUTE_LEVEL_COST 36 /* leaves per extra level of grading (measured) */
-#endif
 
 typedef struct tleaf {
     uint32_t x, y; /* h units inside S */
@@ -863,14 +859,15 @@ typedef struct apoint {
 
 typedef struct amesher {
     abuild b;
-    qtm_root root;
+    qtm_point_mesh *pm;
     size_t n;
     const double *pts;
     apoint *pt;
     templ T[MAX_K + 1];
-    qtm_tree tree;
     int force_k; /* tests: grid shifting with only this shift depth (-1: point blocks) */
     double sep2; /* SEP2_BLOCK or SEP2_SHIFT */
+    int max_size_level;
+    astream as;  /* point blocks: their boxes, and the walk that emits the tiles */
 } amesher;
 
 /* Separation (docs/theorem4.md, Sec. 2.4).  Grid shifting: point p gets the first level
@@ -884,18 +881,6 @@ typedef struct amesher {
 #define SEP2_BLOCK 1.0 /* first guess per point: max-norm nn > l */
 #define SEP2_SHIFT 128.0
 
-static int required_level(const qtm_root *r, double nn2, double sep2)
-{
-    int L = 0, e;
-    frexp(r->side, &e);
-    while (L < r->finest) {
-        double l = ldexp(qtm_root_box_side(r, L), -e);
-        if (sep2 * l * l * (1.0 + 1e-9) < nn2)
-            break;
-        L++;
-    }
-    return L;
-}
 
 /* Marks the global leaves inside the lattice rectangle [x0,x1) x [y0,y1) dead. */
 static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const uint64_t S[4])
@@ -906,7 +891,7 @@ static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const
     if (x1 <= S[0] || x0 >= S[2] || y1 <= S[1] || y0 >= S[3])
         return QTM_OK;
     uint64_t c[2] = {kx, ky};
-    if (L < am->tree.nlevels && qtm_tree_is_split(&am->tree, L, qtm_key_encode(2, c))) {
+    if (L < am->pm->tree.nlevels && qtm_tree_is_split(&am->pm->tree, L, qtm_key_encode(2, c))) {
         for (int q = 0; q < 4; q++) {
             qtm_status st = discard_in(am, L + 1, 2 * kx + (uint64_t)(q & 1), 2 * ky + (uint64_t)(q >> 1), S);
             if (st != QTM_OK)
@@ -929,7 +914,7 @@ static qtm_status discard_in(amesher *am, int L, uint64_t kx, uint64_t ky, const
  * when no choice fits double precision. */
 static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
 {
-    const qtm_root *r = &am->root;
+    const qtm_root *r = &am->pm->root;
     long best = -1;
     for (int j = 0; j <= MAX_J; j++)
         for (int k = 0; k <= MAX_K; k++) {
@@ -974,7 +959,7 @@ static int choose_point_box(amesher *am, size_t i, int L, apoint *ap)
  * offset is covered; in practice Lp = L.  Returns 0, or -1 when no level fits. */
 static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
 {
-    const qtm_root *r = &am->root;
+    const qtm_root *r = &am->pm->root;
     for (int Lp = L; Lp <= L + MAX_J && Lp <= r->finest && Lp <= 57; Lp++) {
         double l = qtm_root_box_side(r, Lp);
         int ok = 1;
@@ -986,7 +971,7 @@ static int choose_point_block(amesher *am, size_t i, int L, apoint *ap)
             g[a] = ok ? (uint64_t)c : 0;
             ap->o[a] = g[a];
         }
-        if (ok && qtm_acute_block_find(&am->b.cells, (am->pts[2 * i] - r->origin[0]) / (2 * l) - 0.5 * (double)g[0],
+        if (ok && qtm_theorem4_block_find(&am->b.cells, (am->pts[2 * i] - r->origin[0]) / (2 * l) - 0.5 * (double)g[0],
                                       (am->pts[2 * i + 1] - r->origin[1]) / (2 * l) - 0.5 * (double)g[1], NULL) == 0) {
             ap->block = 1;
             ap->Lh = Lp;
@@ -1060,7 +1045,7 @@ static size_t cellpt_lower(const cellpt *a, size_t n, const cellpt *key)
  * point's index + 1 in *bad, or QTM_ERR_NOMEM. */
 static qtm_status assign_block_levels(amesher *am, const double *sp, int *lev, size_t *bad)
 {
-    const qtm_root *r = &am->root;
+    const qtm_root *r = &am->pm->root;
     const size_t n = am->n;
     int e;
     frexp(r->side, &e);
@@ -1204,165 +1189,200 @@ static qtm_status too_close(abuild *b, const double *pts, size_t i)
                      i + 1, pts[2 * i], pts[2 * i + 1]);
 }
 
-static qtm_status acute_run(amesher *am, const qtm_options *opt)
+/* ---- the stages (src/mesh_pipeline.c) ---- */
+
+/* Tile emission is checked against these; the grid-shifting templates of the test hook
+ * are built here. */
+static qtm_status t4_init(void *self, qtm_point_mesh *pm)
 {
-    abuild *b = &am->b;
-    const size_t n = am->n;
-    qtm_root *r = &am->root;
-    double *nn2 = malloc(n * sizeof *nn2);
-    double *scaled = malloc(2 * n * sizeof *scaled);
-    am->pt = malloc(n * sizeof *am->pt);
-    if (!nn2 || !scaled || !am->pt) {
-        free(nn2);
-        free(scaled);
-        return nomem(b);
-    }
+    amesher *am = self;
+    am->pm = pm;
+    am->n = pm->n;
+    am->pts = pm->pts;
+    am->b.ctx = pm->ctx;
+    am->b.n = pm->n;
+    am->b.pts = pm->pts;
+    am->b.max_vertices = pm->opt ? pm->opt->max_vertices : 0;
+    am->force_k = pm->c->test_variant - 1;
+    qtm_theorem4_block_cells_init(&am->b.cells);
+    am->sep2 = am->force_k >= 0 ? SEP2_SHIFT : SEP2_BLOCK;
     /* the shifted templates serve only the grid shifting of the tests */
     int brc = am->force_k >= 0 ? build_templates(am->T) : 0;
-    if (brc) {
-        free(nn2);
-        free(scaled);
-        return brc == -1 ? nomem(b) : qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: no local template");
-    }
-    int scale_exp;
-    frexp(r->side, &scale_exp);
-    for (size_t i = 0; i < 2 * n; i++)
-        scaled[i] = ldexp(am->pts[i], -scale_exp);
-    if ((am->force_k < 0 ? qtm_nearest_neighbours_max : qtm_nearest_neighbours)(2, n, scaled, nn2, NULL)) {
-        free(nn2);
-        free(scaled);
+    if (brc)
+        return brc == -1 ? nomem(&am->b) : qtm__fail(pm->ctx, QTM_ERR_INTERNAL, "internal error: no local template");
+    return QTM_OK;
+}
+
+/* max_size: every box of max_size_level is a node, so the points' constructions are at
+ * that level or finer (coarser ones would be split); every tile edge is shorter than 2
+ * box sides. Then the block levels (assign_block_levels). */
+#define THEOREM4_EDGE_FACTOR 2.0
+#define THEOREM4_MAX_SIZE_LEVEL 14
+
+static qtm_status t4_required_levels(void *self, qtm_point_mesh *pm)
+{
+    amesher *am = self;
+    abuild *b = &am->b;
+    const size_t n = am->n;
+    am->pt = malloc(n * sizeof *am->pt);
+    if (!am->pt)
         return nomem(b);
-    }
-    /* --max-size: every box of max_size_level is a node, so the points' constructions
-     * are at that level or finer (coarser ones would be split) */
-    int max_size_level = 0;
-    if (opt && opt->max_size > 0.0) {
-        /* every tile edge is shorter than 2 box sides */
-        int L = 0;
-        while (L < r->finest && 2.0 * qtm_root_box_side(r, L) > opt->max_size)
-            L++;
-        if (2.0 * qtm_root_box_side(r, L) > opt->max_size || L > 14) {
-            free(nn2);
-            free(scaled);
-            return qtm__fail(b->ctx, QTM_ERR_LIMIT,
-                             "max_size %g needs boxes of level %d (%.3g wide): too many for the limits",
-                             opt->max_size, L, qtm_root_box_side(r, L));
-        }
-        max_size_level = L;
-    }
-    int Vmax = 0;
-    qtm_status st = QTM_OK;
-    int *lev = malloc(n * sizeof *lev);
-    if (!lev)
-        st = nomem(b);
+    qtm_status st = qtm_pm_max_size_level(pm, THEOREM4_EDGE_FACTOR, THEOREM4_MAX_SIZE_LEVEL, 0, &am->max_size_level);
+    if (st != QTM_OK)
+        return st;
+    pm->uniform_level = am->max_size_level;
+    int *lev = pm->level;
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
-        int L = required_level(r, nn2[i], am->sep2);
-        double l = ldexp(qtm_root_box_side(r, L), -scale_exp);
-        L = L > max_size_level ? L : max_size_level;
+        int L = qtm_pm_required_level(pm, pm->nn2[i], am->sep2);
+        int sep = qtm_pm_separated(pm, L, pm->nn2[i], am->sep2);
+        L = L > am->max_size_level ? L : am->max_size_level;
         lev[i] = L;
         am->pt[i].block = 0;
-        if (!(am->sep2 * l * l * (1.0 + 1e-9) < nn2[i]) ||
-            (am->force_k >= 0 && choose_point_box(am, i, L, &am->pt[i])))
+        if (!sep || (am->force_k >= 0 && choose_point_box(am, i, L, &am->pt[i])))
             st = too_close(b, am->pts, i);
     }
     if (st == QTM_OK && am->force_k < 0) {
         size_t bad = 0;
-        st = assign_block_levels(am, scaled, lev, &bad);
+        st = assign_block_levels(am, pm->scaled, lev, &bad);
         if (st == QTM_ERR_NOMEM)
             st = nomem(b);
         else if (st != QTM_OK)
             st = too_close(b, am->pts, bad - 1);
     }
-    for (size_t i = 0; i < n && st == QTM_OK; i++)
-        Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
-    free(lev);
-    free(scaled);
-    free(nn2);
     if (st != QTM_OK)
         return st;
-    b->V = Vmax;
-    b->origin[0] = r->origin[0];
-    b->origin[1] = r->origin[1];
-    b->side = r->side;
-    /* global tree: the nodes of every point's construction */
-    if (max_size_level > b->V)
-        b->V = max_size_level;
-    if (qtm_tree_init(&am->tree, 2, b->V))
-        return nomem(b);
-    for (int L = 0; L < max_size_level; L++) /* every box of max_size_level is a node */
+    int Vmax = 0;
+    for (size_t i = 0; i < n; i++) {
+        lev[i] = am->pt[i].Lh;
+        Vmax = am->pt[i].Lh > Vmax ? am->pt[i].Lh : Vmax;
+    }
+    b->V = Vmax > am->max_size_level ? Vmax : am->max_size_level;
+    b->origin[0] = pm->root.origin[0];
+    b->origin[1] = pm->root.origin[1];
+    b->side = pm->root.side;
+    return QTM_OK;
+}
+
+/* The refinement block of point i (qtm_block_shape): the 4x4 boxes of side l around its
+ * block's centre, at its block level only (the levels were fixed by
+ * assign_block_levels; by the locality lemma of docs/theorem4.md the strong balance
+ * never splits those boxes, so the fixpoint ends after its first round). */
+static int t4_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi)
+{
+    const amesher *am = user;
+    const apoint *ap = &am->pt[i];
+    if (L != ap->Lh)
+        return 1;
+    const int fin = am->pm->root.finest;
+    for (int a = 0; a < 2; a++) {
+        int64_t box = (int64_t)(am->pm->pos[2 * i + a] >> (fin - L));
+        seed_lo[a] = chk_lo[a] = (int)((int64_t)ap->o[a] - 2 - box);
+        seed_hi[a] = chk_hi[a] = (int)((int64_t)ap->o[a] + 1 - box);
+    }
+    return 0;
+}
+
+/* Grid shifting (the test hook only): the ring of h-cells just outside each R. */
+static qtm_status seed_shift_rings(amesher *am, qtm_point_mesh *pm)
+{
+    for (int L = 0; L < am->max_size_level; L++) /* every box of max_size_level is a node */
         for (uint64_t y = 0; y < (1ULL << L); y++)
             for (uint64_t x = 0; x < (1ULL << L); x++) {
                 uint64_t c[2] = {x, y};
-                if (qtm_tree_add_split(&am->tree, L, qtm_key_encode(2, c)))
-                    return nomem(b);
+                if (qtm_tree_add_split(&pm->tree, L, qtm_key_encode(2, c)))
+                    return nomem(&am->b);
             }
-    for (size_t i = 0; i < n; i++) {
+    for (size_t i = 0; i < am->n; i++) {
         const apoint *ap = &am->pt[i];
-        if (ap->block) { /* the 4x4 boxes of side l around the block's centre */
-            for (uint64_t y = ap->o[1] - 2; y < ap->o[1] + 2; y++)
-                for (uint64_t x = ap->o[0] - 2; x < ap->o[0] + 2; x++) {
-                    uint64_t cc[2] = {x, y};
-                    if (qtm_tree_add_node(&am->tree, ap->Lh, qtm_key_encode(2, cc)))
-                        return nomem(b);
-                }
-            continue;
-        }
         const templ *T = &am->T[ap->k];
         int64_t x0 = (int64_t)(ap->o[0] + T->r0), y0 = (int64_t)(ap->o[1] + T->r0), W = (int64_t)(T->r1 - T->r0);
         for (int64_t t = -1; t <= W; t++) {
             int64_t c[4][2] = {{x0 + t, y0 - 1}, {x0 + t, y0 + W}, {x0 - 1, y0 + t}, {x0 + W, y0 + t}};
             for (int j = 0; j < 4; j++) {
                 uint64_t cc[2] = {(uint64_t)c[j][0], (uint64_t)c[j][1]};
-                if (qtm_tree_add_node(&am->tree, ap->Lh, qtm_key_encode(2, cc)))
-                    return nomem(b);
+                if (qtm_tree_add_node(&pm->tree, ap->Lh, qtm_key_encode(2, cc)))
+                    return nomem(&am->b);
             }
         }
     }
-    if (qtm__progress(b->ctx, "refine", 0.2))
-        return qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
-    if (qtm_tree_close(&am->tree, 2))
+    return QTM_OK;
+}
+
+/* The global tree: the refinement fixpoint with the point blocks as blocks, under
+ * strong balance. */
+static qtm_status t4_refine(void *self, qtm_point_mesh *pm)
+{
+    amesher *am = self;
+    abuild *b = &am->b;
+    if (qtm_tree_init(&pm->tree, 2, b->V))
         return nomem(b);
-    if (qtm__progress(b->ctx, "triangulate", 0.4))
-        return qtm__fail(b->ctx, QTM_ERR_CANCELLED, "cancelled");
+    if (am->force_k >= 0)
+        return seed_shift_rings(am, pm);
+    size_t bad = 0;
+    int rc = qtm_refine_points_shaped(&pm->tree, am->n, pm->pos, pm->root.finest, pm->level, t4_block_shape, am, 2,
+                                      am->max_size_level, &bad);
+    if (rc == -1)
+        return nomem(b);
+    if (rc)
+        return qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: the block of point %zu was split", bad + 1);
+    return QTM_OK;
+}
+
+/* Point blocks: the four boxes each point's block takes, sorted by key so the walk
+ * meets them in order. */
+static qtm_status t4_warp(void *self, qtm_point_mesh *pm)
+{
+    amesher *am = self;
+    abuild *b = &am->b;
+    astream *as = &am->as;
+    const size_t n = am->n;
+    (void)pm;
+    if (am->force_k >= 0)
+        return QTM_OK;
+    if (!(as->boxes = malloc(4 * n * sizeof *as->boxes)))
+        return nomem(b);
+    qtm_status st = QTM_OK;
+    for (size_t i = 0; i < n && st == QTM_OK; i++) {
+        const apoint *ap = &am->pt[i];
+        if (!ap->block)
+            st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no block", i + 1);
+        for (int q = 0; q < 4 && st == QTM_OK; q++) {
+            uint64_t c[2] = {(ap->o[0] - 1 + (uint64_t)(q & 1)) << (b->V - ap->Lh),
+                             (ap->o[1] - 1 + (uint64_t)(q >> 1)) << (b->V - ap->Lh)};
+            block_box *bb = &as->boxes[as->nboxes++];
+            bb->key = qtm_key_encode(2, c);
+            bb->tag = (uint32_t)(4 * i + (size_t)q);
+            bb->level = ap->Lh;
+        }
+    }
+    if (st == QTM_OK)
+        qsort(as->boxes, as->nboxes, sizeof *as->boxes, block_box_cmp);
+    for (size_t j = 1; j < as->nboxes && st == QTM_OK; j++)
+        if (as->boxes[j].key == as->boxes[j - 1].key)
+            st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: points %lu and %lu share a block box",
+                           (unsigned long)as->boxes[j - 1].tag / 4 + 1, (unsigned long)as->boxes[j].tag / 4 + 1);
+    return st;
+}
+
+static qtm_status t4_emit(void *self, qtm_point_mesh *pm)
+{
+    amesher *am = self;
+    abuild *b = &am->b;
+    const size_t n = am->n;
+    b->m = pm->m;
     /* vertices 0..n-1: the input points, bit-exact */
     if (qtm__mesh_reserve_vertices(b->m, n))
         return nomem(b);
     memcpy(b->m->coords, am->pts, 2 * n * sizeof(double));
     b->m->nv = n;
-    if (am->force_k < 0) { /* point blocks: every face is a leaf or a block of leaves */
-        astream as;
-        memset(&as, 0, sizeof as);
-        if (!(as.boxes = malloc(4 * n * sizeof *as.boxes)))
-            return nomem(b);
-        for (size_t i = 0; i < n && st == QTM_OK; i++) {
-            const apoint *ap = &am->pt[i];
-            if (!ap->block)
-                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no block", i + 1);
-            for (int q = 0; q < 4 && st == QTM_OK; q++) {
-                uint64_t c[2] = {(ap->o[0] - 1 + (uint64_t)(q & 1)) << (b->V - ap->Lh),
-                                 (ap->o[1] - 1 + (uint64_t)(q >> 1)) << (b->V - ap->Lh)};
-                block_box *bb = &as.boxes[as.nboxes++];
-                bb->key = qtm_key_encode(2, c);
-                bb->tag = (uint32_t)(4 * i + (size_t)q);
-                bb->level = ap->Lh;
-            }
-        }
-        if (st == QTM_OK)
-            qsort(as.boxes, as.nboxes, sizeof *as.boxes, block_box_cmp);
-        for (size_t j = 1; j < as.nboxes && st == QTM_OK; j++)
-            if (as.boxes[j].key == as.boxes[j - 1].key)
-                st = qtm__fail(b->ctx, QTM_ERR_INTERNAL, "internal error: points %lu and %lu share a block box",
-                               (unsigned long)as.boxes[j - 1].tag / 4 + 1, (unsigned long)as.boxes[j].tag / 4 + 1);
-        if (st == QTM_OK)
-            st = emit_stream(b, &am->tree, &as);
-        free(as.boxes);
-        return st;
-    }
+    if (am->force_k < 0) /* point blocks: every face is a leaf or a block of leaves */
+        return emit_stream(b, &pm->tree, &am->as);
     walk_add wa = {b, 0};
-    qtm_tree_walk_leaves(&am->tree, add_tree_leaf, &wa);
+    qtm_tree_walk_leaves(&pm->tree, add_tree_leaf, &wa);
     if (wa.fail)
         return nomem(b);
     /* replace the leaves inside each R by the shifted template */
+    qtm_status st = QTM_OK;
     for (size_t i = 0; i < n && st == QTM_OK; i++) {
         const apoint *ap = &am->pt[i];
         int sh = b->V - ap->Lh;
@@ -1380,54 +1400,27 @@ static qtm_status acute_run(amesher *am, const qtm_options *opt)
     return emit_all(b);
 }
 
-static qtm_status mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int force_k,
-                             qtm_mesh **out)
+static void t4_release(void *self)
 {
-    *out = NULL;
-    if (n < 2)
-        return qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (got %zu)", n);
-    if (n >= UINT32_MAX / 4)
-        return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu)", n);
-    amesher am;
-    memset(&am, 0, sizeof am);
-    am.n = n;
-    am.pts = pts;
-    am.b.ctx = ctx;
-    am.b.n = n;
-    am.b.pts = pts;
-    am.b.max_vertices = opt ? opt->max_vertices : 0;
-    am.force_k = force_k;
-    qtm_acute_block_cells_init(&am.b.cells);
-    am.sep2 = force_k >= 0 ? SEP2_SHIFT : SEP2_BLOCK;
-    if (qtm_root_init_2d(ctx, &am.root, n, pts) != QTM_OK)
-        return QTM_ERR_INPUT;
-    am.b.m = qtm__mesh_new(2, 3, 0, 0);
-    qtm_status st = am.b.m ? acute_run(&am, opt) : nomem(&am.b);
-    free(am.pt);
+    amesher *am = self;
+    free(am->pt);
     for (int k = 0; k <= MAX_K; k++)
-        free(am.T[k].leaf);
-    if (am.tree.d)
-        qtm_tree_free(&am.tree);
-    abuild_free(&am.b);
-    if (st != QTM_OK) {
-        qtm_mesh_free(am.b.m);
-        return st;
-    }
-    am.b.m->n_input = n;
-    *out = am.b.m;
-    return QTM_OK;
+        free(am->T[k].leaf);
+    free(am->as.boxes);
+    abuild_free(&am->b);
 }
 
-qtm_status qtm_mesh_acute(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, qtm_mesh **out)
-{
-    return mesh_acute(ctx, n, pts, opt, -1, out);
-}
-
-qtm_status qtm__mesh_acute_force_k(qtm_context *ctx, size_t n, const double *pts, const qtm_options *opt, int k,
-                                   qtm_mesh **out)
-{
-    *out = NULL;
-    if (k < 0 || k > MAX_K)
-        return qtm__fail(ctx, QTM_ERR_USAGE, "shift depth %d out of range", k);
-    return mesh_acute(ctx, n, pts, opt, k, out);
-}
+const qtm_construction qtm_theorem4 = {
+    .name = "theorem4",
+    .min_box_ulps_log2 = 0,
+    .norm = QTM_NN_MAX_NORM,
+    .balance = 2,
+    .reducer = QTM_REDUCE_ACUTE,
+    .self_size = sizeof(amesher),
+    .init = t4_init,
+    .required_levels = t4_required_levels,
+    .refine = t4_refine,
+    .warp = t4_warp,
+    .emit = t4_emit,
+    .release = t4_release,
+};

@@ -56,7 +56,7 @@ int qtm_nonobtuse_gadget(const double x[2], int quadrant, double pts_out[][2], i
 /* The same triangulation with the three interior points 9, 10, 11 at steiner[0..2]
  * (canonical quadrant-0 coordinates, rotated like the rest) instead of the Lemma 3
  * positions, and no test of x: the caller has checked that every triangle meets the
- * bound for its x (src/mesh2d/nonobtuse_table.h). Returns 0, or -1 on bad arguments. */
+ * bound for its x (src/construct/theorem2_table.h). Returns 0, or -1 on bad arguments. */
 int qtm_nonobtuse_gadget_with(const double x[2], int quadrant, const double steiner[3][2], double pts_out[][2],
                               int *npts, int tris_out[][3], int *ntris);
 

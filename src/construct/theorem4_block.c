@@ -5,18 +5,18 @@
  * The point block: 50 variants (cells, up to the 8 symmetries of the square) covering
  * every offset of the input point up to 51/200 of the block side from its centre; in
  * each, every triangle has aspect <= 5/3 with the point anywhere in the cell (exact). */
-#include "acute_block.h"
+#include "theorem4_block.h"
 
 #include <math.h>
 
-#if QTM_ACUTE_BLOCK_MAX_VERTS < 69 || QTM_ACUTE_BLOCK_MAX_TRIS < 112
+#if QTM_THEOREM4_BLOCK_MAX_VERTS < 69 || QTM_THEOREM4_BLOCK_MAX_TRIS < 112
 #error acute_block.h limits too small for the generated table
 #endif
 
-const double qtm_acute_block_cover = 0.255; /* 51/200 */
-const int qtm_acute_block_nvariants = 50;
+const double qtm_theorem4_block_cover = 0.255; /* 51/200 */
+const int qtm_theorem4_block_nvariants = 50;
 
-const qtm_acute_block_variant qtm_acute_block_variants[] = {
+const qtm_theorem4_block_variant qtm_theorem4_block_variants[] = {
     /* cell centre (0, 0), half-side 21/1000: 69 vertices, 112 triangles; worst aspect 1.642961 at
      * rest, 1.616537 (incident, cell corners), others 1.642961; angles 37.53..78.66 deg at rest */
     {0, 0, 21, 1000, 69, 112, 3600,
@@ -334,12 +334,12 @@ static void block_map(int t, long den, long *x, long *y)
     }
 }
 
-void qtm_acute_block_cells_init(qtm_acute_block_cells *cells)
+void qtm_theorem4_block_cells_init(qtm_theorem4_block_cells *cells)
 {
     int n = 0;
-    for (int i = 0; i < qtm_acute_block_nvariants; i++) {
-        const qtm_acute_block_variant *c = &qtm_acute_block_variants[i];
-        for (int t = 0; t < 8 && n < QTM_ACUTE_BLOCK_MAX_CELLS; t++, n++) {
+    for (int i = 0; i < qtm_theorem4_block_nvariants; i++) {
+        const qtm_theorem4_block_variant *c = &qtm_theorem4_block_variants[i];
+        for (int t = 0; t < 8 && n < QTM_THEOREM4_BLOCK_MAX_CELLS; t++, n++) {
             long x = c->cden + 2L * c->cx, y = c->cden + 2L * c->cy; /* rest * 2 cden */
             block_map(t, 2L * c->cden, &x, &y);
             cells->ox[n] = (double)(x - c->cden) / (2.0 * c->cden);
@@ -350,14 +350,14 @@ void qtm_acute_block_cells_init(qtm_acute_block_cells *cells)
     cells->n = n;
 }
 
-int qtm_acute_block_get(double dx, double dy, qtm_acute_block_inst *out)
+int qtm_theorem4_block_get(double dx, double dy, qtm_theorem4_block_inst *out)
 {
-    qtm_acute_block_cells cells;
-    qtm_acute_block_cells_init(&cells);
-    return qtm_acute_block_find(&cells, dx, dy, out);
+    qtm_theorem4_block_cells cells;
+    qtm_theorem4_block_cells_init(&cells);
+    return qtm_theorem4_block_find(&cells, dx, dy, out);
 }
 
-int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double dy, qtm_acute_block_inst *out)
+int qtm_theorem4_block_find(const qtm_theorem4_block_cells *cells, double dx, double dy, qtm_theorem4_block_inst *out)
 {
     int best = -1;
     double broom = 1e-9;
@@ -374,7 +374,7 @@ int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double d
     if (!out)
         return 0;
     const int bv = best / 8, bt = best % 8;
-    const qtm_acute_block_variant *c = &qtm_acute_block_variants[bv];
+    const qtm_theorem4_block_variant *c = &qtm_theorem4_block_variants[bv];
     const int refl = bt >= 4;
     out->variant = bv;
     out->transform = bt;
@@ -386,7 +386,7 @@ int qtm_acute_block_find(const qtm_acute_block_cells *cells, double dx, double d
         block_map(bt, c->den, &x, &y);
         out->v[i][0] = (double)x / c->den;
         out->v[i][1] = (double)y / c->den;
-        if (i < QTM_ACUTE_BLOCK_NB) {
+        if (i < QTM_THEOREM4_BLOCK_NB) {
             out->six[i][0] = (int)(6 * x / c->den);
             out->six[i][1] = (int)(6 * y / c->den);
         }

@@ -1,6 +1,6 @@
 /* Lemma 3 construction (Bern-Eppstein-Gilbert 1994, Sec. 3.1, Fig. 3a).
  * See nonobtuse_gadget.h for the contract and docs/nonobtuse.md for the proof. */
-#include "nonobtuse_gadget.h"
+#include "theorem2_gadget.h"
 
 /* Canonical gadget for x in quadrant 0, indices as documented in the header. */
 static const double canon_fixed[QTM_NONOBTUSE_NPTS][2] = {

@@ -1,6 +1,6 @@
 /* See nonobtuse_table.h. */
-#include "nonobtuse_table.h"
-#include "nonobtuse_table.inc"
+#include "theorem2_table.h"
+#include "theorem2_table.inc"
 
 int qtm_nonobtuse_table_n(void) { return QTM_NOB_TABLE_N; }
 

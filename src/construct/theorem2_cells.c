@@ -1,8 +1,9 @@
 /* Theorem 2 (paper Sec. 3.1, Fig. 3): grid shifting of each point into the Lemma 3
  * gadget and the ring of rectangles around it (docs/theorem2.md). */
-#include "nonobtuse_gadget.h"
-#include "nonobtuse_table.h"
-#include "point_mesher.h"
+#include "theorem2_gadget.h"
+#include "theorem2_table.h"
+#include "theorem2.h"
+#include "point_levels.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,14 +49,14 @@ static int sort_claims(claim *a, size_t n, int bits)
  * 0. Read from the exact integer position: with U = floor(32 u) per axis, |x - y| / h
  * is in the closed interval [k/32, (k+1)/32] with k = U for u < 1/2 (y = c) and
  * k = 31 - U otherwise (y = c + 1). Needs 5 bits below level L. */
-static int table_cell(const mesher *s, size_t i, int L, int t[2])
+static int table_cell(const theorem2 *s, size_t i, int L, int t[2])
 {
-    const int fin = s->root.finest, n = qtm_nonobtuse_table_n();
+    const int fin = s->pm->root.finest, n = qtm_nonobtuse_table_n();
     if (!s->lean || L + 5 > fin || n != 16)
         return 0;
     int k[2], neg[2];
     for (int a = 0; a < 2; a++) {
-        int U = (int)((s->pos[2 * i + a] >> (fin - L - 5)) & 31);
+        int U = (int)((s->pm->pos[2 * i + a] >> (fin - L - 5)) & 31);
         neg[a] = U >= 16;
         k[a] = neg[a] ? 31 - U : U;
     }
@@ -79,23 +80,23 @@ static int table_cell(const mesher *s, size_t i, int L, int t[2])
  * do not exist, the construction is shifted and u >= 1/2 is decided in floating point.
  * The coarse construction is used from level from[2i], the shifted one from
  * from[2i + 1]: the coarsest levels at which the region stays within nn / (2 sqrt 2) of
- * the point (see refine() in aspect_mesher.c).
+ * the point (see t2_required_levels in theorem2.c).
  * Returns 1 for coarse, 0 for shifted, -1 for none at this level; y in level-L cell
  * units, c the point's cell. */
-int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
+int qtm__t2_place(const theorem2 *s, size_t i, int L, int64_t y[2], int64_t c[2])
 {
-    const int fin = s->root.finest;
+    const int fin = s->pm->root.finest;
     int q[2];
     for (int a = 0; a < 2; a++) {
-        uint64_t p = s->pos[2 * i + a];
+        uint64_t p = s->pm->pos[2 * i + a];
         c[a] = (int64_t)(p >> (fin - L));
         if (L + 2 <= fin) {
             q[a] = (int)((p >> (fin - L - 2)) & 3); /* floor(4u) */
         } else if (L + 1 <= fin) {
             q[a] = (int)((p >> (fin - L - 1)) & 1) ? 3 : 0; /* only u >= 1/2 is known */
         } else {
-            double h = qtm_root_box_side(&s->root, L);
-            double u = (s->pts[2 * i + a] - qtm_root_coord(&s->root, a, L, (uint64_t)c[a])) / h;
+            double h = qtm_root_box_side(&s->pm->root, L);
+            double u = (s->pm->pts[2 * i + a] - qtm_root_coord(&s->pm->root, a, L, (uint64_t)c[a])) / h;
             q[a] = u >= 0.5 ? 3 : 0;
         }
     }
@@ -103,7 +104,7 @@ int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
     int t[2];
     if (!coarse && L >= s->from[2 * i] && table_cell(s, i, L, t)) {
         for (int a = 0; a < 2; a++) /* y is the corner nearest the point, as for the central case */
-            q[a] = (int)((s->pos[2 * i + a] >> (fin - L - 1)) & 1) ? 3 : 0;
+            q[a] = (int)((s->pm->pos[2 * i + a] >> (fin - L - 1)) & 1) ? 3 : 0;
         coarse = 1;
     }
     if (!coarse && L < s->from[2 * i + 1])
@@ -116,11 +117,11 @@ int qtm__pm_place(const mesher *s, size_t i, int L, int64_t y[2], int64_t c[2])
 /* The refinement block (qtm_block_shape) of point i at level L: the construction's
  * cells are seeded, and they and the cells around them must not be split, so every
  * construction cell is a leaf of level L with no split side. */
-int qtm__pm_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi)
+int qtm__t2_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi, int *chk_lo, int *chk_hi)
 {
-    const mesher *s = user;
+    const theorem2 *s = user;
     int64_t y[2], c[2];
-    int coarse = qtm__pm_place(s, i, L, y, c);
+    int coarse = qtm__t2_place(s, i, L, y, c);
     if (coarse < 0)
         return 1;
     int r = coarse ? 1 : 3; /* G (and ring): y - r .. y + r - 1 */
@@ -133,10 +134,9 @@ int qtm__pm_block_shape(void *user, size_t i, int L, int *seed_lo, int *seed_hi,
     return 0;
 }
 
-static qtm_key cell_anchor(const mesher *s, int L, int64_t cx, int64_t cy)
+static qtm_key cell_anchor(const theorem2 *s, int L, int64_t cx, int64_t cy)
 {
-    uint64_t X[2] = {(uint64_t)cx << (s->G - L), (uint64_t)cy << (s->G - L)};
-    return qtm_key_encode(2, X);
+    return qtm_grid_cell_key(&s->g, L, cx, cy);
 }
 
 static void add_claim(claim *cl, qtm_key anchor, size_t point, int role, int side, int L, int used)
@@ -149,23 +149,23 @@ static void add_claim(claim *cl, qtm_key anchor, size_t point, int role, int sid
     cl->anchor_used = (uint8_t)used;
 }
 
-qtm_status qtm__pm_build_claims(mesher *s)
+qtm_status qtm__t2_build_claims(theorem2 *s)
 {
     size_t total = 0;
-    for (size_t i = 0; i < s->n; i++) {
+    for (size_t i = 0; i < s->pm->n; i++) {
         int64_t y[2], c[2];
-        total += qtm__pm_place(s, i, s->level[i], y, c) == 1 ? 4 : 32;
+        total += qtm__t2_place(s, i, s->pm->level[i], y, c) == 1 ? 4 : 32;
     }
     s->claims = malloc((total ? total : 1) * sizeof *s->claims);
     if (!s->claims)
-        return qtm__pm_nomem(s);
+        return qtm_pm_nomem(s->pm);
     size_t k = 0;
-    for (size_t i = 0; i < s->n; i++) {
+    for (size_t i = 0; i < s->pm->n; i++) {
         int64_t y[2], c[2];
-        int L = s->level[i];
-        int coarse = qtm__pm_place(s, i, L, y, c);
+        int L = s->pm->level[i];
+        int coarse = qtm__t2_place(s, i, L, y, c);
         if (coarse < 0)
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no construction", i + 1);
+            return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: point %zu has no construction", i + 1);
         /* G: cells y-r .. y+r-1 per axis (r = 1 coarse, 2 shifted), the four
          * surrounding boxes of side r cells around y; the anchors used are those boxes'
          * lower-left cells, except the one at y, G's centre */
@@ -193,16 +193,16 @@ qtm_status qtm__pm_build_claims(mesher *s)
             }
     }
     s->nclaims = k;
-    if (sort_claims(s->claims, k, 2 * s->G))
-        return qtm__pm_nomem(s);
+    if (sort_claims(s->claims, k, 2 * s->g.G))
+        return qtm_pm_nomem(s->pm);
     for (size_t i = 1; i < k; i++)
         if (claim_anchor(&s->claims[i]) == claim_anchor(&s->claims[i - 1]))
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: two constructions share a cell");
+            return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: two constructions share a cell");
     return QTM_OK;
 }
 
 /* The claim of leaf (L, b) if it has one (cursor moves with the walk). */
-const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor)
+const claim *qtm__t2_claim_of(theorem2 *s, int L, qtm_key anchor)
 {
     while (s->ccur < s->nclaims && claim_anchor(&s->claims[s->ccur]) < anchor)
         s->ccur++;
@@ -212,19 +212,14 @@ const claim *qtm__pm_claim_of(mesher *s, int L, qtm_key anchor)
 }
 
 /* Vertex id of the grid point (cx, cy) at level L (cell corners), >= the cursor. */
-static int grid_id(mesher *s, int L, int64_t cx, int64_t cy, uint32_t *out)
+static int grid_id(theorem2 *s, int L, int64_t cx, int64_t cy, uint32_t *out)
 {
-    size_t h = s->vcur;
-    ptrdiff_t vi = qtm_keylist_find_fwd(&s->V, &h, cell_anchor(s, L, cx, cy), 0);
-    if (vi < 0)
-        return -1;
-    *out = (uint32_t)(s->n + (size_t)vi);
-    return 0;
+    return qtm_grid_vertex(&s->g, cell_anchor(s, L, cx, cy), out);
 }
 
-static int new_vertex(mesher *s, double x, double y, uint32_t *out)
+static int new_vertex(theorem2 *s, double x, double y, uint32_t *out)
 {
-    qtm_mesh *m = s->m;
+    qtm_mesh *m = s->pm->m;
     if (qtm__mesh_reserve_vertices(m, m->nv + 1))
         return -1;
     m->coords[2 * m->nv] = x;
@@ -251,21 +246,21 @@ static int table_contains(const double rel[2], int quadrant, const int t[2])
 }
 
 /* Lemma 3 (Fig. 3a) on G, emitted at G's lower-left cell. */
-qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
+qtm_status qtm__t2_emit_gadget(theorem2 *s, const claim *cl)
 {
     size_t i = cl->point;
     int L = cl->level;
     int64_t y[2], c[2];
-    int64_t u = qtm__pm_place(s, i, L, y, c) == 1 ? 1 : 2; /* surrounding box side in cells */
-    double h = qtm_root_box_side(&s->root, L), lp = (double)u * h;
-    double yc[2] = {qtm_root_coord(&s->root, 0, L, (uint64_t)y[0]), qtm_root_coord(&s->root, 1, L, (uint64_t)y[1])};
+    int64_t u = qtm__t2_place(s, i, L, y, c) == 1 ? 1 : 2; /* surrounding box side in cells */
+    double h = qtm_root_box_side(&s->pm->root, L), lp = (double)u * h;
+    double yc[2] = {qtm_root_coord(&s->pm->root, 0, L, (uint64_t)y[0]), qtm_root_coord(&s->pm->root, 1, L, (uint64_t)y[1])};
     double rel[2];
     for (int a = 0; a < 2; a++) {
-        /* |rel| is in [1/4, 1/2] exactly (qtm__pm_place; rounding is monotone and the
+        /* |rel| is in [1/4, 1/2] exactly (qtm__t2_place; rounding is monotone and the
          * ends are representable), so the gadget refuses only on a bug. At the finest
          * level the placement was decided in floating point: clamp. */
-        rel[a] = (s->pts[2 * i + a] - yc[a]) / lp;
-        if (L >= s->root.finest) {
+        rel[a] = (s->pm->pts[2 * i + a] - yc[a]) / lp;
+        if (L >= s->pm->root.finest) {
             double m = fabs(rel[a]), sg = rel[a] < 0 ? -1.0 : 1.0;
             m = m < 0.25 ? 0.25 : m > 0.5 ? 0.5 : m;
             rel[a] = sg * m;
@@ -280,32 +275,32 @@ qtm_status qtm__pm_emit_gadget(mesher *s, const claim *cl)
         /* not central: the table's gadget for the subcell, which must contain rel
          * (exactly it does; rounding is monotone and the ends k/32 are representable) */
         if (!table_contains(rel, quadrant, t))
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not in its gadget's subcell", i + 1);
+            return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not in its gadget's subcell", i + 1);
         if (qtm_nonobtuse_gadget_with(rel, quadrant, (const double(*)[2])st, gp, &np, gt, &nt))
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: bad gadget for point %zu", i + 1);
+            return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: bad gadget for point %zu", i + 1);
     } else if (qtm_nonobtuse_gadget(rel, quadrant, gp, &np, gt, &nt))
-        return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not central after grid shifting", i + 1);
+        return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: point %zu is not central after grid shifting", i + 1);
     uint32_t id[QTM_NONOBTUSE_NPTS];
     for (int k = 0; k < np; k++) {
         if (k < QTM_NONOBTUSE_NBOUNDARY) { /* G's corners and side midpoints: grid points */
             if (grid_id(s, L, y[0] + u * (int64_t)gp[k][0], y[1] + u * (int64_t)gp[k][1], &id[k]))
-                return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing gadget vertex");
+                return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: missing gadget vertex");
         } else if (k == 8) {
             id[k] = (uint32_t)i;
         } else if (new_vertex(s, yc[0] + lp * gp[k][0], yc[1] + lp * gp[k][1], &id[k])) {
-            return qtm__pm_nomem(s);
+            return qtm_pm_nomem(s->pm);
         }
     }
     for (int e = 0; e < nt; e++)
-        if (qtm__pm_emit(s, id[gt[e][0]], id[gt[e][1]], id[gt[e][2]]))
-            return qtm__pm_nomem(s);
+        if (qtm__mesh_add_triangle(s->pm->m, id[gt[e][0]], id[gt[e][1]], id[gt[e][2]]))
+            return qtm_pm_nomem(s->pm);
     return QTM_OK;
 }
 
 /* A 2h x h rectangle of the ring along side cl->side of G: its inner side (on G) has
  * only its endpoints, its outer side also its midpoint; three isosceles right
  * triangles. Emitted at its first cell (b). */
-qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
+qtm_status qtm__t2_emit_rect(theorem2 *s, int L, qtm_key b, const claim *cl)
 {
     uint64_t x[2];
     qtm_key_decode(2, b, x);
@@ -330,7 +325,7 @@ qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
     uint32_t id[5];
     for (int k = 0; k < 5; k++)
         if (grid_id(s, L, cx + p[k][0], cy + p[k][1], &id[k]))
-            return qtm__fail(s->ctx, QTM_ERR_INTERNAL, "internal error: missing ring vertex");
+            return qtm__fail(s->pm->ctx, QTM_ERR_INTERNAL, "internal error: missing ring vertex");
     /* the outer midpoint is the apex of the middle triangle */
     static const int tri[4][3][3] = {
         {{0, 1, 4}, {1, 2, 3}, {1, 3, 4}}, /* bottom: midpoint 1 */
@@ -339,13 +334,13 @@ qtm_status qtm__pm_emit_rect(mesher *s, int L, qtm_key b, const claim *cl)
         {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}}, /* left: midpoint 4 */
     };
     for (int t = 0; t < 3; t++)
-        if (qtm__pm_emit(s, id[tri[cl->side][t][0]], id[tri[cl->side][t][1]], id[tri[cl->side][t][2]]))
-            return qtm__pm_nomem(s);
+        if (qtm__mesh_add_triangle(s->pm->m, id[tri[cl->side][t][0]], id[tri[cl->side][t][1]], id[tri[cl->side][t][2]]))
+            return qtm_pm_nomem(s->pm);
     return QTM_OK;
 }
 
 
-/* Overlap test for the refinement (qtm__pm_find_overlaps): the cells a construction
+/* Overlap test for the refinement (qtm__t2_find_overlaps): the cells a construction
  * claims, as at most two half-open rectangles in level-L cell units. The coarse kind
  * is G (2 x 2 cells around y); the shifted kind is G and the ring without its corner
  * cells (those are ordinary leaves, which another construction may take), a cross. */
@@ -354,11 +349,11 @@ typedef struct region {
     int nr;
 } region;
 
-static region region_of(const mesher *s, size_t i)
+static region region_of(const theorem2 *s, size_t i)
 {
     int64_t y[2], c[2];
     region g;
-    int coarse = qtm__pm_place(s, i, s->level[i], y, c);
+    int coarse = qtm__t2_place(s, i, s->pm->level[i], y, c);
     g.nr = coarse ? 1 : 2;
     for (int r = 0; r < g.nr; r++)
         for (int a = 0; a < 2; a++) {
@@ -401,9 +396,9 @@ static int cmp_bucket(const void *a, const void *b)
 
 static int64_t floor_div8(int64_t v) { return v >= 0 ? v / 8 : -((-v + 7) / 8); }
 
-long qtm__pm_find_overlaps(const mesher *s, uint8_t *hit)
+long qtm__t2_find_overlaps(const theorem2 *s, uint8_t *hit)
 {
-    const size_t n = s->n;
+    const size_t n = s->pm->n;
     bucket_entry *e = malloc((4 * n + 1) * sizeof *e);
     if (!e)
         return -1;
@@ -422,7 +417,7 @@ long qtm__pm_find_overlaps(const mesher *s, uint8_t *hit)
                 e[k].bx = bx;
                 e[k].by = by;
                 e[k].point = (uint32_t)i;
-                e[k].level = s->level[i];
+                e[k].level = s->pm->level[i];
                 k++;
             }
     }
