@@ -29,6 +29,7 @@ class Options(ctypes.Structure):
         ("coarsen", ctypes.c_int),
         ("domain", ctypes.c_int),
         ("threads", ctypes.c_int),
+        ("delaunay", ctypes.c_int),
         ("size_field", c_void_p),       # a qtm_size_fn (SizeFn or qtm_size_field_eval)
         ("size_field_user", c_void_p),
     ]

@@ -22,7 +22,7 @@
  *     everything is redone (size retry). */
 #include "pslg_mesher.h"
 #include "refine_estimate.h"
-#include "polygon_triangulate.h"
+#include "../geom/polygon_triangulate.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/pslg.h"

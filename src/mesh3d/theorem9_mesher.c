@@ -3,7 +3,7 @@
 #include "theorem9_mesher.h"
 #include "../geom/nearest.h"
 #include "../geom/tet_quality.h"
-#include "../mesh2d/key_map.h"
+#include "../construct/key_map.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
 #include "../tree/tree.h"
