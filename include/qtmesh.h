@@ -107,7 +107,9 @@ typedef int (*qtm_progress_fn)(void *user, const char *stage, double fraction);
 QTM_API void qtm_context_set_progress(qtm_context *ctx, qtm_progress_fn fn, void *user);
 
 /* ---- input ------------------------------------------------------------------ */
-/* dim must be 2 (3 and more are reserved for Theorems 9-10). */
+/* dim 2, or 3 for a point set meshed with tetrahedra (Theorem 9: aspect ratio, longest
+ * edge over smallest height, <= 14.1, dihedral angles in [8.9, 164.6] degrees, in the
+ * root box; qtm_mesh_get_info reports these bounds, its angles being dihedral). */
 QTM_API qtm_status qtm_input_new(qtm_context *ctx, int dim, qtm_input **out);
 QTM_API void qtm_input_free(qtm_input *in);
 /* Appends n points; coords holds n*dim doubles. Values are copied. */
@@ -181,10 +183,14 @@ typedef struct qtm_options {
                                  size, so binaries built against an older header keep
                                  working; 0 (never initialised) is QTM_ERR_USAGE */
     qtm_guarantee guarantee;  /* default QTM_GUARANTEE_ASPECT */
-    size_t max_vertices;      /* 0 (default): what this machine's memory holds,
-                                 physical memory / 256 bytes (~100 M vertices at
-                                 24 GiB); SIZE_MAX: none. Generate fails with
-                                 QTM_ERR_LIMIT and a message when exceeded */
+    size_t max_vertices;      /* 0 (default): what this process's memory holds
+                                 (physical memory or less under ulimit -v / -d),
+                                 / 256 bytes for point sets (~100 M vertices at
+                                 24 GiB), / 768 with segments, and segment input
+                                 whose early size estimate would not fit in it is
+                                 refused before refining (docs/size-estimate.md);
+                                 SIZE_MAX: none. Generate fails with QTM_ERR_LIMIT
+                                 and a message when exceeded or estimated beyond */
     int strict;               /* 1: duplicate points are an error; 0 (default): merge
                                  them and record a warning */
     double max_size;          /* user size field, constant part: no element edge longer
@@ -203,8 +209,14 @@ typedef struct qtm_options {
                                  machine has 2 or more cores, else 1; n >= 1: at most
                                  n (today at most 2 are used); negative: QTM_ERR_USAGE.
                                  The output is the same for any value (the polygon
-                                 mesher reduces one block in a second thread while it
-                                 emits the next, docs/pslg-speed.md) */
+                                 mesher's blocks are reduced by a second thread and,
+                                 when it falls behind, by the calling one between
+                                 blocks, docs/pslg-speed.md) */
+    int delaunay;             /* 3D point sets: 1 = Theorem 10, the Delaunay
+                                 tetrahedralization of Steiner points Y (the input and
+                                 the warped octree's corners), O(|Y|) tetrahedra, no
+                                 shape bound; 0 (default): Theorem 9's mesh. 2D input
+                                 with 1: QTM_ERR_UNSUPPORTED; other values: USAGE */
 } qtm_options;
 /* Fills in the documented defaults for the first `size` bytes of *opt (a caller's
  * sizeof(qtm_options); fields beyond it are not touched) and sets struct_size. Call
@@ -262,9 +274,12 @@ typedef struct qtm_mesh_info {
     int domain;                 /* qtm_domain meshed: ROOT, BOX, HULL or POLYGON */
     int reduced;                /* 1: the size reduction ran; 0: the raw construction */
     qtm_guarantee guarantee;
-    double max_aspect;          /* every triangle: aspect ratio <= this */
-    double min_angle_deg;       /* every triangle: smallest angle >= this (0: none) */
-    double max_angle_deg;       /* every triangle: largest angle <= this (180: none) */
+    double max_aspect;          /* every triangle: aspect ratio <= this (tetrahedra:
+                                   longest edge / smallest height <= this) */
+    double min_angle_deg;       /* every triangle: smallest angle >= this (0: none;
+                                   tetrahedra: smallest dihedral angle) */
+    double max_angle_deg;       /* every triangle: largest angle <= this (180: none;
+                                   tetrahedra: largest dihedral angle) */
     double input_angle_deg;     /* polygonal domains: the smallest input angle b the
                                    bounds depend on (360: none); else 0 */
 } qtm_mesh_info;

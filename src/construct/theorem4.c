@@ -25,7 +25,7 @@
 #include "../util/grow.h"
 #include "theorem4_block.h"
 #include "theorem4_tiles.h"
-#include "key_map.h"
+#include "../tree/key_map.h"
 #include "../geom/predicates.h"
 #include "../tree/root_box.h"
 #include <math.h>

@@ -5,7 +5,7 @@
 #ifndef QTM_KEY_MAP_H
 #define QTM_KEY_MAP_H
 
-#include "../tree/tree_key.h"
+#include "tree_key.h"
 #include <stddef.h>
 #include <stdint.h>
 
