@@ -26,6 +26,7 @@ typedef struct ar {
     qtm_context *ctx;
     double bound;   /* accepted aspect ratio of a new triangle */
     double edge2;   /* squared edge limit (0: none) */
+    const qtm__size *size; /* the user's size field */
     uint32_t *T, *nb, *vt;
     double *X;
     uint8_t *kind;
@@ -195,7 +196,7 @@ static int tri_ok(const ar *a, const double *p, const double *q, const double *r
                 return 0;
         }
     }
-    return 1;
+    return qtm__size_tri_ok(a->size, p, q, r);
 }
 
 /* The edges a moving vertex sees: triangles (p, e[2k], e[2k+1]). */
@@ -856,6 +857,7 @@ void qtm_acute_reduce_params_for(const qtm_options *opt, qtm_acute_reduce_params
     memset(p, 0, sizeof *p);
     p->max_aspect = 1.6665; /* as the acute mesher checks its own triangles */
     p->max_edge = opt && opt->max_size > 0.0 ? opt->max_size : 0.0;
+    qtm__size_of(opt, &p->size);
     p->max_rounds = 12;
 }
 
@@ -881,6 +883,7 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     a.ctx = ctx;
     a.bound = p->max_aspect;
     a.edge2 = p->max_edge * p->max_edge;
+    a.size = &p->size;
     a.T = m->elems;
     a.X = m->coords;
     a.nt = m->ne;
@@ -960,7 +963,10 @@ qtm_status qtm_acute_reduce(qtm_context *ctx, qtm_mesh *m, const qtm_acute_reduc
     if (a.cancelled && st == QTM_OK)
         st = qtm__fail(ctx, QTM_ERR_CANCELLED, "cancelled");
     /* every triangle once more, with the acceptance test (the unchanged ones passed
-     * the mesher's own check, the changed ones this pass's) */
+     * the mesher's own check, the changed ones this pass's, the size field too: it
+     * is not asked again, a construction's edge over a sampled callback is no bug) */
+    qtm__size no_size = {0};
+    a.size = &no_size;
     for (size_t t = 0; t < a.nt && st == QTM_OK; t++) {
         const uint32_t *c = &a.T[3 * t];
         if (c[0] != NONE && !tri_ok(&a, &a.X[2 * (size_t)c[0]], &a.X[2 * (size_t)c[1]], &a.X[2 * (size_t)c[2]]))

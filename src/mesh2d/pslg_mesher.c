@@ -21,10 +21,12 @@
  *     limits of an unwarped box; leaves whose triangles still miss are split and
  *     everything is redone (size retry). */
 #include "pslg_mesher.h"
+#include "refine_estimate.h"
 #include "polygon_triangulate.h"
 #include "../geom/predicates.h"
 #include "../geom/tri_quality.h"
 #include "../pslg/pslg.h"
+#include "../size/size_field.h"
 #include "../tree/key_sort.h"
 #include "../tree/point_refine.h"
 #include "../tree/root_box.h"
@@ -163,6 +165,8 @@ typedef struct pm {
     unsigned char *lfail;  /* per leaf: a triangle missed the bound when last evaluated */
     unsigned char *vdirty; /* per vstate: moved or retagged by this pass's warp */
     double max_edge;       /* opt->max_size, 0 none */
+    qtm__size size;        /* opt->size_field: every edge <= h at its midpoint */
+    size_t size_splits;    /* boxes split by the size field (vertex limit) */
     double *lim;           /* per face: largest box side (INFINITY: no size bound) */
     uint32_t *sbuf;        /* size descent: stack of item lists */
     size_t nsbuf, sbcap;
@@ -183,17 +187,28 @@ typedef struct pm {
      * is never held whole), and a last qtm_coarsen over the result does the seams */
     int reduce;
     int windows;           /* reduce in windows (else one qtm_coarsen at the end) */
-    int threads;           /* 2: each window is reduced in a second thread while the
-                            * next one is emitted (same result: qtm__cw_put is called
-                            * at the same point either way) */
+    int threads;           /* 2: the windows are reduced by a second thread and, when it
+                            * falls behind, by this one between windows (same result:
+                            * windows are put at the same points either way) */
     qtm_coarsen_params cp;
-    qtm__cw cw[2];         /* cw[cwi] takes the next window, the other may be running */
-    int cwi;
+    qtm__cwp cw;           /* the windows in flight */
     size_t w_t0, w_nv0, w_neg0; /* where the current window starts */
 #ifdef QTM_PSLG_TIMING
     double t_win;
 #endif
 } pm;
+
+#ifdef QTM_PSLG_TIMING /* the mesher thread's CPU time at the ends of the stages */
+static double pm_cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+#define PM_STAGE(name) fprintf(stderr, "pslg stage %-8s ends at %.3f s (mesher thread CPU)\n", name, pm_cpu())
+#else
+#define PM_STAGE(name) ((void)0)
+#endif
 
 static qtm_status nomem(pm *s)
 {
@@ -668,6 +683,7 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
     }
     size_t j1 = s->nsbuf;
     int far = j1 == j0;
+    int outside = 0; /* the expanded box is in one face, outside the domain */
     if (!nsegs) {
         int32_t f = box_face(s, x0, y0, h);
         if (f >= 0)
@@ -675,6 +691,22 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
         else /* all five sample points are isolated vertices: the smallest limit */
             for (size_t ff = 0; ff < g->nfaces; ff++)
                 lim = fmin(lim, s->lim[ff]);
+        outside = f >= 0 && !g->face_in_domain[f];
+    }
+    if (qtm__size_on(&s->size) && !outside) {
+        /* the user's field: an unwarped leaf's edges (<= sqrt 2 h) are <= its
+         * minimum over the expanded box, which holds every edge's midpoint; graded,
+         * so a far box is split one level at a time, not uniformly to its minimum */
+        double w[2], hm = qtm__size_box_min(&s->size, X0, Y0, X1, Y1, w);
+        if (!(hm > 0))
+            return qtm__size_bad(s->ctx, hm, w);
+        if (h * SQRT2 > hm) {
+            lim = fmin(lim, hm / SQRT2);
+            far = 0;
+            if (s->opt && s->opt->max_vertices && ++s->size_splits > s->opt->max_vertices / 3)
+                return qtm__fail_vertex_limit(s->ctx, "the size field needs more than %zu boxes: more than the "
+                                              "vertex limit %zu allows", s->size_splits, s->opt->max_vertices);
+        }
     }
     qtm_status st = QTM_OK;
     if (h > lim) {
@@ -701,10 +733,11 @@ static qtm_status size_descend(pm *s, int L, qtm_key k, size_t i0, size_t i1)
  * the limits stay met). */
 static qtm_status size_refine(pm *s)
 {
+    s->size.probe = bside(s, 8); /* a callback sampled at least every root side / 256 */
     int any = size_limits(s);
     if (any < 0)
         return nomem(s);
-    if (!any && !s->nforced)
+    if (!any && !s->nforced && !qtm__size_on(&s->size))
         return QTM_OK;
     /* guard: the far limit alone needs domain area / lim^2 boxes */
     double lmin = INFINITY;
@@ -717,7 +750,7 @@ static qtm_status size_refine(pm *s)
         y0 = fmin(y0, s->upts[2 * u + 1]);
         y1 = fmax(y1, s->upts[2 * u + 1]);
     }
-    double need = (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
+    double need = !any ? 0 : (s->g->domain_area > 0 ? s->g->domain_area : (x1 - x0) * (y1 - y0)) / (lmin * lmin);
     if (s->opt && s->opt->max_vertices && need > (double)s->opt->max_vertices)
         return qtm__fail_vertex_limit(s->ctx,
                          "the size field needs at least %.3g boxes of side <= %.3g, more than the vertex limit %zu", need,
@@ -881,6 +914,7 @@ static qtm_status refine(pm *s)
     s->pos = malloc(2 * (nu ? nu : 1) * sizeof *s->pos);
     if (!s->level || !s->pos || qtm_tree_init(&s->tree, 2, s->finest))
         return nomem(s);
+    s->tree.ctx = s->ctx; /* balance is a cancellation point */
     for (size_t u = 0; u < nu; u++) {
         if (cancelled_query(s))
             return QTM_ERR_CANCELLED;
@@ -891,7 +925,10 @@ static qtm_status refine(pm *s)
             return too_fine(s, s->upts[2 * u], s->upts[2 * u + 1]);
         qtm_root_locate(&s->root, s->upts + 2 * u, s->finest, s->pos + 2 * u);
     }
-    qtm_status st = size_refine(s);
+    /* an early refusal of a huge mesh, before the tree holds it (refine_estimate.h) */
+    qtm_status st = qtm_refine_estimate_check(s->ctx, g, bside(s, s->finest - 2), s->opt ? s->opt->max_vertices : 0);
+    if (st == QTM_OK)
+        st = size_refine(s);
     s->c3_splits = 0;
     for (uint32_t e = 0; e < g->nseg && st == QTM_OK; e++)
         st = c3_descend(s, e, 0, 0);
@@ -947,8 +984,9 @@ static qtm_status refine(pm *s)
         }
         if (st != QTM_OK)
             break;
-        if (qtm_tree_close(&s->tree, 2) || (!first && c1_memo_delta(&memo, &s->tree))) {
-            st = nomem(s); /* freed after the loop */
+        int rc = qtm_tree_close(&s->tree, 2);
+        if (rc || (!first && c1_memo_delta(&memo, &s->tree))) {
+            st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s); /* freed after the loop */
             break;
         }
         /* the tree does not change here, so each point's test is independent of the
@@ -1010,8 +1048,9 @@ static qtm_status refine(pm *s)
     free(dirty);
     free(seeded);
     free(order);
-    if (st == QTM_OK && qtm_tree_close(&s->tree, 2))
-        st = nomem(s);
+    int rc = st == QTM_OK ? qtm_tree_close(&s->tree, 2) : 0;
+    if (rc)
+        st = rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s);
     qtm_tree_trim(&s->tree); /* complete: only looked up from here on */
     return st;
 }
@@ -1090,6 +1129,10 @@ static qtm_status build_leaves(pm *s)
     }
     s->ncand = nc;
     free(il.a);
+    /* the leaves (and leaf_near over them) stand for the tree from here on: freed
+     * before the largest arrays (grid vertices, slots, the mesh) are made */
+    qtm_tree_free(&s->tree);
+    memset(&s->tree, 0, sizeof s->tree);
     return leaf_faces(s);
 }
 
@@ -1855,17 +1898,29 @@ static qtm_status check_piece(pm *s, const pvert *pv, const int *idx, int n, con
  * argument of section 7 excludes (message set). */
 static int size_check(pm *s, const leaf *f, const double *a, const double *b, const double *c, double marea)
 {
-    if (!(s->max_edge > 0) && !(marea > 0))
+    if (!(s->max_edge > 0) && !(marea > 0) && !qtm__size_on(&s->size))
         return 1; /* no size field here */
     double e = fmax(hypot(b[0] - a[0], b[1] - a[1]), fmax(hypot(c[0] - b[0], c[1] - b[1]), hypot(a[0] - c[0], a[1] - c[1])));
     double A = 0.5 * fabs(qtm_tri_area2(a, b, c));
     int long_e = s->max_edge > 0 && !(e <= s->max_edge * (1 + 1e-12));
     int big_a = marea > 0 && !(A <= marea * (1 + 1e-12));
-    if (!long_e && !big_a)
-        return 1;
     double l = bside(s, f->L);
+    int long_f = 0, f_excluded = 1; /* the user's field: an edge over h at its midpoint */
+    if (qtm__size_on(&s->size)) {
+        const double *q[3] = {a, b, c};
+        for (int i = 0; i < 3; i++) {
+            const double *u = q[i], *v = q[(i + 1) % 3];
+            double hm = qtm__size_at(&s->size, 0.5 * (u[0] + v[0]), 0.5 * (u[1] + v[1]));
+            if (!(hypot(v[0] - u[0], v[1] - u[1]) <= hm)) {
+                long_f = 1;
+                f_excluded &= l * NEAR_FACTOR <= hm;
+            }
+        }
+    }
+    if (!long_e && !big_a && !long_f)
+        return 1;
     if ((!long_e || l * NEAR_FACTOR <= s->max_edge) &&
-        (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea)) {
+        (!big_a || sqrt(3.0) / 4 * (NEAR_FACTOR * l) * (NEAR_FACTOR * l) <= marea) && (!long_f || f_excluded)) {
         qtm__fail(s->ctx, QTM_ERR_INTERNAL,
                   "internal error: a triangle near (%.17g, %.17g) in a box of side %.17g has longest edge %.17g "
                   "(max size %.17g) and area %.17g (region max area %.17g)",
@@ -2451,8 +2506,7 @@ static qtm_status finish_edges(pm *s)
 /* A new empty mesh holding the input vertices (numbered first). */
 static qtm_status begin_mesh(pm *s)
 {
-    qtm__cw_free(&s->cw[0]); /* windows of a thrown-away build */
-    qtm__cw_free(&s->cw[1]);
+    qtm__cwp_drop(&s->cw); /* windows of a thrown-away build */
     qtm_mesh_free(s->m);
     s->m = NULL;
     phash_free(&s->mv);
@@ -2496,36 +2550,42 @@ static int window_idle(const pm *s)
     return !s->windows || !s->build || s->nfail || s->nmiss;
 }
 
-/* Appends the survivors of window w to the mesh. */
-static qtm_status window_put(pm *s, qtm__cw *w)
+/* Windows in flight after a flush: the threads reduce them while the next ones are
+ * made; the owner helps when the oldest is not done by the time it must be put. */
+#define WINDOWS_OUT (QTM__CWP_SLOTS - 1)
+
+/* Appends the survivors of the oldest windows to the mesh until at most keep are out. */
+static qtm_status window_put(pm *s, size_t keep)
 {
-    qtm_status st = qtm__cw_wait(w);
-    if (st == QTM_ERR_NOMEM)
-        return nomem(s);
-    if (st != QTM_OK)
-        return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
-    size_t n = s->m->ne + w->sub.ne;
-    if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
-        return nomem(s);
-    qtm__cw_put(w, s->m);
+    qtm__cw *w;
+    while ((w = qtm__cwp_oldest(&s->cw, keep)) != NULL) {
+        qtm_status st = w->st;
+        if (st == QTM_ERR_NOMEM)
+            return nomem(s);
+        if (st != QTM_OK)
+            return qtm__fail(s->ctx, st, "internal error: reducing a window of the mesh failed");
+        size_t n = s->m->ne + w->sub.ne;
+        if (qtm__mesh_reserve_elements(s->m, n) || reserve_attr(s, n))
+            return nomem(s);
+        qtm__cw_put(w, s->m);
+        qtm__cwp_pop(&s->cw);
+    }
     return QTM_OK;
 }
 
-/* The triangles made since the last window become a window of their own and are
- * reduced (now, or in a second thread while the next one is made); the window before
- * it, if still out, is put first. */
+/* The triangles made since the last window become a window of their own, queued for
+ * reduction; the oldest windows are put back while more than WINDOWS_OUT are out. */
 static qtm_status window_flush(pm *s)
 {
     if (window_idle(s))
         return QTM_OK;
-    qtm__cw *nw = &s->cw[s->cwi], *ow = &s->cw[s->cwi ^ 1];
-    qtm_status st = qtm__cw_take(nw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
-    if (st != QTM_OK)
+    qtm_status st = qtm__cwp_take(&s->cw, s->m, s->w_t0, s->w_nv0, s->eg + 3 * s->w_neg0, s->neg - s->w_neg0);
+    if (st == QTM_ERR_NOMEM)
         return nomem(s);
-    if ((st = window_put(s, ow)) != QTM_OK)
+    if (st != QTM_OK)
+        return qtm__fail(s->ctx, st, "internal error: too many windows of the mesh in flight");
+    if ((st = window_put(s, s->threads > 1 ? WINDOWS_OUT : 0)) != QTM_OK)
         return st;
-    qtm__cw_start(nw, &s->cp, s->threads > 1);
-    s->cwi ^= 1;
     s->w_t0 = s->m->ne;
     s->w_nv0 = s->m->nv;
     s->w_neg0 = s->neg;
@@ -2537,7 +2597,7 @@ static qtm_status window_end(pm *s)
 {
     qtm_status st = window_flush(s);
     if (st == QTM_OK && !window_idle(s))
-        st = window_put(s, &s->cw[s->cwi ^ 1]);
+        st = window_put(s, 0);
     return st;
 }
 
@@ -2572,14 +2632,17 @@ static qtm_status run(pm *s)
     s->amax = fmax(5.0, beta < 90.0 ? 1.0 / sin(beta * pi / 180.0) : 5.0);
     s->worst_aspect = 0;
     s->worst_angle = 180;
+    PM_STAGE("start");
     qtm_status st = refine(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("refine");
     if (qtm__progress(s->ctx, "warp", 0.4))
         return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
     st = build_leaves(s);
     if (st != QTM_OK)
         return st;
+    PM_STAGE("leaves");
     /* Windows fix their boundary and segment vertices until the last pass, and that
      * cost 9-29% more triangles on small .poly inputs dense in segments (naca0012,
      * spiral, dangling): so windows only for meshes of several windows with few
@@ -2630,6 +2693,7 @@ static qtm_status run(pm *s)
             }
         }
         st = warp(s);
+        PM_STAGE("warp");
         if (st == QTM_OK && pass > 0)
             for (size_t i = 0; i < s->nvs; i++) {
                 const vstate *w = &s->vs[i];
@@ -2656,6 +2720,7 @@ static qtm_status run(pm *s)
         }
         if (st == QTM_OK)
             st = window_end(s);
+        PM_STAGE("emit");
         if (st != QTM_OK) {
             free(prev);
             return st;
@@ -2718,6 +2783,10 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.reduce = opt && opt->coarsen && qtm_coarsen_params_for_polygon(opt, area_limits, &s.cp) == 0;
         long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
         s.threads = opt && opt->threads > 0 ? opt->threads : ncpu >= 2 ? 2 : 1;
+        /* one worker at most: qtm_options.threads documents "at most 2 are used" (more
+         * workers would work the same way, with the same output) */
+        if (s.reduce && qtm__cwp_init(&s.cw, &s.cp, s.threads > 1 ? 1 : 0) != QTM_OK)
+            return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory");
     }
     s.sep2 = sep2;
     s.forced = forced;
@@ -2728,6 +2797,11 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     s.g = g;
     *out = NULL;
     s.max_edge = opt && opt->max_size > 0 ? opt->max_size : 0;
+#ifdef QTM_PSLG_TIMING
+    struct timespec t0_;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0_);
+#endif
+    qtm__size_of(opt, &s.size);
     qtm_status st = run(&s);
     int retry = st == QTM_ERR_INPUT && s.acute_miss;
     if (st == QTM_OK && s.g->n_isolated_outside)
@@ -2760,11 +2834,16 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
     }
     phash_free(&s.mv);
 #ifdef QTM_PSLG_TIMING
-    size_t nwin = s.cw[0].windows + s.cw[1].windows, nrem = s.cw[0].removed + s.cw[1].removed;
-    s.t_win = s.cw[0].cpu + s.cw[1].cpu;
+    size_t nwin = 0, nrem = 0;
+    for (int k = 0; k < QTM__CWP_SLOTS; k++) {
+        nwin += s.cw.w[k].windows;
+        nrem += s.cw.w[k].removed;
+        s.t_win += s.cw.w[k].cpu;
+    }
+    size_t cw_owner_windows = s.cw.owner_windows;
+    double cw_owner_cpu = s.cw.owner_cpu;
 #endif
-    qtm__cw_free(&s.cw[0]);
-    qtm__cw_free(&s.cw[1]);
+    qtm__cwp_free(&s.cw);
     if (s.tree.split)
         qtm_tree_free(&s.tree);
     if (st == QTM_OK && s.reduce) {
@@ -2779,9 +2858,12 @@ static qtm_status mesh_once(qtm_context *ctx, const qtm_input *in, const qtm_psl
         s.m->reduced = st == QTM_OK;
 #ifdef QTM_PSLG_TIMING
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b_);
-        fprintf(stderr, "windows %zu: %.3f s, removed %zu; seam pass %zu -> %zu triangles: %.3f s\n", nwin,
-                s.t_win, nrem, ne0, s.m->ne,
-                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec));
+        fprintf(stderr,
+                "windows %zu (%zu by the mesher's thread, %.3f s): %.3f s, removed %zu; seam pass %zu -> %zu "
+                "triangles: %.3f s; mesher's thread before the seam pass %.3f s\n",
+                nwin, cw_owner_windows, cw_owner_cpu, s.t_win, nrem, ne0, s.m->ne,
+                (double)(b_.tv_sec - a_.tv_sec) + 1e-9 * (double)(b_.tv_nsec - a_.tv_nsec),
+                (double)(a_.tv_sec - t0_.tv_sec) + 1e-9 * (double)(a_.tv_nsec - t0_.tv_nsec));
 #endif
     }
     if (st != QTM_OK) {
@@ -2902,15 +2984,22 @@ qtm_status qtm__mesh_pslg_plain(qtm_context *ctx, const qtm_input *in, const qtm
 
 qtm_status qtm_mesh_pslg(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, qtm_mesh **out)
 {
-    if (qtm__pslg_cut_first(in)) {
+    int cut = qtm__pslg_cut_first(in);
+    if (cut == 2) /* what the plain attempt and the cut would end with, hours earlier on a fan of 1000 */
+        return qtm__fail(ctx, QTM_ERR_UNSUPPORTED,
+                         "not supported yet: the segments enclose no part of the domain (Theorem 6, the root box) "
+                         "and two of them meet at less than asin(1/5) = 11.54 degrees: the plain construction "
+                         "cannot meet the bound there and the acute-corner cut needs a polygonal domain");
+    if (cut) {
         /* the plain attempt would only spend its separations and repair passes */
         qtm_status sc = qtm__mesh_pslg_acute(ctx, in, opt, out);
-        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL)
+        if (sc == QTM_OK || sc == QTM_ERR_NOMEM || sc == QTM_ERR_LIMIT || sc == QTM_ERR_INTERNAL ||
+            sc == QTM_ERR_CANCELLED)
             return sc;
         char mc[QTM_MSG_LEN];
         memcpy(mc, ctx ? ctx->msg : "", ctx ? sizeof mc : 1);
         qtm_status sp = mesh_pslg_plain(ctx, in, opt, 1, out);
-        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT)
+        if (sp == QTM_OK || sp == QTM_ERR_NOMEM || sp == QTM_ERR_LIMIT || sp == QTM_ERR_CANCELLED)
             return sp;
         if (ctx) {
             char m2[QTM_MSG_LEN];
