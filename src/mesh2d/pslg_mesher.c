@@ -366,15 +366,18 @@ static int inc_push(inclist *l, qtm_key anchor, uint32_t sg)
  * the level in the anchor's low bits? No: anchors of leaves are unique. */
 static int descend(pm *s, uint32_t sg, int L, qtm_key k, double margin, inclist *out, int *lvl_out, size_t *nlvl)
 {
+    if (qtm__tick(s->ctx, "warp", 0.4)) /* millions of leaves along the spikes of a star */
+        return -2;
     double x0, y0, h, t0, t1;
     box_of(s, L, k, &x0, &y0, &h);
     double e = margin * h + 1e-9 * h;
     if (!clip(seg_a(s, sg), seg_b(s, sg), x0 - e, y0 - e, x0 + h + e, y0 + h + e, &t0, &t1))
         return 0;
     if (qtm_tree_is_split(&s->tree, L, k)) {
+        int st;
         for (unsigned c = 0; c < 4; c++)
-            if (descend(s, sg, L + 1, qtm_key_child(2, k, c), margin, out, lvl_out, nlvl))
-                return -1;
+            if ((st = descend(s, sg, L + 1, qtm_key_child(2, k, c), margin, out, lvl_out, nlvl)) != 0)
+                return st;
         return 0;
     }
     if (inc_push(out, anchor_of(s, L, k), sg))
@@ -1068,11 +1071,13 @@ static qtm_status build_leaves(pm *s)
     if (qtm_tree_walk_leaves(&s->tree, collect_leaf, s))
         return nomem(s);
     inclist il = {0};
-    for (uint32_t e = 0; e < s->g->nseg; e++)
-        if (descend(s, e, 0, 0, 1.0, &il, NULL, NULL)) {
+    for (uint32_t e = 0; e < s->g->nseg; e++) {
+        int rc = descend(s, e, 0, 0, 1.0, &il, NULL, NULL);
+        if (rc) {
             free(il.a);
-            return nomem(s);
+            return rc == -2 ? qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled") : nomem(s);
         }
+    }
     qsort(il.a, il.n, sizeof *il.a, cmp_inc);
     s->cand = malloc((il.n ? il.n : 1) * sizeof *s->cand);
     if (!s->cand) {
@@ -1081,6 +1086,10 @@ static qtm_status build_leaves(pm *s)
     }
     size_t nc = 0;
     for (size_t i = 0; i < il.n;) {
+        if (qtm__tick_w(s->ctx, "warp", 0.4, 4)) {
+            free(il.a);
+            return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
+        }
         size_t j = i;
         while (j < il.n && il.a[j].anchor == il.a[i].anchor)
             j++;
@@ -1131,6 +1140,10 @@ static qtm_status leaf_faces(pm *s)
     static const int dir[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     for (size_t i = 0; i < s->nl; i++) {
         const leaf *f = &s->lv[i];
+        if (qtm__tick_w(s->ctx, "warp", 0.4, 4)) { /* seconds on millions of leaves */
+            free(up);
+            return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
+        }
         if (f->c0 != f->c1)
             continue;
         uint64_t x[2] = {f->x, f->y}, side = 1ULL << f->L;
@@ -1156,6 +1169,10 @@ static qtm_status leaf_faces(pm *s)
     for (size_t i = 0; i < s->nl; i++) {
         s->lface[i] = -1;
         const leaf *f = &s->lv[i];
+        if (qtm__tick(s->ctx, "warp", 0.4)) {
+            free(up);
+            return qtm__fail(s->ctx, QTM_ERR_CANCELLED, "cancelled");
+        }
         if (f->c0 != f->c1)
             continue;
         uint32_t r = uf_find(up, (uint32_t)i);
