@@ -9,7 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_THREADS };
+enum { O_OUT = 1, O_GUAR, O_STATS, O_JSON, O_STRICT, O_MAXV, O_MAXS, O_QUIET, O_HELP, O_COARSEN, O_DOMAIN, O_RAW, O_SVGVIEW, O_SPLITX, O_THREADS, O_DELAUNAY, O_SIZEF };
 
 static const cli_opt mesh_opts[] = {
     {"output", 'o', 1, O_OUT},      {"guarantee", 0, 1, O_GUAR}, {"stats", 0, 0, O_STATS},
@@ -17,6 +17,7 @@ static const cli_opt mesh_opts[] = {
     {"max-size", 0, 1, O_MAXS},     {"quiet", 0, 0, O_QUIET},    {"help", 'h', 0, O_HELP},
     {"coarsen", 0, 0, O_COARSEN},   {"domain", 0, 1, O_DOMAIN},  {"raw", 0, 0, O_RAW},
     {"svg-view", 0, 1, O_SVGVIEW},  {"split-crossings", 0, 0, O_SPLITX}, {"threads", 0, 1, O_THREADS},
+    {"delaunay", 0, 0, O_DELAUNAY}, {"size-field", 0, 1, O_SIZEF},
     {NULL, 0, 0, 0}};
 
 static void mesh_help(FILE *f)
@@ -49,6 +50,11 @@ static void mesh_help(FILE *f)
           "                         whose mesh would not fit is refused within seconds\n"
           "                         with an estimate of its size)\n"
           "  --max-size H           no element edge longer than H\n"
+          "  --size-field BG.node   a wanted edge length per place: BG.node + BG.ele is a\n"
+          "                         triangle mesh whose FIRST point attribute is the length\n"
+          "                         h, interpolated linearly (outside it: no constraint);\n"
+          "                         every edge is at most h at its midpoint, in every mode\n"
+          "                         (docs/size-field.md); with --max-size the smaller holds\n"
           "  --split-crossings      segments that cross get a vertex at the crossing (rounded\n"
           "                         to doubles, so not exact; a warning says how many) and\n"
           "                         are split there, as Triangle does; without it crossing\n"
@@ -70,6 +76,10 @@ static void mesh_help(FILE *f)
           "  --svg-view VIEW        what an .svg output shows: mesh (the default: the whole\n"
           "                         mesh) or input (the input points with a 5% margin; the\n"
           "                         triangles around them are cut off at the edge)\n"
+          "  --delaunay             3D points: Theorem 10, the Delaunay tetrahedralization of\n"
+          "                         Steiner points (the input and the warped octree's\n"
+          "                         corners) with O(n) tetrahedra where the plain Delaunay\n"
+          "                         of the input can have O(n^2); no shape bound\n"
           "  --threads N            threads one mesh may use: 0 (default) 2 if the machine\n"
           "                         has 2 or more cores, else 1; N >= 1: at most N (today\n"
           "                         at most 2 are used); the mesh is the same for any N\n"
@@ -94,7 +104,7 @@ int cli_mesh(int argc, char **argv)
     cli_args a;
     if (cli_parse(&c, argc, argv, mesh_opts, &a))
         return EXIT_USAGE;
-    const char *out = NULL;
+    const char *out = NULL, *size_path = NULL;
     int stats = 0, json = 0, quiet = 0, coarsen_flag = 0, raw_flag = 0, split_crossings = 0, svg_view = QTM_SVG_VIEW_MESH;
     qtm_options opt;
     qtm_options_init(&opt);
@@ -110,6 +120,8 @@ int cli_mesh(int argc, char **argv)
         case O_RAW: raw_flag = 1; break;
         case O_STRICT: opt.strict = 1; break;
         case O_SPLITX: split_crossings = 1; break;
+        case O_DELAUNAY: opt.delaunay = 1; break;
+        case O_SIZEF: size_path = v; break;
         case O_GUAR:
             if (strcmp(v, "aspect") == 0)
                 opt.guarantee = QTM_GUARANTEE_ASPECT;
@@ -183,10 +195,21 @@ int cli_mesh(int argc, char **argv)
     if (!ctx)
         return cli_fail(&c, EXIT_LIMIT, "out of memory");
     int rc = EXIT_OK;
+    qtm_status st = QTM_OK;
     qtm_input *in = NULL;
     qtm_mesh *m = NULL;
+    qtm_size_field *field = NULL;
     double t0 = now();
-    qtm_status st = cli_read_input(ctx, in_path, &in);
+    if (size_path) {
+        st = qtm_read_size_field(ctx, size_path, &field);
+        if (st) {
+            rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
+            goto done;
+        }
+        opt.size_field = qtm_size_field_eval;
+        opt.size_field_user = field;
+    }
+    st = cli_read_input(ctx, in_path, &in);
     if (st) {
         rc = cli_fail(&c, cli_exit_code(st), "%s", qtm_context_message(ctx));
         goto done;
@@ -285,6 +308,11 @@ int cli_mesh(int argc, char **argv)
                qtm_mesh_dim(m) == 3 ? "tetrahedra" : "triangles", qtm_mesh_num_elements(m),
                qtm_mesh_num_duplicates_merged(m), t1 - t0, t2 - t1, t4 - t3);
         cli_info_json(stdout, &info);
+        fputs(", \"size_field\": ", stdout);
+        if (size_path)
+            cli_json_string(stdout, size_path);
+        else
+            fputs("null", stdout);
         fputs("}\n", stdout);
     }
     else if (!quiet) {
@@ -294,14 +322,15 @@ int cli_mesh(int argc, char **argv)
             cli_info_text_tets(buf, sizeof buf, &info);
         else
             cli_info_text(buf, sizeof buf, &info);
-        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu %s; %s "
+        fprintf(stderr, "qtmesh mesh: %s: %zu points -> %zu vertices, %zu %s; %s%s%s "
                         "(read %.2fs, mesh %.2fs, write %.2fs)\n", out, qtm_input_num_points(in),
-                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), tets ? "tetrahedra" : "triangles", buf, t1 - t0,
-                t2 - t1, t4 - t3);
+                qtm_mesh_num_vertices(m), qtm_mesh_num_elements(m), tets ? "tetrahedra" : "triangles", buf,
+                size_path ? "; size field " : "", size_path ? size_path : "", t1 - t0, t2 - t1, t4 - t3);
     }
 done:
     qtm_mesh_free(m);
     qtm_input_free(in);
+    qtm_size_field_free(field);
     qtm_context_free(ctx);
     return rc;
 }
