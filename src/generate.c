@@ -87,26 +87,37 @@ static qtm_status import_options(qtm_context *ctx, const qtm_options *user, qtm_
 
 typedef struct order_ctx {
     const double *p;
+    size_t d;
 } order_ctx;
+
+/* == on coordinates: -0.0 and 0.0 are one point */
+static int same_point(const double *p, size_t d, size_t i, size_t j)
+{
+    for (size_t a = 0; a < d; a++)
+        if (p[d * i + a] != p[d * j + a])
+            return 0;
+    return 1;
+}
 
 static int cmp_xy(const void *a, const void *b, void *arg)
 {
-    const double *p = ((const order_ctx *)arg)->p;
+    const order_ctx *oc = arg;
+    const double *p = oc->p;
     size_t i = *(const size_t *)a, j = *(const size_t *)b;
-    if (p[2 * i] != p[2 * j])
-        return p[2 * i] < p[2 * j] ? -1 : 1;
-    if (p[2 * i + 1] != p[2 * j + 1])
-        return p[2 * i + 1] < p[2 * j + 1] ? -1 : 1;
+    for (size_t k = 0; k < oc->d; k++)
+        if (p[oc->d * i + k] != p[oc->d * j + k])
+            return p[oc->d * i + k] < p[oc->d * j + k] ? -1 : 1;
     return i < j ? -1 : (i > j);
 }
 
-/* Sorts idx by (x, y, index) with a bottom-up merge sort (qsort_r is not portable C). */
-static int sort_xy(size_t *idx, size_t n, const double *p)
+/* Sorts idx by (coordinates, index) with a bottom-up merge sort (qsort_r is not
+ * portable C). */
+static int sort_xy(size_t *idx, size_t n, const double *p, size_t d)
 {
     size_t *tmp = malloc((n ? n : 1) * sizeof *tmp);
     if (!tmp)
         return -1;
-    order_ctx oc = {p};
+    order_ctx oc = {p, d};
     for (size_t w = 1; w < n; w *= 2) {
         for (size_t lo = 0; lo < n; lo += 2 * w) {
             size_t mid = lo + w < n ? lo + w : n, hi = lo + 2 * w < n ? lo + 2 * w : n;
@@ -128,12 +139,12 @@ static int sort_xy(size_t *idx, size_t n, const double *p)
 static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_options *opt, double **uniq,
                          size_t *nu, uint32_t **map, size_t *ndup)
 {
-    size_t n = in->n;
+    size_t n = in->n, d = (size_t)in->dim;
     const double *p = in->pts;
     size_t *idx = malloc(n * sizeof *idx);
     uint32_t *first = malloc(n * sizeof *first);
     *map = malloc(n * sizeof **map);
-    *uniq = malloc(2 * n * sizeof **uniq);
+    *uniq = malloc(d * n * sizeof **uniq);
     if (!idx || !first || !*map || !*uniq) {
         free(idx);
         free(first);
@@ -141,7 +152,7 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     }
     for (size_t i = 0; i < n; i++)
         idx[i] = i;
-    if (sort_xy(idx, n, p)) {
+    if (sort_xy(idx, n, p, d)) {
         free(idx);
         free(first);
         return qtm__fail(ctx, QTM_ERR_NOMEM, "out of memory sorting %zu points", n);
@@ -150,12 +161,15 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     *ndup = 0;
     for (size_t k = 0; k < n; k++) {
         size_t i = idx[k];
-        if (k > 0 && p[2 * i] == p[2 * idx[k - 1]] && p[2 * i + 1] == p[2 * idx[k - 1] + 1]) {
+        if (k > 0 && same_point(p, d, i, idx[k - 1])) {
             first[i] = first[idx[k - 1]];
             (*ndup)++;
             if (opt->strict) {
-                qtm_status st = qtm__fail(ctx, QTM_ERR_INPUT, "points %u and %zu are duplicates (%.17g, %.17g)",
-                                          first[i] + 1, i + 1, p[2 * i], p[2 * i + 1]);
+                qtm_status st =
+                    d == 3 ? qtm__fail(ctx, QTM_ERR_INPUT, "points %u and %zu are duplicates (%.17g, %.17g, %.17g)",
+                                       first[i] + 1, i + 1, p[3 * i], p[3 * i + 1], p[3 * i + 2])
+                           : qtm__fail(ctx, QTM_ERR_INPUT, "points %u and %zu are duplicates (%.17g, %.17g)",
+                                       first[i] + 1, i + 1, p[2 * i], p[2 * i + 1]);
                 free(idx);
                 free(first);
                 return st;
@@ -167,8 +181,7 @@ static qtm_status dedupe(qtm_context *ctx, const qtm_input *in, const qtm_option
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
         if (first[i] == i) {
-            (*uniq)[2 * m] = p[2 * i];
-            (*uniq)[2 * m + 1] = p[2 * i + 1];
+            memcpy(*uniq + d * m, p + d * i, d * sizeof *p);
             (*map)[i] = (uint32_t)m++;
         } else {
             (*map)[i] = (*map)[first[i]];
@@ -400,12 +413,14 @@ static qtm_status generate_with_limit(qtm_context *ctx, const qtm_input *in, con
         return qtm__fail(ctx, QTM_ERR_INPUT, "the input has no points");
     if (in->n >= UINT32_MAX / 4)
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many points (%zu); the limit is %u", in->n, UINT32_MAX / 4);
-    if (in->dim == 3) /* Theorem 9 (src/mesh3d) */
-        return qtm__generate_3d(ctx, in, opt, out);
-    for (size_t i = 0; i < 2 * in->n; i++)
+    for (size_t i = 0; i < (size_t)in->dim * in->n; i++)
         if (!isfinite(in->pts[i]))
-            return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)", i / 2 + 1,
-                             in->pts[i]);
+            return qtm__fail(ctx, QTM_ERR_INPUT, "point %zu has a coordinate that is not finite (%g)",
+                             i / (size_t)in->dim + 1, in->pts[i]);
+    if (in->dim == 3) { /* Theorems 9-10 (src/mesh3d), in the root box */
+        qtm_status st = qtm__3d_supported(ctx, in, opt);
+        return st == QTM_OK ? generate_root(ctx, in, opt, out) : st;
+    }
     if (opt->domain != QTM_DOMAIN_ROOT && opt->domain != QTM_DOMAIN_BOX && opt->domain != QTM_DOMAIN_HULL &&
         opt->domain != QTM_DOMAIN_AUTO)
         return qtm__fail(ctx, QTM_ERR_USAGE, "domain %d is not root (0), box (1), hull (2) or auto (3)", opt->domain);
@@ -486,7 +501,9 @@ static qtm_status generate_root(qtm_context *ctx, const qtm_input *in, const qtm
     if (st == QTM_OK && nu < 2)
         st = qtm__fail(ctx, QTM_ERR_INPUT, "at least two distinct points are needed (the input has %zu)", nu);
     qtm_mesh *m = NULL;
-    if (st == QTM_OK) /* Theorems 1, 2, 4: src/mesh_pipeline.c */
+    if (st == QTM_OK && in->dim == 3) /* Theorems 9, 10: src/mesh3d (no reduction yet) */
+        st = qtm__mesh_points_3d(ctx, nu, uniq, opt, &m);
+    else if (st == QTM_OK) /* Theorems 1, 2, 4: src/mesh_pipeline.c */
         st = qtm_mesh_points(ctx, qtm_construction_for(opt->guarantee), nu, uniq, opt, &m);
     free(uniq);
     if (st != QTM_OK) {

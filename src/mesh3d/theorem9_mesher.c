@@ -538,10 +538,7 @@ static qtm_status run(qtm_context *ctx, size_t n, const double *pts, const qtm_o
         qtm_mesh_free(s.m);
         return st;
     }
-    s.m->n_input = n;
-    s.m->generated = 1;
-    s.m->guarantee = QTM_GUARANTEE_ASPECT;
-    s.m->domain = QTM_DOMAIN_ROOT;
+    s.m->n_input = n; /* qtm_generate stamps what was made (generated, guarantee, domain) */
     *out = s.m;
     return QTM_OK;
 }
