@@ -53,3 +53,29 @@ void qtm_tet_quality_of(const double a[3], const double b[3], const double c[3],
             q->max_dih = fmax(q->max_dih, ang);
         }
 }
+
+int qtm_tets_fill_bbox(const double *coords, size_t nv, const uint32_t *tets, size_t nt, double lo[3], double hi[3],
+                       double *vol, double *box)
+{
+    for (int a = 0; a < 3; a++)
+        lo[a] = INFINITY, hi[a] = -INFINITY;
+    for (size_t i = 0; i < nv; i++)
+        for (int a = 0; a < 3; a++)
+            lo[a] = fmin(lo[a], coords[3 * i + (size_t)a]), hi[a] = fmax(hi[a], coords[3 * i + (size_t)a]);
+    double vol6 = 0;
+    for (size_t t = 0; t < nt; t++) {
+        const double *p[4];
+        for (int k = 0; k < 4; k++)
+            p[k] = coords + 3 * (size_t)tets[4 * t + (size_t)k];
+        double u[3], v[3], w[3], n[3];
+        sub(p[1], p[0], u), sub(p[2], p[0], v), sub(p[3], p[0], w);
+        cross(u, v, n);
+        vol6 += fabs(dot(n, w));
+    }
+    const double box6 = 6 * (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    if (vol)
+        *vol = vol6 / 6;
+    if (box)
+        *box = box6 / 6;
+    return nt && box6 > 0 && fabs(vol6 - box6) <= 1e-9 * box6;
+}

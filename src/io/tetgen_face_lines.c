@@ -4,7 +4,7 @@
  * so only the faces lying in one of them are sorted: 4 faces per tetrahedron sorted
  * took 30 s and 1 GB for 1e7 tetrahedra. */
 #include "triangle_lines.h"
-#include <math.h>
+#include "../geom/tet_quality.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,22 +28,8 @@ qtm_status qtm_io_put_face_lines(qtm_context *ctx, qtm_outbuf *ob, const qtm_mes
     static const int opp[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
     if (m->ne > SIZE_MAX / (4 * sizeof(face)))
         return qtm__fail(ctx, QTM_ERR_LIMIT, "too many tetrahedra for the .face list");
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, vol6 = 0;
-    for (size_t i = 0; i < m->nv; i++)
-        for (int a = 0; a < 3; a++)
-            lo[a] = fmin(lo[a], m->coords[3 * i + (size_t)a]), hi[a] = fmax(hi[a], m->coords[3 * i + (size_t)a]);
-    for (size_t t = 0; t < m->ne; t++) {
-        const double *p[4];
-        for (int k = 0; k < 4; k++)
-            p[k] = m->coords + 3 * (size_t)m->elems[4 * t + (size_t)k];
-        double u[3], v[3], w[3];
-        for (int a = 0; a < 3; a++)
-            u[a] = p[1][a] - p[0][a], v[a] = p[2][a] - p[0][a], w[a] = p[3][a] - p[0][a];
-        vol6 += fabs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                     u[2] * (v[0] * w[1] - v[1] * w[0]));
-    }
-    const double box6 = 6 * (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
-    const int fills_box = m->ne && box6 > 0 && fabs(vol6 - box6) <= 1e-9 * box6;
+    double lo[3], hi[3];
+    const int fills_box = qtm_tets_fill_bbox(m->coords, m->nv, m->elems, m->ne, lo, hi, NULL, NULL);
     size_t cap = 0;
     face *f = NULL;
     size_t nf = 0;
