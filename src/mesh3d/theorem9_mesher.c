@@ -331,19 +331,19 @@ static int mesh_leaf(void *user, qtm_walk *w, int L, qtm_key k)
                 leaf.face_split |= (uint8_t)(1u << (2 * a + sd));
         }
     }
+    /* an edge's midpoint is a vertex when one of the three other boxes at the edge is
+     * split: the two across the adjacent faces (known above) or the diagonal one */
     for (int e = 0; e < 12; e++) {
-        const int a = e / 4, u = (a + 1) % 3, v = (a + 2) % 3;
-        const int du = (e & 1) ? 1 : -1, dv = (e & 2) ? 1 : -1;
-        static const int off[3][2] = {{1, 0}, {0, 1}, {1, 1}};
-        for (int j = 0; j < 3; j++) {
+        const int a = e / 4, u = (a + 1) % 3, v = (a + 2) % 3, su = e & 1, sv = (e >> 1) & 1;
+        int mid = ((leaf.face_split >> (2 * u + su)) & 1) || ((leaf.face_split >> (2 * v + sv)) & 1);
+        if (!mid) {
             int64_t nb[3] = {(int64_t)c[0], (int64_t)c[1], (int64_t)c[2]};
-            nb[u] += off[j][0] * du;
-            nb[v] += off[j][1] * dv;
-            if (box_split(w, L, nb)) {
-                leaf.edge_mid |= (uint16_t)(1u << e);
-                break;
-            }
+            nb[u] += su ? 1 : -1;
+            nb[v] += sv ? 1 : -1;
+            mid = box_split(w, L, nb);
         }
+        if (mid)
+            leaf.edge_mid |= (uint16_t)(1u << e);
     }
     for (int corner = 0; corner < 8; corner++) {
         uint64_t g[3];
